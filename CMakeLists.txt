@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.20)
+project(certimesh VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# No contraction anywhere: an FMA changes a rounding the proofs reason about, and the
+# mesher's measured angles must be the ones the `double` formulas define. Never fast-math.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+
+include_directories(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(geometry)
+add_subdirectory(meshers)
+add_subdirectory(cases)
+add_subdirectory(verifier)
+add_subdirectory(reports)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

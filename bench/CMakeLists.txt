@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(BENCH_SOURCES)
+  add_executable(certimesh-bench ${BENCH_SOURCES})
+  target_link_libraries(certimesh-bench PRIVATE certimesh_reports certimesh_verifier certimesh_meshers benchmark::benchmark benchmark::benchmark_main)
+endif()

@@ -1,0 +1,12 @@
+file(GLOB CASES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(CASES_SOURCES)
+  add_library(certimesh_cases STATIC ${CASES_SOURCES})
+else()
+  add_library(certimesh_cases INTERFACE)
+endif()
+
+if(CASES_SOURCES)
+  target_link_libraries(certimesh_cases PUBLIC certimesh_meshers)
+else()
+  target_link_libraries(certimesh_cases INTERFACE certimesh_meshers)
+endif()

@@ -1,0 +1,8 @@
+file(GLOB REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(REPORT_SOURCES)
+  add_library(certimesh_reports STATIC ${REPORT_SOURCES})
+  target_link_libraries(certimesh_reports PUBLIC certimesh_verifier)
+else()
+  add_library(certimesh_reports INTERFACE)
+  target_link_libraries(certimesh_reports INTERFACE certimesh_verifier)
+endif()

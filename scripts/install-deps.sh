@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian packages certimesh needs, only those that are missing.
+# Usage: scripts/install-deps.sh            (build + test dependencies)
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libboost-dev            # Boost.Interval
+  libmpfr-dev libgmp-dev  # correctly rounded transcendentals, exact rationals
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libcgal-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
