@@ -1,0 +1,36 @@
+// A cut function f: R³ → R; the domain is {p : f(p) ≥ 0} (positive inside).
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/vec3.hpp"
+
+namespace certimesh {
+
+struct Box3 {
+  Vec3d lo, hi;
+};
+
+class CutFunction {
+ public:
+  virtual ~CutFunction() = default;
+  // f(p). Must be a function of p (the same p always gives the same value).
+  virtual double value(const Vec3d& p) const = 0;
+  // A box outside of which f < 0: the mesher's lattice never needs to leave it.
+  virtual Box3 bounds() const = 0;
+  // Points inside the domain, at least one per connected component, for continuation
+  // (§3.1.1). Empty: the function cannot promise that, and the mesher scans the box.
+  virtual std::vector<Vec3d> seeds() const { return {}; }
+  // Where segment a→b (f(a) and f(b) of opposite signs) crosses the zero-surface, as a
+  // fraction of the way from a, if the function knows it exactly; otherwise the mesher
+  // bisects or interpolates.
+  virtual std::optional<double> crossing(const Vec3d& /*a*/, const Vec3d& /*b*/) const { return std::nullopt; }
+  // Human-readable description, e.g. "torus(R=1, r=0.4)".
+  virtual std::string describe() const = 0;
+};
+
+using CutFunctionPtr = std::shared_ptr<const CutFunction>;
+
+}  // namespace certimesh

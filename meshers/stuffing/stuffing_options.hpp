@@ -1,0 +1,43 @@
+// Options of the isosurface-stuffing mesher (uniform; the graded mesher reuses them).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/vec3.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
+
+namespace certimesh::stuffing {
+
+enum class CutMethod { Bisection, Linear };
+enum class DomainSearch { Continuation, Scan };
+enum class QuadrupleZero { Discard, Heuristic, Keep, Detect };
+
+struct StuffingOptions {
+  double spacing = 0.1;                 // H: black-edge length of the BCC grid (world units)
+  Vec3d origin{0, 0, 0};                // world position of lattice point (0,0,0)
+  double alpha_long = 0.24999;          // default: Table 3.1 row 3 ...
+  double alpha_short = 0.40173;
+  std::optional<int> alpha_row = 3;     // ... recorded so heuristics can use its bounds
+  bool ordered_warping = false;
+  CutMethod cut = CutMethod::Bisection;
+  double bisection_tolerance = 1e-12;   // cut point within this·H of the zero (bracket width)
+  DomainSearch search = DomainSearch::Continuation;
+  QuadrupleZero quadruple_zero = QuadrupleZero::Discard;
+  // Acceptance bounds for the quadruple-zero heuristic when α is not a table row.
+  std::optional<AngleBounds> heuristic_bounds;
+  bool double_sided = false;
+  std::optional<std::pair<Vec3d, Vec3d>> box;  // double-sided: world box, snapped outward to the lattice
+  // Warping order: these lattice points (doubled coordinates) first, then the default order.
+  std::vector<Vec3i> order_first;
+  double memory_limit_bytes = 0;        // 0: 80% of physical memory
+};
+
+// Validates ranges (α ∈ (0, 0.5], H > 0, ...) and throws InputError with one clear line.
+void validate(const StuffingOptions& o);
+
+// ω_v of Corollary 5 (unit grid): every point farther than ω_v·H from the zero-surface is
+// classified correctly by the mesh.
+double corollary5_omega_v(double alpha_long, double alpha_short);
+
+}  // namespace certimesh::stuffing

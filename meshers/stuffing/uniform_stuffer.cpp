@@ -1,0 +1,195 @@
+#include "meshers/stuffing/uniform_stuffer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <unistd.h>
+
+#include "geometry/tet_measures.hpp"
+#include "meshers/stuffing/lattice_state.hpp"
+#include "meshers/stuffing/quadruple_zero.hpp"
+
+namespace certimesh::stuffing {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double physical_memory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 8e9;
+}
+
+int64_t floor_div(double v, double unit) { return int64_t(std::floor(v / unit)); }
+
+// The grid: the function's bounds (or the user's box), in doubled coordinates, padded so
+// that every point of the region is at least kMargin from the border.
+LatticeState make_state(const CutFunction& f, const StuffingOptions& o) {
+  const double half = 0.5 * o.spacing;
+  Box3 b = o.box ? Box3{o.box->first, o.box->second} : f.bounds();
+  Vec3i lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    const double l = (b.lo[a] - o.origin[a]) / half, u = (b.hi[a] - o.origin[a]) / half;
+    if (!std::isfinite(l) || !std::isfinite(u) || std::fabs(l) > 4e9 || std::fabs(u) > 4e9)
+      throw InputError("the domain's box does not fit a lattice at spacing " + std::to_string(o.spacing));
+    lo[a] = 2 * floor_div(std::floor(l), 2.0);
+    hi[a] = 2 * int64_t(std::ceil(std::ceil(u) / 2.0));
+  }
+  LatticeState s;
+  const int64_t pad = 2 * (LatticeGrid::kMargin + 1);
+  Vec3i glo{lo.x - pad, lo.y - pad, lo.z - pad}, n;
+  for (int a = 0; a < 3; ++a) n[a] = (hi[a] + pad - glo[a]) / 2 + 1;
+  const double points = 2.0 * double(n.x) * double(n.y) * double(n.z);
+  const double bytes = points * (8 + 1 + 4 + 4 + 4 * bcc::kOwnedDirections);
+  const double limit = o.memory_limit_bytes > 0 ? o.memory_limit_bytes : 0.8 * physical_memory();
+  if (bytes > limit || points > 2e9)
+    throw InputError("a grid of " + std::to_string(int64_t(points)) + " lattice points (" + std::to_string(n.x) + "×" +
+                     std::to_string(n.y) + "×" + std::to_string(n.z) + " cells at spacing " + std::to_string(o.spacing) +
+                     ") needs about " + std::to_string(int64_t(bytes / 1e6)) + " MB, more than the " +
+                     std::to_string(int64_t(limit / 1e6)) + " MB this machine allows");
+  s.grid = LatticeGrid(glo, n, o.origin, o.spacing);
+  s.region_is_clip = o.box.has_value();
+  s.region_lo = lo;
+  s.region_hi = hi;
+  if (!o.box) {  // the whole interior: positive points must stay inside the bounds
+    for (int a = 0; a < 3; ++a) {
+      s.region_lo[a] = glo[a] + 2 * LatticeGrid::kMargin;
+      s.region_hi[a] = glo[a] + 2 * (n[a] - 1 - LatticeGrid::kMargin);
+    }
+  }
+  const size_t N = size_t(s.grid.size());
+  s.value.assign(N, std::nan(""));
+  s.digit.assign(N, kNotInP);
+  s.edge_cut.assign(N * bcc::kOwnedDirections, -1);
+  s.warped_to.assign(N, -1);
+  return s;
+}
+
+// Output vertex ids, created on first use.
+struct VertexMap {
+  const LatticeState& s;
+  TetMesh& mesh;
+  std::vector<int32_t> of_point, of_cut;
+  VertexMap(const LatticeState& st, TetMesh& m) : s(st), mesh(m), of_point(size_t(st.grid.size()), -1), of_cut(st.cuts.size(), -1) {}
+  int32_t point(int64_t i) {
+    int32_t& id = of_point[size_t(i)];
+    if (id < 0) {
+      id = int32_t(mesh.vertices.size());
+      mesh.vertices.push_back(s.warped_to[i] >= 0 ? s.cuts[s.warped_to[i]].pos : s.grid.world(i));
+    }
+    return id;
+  }
+  int32_t cut(int64_t edge) {
+    const int32_t c = s.edge_cut[size_t(edge)];
+    if (c < 0) throw std::logic_error("stencil refers to a cut point that does not exist");
+    int32_t& id = of_cut[size_t(c)];
+    if (id < 0) {
+      id = int32_t(mesh.vertices.size());
+      mesh.vertices.push_back(s.cuts[c].pos);
+    }
+    return id;
+  }
+};
+
+// A point with a grid neighbour outside the evaluated region: tetrahedra through it can
+// have faces on the hull of the meshed box.
+bool near_region_border(const LatticeState& s, int64_t i) {
+  const Vec3i p = s.grid.coords(i);
+  for (int a = 0; a < 3; ++a)
+    if (p[a] - 2 < s.region_lo[a] || p[a] + 2 > s.region_hi[a]) return true;
+  return false;
+}
+
+}  // namespace
+
+StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& o, const StencilTable& table) {
+  validate(o);
+  const auto t_start = std::chrono::steady_clock::now();
+  StuffingResult result;
+  StuffingStats& st = result.stats;
+  TetMesh& mesh = result.mesh;
+  st.stencil_fingerprint = table.fingerprint_hex();
+
+  LatticeState s = make_state(f, o);
+  Evaluator eval(f);
+  st.domain_search = find_domain(s, eval, o.search == DomainSearch::Scan || o.double_sided);
+  compute_cut_points(s, eval, o.cut == CutMethod::Linear, o.bisection_tolerance);
+  st.cut_points = int64_t(s.cuts.size());
+  for (int64_t i = 0; i < s.grid.size(); ++i) st.lattice_points += s.in_p(i);
+  st.seconds_cut_function = seconds_since(t_start);
+  const auto t_mesh = std::chrono::steady_clock::now();
+
+  const WarpStats ws = warp_lattice(s, o.alpha_long, o.alpha_short, o.ordered_warping, o.order_first);
+  st.warped_positive = ws.warped_positive;
+  st.warped_negative = ws.warped_negative;
+
+  // Step 4: stencils for every BCC tetrahedron with a + vertex (with double_sided, the
+  // sign-swapped stencils for every one with a − vertex too).
+  VertexMap vmap(s, mesh);
+  std::vector<QuadrupleZeroCandidate> qz;
+  std::vector<SurfaceFace> faces;  // faces whose vertices all lie on the zero-surface
+  const LatticeGrid& g = s.grid;
+  const Vec3i n = g.dims();
+  const bool two_sides = o.double_sided;
+  for (int64_t z = 1; z < n.z - 1; ++z)
+    for (int64_t y = 1; y < n.y - 1; ++y)
+      for (int64_t x = 1; x < n.x - 1; ++x) {
+        const int64_t anchor = (z * n.y + y) * n.x + x;
+        if (!s.in_p(anchor)) continue;  // vertex 0 of all 12 tetrahedra
+        for (int o_id = 0; o_id < 12; ++o_id) {
+          const LatticeGrid::TetLookup& L = g.tet(o_id);
+          int64_t v[4];
+          uint8_t d[4];
+          bool complete = true;
+          for (int k = 0; k < 4; ++k) {
+            v[k] = anchor + L.vertex[k];
+            d[k] = s.digit[v[k]];
+            complete &= d[k] != kNotInP;
+          }
+          if (!complete) continue;
+          const int pattern = d[0] + 3 * d[1] + 9 * d[2] + 27 * d[3];
+          bool at_hull = false;
+          if (two_sides)
+            for (int k = 0; k < 4 && !at_hull; ++k) at_hull = near_region_border(s, v[k]);
+          for (int side = 1; side <= (two_sides ? 2 : 1); ++side) {
+            const StencilEntry& e = table.entry(o_id, side == 1 ? pattern : swapped_pattern(pattern));
+            if (e.count == 0) continue;
+            if (e.quadruple_zero) {
+              if (side == 1) qz.push_back({{vmap.point(v[0]), vmap.point(v[1]), vmap.point(v[2]), vmap.point(v[3])}});
+              continue;
+            }
+            for (int t = 0; t < e.count; ++t) {
+              std::array<int32_t, 4> ids;
+              for (int k = 0; k < 4; ++k) {
+                const uint8_t r = e.tets[t].ref[k];
+                if (!is_cut_ref(r)) {
+                  ids[k] = vmap.point(v[r]);
+                } else {
+                  const int ed = r - kCutRef0;
+                  ids[k] = vmap.cut((v[L.edge_owner[ed]]) * bcc::kOwnedDirections + L.edge_slot[ed]);
+                }
+              }
+              const int32_t tid = int32_t(mesh.tets.size());
+              mesh.tets.push_back(ids);
+              if (two_sides) mesh.tet_region.push_back(int8_t(side));
+              // Double-sided: region 1's boundary also runs along the box, so tetrahedra
+              // at the box's hull contribute every face.
+              const uint8_t mask = at_hull ? uint8_t(0xF) : e.tets[t].surface_faces;
+              for (int fc = 0; fc < 4; ++fc)
+                if (mask >> fc & 1) faces.push_back(make_surface_face(ids, fc, tid, int8_t(side)));
+            }
+          }
+        }
+      }
+  st.quadruple_zero_total = int64_t(qz.size());
+  resolve_quadruple_zero(f, o, qz, faces, mesh, st);
+  extract_boundary(faces, two_sides, mesh, st);
+  st.seconds_meshing = seconds_since(t_mesh);
+  st.cut_function_evaluations = eval.count();
+  st.seconds_total = seconds_since(t_start);
+  return result;
+}
+
+}  // namespace certimesh::stuffing

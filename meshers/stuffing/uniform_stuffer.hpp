@@ -1,0 +1,40 @@
+// Uniform isosurface stuffing (thesis §3.1): BCC grid, cut points, warping, stencils.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "meshers/domains/cut_function.hpp"
+#include "meshers/io/tet_mesh.hpp"
+#include "meshers/stuffing/stencil_table.hpp"
+#include "meshers/stuffing/stuffing_options.hpp"
+
+namespace certimesh::stuffing {
+
+struct StuffingStats {
+  std::string domain_search;           // "continuation" or "scan (...)"
+  int64_t lattice_points = 0;          // |P|
+  int64_t cut_function_evaluations = 0;
+  int64_t cut_points = 0;              // before warping
+  int64_t warped_positive = 0, warped_negative = 0;
+  int64_t quadruple_zero_total = 0;    // BCC tetrahedra with four 0 vertices
+  int64_t quadruple_zero_kept = 0;
+  int64_t quadruple_zero_good = 0;     // positively oriented and within the bounds (detect)
+  int64_t nonconforming_faces = 0;     // faces with more than two owners (must be 0)
+  double seconds_cut_function = 0;     // domain search + cut points: dominated by f
+  double seconds_meshing = 0;          // warping + stencils + boundary
+  double seconds_total = 0;
+  std::string stencil_fingerprint;
+  std::vector<std::string> notes;      // advice (e.g. detect: lattice too coarse)
+};
+
+struct StuffingResult {
+  TetMesh mesh;
+  StuffingStats stats;
+};
+
+// Meshes {f ≥ 0} (and with double_sided its complement in the box). Throws InputError on
+// bad options, NaN values, or a grid that would not fit in memory.
+StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& options,
+                             const StencilTable& table = StencilTable::standard());
+
+}  // namespace certimesh::stuffing
