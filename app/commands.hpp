@@ -1,0 +1,19 @@
+// Subcommands of the certimesh CLI. Each registers itself on the app and sets `exit_code`
+// from its callback: 0 success, 1 a proof or quality check failed, 2 bad usage/input.
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace certimesh::app {
+
+struct Context {
+  int exit_code = 0;
+};
+
+void add_stuff_command(CLI::App& app, Context& ctx);
+void add_quality_command(CLI::App& app, Context& ctx);
+void add_prove_command(CLI::App& app, Context& ctx);
+
+// Writes JSON to path ("-" = stdout); throws InputError if unwritable.
+void write_json_file(const std::string& path, const std::string& text);
+
+}  // namespace certimesh::app

@@ -1,0 +1,66 @@
+// certimesh: tetrahedral meshing with proven angle bounds (see README.md).
+#include <cstdio>
+#include <exception>
+#include <fstream>
+
+#include "app/commands.hpp"
+#include "geometry/errors.hpp"
+
+namespace certimesh::app {
+
+void write_json_file(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fputc('\n', stdout);
+    return;
+  }
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot open for writing");
+  out << text << '\n';
+  if (!out.flush()) throw InputError(path + ": write failed");
+}
+
+}  // namespace certimesh::app
+
+int main(int argc, char** argv) {
+  using namespace certimesh;
+  CLI::App app{"certimesh — tetrahedral meshes whose angles are proven good (Labelle 2007)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "certimesh 0.1.0");
+  app::Context ctx;
+  app::add_stuff_command(app, ctx);
+  app::add_quality_command(app, ctx);
+  app::add_prove_command(app, ctx);
+  std::string known;
+  bool is_known = false;
+  for (const auto* sub : app.get_subcommands({})) {
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+    is_known |= argc > 1 && sub->get_name() == argv[1];
+  }
+  if (argc > 1 && argv[1][0] != '-' && !is_known) {
+    std::fprintf(stderr, "certimesh: error: unknown subcommand '%s' (known: %s)\n", argv[1], known.c_str());
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "certimesh: error: %s (see certimesh --help)\n", e.what());
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "certimesh: error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "certimesh: error: out of memory\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "certimesh: internal error: %s\n", e.what());
+    return 3;
+  }
+  return ctx.exit_code;
+}
