@@ -1,8 +1,115 @@
-// certimesh prove lemma-11 | lemma-12 | table-4.1 | theorem-14 (lattice statements).
+// certimesh prove lemma-11 | lemma-12 | table-4.1 | theorem-14 (lattice statements, thesis ch. 4).
+// Exit 1 when a statement is found false (with the counterexample on stderr and in the
+// reports) or, for Theorem 14, undecided (with the box).
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
 #include "app/commands.hpp"
+#include "geometry/errors.hpp"
+#include "verifier/lattice/lattice_report.hpp"
+#include "verifier/lattice/theorem14.hpp"
+#include "verifier/lattice/theorem14_report.hpp"
 
 namespace certimesh::app {
+namespace {
 
-void add_lattice_prove_commands(CLI::App&, Context&) {}
+namespace vl = certimesh::verifier::lattice;
+
+struct Outputs {
+  std::string json, markdown;
+};
+
+void write_text_file(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return;
+  }
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot open for writing");
+  out << text;
+  if (!out.flush()) throw InputError(path + ": write failed");
+}
+
+void add_outputs(CLI::App* c, Outputs& o) {
+  c->add_option("--json", o.json, "Write the result as JSON ('-' for stdout)");
+  c->add_option("--markdown", o.markdown, "Write the report as Markdown ('-' for stdout)");
+}
+
+// The one-line summary goes to stdout unless stdout carries a document.
+void summary(const Outputs& o, const std::string& line) {
+  if (o.json != "-" && o.markdown != "-") std::printf("%s\n", line.c_str());
+}
+
+}  // namespace
+
+void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
+  auto t41 = std::make_shared<Outputs>();
+  CLI::App* c = prove.add_subcommand("table-4.1", "Enumerate Table 4.1 (lattice tetrahedra with no coarser-lattice point inside the circumsphere)");
+  add_outputs(c, *t41);
+  c->callback([t41, &ctx]() {
+    const vl::Table41 t = vl::table41();
+    if (!t41->json.empty()) write_json_file(t41->json, vl::table41_json(t).dump(2));
+    if (!t41->markdown.empty()) write_text_file(t41->markdown, vl::table41_markdown(t));
+    summary(*t41, "Table 4.1: " + std::to_string(t.parts[0].rows.size()) + " SC_k rows, " + std::to_string(t.parts[1].rows.size()) + " BCC_k rows");
+    (void)ctx;
+  });
+
+  auto l11 = std::make_shared<Outputs>();
+  c = prove.add_subcommand("lemma-11", "Lemma 11: SC_0 tetrahedra with circumradius <= √5/2 have dihedral angles in [30°, 135°]");
+  add_outputs(c, *l11);
+  c->callback([l11, &ctx]() {
+    const auto r = vl::prove_lemma11();
+    if (!l11->json.empty()) write_json_file(l11->json, vl::lemma11_json(r).dump(2));
+    if (!l11->markdown.empty()) write_text_file(l11->markdown, vl::lemma11_markdown(r));
+    summary(*l11, std::string("Lemma 11: ") + (r.holds() ? "proven" : "FALSE") + " (" + std::to_string(r.stats.tetrahedra) +
+                      " tetrahedra examined, " + std::to_string(r.attaining.size()) + " congruence classes attain a bound)");
+    if (!r.holds()) {
+      for (const auto& x : r.counterexamples)
+        std::fprintf(stderr, "certimesh: Lemma 11 counterexample: %s: %s (%s°)\n", vl::tet_str(x.tet, r.unit).c_str(), x.reason.c_str(), x.angle.str().c_str());
+      ctx.exit_code = 1;
+    }
+  });
+
+  auto l12 = std::make_shared<Outputs>();
+  c = prove.add_subcommand("lemma-12", "Lemma 12: bad-angle BCC_0 tetrahedra with circumradius <= √3/2 have an SC_0 point inside");
+  add_outputs(c, *l12);
+  c->callback([l12, &ctx]() {
+    const auto r = vl::prove_lemma12();
+    if (!l12->json.empty()) write_json_file(l12->json, vl::lemma12_json(r).dump(2));
+    if (!l12->markdown.empty()) write_text_file(l12->markdown, vl::lemma12_markdown(r));
+    summary(*l12, std::string("Lemma 12: ") + (r.holds() ? "proven" : "FALSE") + " (" + std::to_string(r.stats.tetrahedra) +
+                      " tetrahedra examined, " + std::to_string(r.bad_angle) + " with an angle outside the range)");
+    if (!r.holds()) {
+      for (const auto& x : r.counterexamples)
+        std::fprintf(stderr, "certimesh: Lemma 12 counterexample: %s: %s (%s°)\n", vl::tet_str(x.tet, r.unit).c_str(), x.reason.c_str(), x.angle.str().c_str());
+      ctx.exit_code = 1;
+    }
+  });
+
+  struct T14Args : Outputs {
+    int max_depth = 14;
+  };
+  auto t14 = std::make_shared<T14Args>();
+  c = prove.add_subcommand("theorem-14", "Theorem 14 / Table 4.2: interval branch and bound over the input vertex p");
+  add_outputs(c, *t14);
+  c->add_option("--max-depth", t14->max_depth, "Maximum bisection depth per box before a leaf is reported undecided")->capture_default_str();
+  c->callback([t14, &ctx]() {
+    if (t14->max_depth < 0 || t14->max_depth > 40) throw InputError("--max-depth must be in [0, 40]");
+    vl::Theorem14Options o;
+    o.max_depth = t14->max_depth;
+    o.progress = isatty(STDERR_FILENO) != 0;
+    const auto r = vl::prove_theorem14(o);
+    if (!t14->json.empty()) write_json_file(t14->json, vl::theorem14_json(r).dump(2));
+    if (!t14->markdown.empty()) write_text_file(t14->markdown, vl::theorem14_markdown(r));
+    summary(*t14, "Theorem 14: " + vl::outcome_name(r.outcome()));
+    if (r.outcome() != vl::Outcome::Proven) {
+      for (const auto& line : r.failure_lines()) std::fprintf(stderr, "certimesh: Theorem 14: %s\n", line.c_str());
+      ctx.exit_code = 1;
+    }
+  });
+}
 
 }  // namespace certimesh::app

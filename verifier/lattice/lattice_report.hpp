@@ -1,0 +1,28 @@
+// JSON and Markdown for the lattice statements (Table 4.1, Lemmas 11 and 12, Proposition 2).
+// Deterministic: no timings, no host data, so CI can compare the committed references
+// byte for byte (reports/table-4.1.json etc.). Timings live in bench/bench_lattice.cpp.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "verifier/lattice/lemma12.hpp"
+#include "verifier/lattice/proposition2.hpp"
+#include "verifier/lattice/table41.hpp"
+
+namespace certimesh::verifier::lattice {
+
+nlohmann::json tet_json(const Tet& t);
+std::string tet_str(const Tet& t, int unit);
+
+nlohmann::json proposition2_json();
+std::string proposition2_markdown();
+
+nlohmann::json table41_json(const Table41& t);
+std::string table41_markdown(const Table41& t);
+
+nlohmann::json lemma11_json(const Lemma11Result& r);
+std::string lemma11_markdown(const Lemma11Result& r);
+nlohmann::json lemma12_json(const Lemma12Result& r);
+std::string lemma12_markdown(const Lemma12Result& r);
+
+}  // namespace certimesh::verifier::lattice
