@@ -1,9 +1,234 @@
-// certimesh prove table-3.2 (filled in by the proof engine).
+// certimesh prove table-3.2: the computer-assisted proof of the stuffing angle bounds.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include "app/commands.hpp"
 #include "geometry/errors.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
+#include "reports/table32_report.hpp"
+#include "verifier/interval/self_test.hpp"
+#include "verifier/realizer.hpp"
+#include "verifier/table32_prover.hpp"
 
 namespace certimesh::app {
+namespace {
 
-void add_stuffing_prove_commands(CLI::App&, Context&) {}
+struct ProveArgs {
+  std::string rows = "all";
+  double tolerance = 1e-4;
+  std::string arith = "double";
+  int precision = 128;
+  int threads = 0;
+  std::string json, markdown, witnesses, compare_mesh, check_against;
+  bool check_published = false;
+};
+
+std::vector<int> parse_rows(const std::string& s) {
+  std::vector<int> rows;
+  if (s == "all") {
+    for (int r = 1; r <= 13; ++r) rows.push_back(r);
+    return rows;
+  }
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto dash = item.find('-');
+    try {
+      const int a = std::stoi(item.substr(0, dash)), b = dash == std::string::npos ? a : std::stoi(item.substr(dash + 1));
+      for (int r = a; r <= b; ++r) {
+        stuffing::alpha_row(r);  // validates
+        rows.push_back(r);
+      }
+    } catch (const std::invalid_argument&) {
+      throw InputError("--rows: '" + item + "' is not a row number or range (e.g. 1,3,5-7 or all)");
+    }
+  }
+  if (rows.empty()) throw InputError("--rows: no rows given");
+  return rows;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Differences of bounds and fingerprints against a reference JSON; empty when identical.
+std::vector<std::string> compare_with_reference(const nlohmann::json& now, const nlohmann::json& ref) {
+  std::vector<std::string> diff;
+  if (now["stencil_fingerprint"] != ref["stencil_fingerprint"])
+    diff.push_back("stencil fingerprint " + now["stencil_fingerprint"].get<std::string>() + " != reference " + ref["stencil_fingerprint"].get<std::string>());
+  for (const auto& r : now["rows"]) {
+    const auto it = std::find_if(ref["rows"].begin(), ref["rows"].end(), [&](const auto& x) { return x["row"] == r["row"]; });
+    const std::string row = "row " + std::to_string(r["row"].get<int>());
+    if (it == ref["rows"].end()) {
+      diff.push_back(row + ": not in the reference");
+      continue;
+    }
+    if (r["case_fingerprint"]["hash"] != (*it)["case_fingerprint"]["hash"]) diff.push_back(row + ": case fingerprint changed");
+    if (r["safe"] != (*it)["safe"]) diff.push_back(row + ": safety changed");
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      const char* name = verifier::column_name(verifier::Column(c));
+      if (r[name]["bound"] != (*it)[name]["bound"])
+        diff.push_back(row + " " + name + ": bound " + r[name]["bound"].dump() + " != reference " + (*it)[name]["bound"].dump());
+    }
+  }
+  return diff;
+}
+
+void run(const ProveArgs& a, Context& ctx) {
+  std::string why;
+  if (!verifier::interval_self_test(&why)) {
+    std::fprintf(stderr, "certimesh: the interval self-test failed (%s): refusing to prove anything on this build\n", why.c_str());
+    ctx.exit_code = 1;
+    return;
+  }
+  if (!(a.tolerance > 0) || a.tolerance > 1) throw InputError("--tolerance must lie in (0, 1] degrees");
+  verifier::ProveOptions o;
+  o.tolerance_deg = a.tolerance;
+  if (a.arith == "double") o.backend = verifier::Backend::Double;
+  else if (a.arith == "mpfr") o.backend = verifier::Backend::Mpfr;
+  else throw InputError("--arith must be double or mpfr, got '" + a.arith + "'");
+  if (a.precision < 53 || a.precision > 4096) throw InputError("--precision must lie in [53, 4096] bits");
+  o.mpfr_precision = a.precision;
+  o.threads = a.threads;
+  o.progress = isatty(STDERR_FILENO) != 0;
+  const auto rows = parse_rows(a.rows);
+  if (!a.witnesses.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.witnesses, ec);
+    if (ec) throw InputError(a.witnesses + ": cannot create directory: " + ec.message());
+  }
+  const auto& table = stuffing::StencilTable::standard();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<verifier::RowResult> results;
+  for (int row : rows) {
+    const auto& R = stuffing::alpha_row(row);
+    cases::RowSpec spec;
+    spec.alpha_long = R.alpha_long;
+    spec.alpha_short = R.alpha_short;
+    spec.ordered_warping = R.ordered_warping;
+    spec.double_sided = R.double_sided;
+    results.push_back(verifier::prove_row(row, spec, table, o));
+  }
+  reports::Table32Meta meta;
+  meta.tolerance_deg = a.tolerance;
+  meta.arith = a.arith;
+  meta.precision = o.backend == verifier::Backend::Mpfr ? a.precision : 53;
+  meta.stencil_fingerprint = table.fingerprint_hex();
+  meta.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json j = reports::table32_json(results, meta);
+
+  // Witnesses as lattice configurations, replayed through the mesher.
+  int replay_failures = 0;
+  if (!a.witnesses.empty())
+    for (size_t ri = 0; ri < results.size(); ++ri)
+      for (int c = 0; c < verifier::kColumns; ++c) {
+        const auto& r = results[ri];
+        const auto& col = r.column[c];
+        if (!col.bounded) continue;
+        const auto s = verifier::witness_parameters(col.witness_problem, col.witness_case, col.lambda, r.spec);
+        const auto real = verifier::realize(col.witness_case, s, r.spec);
+        const auto rep = verifier::replay(real, col.witness_problem, col.witness_case, r.spec, col.witness_case.tet < 0);
+        const bool ok = rep.found && std::fabs(rep.angle_deg - col.witness) <= std::max(a.tolerance, 1e-4);
+        replay_failures += !ok;
+        nlohmann::json w = nlohmann::json::parse(real.config.to_json());
+        const std::string name = "row" + std::to_string(r.row) + "-" + verifier::column_name(verifier::Column(c));
+        w["witness"] = {{"row", r.row}, {"column", verifier::column_name(verifier::Column(c))}, {"case", col.case_id}, {"angle", col.angle},
+                        {"angle_deg", col.witness}, {"replayed_angle_deg", rep.found ? nlohmann::json(rep.angle_deg) : nlohmann::json(nullptr)},
+                        {"replay", "certimesh stuff --lattice-config " + name + ".json --spacing 1 --alpha-row " + std::to_string(r.row) +
+                                       (r.spec.ordered_warping ? " --ordered-warping" : "") + (col.witness_case.tet < 0 ? " --quadruple-zero keep" : "")}};
+        std::ofstream out(a.witnesses + "/" + name + ".json");
+        if (!out) throw InputError(a.witnesses + "/" + name + ".json: cannot write");
+        out << w.dump(1) << "\n";
+        j["rows"][ri][verifier::column_name(verifier::Column(c))]["replayed_angle"] = rep.found ? nlohmann::json(rep.angle_deg) : nlohmann::json(nullptr);
+      }
+
+  if (!a.json.empty()) write_json_file(a.json, j.dump(1));
+  if (!a.markdown.empty()) {
+    if (a.markdown == "-") std::printf("%s", reports::table32_markdown(results, meta).c_str());
+    else {
+      std::ofstream out(a.markdown);
+      if (!out) throw InputError(a.markdown + ": cannot open for writing");
+      out << reports::table32_markdown(results, meta);
+    }
+  }
+  // Terminal summary.
+  if (a.json != "-" && a.markdown != "-") {
+    std::printf("Table 3.2 (%s backend, tolerance %g°): %.1f s\n", a.arith.c_str(), a.tolerance, meta.seconds);
+    std::printf("%4s %6s %11s %11s %11s %11s %11s %11s\n", "row", "safe", "min dih", "max dih", "min plane", "max plane", "min exp", "max exp");
+    for (const auto& r : results) {
+      std::printf("%4d %6s", r.row, r.safety.safe ? "yes" : "no");
+      for (int c = 0; c < verifier::kColumns; ++c)
+        std::printf(" %11s", r.column[c].bounded ? reports::outward4(r.column[c].bound, c % 2 == 0).c_str() : "n/a");
+      std::printf("\n");
+    }
+  }
+  int mismatches = 0, gaps = 0;
+  for (const auto& r : j["rows"])
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      const auto& col = r[verifier::column_name(verifier::Column(c))];
+      mismatches += !col["matches_published"].get<bool>();
+      // The bound sits up to one tolerance from an attained angle (plus rounding of the two doubles).
+      if (!col["bound"].is_null() && std::fabs(col["witness"].get<double>() - col["bound_full"].get<double>()) > a.tolerance * (1 + 1e-6)) ++gaps;
+    }
+  if (gaps) {
+    std::fprintf(stderr, "certimesh: %d bounds are not within the tolerance of their witness\n", gaps);
+    ctx.exit_code = 1;
+  }
+  if (replay_failures) {
+    std::fprintf(stderr, "certimesh: %d witnesses did not replay through the mesher\n", replay_failures);
+    ctx.exit_code = 1;
+  }
+  if (a.check_published && mismatches) {
+    std::fprintf(stderr, "certimesh: %d entries differ from the thesis's Table 3.2\n", mismatches);
+    ctx.exit_code = 1;
+  }
+  if (!a.check_against.empty()) {
+    const auto diff = compare_with_reference(j, nlohmann::json::parse(read_file(a.check_against)));
+    for (const auto& d : diff) std::fprintf(stderr, "certimesh: differs from %s: %s\n", a.check_against.c_str(), d.c_str());
+    if (!diff.empty()) ctx.exit_code = 1;
+  }
+  if (!a.compare_mesh.empty()) {
+    const auto m = nlohmann::json::parse(read_file(a.compare_mesh));
+    std::printf("\nproven bounds beside the angles measured on %s:\n", a.compare_mesh.c_str());
+    const char* keys[3][2] = {{"dihedral_deg", "dihedral"}, {"plane_deg", "plane"}, {"exposed_plane_deg", "exposed plane"}};
+    for (const auto& r : results)
+      for (int k = 0; k < 3; ++k) {
+        const auto& lo = r.column[2 * k];
+        const auto& hi = r.column[2 * k + 1];
+        std::printf("  %-14s proven [%s, %s]   mesh [%.4f, %.4f]\n", keys[k][1], lo.bounded ? reports::outward4(lo.bound, true).c_str() : "n/a",
+                    hi.bounded ? reports::outward4(hi.bound, false).c_str() : "n/a", m[keys[k][0]]["min"].get<double>(), m[keys[k][0]]["max"].get<double>());
+      }
+  }
+}
+
+}  // namespace
+
+void add_stuffing_prove_commands(CLI::App& prove, Context& ctx) {
+  auto a = std::make_shared<ProveArgs>();
+  CLI::App* c = prove.add_subcommand("table-3.2", "Prove Table 3.2 (isosurface stuffing angle bounds) by enumeration and interval branch and bound");
+  c->add_option("--rows", a->rows, "Rows of Table 3.1: all, or a list like 1,3,5-7")->capture_default_str();
+  c->add_option("--tolerance", a->tolerance, "Branch-and-bound tolerance in degrees")->capture_default_str();
+  c->add_option("--arith", a->arith, "Interval backend: double (Boost.Interval) or mpfr")->capture_default_str();
+  c->add_option("--precision", a->precision, "MPFR precision in bits (mpfr backend, and witnesses)")->capture_default_str();
+  c->add_option("--threads", a->threads, "Threads (0: all cores)")->capture_default_str();
+  c->add_option("--json", a->json, "Write the proof as JSON ('-' for stdout)");
+  c->add_option("--markdown", a->markdown, "Write the table and witnesses as Markdown ('-' for stdout)");
+  c->add_option("--witnesses", a->witnesses, "Write every witness as a lattice configuration into this directory");
+  c->add_option("--check-against", a->check_against, "Exit 1 if a bound or fingerprint differs from this reference JSON");
+  c->add_flag("--check-published", a->check_published, "Exit 1 if an entry differs from the thesis's printed table");
+  c->add_option("--compare-mesh", a->compare_mesh, "A `stuff --json` file: print its measured angles beside the bounds");
+  c->callback([a, &ctx]() { run(*a, ctx); });
+}
 
 }  // namespace certimesh::app

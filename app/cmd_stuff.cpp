@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "geometry/errors.hpp"
+#include "meshers/domains/lattice_config.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
@@ -31,6 +32,7 @@ struct StuffArgs {
   std::vector<std::string> outputs;
   std::string json, histogram;
   bool check_bounds = false;
+  std::string lattice_config;
   bool quiet = false;
 };
 
@@ -92,8 +94,18 @@ std::string fmt_g(double v) {
 bool within(double v, double lo, double hi) { return (std::isnan(lo) || v >= lo) && (std::isnan(hi) || v <= hi); }
 
 void run_stuff(const StuffArgs& a, Context& ctx) {
-  const auto options = to_options(a);
-  const auto f = make_shape(a.shape);
+  auto options = to_options(a);
+  CutFunctionPtr f;
+  if (!a.lattice_config.empty()) {
+    // A lattice configuration (e.g. a proof witness): its values live on the lattice of
+    // spacing H with origin 0, and its order goes first when warping.
+    const LatticeConfig cfg = read_lattice_config(a.lattice_config);
+    f = make_lattice_config_function(cfg, options.spacing);
+    options.order_first = cfg.order;
+    options.origin = {0, 0, 0};
+  } else {
+    f = make_shape(a.shape);
+  }
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
     if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");
@@ -156,6 +168,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<StuffArgs>();
   CLI::App* c = app.add_subcommand("stuff", "Uniform isosurface stuffing (thesis §3.1)");
   c->add_option("--shape", args->shape, "Shape expression: " + shape_help())->capture_default_str();
+  c->add_option("--lattice-config", args->lattice_config, "Mesh a lattice configuration (JSON: points, cuts, order) instead of a shape");
   c->add_option("--spacing,-H", args->spacing, "Black-edge length H of the BCC grid")->capture_default_str();
   c->add_option("--alpha-row", args->alpha_row, "Row 1-13 of Table 3.1 (default 3)");
   c->add_option("--alpha-long", args->alpha_long, "Custom alpha for black (long) edges, in (0, 0.5]");

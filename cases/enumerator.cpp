@@ -1,0 +1,264 @@
+#include "cases/enumerator.hpp"
+
+#include <cstdio>
+
+namespace certimesh::cases {
+namespace {
+
+using stuffing::Sign;
+
+struct Labels {
+  std::array<bool, 4> zero{};   // labelled 0 in the BCC tetrahedron
+  std::array<bool, 4> fixed{};  // labelled + or − (not warped)
+};
+
+bool rule_on(const RowSpec& r, Rule rule) { return (r.rules & rule) != 0; }
+
+// The asterisk placements of BCC vertex k (labelled 0, or a ± vertex when
+// signed-vertices-fixed is off) of orientation o.
+std::vector<Placement> asterisk(int o, int k, const Labels& lab, const RowSpec& row) {
+  const auto& off = bcc::kOrientations[o].offset;
+  const Vec3i P = off[k];
+  const bool odd = bcc::parity(P) == 1;
+  const bool ordered = row.ordered_warping && rule_on(row, kOrderedWarping);
+  std::vector<Placement> out;
+  for (int line = 0; line < 7; ++line) {
+    const Vec3i D = bcc::kDirections[2 * line];
+    const bcc::EdgeColor color = line < 3 ? bcc::EdgeColor::Black : bcc::EdgeColor::Red;
+    const double alpha = color == bcc::EdgeColor::Black ? row.alpha_long : row.alpha_short;
+    // With α = 1/2 on red edges the odd end's halves are closed (it takes the midpoint cut).
+    const bool far_closed = color == bcc::EdgeColor::Red && alpha == 0.5 && odd && rule_on(row, kMidpointConvention);
+    int plus_vertex = -1, minus_vertex = -1;  // 0-labelled tetrahedron vertex at P + D / P − D
+    for (int u = 0; u < 4; ++u) {
+      if (u == k || !lab.zero[u]) continue;
+      if (off[u] == P + D) plus_vertex = u;
+      if (off[u] == P - D) minus_vertex = u;
+    }
+    Placement base;
+    base.kind = PlacementKind::Zero;
+    base.seg.P = P;
+    base.seg.D = D;
+    base.seg.color = color;
+    Placement half_plus = base, half_minus = base;  // [0, α) and (−α, 0]
+    half_plus.seg.lo = {0, 0};
+    half_plus.seg.hi = {0, 1};
+    half_plus.seg.hi_closed = far_closed;
+    half_minus.seg.lo = {0, -1};
+    half_minus.seg.hi = {0, 0};
+    half_minus.seg.lo_closed = far_closed;
+    const int toward = plus_vertex >= 0 ? plus_vertex : minus_vertex;
+    if (toward < 0) {
+      Placement full = base;  // (−α, α)
+      full.seg.lo = {0, -1};
+      full.seg.hi = {0, 1};
+      full.seg.lo_closed = full.seg.hi_closed = far_closed;
+      out.push_back(full);
+      continue;
+    }
+    Placement to = plus_vertex >= 0 ? half_plus : half_minus;
+    Placement away = plus_vertex >= 0 ? half_minus : half_plus;
+    to.toward_vertex = int8_t(toward);
+    away.away_from_vertex = int8_t(toward);
+    if (!ordered) out.push_back(to);  // ordered warping: never toward a 0-labelled vertex
+    out.push_back(away);
+  }
+  return out;
+}
+
+Placement fixed_point(int o, int k) {
+  Placement p;
+  p.kind = PlacementKind::Plus;
+  p.seg.P = bcc::kOrientations[o].offset[k];
+  return p;
+}
+
+// The cut point on tetrahedron edge e; false if the central part is empty.
+bool cut_placement(int o, int e, const RowSpec& row, Placement* out) {
+  const auto& off = bcc::kOrientations[o].offset;
+  const auto [i, j] = bcc::kTetEdgeVertices[e];
+  Placement p;
+  p.kind = PlacementKind::Cut;
+  p.seg.P = off[i];
+  p.seg.D = off[j] - off[i];
+  p.seg.color = bcc::tet_edge_color(e);
+  const double alpha = p.seg.color == bcc::EdgeColor::Black ? row.alpha_long : row.alpha_short;
+  if (rule_on(row, kCutCentralPart)) {
+    p.seg.lo = {0, 1};   // α
+    p.seg.hi = {1, -1};  // 1 − α
+    // α = 1/2 on a red edge: the midpoint violates the odd end, nothing survives.
+    if (alpha == 0.5 && p.seg.color == bcc::EdgeColor::Red && rule_on(row, kMidpointConvention)) return false;
+  } else {
+    p.seg.lo = {0, 0};
+    p.seg.hi = {1, 0};
+    p.seg.lo_closed = p.seg.hi_closed = false;
+  }
+  *out = p;
+  return true;
+}
+
+// Enumerates the product of the vertices' placement lists, skipping mutual warps.
+void product(const std::array<std::vector<Placement>, 4>& lists, const std::array<int, 4>& bcc_vertex, const RowSpec& row,
+             const TetCase& proto, std::vector<TetCase>& out, int64_t* count_only = nullptr) {
+  std::array<size_t, 4> idx{};
+  for (const auto& l : lists)
+    if (l.empty()) return;
+  for (;;) {
+    TetCase c = proto;
+    for (int k = 0; k < 4; ++k) c.v[k] = lists[k][idx[k]];
+    bool ok = true;
+    if (rule_on(row, kNoMutualWarp))
+      for (int a = 0; a < 4 && ok; ++a)
+        for (int b = a + 1; b < 4 && ok; ++b)
+          ok = !(c.v[a].toward_vertex >= 0 && c.v[b].toward_vertex >= 0 && c.v[a].toward_vertex == bcc_vertex[b] &&
+                 c.v[b].toward_vertex == bcc_vertex[a]);
+    if (ok) {
+      if (count_only) ++*count_only;
+      else out.push_back(c);
+    }
+    int k = 0;
+    while (k < 4 && ++idx[k] == lists[k].size()) idx[k++] = 0;
+    if (k == 4) break;
+  }
+}
+
+std::string class_name(int pattern) {
+  int plus = 0, zero = 0, minus = 0;
+  for (int v = 0; v < 4; ++v) {
+    const Sign s = stuffing::pattern_sign(pattern, v);
+    (s == Sign::Plus ? plus : s == Sign::Zero ? zero : minus)++;
+  }
+  return std::to_string(plus) + "+" + std::to_string(zero) + "z" + std::to_string(minus) + "-";
+}
+
+// With α_short = 1/2 (and the midpoint convention) every cut on a red edge violates an end:
+// a BCC tetrahedron whose red edge keeps a + and a − end cannot occur.
+bool red_cut_impossible(int pattern, const RowSpec& row) {
+  if (!(row.alpha_short == 0.5 && rule_on(row, kMidpointConvention))) return false;
+  for (int e = 0; e < 6; ++e) {
+    if (bcc::tet_edge_color(e) != bcc::EdgeColor::Red) continue;
+    const auto [i, j] = bcc::kTetEdgeVertices[e];
+    const Sign a = stuffing::pattern_sign(pattern, i), b = stuffing::pattern_sign(pattern, j);
+    if ((a == Sign::Plus && b == Sign::Minus) || (a == Sign::Minus && b == Sign::Plus)) return true;
+  }
+  return false;
+}
+
+void enumerate_into(const stuffing::StencilTable& table, const RowSpec& row, std::vector<TetCase>& out, std::map<std::string, int64_t>* per_class,
+                    int64_t* count_only = nullptr) {
+  const bool keep_qz = row.double_sided || !rule_on(row, kQuadrupleZeroExcluded);
+  for (int o = 0; o < 12; ++o)
+    for (int p = 0; p < stuffing::kPatterns; ++p) {
+      const auto& e = table.entry(o, p);
+      if (e.count == 0 || (e.quadruple_zero && !keep_qz)) continue;
+      Labels lab;
+      for (int v = 0; v < 4; ++v) {
+        lab.zero[v] = stuffing::pattern_sign(p, v) == Sign::Zero;
+        lab.fixed[v] = !lab.zero[v];
+      }
+      if (red_cut_impossible(p, row)) continue;
+      const size_t before = out.size();
+      for (int t = 0; t < e.count; ++t) {
+        std::array<std::vector<Placement>, 4> lists;
+        std::array<int, 4> bcc_vertex{-1, -1, -1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const uint8_t r = e.tets[t].ref[k];
+          if (stuffing::is_cut_ref(r)) {
+            Placement c;
+            if (cut_placement(o, r - stuffing::kCutRef0, row, &c)) lists[k].push_back(c);
+          } else {
+            bcc_vertex[k] = r;
+            if (lab.zero[r] || !rule_on(row, kSignedVerticesFixed)) lists[k] = asterisk(o, r, lab, row);
+            else lists[k].push_back(fixed_point(o, r));
+          }
+        }
+        TetCase proto;
+        proto.orientation = o;
+        proto.pattern = p;
+        proto.tet = e.quadruple_zero ? -1 : t;
+        proto.surface_faces = e.tets[t].surface_faces;
+        product(lists, bcc_vertex, row, proto, out, count_only);
+      }
+      if (per_class) (*per_class)[class_name(p)] += int64_t(out.size() - before);
+    }
+}
+
+}  // namespace
+
+const char* rule_name(Rule r) {
+  switch (r) {
+    case kSignedVerticesFixed: return "signed-vertices-fixed";
+    case kCutCentralPart: return "cut-central-part";
+    case kNoCutBesideWarped: return "no-cut-beside-warped";
+    case kNoMutualWarp: return "no-mutual-warp";
+    case kOrderedWarping: return "ordered-warping";
+    case kQuadrupleZeroExcluded: return "quadruple-zero-excluded";
+    case kMidpointConvention: return "midpoint-convention";
+    default: return "?";
+  }
+}
+
+std::vector<Rule> all_rules() {
+  return {kSignedVerticesFixed, kCutCentralPart, kNoCutBesideWarped, kNoMutualWarp, kOrderedWarping, kQuadrupleZeroExcluded, kMidpointConvention};
+}
+
+std::string TetCase::id() const {
+  std::string s = "o" + std::to_string(orientation) + ".p" + std::to_string(pattern) + (tet < 0 ? ".qz" : ".t" + std::to_string(tet)) + ":";
+  for (int k = 0; k < 4; ++k) {
+    s += (k ? "," : "") + v[k].label();
+    if (v[k].kind == PlacementKind::Cut) {
+      // The edge, as the two tetrahedron-vertex offsets' direction: unique with P.
+      s += "(" + std::to_string(v[k].seg.P.x) + std::to_string(v[k].seg.P.y) + std::to_string(v[k].seg.P.z) + "+" +
+           std::to_string(v[k].seg.D.x) + std::to_string(v[k].seg.D.y) + std::to_string(v[k].seg.D.z) + ")";
+    }
+  }
+  return s;
+}
+
+std::string Enumeration::fingerprint() const {
+  uint64_t h = 1469598103934665603ull;
+  const auto mix = [&](const std::string& s) {
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+  };
+  for (const auto& [k, n] : per_class) mix(k + "=" + std::to_string(n) + ";");
+  for (const auto& c : cases) mix(c.id() + ";");
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+Enumeration enumerate_cases(const stuffing::StencilTable& table, const RowSpec& row, bool count_rules) {
+  Enumeration en;
+  enumerate_into(table, row, en.cases, &en.per_class);
+  if (count_rules)
+    for (Rule r : all_rules()) {
+      RowSpec without = row;
+      without.rules &= ~uint32_t(r);
+      std::vector<TetCase> unused;
+      int64_t n = 0;
+      enumerate_into(table, without, unused, nullptr, &n);
+      en.removed_by_rule[rule_name(r)] = n - int64_t(en.cases.size());
+    }
+  return en;
+}
+
+std::vector<std::array<Placement, 4>> warped_bcc_placements(int o, const RowSpec& row) {
+  std::vector<std::array<Placement, 4>> out;
+  // Every split of the four vertices into labelled 0 (on an asterisk, the centre meaning
+  // an exact zero) and labelled ± (fixed): the union covers every BCC tetrahedron with
+  // any signs and any of its vertices warped.
+  for (int zmask = 0; zmask < 16; ++zmask) {
+    Labels lab;
+    for (int v = 0; v < 4; ++v) lab.zero[v] = (zmask >> v & 1) != 0, lab.fixed[v] = !lab.zero[v];
+    std::array<std::vector<Placement>, 4> lists;
+    for (int v = 0; v < 4; ++v) lists[v] = lab.zero[v] ? asterisk(o, v, lab, row) : std::vector<Placement>{fixed_point(o, v)};
+    std::vector<TetCase> cases;
+    product(lists, {0, 1, 2, 3}, row, TetCase{}, cases);
+    for (const auto& c : cases) out.push_back(c.v);
+  }
+  return out;
+}
+
+}  // namespace certimesh::cases

@@ -1,0 +1,29 @@
+// Reports of the Table 3.2 proof: JSON (the machine-readable reference CI compares) and
+// Markdown (the table as the thesis prints it, with ours beside it).
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "verifier/table32_prover.hpp"
+
+namespace certimesh::reports {
+
+// A proven bound rounded outward to 4 decimals: lower bounds down, upper bounds up.
+std::string outward4(double bound, bool lower);
+
+struct Table32Meta {
+  double tolerance_deg = 1e-4;
+  std::string arith = "double";
+  int precision = 53;
+  std::string stencil_fingerprint;
+  double seconds = 0;
+};
+
+nlohmann::json table32_json(const std::vector<verifier::RowResult>& rows, const Table32Meta& meta);
+std::string table32_markdown(const std::vector<verifier::RowResult>& rows, const Table32Meta& meta);
+
+// The compiler, flags and library versions this binary was built with.
+nlohmann::json toolchain_json();
+
+}  // namespace certimesh::reports

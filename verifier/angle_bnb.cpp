@@ -1,0 +1,309 @@
+#include "verifier/angle_bnb.hpp"
+
+#include <cfenv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mpfr.h>
+#include <stdexcept>
+#include <vector>
+
+#include "geometry/tet_measures.hpp"
+#include "verifier/dual.hpp"
+#include "verifier/interval/atan2_bounds.hpp"
+#include "verifier/interval/mpfr_interval.hpp"
+#include "verifier/interval/rounding.hpp"
+#include "verifier/segment_eval.hpp"
+
+namespace certimesh::verifier {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+int segments_used(const AngleProblem& p) { return p.kind == AngleKind::Dihedral ? 4 : 3; }
+
+// The problem's parameters: dimension i moves segment seg_of_dim[i] (only a and b for a
+// dihedral angle — c and d are already segment ends — and a, b, c for a plane angle).
+struct Dims {
+  int n = 0;
+  int seg_of_dim[3]{};
+  int dim_of_seg[4]{-1, -1, -1, -1};
+  explicit Dims(const AngleProblem& p) {
+    const int movable = p.kind == AngleKind::Dihedral ? 2 : 3;
+    for (int k = 0; k < movable; ++k)
+      if (!p.seg[k].is_point()) {
+        seg_of_dim[n] = k;
+        dim_of_seg[k] = n++;
+      }
+  }
+};
+
+template <class T>
+Atan2Args<T> angle_args(const AngleProblem& p, const std::array<Vec3<T>, 4>& v) {
+  return p.kind == AngleKind::Dihedral ? dihedral_args(v[0], v[1], v[2], v[3]) : plane_args(v[0], v[1], v[2]);
+}
+
+double sample_at(const AngleProblem& p, const cases::RowSpec& row, const Dims& dims, const std::array<double, 3>& lam) {
+  std::array<Vec3<double>, 4> v;
+  for (int k = 0; k < segments_used(p); ++k)
+    v[k] = segment_point<double>(p.seg[k], dims.dim_of_seg[k] >= 0 ? lam[dims.dim_of_seg[k]] : 0.0, row);
+  const auto g = angle_args(p, v);
+  return rad2deg(std::atan2(g.y, g.x));
+}
+
+// Decimal rounding of an angle to 4 places, then to the double on the safe side.
+double decimal4_threshold(double u, bool minimize) {
+  const long double q = minimize ? std::floor((long double)u * 10000.0L) : std::ceil((long double)u * 10000.0L);
+  const long long k = (long long)q;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s%lld.%04lld", k < 0 ? "-" : "", std::llabs(k) / 10000, std::llabs(k) % 10000);
+  mpfr_t m;
+  mpfr_init2(m, 64);
+  mpfr_set_str(m, buf, 10, minimize ? MPFR_RNDU : MPFR_RNDD);
+  const double d = mpfr_get_d(m, minimize ? MPFR_RNDU : MPFR_RNDD);
+  mpfr_clear(m);
+  return d;
+}
+
+double threshold_uncached(double u, bool minimize, double tol) {
+  if (!std::isfinite(u)) return minimize ? 180.0 : 0.0;
+  const double f4 = decimal4_threshold(u, minimize);
+  const double margin = minimize ? u - f4 : f4 - u;
+  const double loose = minimize ? u - tol : u + tol;
+  if (margin < 1e-10) return loose;  // too close to resolve: settle for the tolerance
+  return minimize ? std::max(f4, loose) : std::min(f4, loose);
+}
+
+struct SinCos {
+  double s_lo, s_hi, c_lo, c_hi;
+};
+SinCos sincos_enclosure_uncached(double deg) {
+  const int saved = std::fegetround();
+  std::fesetround(FE_TONEAREST);
+  mpfr_t x, r;
+  mpfr_init2(x, 53);
+  mpfr_init2(r, 53);
+  mpfr_set_d(x, deg, MPFR_RNDN);  // exact
+  SinCos out;
+  mpfr_sinu(r, x, 360, MPFR_RNDD);
+  out.s_lo = mpfr_get_d(r, MPFR_RNDD);
+  mpfr_sinu(r, x, 360, MPFR_RNDU);
+  out.s_hi = mpfr_get_d(r, MPFR_RNDU);
+  mpfr_cosu(r, x, 360, MPFR_RNDD);
+  out.c_lo = mpfr_get_d(r, MPFR_RNDD);
+  mpfr_cosu(r, x, 360, MPFR_RNDU);
+  out.c_hi = mpfr_get_d(r, MPFR_RNDU);
+  mpfr_clear(x);
+  mpfr_clear(r);
+  std::fesetround(saved);
+  return out;
+}
+
+// Every subproblem of a column starts from the same seed: remember the last conversion
+// per thread instead of redoing the MPFR work ~10^6 times.
+double threshold(double u, bool minimize, double tol) {
+  thread_local double last_u = std::nan(""), last_tol = std::nan(""), last_t = 0;
+  thread_local bool last_min = false;
+  if (u == last_u && tol == last_tol && minimize == last_min) return last_t;
+  last_u = u, last_tol = tol, last_min = minimize;
+  return last_t = threshold_uncached(u, minimize, tol);
+}
+SinCos sincos_enclosure(double deg) {
+  thread_local double last = std::nan("");
+  thread_local SinCos value{};
+  if (deg == last) return value;
+  last = deg;
+  return value = sincos_enclosure_uncached(deg);
+}
+
+template <class I>
+struct Solver {
+  using D = Dual<I, 3>;
+  const AngleProblem& p;
+  const cases::RowSpec& row;
+  const Dims dims;
+  bool minimize;
+  const BnbSettings& s;
+
+  Solver(const AngleProblem& pr, const cases::RowSpec& r, bool mn, const BnbSettings& st) : p(pr), row(r), dims(pr), minimize(mn), s(st) {}
+
+  Atan2Args<D> eval_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi) const {
+    std::array<Vec3<D>, 4> v;
+    for (int k = 0; k < segments_used(p); ++k) {
+      const int d = dims.dim_of_seg[k];
+      D lam(0);
+      if (d >= 0) {
+        lam.v = I(lo[d], hi[d]);
+        lam.d[d] = I(1);
+      }
+      v[k] = segment_point<D>(p.seg[k], lam, row);
+    }
+    return angle_args(p, v);
+  }
+  Atan2Args<I> eval_point(const std::array<double, 3>& lam) const {
+    std::array<Vec3<I>, 4> v;
+    for (int k = 0; k < segments_used(p); ++k) {
+      const int d = dims.dim_of_seg[k];
+      v[k] = segment_point<I>(p.seg[k], I(d >= 0 ? lam[d] : 0.0), row);
+    }
+    return angle_args(p, v);
+  }
+
+  BnbResult run(double seed) {
+    BnbResult res;
+    double best = seed;
+    bool found_here = false;
+    double thr = threshold(best, minimize, s.tolerance_deg);
+    SinCos sc = sincos_enclosure(thr);
+    double proven = minimize ? kInf : -kInf;  // the bound so far over discarded boxes
+    const auto note = [&](double b) { proven = minimize ? std::min(proven, b) : std::max(proven, b); };
+
+    struct Box {
+      std::array<double, 3> lo, hi;
+    };
+    std::vector<Box> stack;
+    Box root;
+    for (int i = 0; i < 3; ++i) root.lo[i] = 0, root.hi[i] = i < dims.n ? 1.0 : 0.0;
+    stack.push_back(root);
+    while (!stack.empty()) {
+      Box b = stack.back();
+      stack.pop_back();
+      ++res.boxes;
+      bool pinned = true;
+      Atan2Args<D> g;
+      bool usable = true;
+      // Pin parameters in which the angle is proven monotone, then re-evaluate.
+      for (int rounds = 0; pinned && rounds <= dims.n; ++rounds) {
+        pinned = false;
+        try {
+          g = eval_box(b.lo, b.hi);
+        } catch (const std::domain_error&) {
+          usable = false;
+          break;
+        }
+        const bool nonzero = g.y.v.lower() > 0 || g.x.v.lower() > 0 || g.x.v.upper() < 0;
+        if (!nonzero || !(g.y.v.upper() >= 0)) {
+          usable = false;
+          break;
+        }
+        for (int i = 0; i < dims.n; ++i) {
+          if (b.lo[i] == b.hi[i]) continue;
+          const I m = g.x.v * g.y.d[i] - g.y.v * g.x.d[i];  // sign of ∂θ/∂λ_i
+          const bool up = m.lower() > 0, down = m.upper() < 0;
+          if (!up && !down) continue;
+          // Increasing: a minimum lies at the low face, a maximum at the high face.
+          const bool low_face = up == minimize;
+          if (low_face) b.hi[i] = b.lo[i];
+          else b.lo[i] = b.hi[i];
+          pinned = true;
+        }
+      }
+      double width = 0;
+      std::array<double, 3> mid{};
+      for (int i = 0; i < dims.n; ++i) {
+        width = std::max(width, b.hi[i] - b.lo[i]);
+        mid[i] = 0.5 * (b.lo[i] + b.hi[i]);
+      }
+      if (usable) {
+        // Prune: h = sin t·x − cos t·y ≤ 0 (min) or ≥ 0 (max) over the box.
+        const I S(sc.s_lo, sc.s_hi), C(sc.c_lo, sc.c_hi);
+        const D h = D(S, {}) * g.x - D(C, {}) * g.y;
+        I hb = h.v;
+        if (width > 0) {
+          const Atan2Args<I> gm = eval_point(mid);
+          I mv = S * gm.x - C * gm.y;
+          for (int i = 0; i < dims.n; ++i) mv = mv + h.d[i] * (I(b.lo[i], b.hi[i]) - I(mid[i]));
+          hb = I(std::max(hb.lower(), mv.lower()), std::min(hb.upper(), mv.upper()));
+        }
+        if (minimize ? hb.upper() <= 0 : hb.lower() >= 0) {
+          note(thr);
+          continue;
+        }
+        // A better point? (centre of the box, double estimate)
+        const Atan2Args<I> gm = eval_point(mid);
+        const double th = rad2deg(std::atan2(0.5 * (gm.y.lower() + gm.y.upper()), 0.5 * (gm.x.lower() + gm.x.upper())));
+        if (minimize ? th < best : th > best) {
+          best = th;
+          found_here = true;
+          res.best_lambda = mid;
+          const double t2 = threshold(best, minimize, s.tolerance_deg);
+          if (t2 != thr) {
+            thr = t2;
+            sc = sincos_enclosure(thr);
+          }
+        }
+      }
+      if (width <= s.min_width || res.boxes >= s.max_boxes) {
+        // Bound the box as it is.
+        res.tolerance_met = false;
+        if (!usable) {
+          res.degenerate = true;
+          note(minimize ? 0.0 : 180.0);
+        } else {
+          const AngleRangeDeg r = atan2_bounds(g.y.v, g.x.v);
+          note(r.ok ? (minimize ? r.lo_deg : r.hi_deg) : (minimize ? 0.0 : 180.0));
+        }
+        continue;
+      }
+      // Split every parameter in two (quadtree / octree).
+      const int n = dims.n;
+      for (int code = 0; code < (1 << n); ++code) {
+        Box c = b;
+        bool same = false;
+        for (int i = 0; i < n; ++i) {
+          if (b.lo[i] == b.hi[i]) {
+            same |= (code >> i & 1) != 0;  // a pinned parameter is not split
+            continue;
+          }
+          if (code >> i & 1) c.lo[i] = mid[i];
+          else c.hi[i] = mid[i];
+        }
+        if (!same) stack.push_back(c);
+      }
+    }
+    res.bound = proven;
+    res.best = found_here ? best : (minimize ? kInf : -kInf);
+    return res;
+  }
+};
+
+}  // namespace
+
+BnbResult solve_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, double seed, const BnbSettings& s, Backend backend) {
+  if (backend == Backend::Double) {
+    RoundingScope up;
+    return Solver<IntervalFast>(p, row, minimize, s).run(seed);
+  }
+  return Solver<MpfrInterval>(p, row, minimize, s).run(seed);
+}
+
+double sample_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, std::array<double, 3>* lambda) {
+  const Dims dims(p);
+  double best = minimize ? kInf : -kInf;
+  for (int code = 0; code < (1 << dims.n) + 1; ++code) {
+    std::array<double, 3> lam{};
+    for (int i = 0; i < dims.n; ++i) lam[i] = code == (1 << dims.n) ? 0.5 : double(code >> i & 1);
+    const double v = sample_at(p, row, dims, lam);
+    if (minimize ? v < best : v > best) {
+      best = v;
+      if (lambda) *lambda = lam;
+    }
+  }
+  return best;
+}
+
+std::array<double, 2> angle_at(const AngleProblem& p, const cases::RowSpec& row, const std::array<double, 3>& lambda, int bits) {
+  MpfrInterval::PrecisionScope prec(bits);
+  const Dims dims(p);
+  std::array<Vec3<MpfrInterval>, 4> v;
+  for (int k = 0; k < segments_used(p); ++k) {
+    const int d = dims.dim_of_seg[k];
+    v[k] = segment_point<MpfrInterval>(p.seg[k], MpfrInterval(d >= 0 ? lambda[d] : 0.0), row);
+  }
+  const auto g = angle_args(p, v);
+  const AngleRangeDeg r = atan2_bounds(g.y, g.x);
+  if (!r.ok) return {0.0, 180.0};
+  return {r.lo_deg, r.hi_deg};
+}
+
+}  // namespace certimesh::verifier

@@ -1,0 +1,52 @@
+// Branch and bound for one angle subproblem over its (≤ 3) parameters, generic over the
+// interval type I (IntervalFast inside a RoundingScope, or MpfrInterval).
+//
+// Guarantee: on return, every angle of the subproblem (over the closed parameter box)
+// is ≥ result.bound (minimize) or ≤ result.bound (maximize), in degrees, unless
+// result.degenerate, in which case the bound is 0° (resp. 180°).
+//
+// A box is discarded once the angle is proven on the right side of the threshold t:
+// θ ≥ t ⟺ sin t·x − cos t·y ≤ 0 for (y, x) the atan2 arguments with y > 0, enclosed
+// both naively and by the mean-value form through the Dual gradients; sin t, cos t are
+// enclosed by MPFR. Where the angle is proven monotone in a parameter (the sign of
+// x·∂y − y·∂x is fixed), that parameter is pinned to the box face where the extreme lies.
+// The threshold follows the best value U found at box centres: t = max(⌊U⌋₄, U − tol) for
+// a minimum (⌊·⌋₄: rounded down to 4 decimals, then up to a double), so the bound both
+// rounds to the best 4-decimal figure and stays within tol of an attained angle.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "cases/enumerator.hpp"
+#include "verifier/angle_problem.hpp"
+
+namespace certimesh::verifier {
+
+struct BnbSettings {
+  double tolerance_deg = 1e-4;
+  double min_width = 1e-13;           // parameter-space width below which a box is not split
+  int64_t max_boxes = 4'000'000;      // per subproblem; beyond, the remaining boxes are bounded as they are
+};
+
+struct BnbResult {
+  double bound = 0;                   // proven (see above)
+  bool degenerate = false;            // the angle's arguments reach y = 0 (a flat simplex)
+  bool tolerance_met = true;          // every discarded box cleared the threshold
+  double best = 0;                    // best angle found at a point (double estimate)
+  std::array<double, 3> best_lambda{};  // its parameters (per segment: λ ∈ [0, 1]; unused: 0)
+  int64_t boxes = 0;
+};
+
+enum class Backend : uint8_t { Double, Mpfr };
+
+// seed: an angle known to be attained elsewhere (or ±inf), used for the first threshold.
+BnbResult solve_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, double seed, const BnbSettings& s, Backend backend);
+
+// Quick double-precision evaluation at the segment ends and centre (for seeding).
+double sample_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, std::array<double, 3>* lambda);
+
+// The angle at the given parameters, evaluated with MPFR at `bits` bits; returns an
+// enclosure [lo, hi] in degrees of the exact angle at those (exact double) parameters.
+std::array<double, 2> angle_at(const AngleProblem& p, const cases::RowSpec& row, const std::array<double, 3>& lambda, int bits = 128);
+
+}  // namespace certimesh::verifier

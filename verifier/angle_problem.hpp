@@ -1,0 +1,54 @@
+// Angle subproblems of the Table 3.2 proof, built from enumerated cases.
+//
+// Dihedral angle at edge ab of tetrahedron abcd (formula 3.1): once the four vertices are
+// proven never coplanar over the case (the triple product is multilinear in the four
+// parameters, so its 16 corners decide), the extremes over c and d lie at their segment
+// ends; each of the ≤4 end combinations is a subproblem over a's and b's parameters.
+// Plane angle ∠bac (formula 3.2): a subproblem over a's, b's and c's parameters.
+// Cases are enumerated without symmetry. Subproblems that are congruent — equal up to the 48
+// signed axis permutations and lattice translations, which preserve edge lengths and so
+// the α each segment end uses — have the same angle range and are solved once; each class
+// keeps its first member (in enumeration order), untransformed, as the one it reports.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "cases/enumerator.hpp"
+
+namespace certimesh::verifier {
+
+enum class AngleKind : uint8_t { Dihedral, Plane };
+enum class Column : uint8_t { MinDihedral, MaxDihedral, MinPlane, MaxPlane, MinExposedPlane, MaxExposedPlane };
+inline constexpr int kColumns = 6;
+const char* column_name(Column c);  // "min_dihedral", ...
+
+struct AngleProblem {
+  AngleKind kind{};
+  // Dihedral: vertices a, b, c, d (c, d reduced to points). Plane: a (apex), b, c.
+  std::array<cases::Segment, 4> seg{};
+  bool exposed = false;  // plane angle of a face that can lie on the boundary
+  int case_index = 0;    // into the enumeration's cases
+  int8_t at[4] = {0, 0, 0, 0};  // which tetrahedron vertices the segments belong to
+  int8_t endpoint[4] = {-1, -1, -1, -1};  // for c, d: which end (0 lo, 1 hi) was taken
+};
+
+// A case whose vertices can become coplanar: its dihedral angles reach 0° and 180° in the
+// closure, so the dihedral columns have no bound.
+struct DegenerateCase {
+  int case_index;
+  std::array<int, 4> corner;  // segment ends (0 lo / 1 hi) where the triple product is ≤ 0
+};
+
+struct ProblemSet {
+  // One representative per congruence class; `exposed` holds, per class with an exposed
+  // member, the first exposed member.
+  std::vector<AngleProblem> dihedral, plane, exposed;
+  std::vector<DegenerateCase> degenerate;
+  int64_t case_classes = 0;  // cases left after merging congruent ones
+  int64_t dihedral_before_merge = 0, plane_before_merge = 0;
+};
+
+ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row);
+
+}  // namespace certimesh::verifier
