@@ -12,6 +12,7 @@ struct Context {
 void add_stuff_command(CLI::App& app, Context& ctx);
 void add_quality_command(CLI::App& app, Context& ctx);
 void add_prove_command(CLI::App& app, Context& ctx);
+void add_refine_command(CLI::App& app, Context& ctx);
 
 // Writes JSON to path ("-" = stdout); throws InputError if unwritable.
 void write_json_file(const std::string& path, const std::string& text);

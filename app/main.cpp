@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   app::add_stuff_command(app, ctx);
   app::add_quality_command(app, ctx);
   app::add_prove_command(app, ctx);
+  app::add_refine_command(app, ctx);
   std::string known;
   bool is_known = false;
   for (const auto* sub : app.get_subcommands({})) {
