@@ -90,12 +90,12 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
   });
 
   struct T14Args : Outputs {
-    int max_depth = 14;
+    int max_depth = vl::Theorem14Options{}.max_depth;
   };
   auto t14 = std::make_shared<T14Args>();
   c = prove.add_subcommand("theorem-14", "Theorem 14 / Table 4.2: interval branch and bound over the input vertex p");
   add_outputs(c, *t14);
-  c->add_option("--max-depth", t14->max_depth, "Maximum bisection depth per box before a leaf is reported undecided")->capture_default_str();
+  c->add_option("--max-depth", t14->max_depth, "Maximum halvings of each coordinate of a box before a leaf is reported undecided")->capture_default_str();
   c->callback([t14, &ctx]() {
     if (t14->max_depth < 0 || t14->max_depth > 40) throw InputError("--max-depth must be in [0, 40]");
     vl::Theorem14Options o;

@@ -34,9 +34,18 @@ void BM_LatticeTable41(benchmark::State& st) {
 void BM_LatticeTheorem14(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(vl::prove_theorem14());
 }
+// One Theorem 14 box per run (exact connectivity, lattice spheres, interval branch and bound).
+void BM_LatticeTheorem14Case(benchmark::State& st) {
+  vl::Theorem14Options o;
+  o.only_case = int(st.range(0));
+  long long boxes = 0;
+  for (auto _ : st) boxes = vl::prove_theorem14(o).cases.at(0).boxes;
+  st.counters["boxes"] = double(boxes);
+}
 BENCHMARK(BM_LatticeProposition2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LatticeLemma11)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LatticeLemma12)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LatticeTable41)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LatticeTheorem14)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LatticeTheorem14Case)->DenseRange(1, 4)->Unit(benchmark::kMillisecond);
 }  // namespace
