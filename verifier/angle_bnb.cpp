@@ -1,5 +1,6 @@
 #include "verifier/angle_bnb.hpp"
 
+#include <algorithm>
 #include <cfenv>
 #include <cmath>
 #include <cstdio>
@@ -101,13 +102,20 @@ SinCos sincos_enclosure_uncached(double deg) {
 
 // Every subproblem of a column starts from the same seed: remember the last conversion
 // per thread instead of redoing the MPFR work ~10^6 times.
+// The threshold is clamped to where θ ≥ t ⟺ sin t·x − cos t·y ≤ 0 holds: t ∈ [0, 180) for
+// a minimum (t = 0 is trivially true of every angle), t ∈ (0, 180] for a maximum (t = 180
+// trivially true).
 double threshold(double u, bool minimize, double tol) {
   thread_local double last_u = std::nan(""), last_tol = std::nan(""), last_t = 0;
   thread_local bool last_min = false;
   if (u == last_u && tol == last_tol && minimize == last_min) return last_t;
   last_u = u, last_tol = tol, last_min = minimize;
-  return last_t = threshold_uncached(u, minimize, tol);
+  double t = threshold_uncached(u, minimize, tol);
+  if (minimize) t = std::clamp(t, 0.0, std::nextafter(180.0, 0.0));
+  else t = std::clamp(t, std::nextafter(0.0, 1.0), 180.0);
+  return last_t = t;
 }
+bool trivially_true(double thr, bool minimize) { return minimize ? thr <= 0 : thr >= 180; }
 SinCos sincos_enclosure(double deg) {
   thread_local double last = std::nan("");
   thread_local SinCos value{};
@@ -213,9 +221,15 @@ struct Solver {
           const Atan2Args<I> gm = eval_point(mid);
           I mv = S * gm.x - C * gm.y;
           for (int i = 0; i < dims.n; ++i) mv = mv + h.d[i] * (I(b.lo[i], b.hi[i]) - I(mid[i]));
-          hb = I(std::max(hb.lower(), mv.lower()), std::min(hb.upper(), mv.upper()));
+          // Both enclose the same values, so they overlap unless the mean-value form is
+          // not finite (a degenerate simplex makes a derivative infinite): then skip it.
+          const bool finite = std::isfinite(mv.lower()) && std::isfinite(mv.upper());
+          if (finite) {
+            if (mv.lower() > hb.upper() || mv.upper() < hb.lower()) throw std::logic_error("angle_bnb: disjoint enclosures of one quantity");
+            hb = I(std::max(hb.lower(), mv.lower()), std::min(hb.upper(), mv.upper()));
+          }
         }
-        if (minimize ? hb.upper() <= 0 : hb.lower() >= 0) {
+        if (trivially_true(thr, minimize) || (minimize ? hb.upper() <= 0 : hb.lower() >= 0)) {
           note(thr);
           continue;
         }

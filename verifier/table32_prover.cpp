@@ -48,6 +48,7 @@ ColumnResult prove_column(const std::vector<const AngleProblem*>& probs, const c
   // Phase 2: branch and bound on every subproblem against the seed's threshold.
   BnbSettings st;
   st.tolerance_deg = o.tolerance_deg;
+  st.max_boxes = o.max_boxes_per_subproblem;
   std::vector<BnbResult> res(static_cast<size_t>(n));
   const bool tty = o.progress;
   parallel_for(

@@ -53,6 +53,7 @@ struct ProveOptions {
   int threads = 0;               // 0: hardware concurrency
   bool progress = false;         // progress line on stderr
   bool count_rules = true;
+  int64_t max_boxes_per_subproblem = 4'000'000;  // beyond, boxes are bounded as they are (tolerance_met = false)
 };
 
 // Proves one row of Table 3.1 (its α, ordering and sidedness) against `table`.

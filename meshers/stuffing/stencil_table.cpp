@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include "geometry/tet_measures.hpp"
 
@@ -91,9 +92,10 @@ struct Builder {
       const Vec3i& px = orient.offset[x];
       int greater = 0;
       for (int i = 0; i < 3; ++i) greater += (2 * pa[i] > pb[i] + px[i]) ? 1 : 0;
-      const bool even_lattice = bcc::parity(pa) == 0;
+      const bool even_lattice = bcc::parity(pa) == 0 || rules.no_parity_reversal;
       bool choose_ac = even_lattice ? (greater % 2 == 1) : (greater % 2 == 0);
       if (rules.flip_parity_rule) choose_ac = !choose_ac;
+      if (rules.naive_whole_black_diagonal) choose_ac = std::tie(pa.x, pa.y, pa.z) < std::tie(pb.x, pb.y, pb.z);
       return choose_ac ? std::array<uint8_t, 2>{uint8_t(a), cut_ref(b, x)} : std::array<uint8_t, 2>{uint8_t(b), cut_ref(a, x)};
     }
     // Truncated black edge: the diagonal adjoins its cut point.
@@ -166,6 +168,8 @@ struct Builder {
     return false;
   }
 
+  int* ambiguous;
+
   StencilEntry build() const {
     StencilEntry e;
     const int plus = int(std::count(sign.begin(), sign.end(), Sign::Plus));
@@ -237,7 +241,7 @@ struct Builder {
       }
     }
     if (found == 0) throw std::logic_error("stencil: no triangulation matches the diagonal rules");
-    if (found > 1) throw std::logic_error("stencil: interior diagonal is not determined");
+    if (found > 1) ++*ambiguous;  // both cut-surface diagonals work: the first is taken
     for (int t = 0; t < e.count; ++t) {
       uint8_t mask = 0;
       for (int f = 0; f < 4; ++f) {
@@ -261,7 +265,7 @@ StencilTable::StencilTable(const StencilRules& rules) : rules_(rules) {
   };
   for (int o = 0; o < 12; ++o)
     for (int p = 0; p < kPatterns; ++p) {
-      Builder b{bcc::kOrientations[o], {pattern_sign(p, 0), pattern_sign(p, 1), pattern_sign(p, 2), pattern_sign(p, 3)}, rules_};
+      Builder b{bcc::kOrientations[o], {pattern_sign(p, 0), pattern_sign(p, 1), pattern_sign(p, 2), pattern_sign(p, 3)}, rules_, &ambiguous_};
       StencilEntry& e = entries_[o * kPatterns + p];
       e = b.build();
       mix(uint64_t(o * kPatterns + p));

@@ -63,6 +63,12 @@ struct StencilEntry {
 struct StencilRules {
   bool flip_parity_rule = false;       // choose the other Parity-Rule diagonal
   bool flip_truncated_black = false;   // choose the diagonal away from the black edge's cut point
+  // Apply the Z³ sense of the Parity Rule on Z³+(½,½,½) too (the thesis reverses it there,
+  // so both sides of an isosurface can use the same stencils).
+  bool no_parity_reversal = false;
+  // Replace the Parity Rule by a naive one: the diagonal from the black edge's
+  // lexicographically smaller end (so the prism's two diagonals can share an endpoint).
+  bool naive_whole_black_diagonal = false;
 };
 
 class StencilTable {
@@ -76,11 +82,15 @@ class StencilTable {
   // FNV-1a over every entry: the proof's reference records it, CI compares it.
   uint64_t fingerprint() const { return fingerprint_; }
   std::string fingerprint_hex() const;
+  // Entries where the rules left the cut-surface diagonal undetermined (the first valid one
+  // was taken). Zero for the thesis's rules.
+  int ambiguous_entries() const { return ambiguous_; }
 
  private:
   StencilRules rules_;
   std::array<StencilEntry, 12 * kPatterns> entries_{};
   uint64_t fingerprint_ = 0;
+  int ambiguous_ = 0;
 };
 
 }  // namespace certimesh::stuffing

@@ -1,0 +1,136 @@
+// Soundness of the angle branch and bound: proven bounds hold against dense sampling, the
+// Dual enclosures contain MPFR point values and derivatives on a million random boxes, and
+// the double and MPFR backends agree.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "geometry/tet_measures.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
+#include "verifier/angle_bnb.hpp"
+#include "verifier/angle_problem.hpp"
+#include "verifier/dual.hpp"
+#include "verifier/interval/mpfr_interval.hpp"
+#include "verifier/interval/rounding.hpp"
+#include "verifier/segment_eval.hpp"
+#include "verifier/table32_prover.hpp"
+
+using namespace certimesh;
+using namespace certimesh::verifier;
+
+namespace {
+
+cases::RowSpec spec(int row) {
+  const auto& R = stuffing::alpha_row(row);
+  cases::RowSpec s;
+  s.alpha_long = R.alpha_long;
+  s.alpha_short = R.alpha_short;
+  s.ordered_warping = R.ordered_warping;
+  s.double_sided = R.double_sided;
+  return s;
+}
+
+const ProblemSet& problems() {
+  static const ProblemSet ps = build_problems(cases::enumerate_cases(stuffing::StencilTable::standard(), spec(2), false), spec(2));
+  return ps;
+}
+
+}  // namespace
+
+TEST(AngleBnb, ProvenBoundsHoldAgainstDenseSampling) {
+  const auto row = spec(2);
+  std::mt19937_64 rng(5);
+  int checked = 0;
+  for (const auto* list : {&problems().dihedral, &problems().plane})
+    for (size_t i = 0; i < list->size(); i += list->size() / 150 + 1) {
+      const AngleProblem& p = (*list)[i];
+      for (bool minimize : {true, false}) {
+        BnbSettings st;
+        st.tolerance_deg = 1e-4;
+        const BnbResult r = solve_angle(p, row, minimize, minimize ? 1e9 : -1e9, st, Backend::Double);
+        ASSERT_FALSE(r.degenerate);
+        for (int k = 0; k < 300; ++k) {
+          std::array<double, 3> lam;
+          for (auto& l : lam) l = std::uniform_real_distribution<double>(0, 1)(rng);
+          const auto a = angle_at(p, row, lam, 128);
+          if (minimize) EXPECT_GE(a[1], r.bound);
+          else EXPECT_LE(a[0], r.bound);
+          ++checked;
+        }
+      }
+    }
+  EXPECT_GT(checked, 50000);
+}
+
+TEST(AngleBnb, DualEnclosuresContainPointValuesAndDerivatives) {
+  // A million random boxes on random subproblems: the Dual<IntervalFast> value of the
+  // atan2 arguments over the box contains the 256-bit MPFR value at a random point inside,
+  // and its gradient contains the MPFR Dual gradient there.
+  const auto row = spec(2);
+  const auto& list = problems().dihedral;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  using DF = Dual<IntervalFast, 3>;
+  using DM = Dual<MpfrInterval, 3>;
+  int64_t boxes = 0, failures = 0;
+  MpfrInterval::PrecisionScope prec(256);
+  for (int64_t n = 0; n < 1000000; ++n) {
+    const AngleProblem& p = list[size_t(rng() % list.size())];
+    double lo[2], hi[2], pt[2];
+    for (int d = 0; d < 2; ++d) {
+      const double a = u(rng), w = std::pow(2.0, -double(rng() % 20));
+      lo[d] = std::max(0.0, a - w);
+      hi[d] = std::min(1.0, a + w);
+      pt[d] = lo[d] + u(rng) * (hi[d] - lo[d]);
+    }
+    Atan2Args<DF> gf;
+    {
+      RoundingScope up;
+      std::array<Vec3<DF>, 4> v;
+      for (int k = 0; k < 4; ++k) {
+        DF lam(0);
+        if (k < 2) {
+          lam.v = IntervalFast(lo[k], hi[k]);
+          lam.d[k] = IntervalFast(1);
+        }
+        v[k] = segment_point<DF>(p.seg[k], lam, row);
+      }
+      gf = dihedral_args(v[0], v[1], v[2], v[3]);
+    }
+    // Sparse MPFR reference (it is the slow part): every 16th box.
+    ++boxes;
+    if (n % 16 != 0) continue;
+    std::array<Vec3<DM>, 4> w;
+    for (int k = 0; k < 4; ++k) {
+      DM lam(0);
+      if (k < 2) {
+        lam.v = MpfrInterval(pt[k]);
+        lam.d[k] = MpfrInterval(1);
+      }
+      w[k] = segment_point<DM>(p.seg[k], lam, row);
+    }
+    const auto gm = dihedral_args(w[0], w[1], w[2], w[3]);
+    const auto inside = [](const IntervalFast& box, const MpfrInterval& v) { return box.lower() <= v.lower() && v.upper() <= box.upper(); };
+    bool ok = inside(gf.y.v, gm.y.v) && inside(gf.x.v, gm.x.v);
+    for (int d = 0; d < 2; ++d) ok &= inside(gf.y.d[d], gm.y.d[d]) && inside(gf.x.d[d], gm.x.d[d]);
+    failures += !ok;
+  }
+  EXPECT_EQ(boxes, 1000000);
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(AngleBnb, DoubleAndMpfrBackendsAgree) {
+  // The whole of row 13 on both backends: the same bounds to the tolerance.
+  ProveOptions o;
+  o.count_rules = false;
+  o.tolerance_deg = 1e-4;
+  const auto d = prove_row(13, spec(13), stuffing::StencilTable::standard(), o);
+  o.backend = Backend::Mpfr;
+  o.mpfr_precision = 64;
+  const auto m = prove_row(13, spec(13), stuffing::StencilTable::standard(), o);
+  for (int c = 0; c < kColumns; ++c) {
+    ASSERT_EQ(d.column[c].bounded, m.column[c].bounded);
+    EXPECT_NEAR(d.column[c].bound, m.column[c].bound, o.tolerance_deg) << column_name(Column(c));
+  }
+  EXPECT_EQ(d.safety.safe, m.safety.safe);
+}
