@@ -1,5 +1,7 @@
 #include "meshers/io/mesh_quality.hpp"
 
+#include "geometry/exact_orientation.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -37,7 +39,8 @@ void tet_chunk(const TetMesh& m, size_t begin, size_t end, Partial& p) {
                         m.vertices[size_t(T[3])]};
     const double o6 = orient6(v[0], v[1], v[2], v[3]);
     p.volume += o6 / 6.0;
-    p.inverted += o6 <= 0;
+    // Inversion by the exact predicate (a filter decides almost every tetrahedron).
+    p.inverted += orient3d_sign(v[0], v[1], v[2], v[3]) <= 0;
     for (const auto& e : kTetEdges) {
       const double d = dihedral_deg(v[e[0]], v[e[1]], v[e[2]], v[e[3]]);
       p.dmin = std::min(p.dmin, d);

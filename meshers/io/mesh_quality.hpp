@@ -28,7 +28,7 @@ struct MeshQuality {
   AngleRange plane_deg{};          // all 12 plane angles of every tetrahedron
   AngleRange exposed_plane_deg{};  // the 3 plane angles of every boundary triangle
   double volume = 0;               // sum of signed volumes
-  int64_t inverted_tetrahedra = 0;  // orient6 <= 0
+  int64_t inverted_tetrahedra = 0;  // exact orientation <= 0 (geometry/exact_orientation.hpp)
   // Dihedral angles in 2° bins over [0°, 180°]; 180° itself goes in the last bin.
   std::array<int64_t, 90> dihedral_histogram_2deg{};
   int64_t faces_with_more_than_two_owners = 0;
