@@ -111,15 +111,7 @@ void run(const ProveArgs& a, Context& ctx) {
   const auto& table = stuffing::StencilTable::standard();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<verifier::RowResult> results;
-  for (int row : rows) {
-    const auto& R = stuffing::alpha_row(row);
-    cases::RowSpec spec;
-    spec.alpha_long = R.alpha_long;
-    spec.alpha_short = R.alpha_short;
-    spec.ordered_warping = R.ordered_warping;
-    spec.double_sided = R.double_sided;
-    results.push_back(verifier::prove_row(row, spec, table, o));
-  }
+  for (int row : rows) results.push_back(verifier::prove_row(row, cases::row_spec(row), table, o));
   reports::Table32Meta meta;
   meta.tolerance_deg = a.tolerance;
   meta.arith = a.arith;

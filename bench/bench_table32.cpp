@@ -15,12 +15,7 @@ double run_rows(const std::vector<int>& rows, verifier::Backend backend, int64_t
   const auto t0 = std::chrono::steady_clock::now();
   *boxes = 0;
   for (int row : rows) {
-    const auto& R = stuffing::alpha_row(row);
-    cases::RowSpec s;
-    s.alpha_long = R.alpha_long;
-    s.alpha_short = R.alpha_short;
-    s.ordered_warping = R.ordered_warping;
-    s.double_sided = R.double_sided;
+    const cases::RowSpec s = cases::row_spec(row);
     verifier::ProveOptions o;
     o.tolerance_deg = 1e-5;
     o.backend = backend;

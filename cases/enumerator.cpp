@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "meshers/stuffing/alpha_table.hpp"
+
 namespace certimesh::cases {
 namespace {
 
@@ -183,6 +185,16 @@ void enumerate_into(const stuffing::StencilTable& table, const RowSpec& row, std
 }
 
 }  // namespace
+
+RowSpec row_spec(int row) {
+  const auto& r = stuffing::alpha_row(row);
+  RowSpec s;
+  s.alpha_long = r.alpha_long;
+  s.alpha_short = r.alpha_short;
+  s.ordered_warping = r.ordered_warping;
+  s.double_sided = r.double_sided;
+  return s;
+}
 
 const char* rule_name(Rule r) {
   switch (r) {

@@ -54,6 +54,9 @@ struct RowSpec {
                                // apply only where the row calls for them)
 };
 
+// The spec of row `row` (1..13) of Table 3.1: its α, ordering and sidedness.
+RowSpec row_spec(int row);
+
 struct TetCase {
   int orientation = 0;
   int pattern = 0;

@@ -20,15 +20,7 @@ using namespace certimesh::verifier;
 
 namespace {
 
-cases::RowSpec spec(int row) {
-  const auto& R = stuffing::alpha_row(row);
-  cases::RowSpec s;
-  s.alpha_long = R.alpha_long;
-  s.alpha_short = R.alpha_short;
-  s.ordered_warping = R.ordered_warping;
-  s.double_sided = R.double_sided;
-  return s;
-}
+cases::RowSpec spec(int row) { return cases::row_spec(row); }
 
 const ProblemSet& problems() {
   static const ProblemSet ps = build_problems(cases::enumerate_cases(stuffing::StencilTable::standard(), spec(2), false), spec(2));

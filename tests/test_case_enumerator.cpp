@@ -10,15 +10,7 @@ using namespace certimesh::cases;
 
 namespace {
 
-RowSpec spec(int row) {
-  const auto& r = stuffing::alpha_row(row);
-  RowSpec s;
-  s.alpha_long = r.alpha_long;
-  s.alpha_short = r.alpha_short;
-  s.ordered_warping = r.ordered_warping;
-  s.double_sided = r.double_sided;
-  return s;
-}
+RowSpec spec(int row) { return row_spec(row); }
 
 const Enumeration& enumerated(int row) {
   static std::map<int, Enumeration> cache;

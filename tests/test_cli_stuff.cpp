@@ -2,6 +2,8 @@
 // interface other tools depend on, and one-line errors.
 #include <gtest/gtest.h>
 
+#include "support_cli.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -15,29 +17,9 @@
 
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-CliRun run(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string err_path = (dir / ("certimesh-cli-err-" + std::to_string(::getpid()))).string();
-  const std::string cmd = std::string(CERTIMESH_CLI) + " " + args + " 2>" + err_path;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  std::ifstream e(err_path);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  std::filesystem::remove(err_path);
-  return {WEXITSTATUS(status), out, ss.str()};
-}
-
-std::string tmp(const std::string& name) { return (std::filesystem::temp_directory_path() / ("certimesh-test-" + std::to_string(::getpid()) + "-" + name)).string(); }
+using certimesh::test_support::CliRun;
+CliRun run(const std::string& args) { return certimesh::test_support::run_cli(args); }
+std::string tmp(const std::string& name) { return certimesh::test_support::temp_path(name); }
 
 }  // namespace
 

@@ -10,15 +10,7 @@ using namespace certimesh;
 
 namespace {
 
-cases::RowSpec spec(int row) {
-  const auto& R = stuffing::alpha_row(row);
-  cases::RowSpec s;
-  s.alpha_long = R.alpha_long;
-  s.alpha_short = R.alpha_short;
-  s.ordered_warping = R.ordered_warping;
-  s.double_sided = R.double_sided;
-  return s;
-}
+cases::RowSpec spec(int row) { return cases::row_spec(row); }
 
 // The six bounds of a row, rounded outward to 4 decimals ("n/a" where unbounded).
 std::array<std::string, 6> bounds(int row, const cases::RowSpec& s, const stuffing::StencilTable& table = stuffing::StencilTable::standard()) {

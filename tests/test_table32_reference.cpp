@@ -33,11 +33,7 @@ TEST_P(Table32Row, MatchesTheReferenceAndTheThesisAndReplays) {
   ASSERT_EQ(ref["stencil_fingerprint"], stuffing::StencilTable::standard().fingerprint_hex())
       << "the stencil table changed: regenerate reports/table-3.2.json with certimesh prove table-3.2";
   const auto& R = stuffing::alpha_row(row);
-  cases::RowSpec spec;
-  spec.alpha_long = R.alpha_long;
-  spec.alpha_short = R.alpha_short;
-  spec.ordered_warping = R.ordered_warping;
-  spec.double_sided = R.double_sided;
+  const cases::RowSpec spec = cases::row_spec(row);
   verifier::ProveOptions o;
   o.tolerance_deg = ref["tolerance_deg"].get<double>();
   const auto r = verifier::prove_row(row, spec, stuffing::StencilTable::standard(), o);
