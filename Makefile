@@ -21,7 +21,10 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
+	bash scripts/install-deps.sh --bench
+	cmake --build $(BUILD) -j $(JOBS) --target certimesh-refine-vs-peers
 	$(BUILD)/bench/certimesh-bench
+	$(BUILD)/bench/peers/certimesh-refine-vs-peers $(BUILD)/refinement-vs-peers.md
 
 clean:
 	rm -rf $(BUILD)

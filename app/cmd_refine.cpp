@@ -22,7 +22,7 @@ struct RefineArgs {
   std::vector<double> grade_point;
   bool grade_boundary = false;
   double max_size = INFINITY;
-  double lipschitz = 1.0;
+  double lipschitz = std::nan("");  // from the shape unless given
   int64_t max_vertices = 5'000'000;
   bool no_voronoi_edges = false;
   std::vector<std::string> outputs;
@@ -48,7 +48,6 @@ void run_refine(const RefineArgs& a, Context& ctx) {
   }
   if (a.grade != 0 && o.sizing.source == Sizing::Source::None) throw InputError("--grade needs --grade-point or --grade-boundary");
   if (a.grade == 0 && o.sizing.source != Sizing::Source::None) throw InputError("--grade-point/--grade-boundary need --grade RATE > 0");
-  o.lipschitz = a.lipschitz;
   o.max_vertices = a.max_vertices;
   o.check_voronoi_edges = !a.no_voronoi_edges;
   for (const auto& out : a.outputs)
@@ -58,6 +57,9 @@ void run_refine(const RefineArgs& a, Context& ctx) {
     if (o.input_vertices.empty()) throw InputError(a.points + ": no points");
   }
   const auto f = make_shape(a.shape);
+  // Tetrahedra are dropped only where the Lipschitz bound proves f < 0: take the shape's own
+  // constant (+∞, never drop, when it has none) unless the user gives one.
+  o.lipschitz = std::isnan(a.lipschitz) ? f->lipschitz() : a.lipschitz;
   const RefineResult r = refine(*f, o);
   const MeshQuality q = measure_quality(r.mesh);
   const RefineStats& st = r.stats;
@@ -124,7 +126,7 @@ void add_refine_command(CLI::App& app, Context& ctx) {
   c->add_option("--grade-point", args->grade_point, "X,Y,Z: grade away from this point")->delimiter(',');
   c->add_flag("--grade-boundary", args->grade_boundary, "Grade away from the domain boundary (distance ~ |f| / Lipschitz)");
   c->add_option("--max-size", args->max_size, "Cap on the graded sizing");
-  c->add_option("--lipschitz", args->lipschitz, "Lipschitz constant of the cut function (built-in sphere/torus/box: 1)")->capture_default_str();
+  c->add_option("--lipschitz", args->lipschitz, "Lipschitz constant of the cut function (default: the shape's own, e.g. 1 for sphere/torus/box, 2√3 for gyroid, none for torture)");
   c->add_option("--max-vertices", args->max_vertices, "Safety stop")->capture_default_str();
   c->add_flag("--no-voronoi-edges", args->no_voronoi_edges, "Skip the Voronoi-edge/boundary size candidates");
   c->add_option("-o,--output", args->outputs, "Mesh file(s): .vtu .mesh .msh .node .ele, surface .obj .stl .off");

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages certimesh needs, only those that are missing.
 # Usage: scripts/install-deps.sh            (build + test dependencies)
+#        scripts/install-deps.sh --bench    (also the peers the benchmarks compare with)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -9,6 +10,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libcgal-dev
 )
+# TetGen: a peer for the lattice-refinement benchmark only (bench/peers), never a test.
+[ "${1:-}" = "--bench" ] && packages+=(tetgen)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

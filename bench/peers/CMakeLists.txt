@@ -6,6 +6,7 @@
 # CGAL 5.5 is header-only and used directly, as in meshers/refinement/ (no
 # find_package(CGAL): its FindMPFR clashes with the top level's pkg_check_modules); it needs
 # GMP and MPFR at link time and -frounding-math for its interval filters under GCC.
-add_executable(certimesh-refine-vs-peers refine_vs_peers.cpp)
+# Not part of `all` (CGAL Mesh_3 compiles slowly and no test needs it): `make bench` builds it.
+add_executable(certimesh-refine-vs-peers EXCLUDE_FROM_ALL refine_vs_peers.cpp)
 target_link_libraries(certimesh-refine-vs-peers PRIVATE certimesh_meshers PkgConfig::GMP PkgConfig::MPFR)
 target_compile_options(certimesh-refine-vs-peers PRIVATE -frounding-math)

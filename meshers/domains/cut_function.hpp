@@ -1,5 +1,6 @@
 // A cut function f: R³ → R; the domain is {p : f(p) ≥ 0} (positive inside).
 #pragma once
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,9 @@ class CutFunction {
   // fraction of the way from a, if the function knows it exactly; otherwise the mesher
   // bisects or interpolates.
   virtual std::optional<double> crossing(const Vec3d& /*a*/, const Vec3d& /*b*/) const { return std::nullopt; }
+  // An upper bound on |f(p) − f(q)| / |p − q| (Lipschitz constant), +∞ when none is known.
+  // Meshers that drop elements where f is "proven negative" rely on it being a true bound.
+  virtual double lipschitz() const { return std::numeric_limits<double>::infinity(); }
   // Human-readable description, e.g. "torus(R=1, r=0.4)".
   virtual std::string describe() const = 0;
 };

@@ -26,6 +26,7 @@ class Sphere final : public CutFunction {
   double value(const Vec3d& p) const override { return r_ - norm(p); }
   Box3 bounds() const override { return {{-r_, -r_, -r_}, {r_, r_, r_}}; }
   std::vector<Vec3d> seeds() const override { return {{0, 0, 0}}; }
+  double lipschitz() const override { return 1.0; }  // a distance-like function
   std::string describe() const override { return "sphere(r=" + num(r_) + ")"; }
 
  private:
@@ -41,6 +42,7 @@ class Torus final : public CutFunction {
   }
   Box3 bounds() const override { return {{-R_ - r_, -R_ - r_, -r_}, {R_ + r_, R_ + r_, r_}}; }
   std::vector<Vec3d> seeds() const override { return {{R_, 0, 0}}; }
+  double lipschitz() const override { return 1.0; }  // a distance-like function
   std::string describe() const override { return "torus(R=" + num(R_) + ", r=" + num(r_) + ")"; }
 
  private:
@@ -55,6 +57,7 @@ class BoxShape final : public CutFunction {
   }
   Box3 bounds() const override { return {-h_, h_}; }
   std::vector<Vec3d> seeds() const override { return {{0, 0, 0}}; }
+  double lipschitz() const override { return 1.0; }  // a distance-like function
   std::string describe() const override { return "box(" + num(h_.x) + ", " + num(h_.y) + ", " + num(h_.z) + ")"; }
 
  private:
@@ -73,6 +76,8 @@ class Gyroid final : public CutFunction {
     return std::min(g / k_, radius_ - norm(p));
   }
   Box3 bounds() const override { return {{-radius_, -radius_, -radius_}, {radius_, radius_, radius_}}; }
+  // |∇(g/k)| ≤ 2√3 (each partial of g is a sum of two terms bounded by k); the ball has 1.
+  double lipschitz() const override { return 2.0 * std::sqrt(3.0); }
   std::string describe() const override { return "gyroid(period=" + num(period_) + ", radius=" + num(radius_) + ")"; }
 
  private:
@@ -146,6 +151,11 @@ class Csg final : public CutFunction {
     // Intersection and difference can split components: no promise, scan.
     return {};
   }
+  double lipschitz() const override {  // max, min and negation keep the largest constant
+    double l = 0;
+    for (const auto& p : parts_) l = std::max(l, p->lipschitz());
+    return l;
+  }
   std::string describe() const override {
     std::string s = op_ == CsgOp::Union ? "union(" : op_ == CsgOp::Intersection ? "intersection(" : "difference(";
     for (size_t i = 0; i < parts_.size(); ++i) s += (i ? ", " : "") + parts_[i]->describe();
@@ -170,6 +180,7 @@ class Affine final : public CutFunction {
     for (auto& p : s) p = scale_ * p + shift_;
     return s;
   }
+  double lipschitz() const override { return inner_->lipschitz(); }  // s·f(p/s): same slope
   std::string describe() const override {
     return "affine(" + num(scale_) + ", " + num(shift_.x) + ", " + num(shift_.y) + ", " + num(shift_.z) + ", " + inner_->describe() + ")";
   }

@@ -810,7 +810,7 @@ RefineResult Refiner::run() {
   if (!(sz.size > 0) || !std::isfinite(sz.size)) throw InputError("--size must be a positive finite number, got " + std::to_string(sz.size));
   if (!(sz.rate >= 0 && sz.rate <= 1)) throw InputError("grading rate must lie in [0, 1], got " + std::to_string(sz.rate));
   if (!(sz.max_size >= sz.size)) throw InputError("--max-size must be at least --size");
-  if (!(o_.lipschitz > 0) || !std::isfinite(o_.lipschitz)) throw InputError("--lipschitz must be a positive finite number");
+  if (!(o_.lipschitz > 0)) throw InputError("--lipschitz must be a positive number");  // +∞: never drop
   for (int a = 0; a < 3; ++a)
     if (!(box_.hi[a] > box_.lo[a]) || !std::isfinite(box_.lo[a]) || !std::isfinite(box_.hi[a])) throw InputError("domain has no volume: its bounding box is empty along axis " + std::string(1, "xyz"[a]));
   // A point of Ω with f > 0.

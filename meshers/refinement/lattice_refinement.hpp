@@ -52,7 +52,7 @@ struct RefineOptions {
   // A Lipschitz constant of f (|f(p) − f(q)| ≤ L |p − q|): tetrahedra are dropped, and
   // half-spaces / points declared outside Ω, only when f + L·radius < 0 is proven.
   // The built-in sphere, torus, box and their CSG/translate/scale combinations are 1-Lipschitz.
-  double lipschitz = 1.0;
+  double lipschitz = 1.0;  // a true bound on |∇f|; +∞ keeps every tetrahedron
   int64_t max_vertices = 5'000'000;  // safety stop (reported, not silently truncated)
   bool check_voronoi_edges = true;   // size candidates where Voronoi edges cross ∂Ω
 };
