@@ -130,7 +130,7 @@ void run(const ProveArgs& a, Context& ctx) {
         if (!col.bounded) continue;
         const auto s = verifier::witness_parameters(col.witness_problem, col.witness_case, col.lambda, r.spec);
         const auto real = verifier::realize(col.witness_case, s, r.spec);
-        const auto rep = verifier::replay(real, col.witness_problem, col.witness_case, r.spec, col.witness_case.tet < 0);
+        const auto rep = verifier::replay(real, col.witness_problem, r.spec, col.witness_case.tet < 0);
         const bool ok = rep.found && std::fabs(rep.angle_deg - col.witness) <= std::max(a.tolerance, 1e-4);
         replay_failures += !ok;
         nlohmann::json w = nlohmann::json::parse(real.config.to_json());

@@ -10,8 +10,7 @@ namespace {
 using stuffing::Sign;
 
 struct Labels {
-  std::array<bool, 4> zero{};   // labelled 0 in the BCC tetrahedron
-  std::array<bool, 4> fixed{};  // labelled + or − (not warped)
+  std::array<bool, 4> zero{};  // labelled 0 in the BCC tetrahedron (the others are fixed)
 };
 
 bool rule_on(const RowSpec& r, Rule rule) { return (r.rules & rule) != 0; }
@@ -153,10 +152,7 @@ void enumerate_into(const stuffing::StencilTable& table, const RowSpec& row, std
       const auto& e = table.entry(o, p);
       if (e.count == 0 || (e.quadruple_zero && !keep_qz)) continue;
       Labels lab;
-      for (int v = 0; v < 4; ++v) {
-        lab.zero[v] = stuffing::pattern_sign(p, v) == Sign::Zero;
-        lab.fixed[v] = !lab.zero[v];
-      }
+      for (int v = 0; v < 4; ++v) lab.zero[v] = stuffing::pattern_sign(p, v) == Sign::Zero;
       if (red_cut_impossible(p, row)) continue;
       const size_t before = out.size();
       for (int t = 0; t < e.count; ++t) {
@@ -263,7 +259,7 @@ std::vector<std::array<Placement, 4>> warped_bcc_placements(int o, const RowSpec
   // any signs and any of its vertices warped.
   for (int zmask = 0; zmask < 16; ++zmask) {
     Labels lab;
-    for (int v = 0; v < 4; ++v) lab.zero[v] = (zmask >> v & 1) != 0, lab.fixed[v] = !lab.zero[v];
+    for (int v = 0; v < 4; ++v) lab.zero[v] = (zmask >> v & 1) != 0;
     std::array<std::vector<Placement>, 4> lists;
     for (int v = 0; v < 4; ++v) lists[v] = lab.zero[v] ? asterisk(o, v, lab, row) : std::vector<Placement>{fixed_point(o, v)};
     std::vector<TetCase> cases;

@@ -58,7 +58,7 @@ TEST_P(Table32Row, MatchesTheReferenceAndTheThesisAndReplays) {
     // The witness configuration, meshed by the real mesher, emits the witness tetrahedron.
     const auto s = verifier::witness_parameters(col.witness_problem, col.witness_case, col.lambda, spec);
     const auto real = verifier::realize(col.witness_case, s, spec);
-    const auto rep = verifier::replay(real, col.witness_problem, col.witness_case, spec, col.witness_case.tet < 0);
+    const auto rep = verifier::replay(real, col.witness_problem, spec, col.witness_case.tet < 0);
     ASSERT_TRUE(rep.found) << rep.why << " for " << col.case_id;
     EXPECT_NEAR(rep.angle_deg, col.witness, 1e-4);
   }

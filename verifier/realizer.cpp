@@ -93,7 +93,7 @@ Realization realize(const cases::TetCase& c, const std::array<double, 4>& s, con
     }
   std::set<Key> fixed;  // points whose value is forced
   for (int v = 0; v < 4; ++v) {
-    val[key(off[v])] = warped[v] ? double(sigma[v]) : double(sigma[v]);
+    val[key(off[v])] = double(sigma[v]);
     fixed.insert(key(off[v]));
   }
   for (int v = 0; v < 4; ++v)
@@ -171,7 +171,7 @@ Realization realize(const cases::TetCase& c, const std::array<double, 4>& s, con
   return r;
 }
 
-Replay replay(const Realization& r, const AngleProblem& p, const cases::TetCase& c, const cases::RowSpec& row, bool keep_qz) {
+Replay replay(const Realization& r, const AngleProblem& p, const cases::RowSpec& row, bool keep_qz) {
   Replay out;
   const auto f = make_lattice_config_function(r.config, 1.0);
   stuffing::StuffingOptions o;
@@ -203,7 +203,6 @@ Replay replay(const Realization& r, const AngleProblem& p, const cases::TetCase&
     return out;
   }
   out.why = "no emitted tetrahedron at the witness positions (" + std::to_string(res.mesh.tets.size()) + " tetrahedra emitted)";
-  (void)c;
   return out;
 }
 

@@ -41,6 +41,6 @@ struct Replay {
 };
 // Runs the uniform mesher (spacing 1, origin 0) on the configuration and measures the
 // problem's angle on the emitted tetrahedron.
-Replay replay(const Realization& r, const AngleProblem& p, const cases::TetCase& c, const cases::RowSpec& row, bool keep_quadruple_zero);
+Replay replay(const Realization& r, const AngleProblem& p, const cases::RowSpec& row, bool keep_quadruple_zero);
 
 }  // namespace certimesh::verifier

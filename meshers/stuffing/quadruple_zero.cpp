@@ -39,7 +39,6 @@ void resolve_quadruple_zero(const CutFunction& f, const StuffingOptions& o, cons
                             std::vector<SurfaceFace>& faces, TetMesh& mesh, StuffingStats& st) {
   if (qz.empty()) return;
   std::sort(faces.begin(), faces.end());
-  const size_t regular_faces = faces.size();
   const std::vector<SurfaceFace> regular(faces.begin(), faces.end());
 
   std::optional<AngleBounds> bounds = o.heuristic_bounds;
@@ -110,7 +109,6 @@ void resolve_quadruple_zero(const CutFunction& f, const StuffingOptions& o, cons
         break;
     }
   }
-  (void)regular_faces;
   if (o.quadruple_zero == QuadrupleZero::Heuristic && !bounds && !o.double_sided)
     st.notes.push_back("quadruple-zero heuristic: no angle bounds for custom alpha (pass --qz-bounds); all discarded");
   if (o.quadruple_zero == QuadrupleZero::Detect && st.quadruple_zero_good > 0)
