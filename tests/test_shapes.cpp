@@ -92,3 +92,38 @@ TEST(Shapes, ParserErrorsNameThePlace) {
     }
   }
 }
+
+TEST(Shapes, RangeEnclosesEveryValueInTheBox) {
+  // The interval enclosure over random boxes contains f at random points of the box, and is
+  // reasonably tight on small boxes.
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const char* s : kShapes) {
+    const auto f = make_shape(s);
+    if (std::string(s) == "gyroid") {
+      EXPECT_FALSE(f->range(f->bounds()).has_value());  // bounded through its Lipschitz constant only
+      continue;
+    }
+    int checked = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const Vec3d c = random_point(rng, f->bounds(), 0.3);
+      const double w = std::pow(2.0, -double(rng() % 12));
+      const Box3 box{{c.x - w, c.y - w, c.z - w}, {c.x + w, c.y + w, c.z + w}};
+      const auto r = f->range(box);
+      ASSERT_TRUE(r.has_value()) << s;
+      EXPECT_LE(r->lo, r->hi);
+      for (int k = 0; k < 20; ++k) {
+        const Vec3d p{box.lo.x + u(rng) * 2 * w, box.lo.y + u(rng) * 2 * w, box.lo.z + u(rng) * 2 * w};
+        const double v = f->value(p);
+        EXPECT_LE(r->lo, v) << s;
+        EXPECT_GE(r->hi, v) << s;
+        ++checked;
+      }
+      // Corners are in the box too (the extremes of these functions often sit there).
+      EXPECT_LE(r->lo, f->value(box.lo));
+      EXPECT_GE(r->hi, f->value(box.hi));
+      EXPECT_LT(r->hi - r->lo, 12 * w * f->lipschitz() + 1e-12) << s;
+    }
+    EXPECT_EQ(checked, 60000);
+  }
+}

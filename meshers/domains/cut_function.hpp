@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry/vec3.hpp"
+#include "meshers/domains/enclosure.hpp"
 
 namespace certimesh {
 
@@ -28,6 +29,9 @@ class CutFunction {
   // fraction of the way from a, if the function knows it exactly; otherwise the mesher
   // bisects or interpolates.
   virtual std::optional<double> crossing(const Vec3d& /*a*/, const Vec3d& /*b*/) const { return std::nullopt; }
+  // An enclosure of f over the closed box (every f(p), p in the box, lies inside), if the
+  // function can give one; meshers use it to prove f < 0 on an element.
+  virtual std::optional<Enclosure> range(const Box3& /*box*/) const { return std::nullopt; }
   // An upper bound on |f(p) − f(q)| / |p − q| (Lipschitz constant), +∞ when none is known.
   // Meshers that drop elements where f is "proven negative" rely on it being a true bound.
   virtual double lipschitz() const { return std::numeric_limits<double>::infinity(); }

@@ -1,6 +1,7 @@
 #include "meshers/domains/shapes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,11 @@ namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
 
 double norm(const Vec3d& p) { return std::sqrt(dot(p, p)); }
+
+// The box's coordinate ranges as enclosures.
+std::array<Enclosure, 3> ranges(const Box3& b) {
+  return {Enclosure{b.lo.x, b.hi.x}, Enclosure{b.lo.y, b.hi.y}, Enclosure{b.lo.z, b.hi.z}};
+}
 std::string num(double v) {
   std::ostringstream s;
   s << v;
@@ -27,6 +33,10 @@ class Sphere final : public CutFunction {
   Box3 bounds() const override { return {{-r_, -r_, -r_}, {r_, r_, r_}}; }
   std::vector<Vec3d> seeds() const override { return {{0, 0, 0}}; }
   double lipschitz() const override { return 1.0; }  // a distance-like function
+  std::optional<Enclosure> range(const Box3& b) const override {
+    const auto r = ranges(b);
+    return Enclosure::point(r_) - sqrt(square(r[0]) + square(r[1]) + square(r[2]));
+  }
   std::string describe() const override { return "sphere(r=" + num(r_) + ")"; }
 
  private:
@@ -43,6 +53,11 @@ class Torus final : public CutFunction {
   Box3 bounds() const override { return {{-R_ - r_, -R_ - r_, -r_}, {R_ + r_, R_ + r_, r_}}; }
   std::vector<Vec3d> seeds() const override { return {{R_, 0, 0}}; }
   double lipschitz() const override { return 1.0; }  // a distance-like function
+  std::optional<Enclosure> range(const Box3& b) const override {
+    const auto r = ranges(b);
+    const Enclosure q = sqrt(square(r[0]) + square(r[1])) - Enclosure::point(R_);
+    return Enclosure::point(r_) - sqrt(square(q) + square(r[2]));
+  }
   std::string describe() const override { return "torus(R=" + num(R_) + ", r=" + num(r_) + ")"; }
 
  private:
@@ -58,6 +73,13 @@ class BoxShape final : public CutFunction {
   Box3 bounds() const override { return {-h_, h_}; }
   std::vector<Vec3d> seeds() const override { return {{0, 0, 0}}; }
   double lipschitz() const override { return 1.0; }  // a distance-like function
+  std::optional<Enclosure> range(const Box3& b) const override {
+    const auto r = ranges(b);
+    Enclosure m = abs(r[0]) - Enclosure::point(h_.x);
+    m = max(m, abs(r[1]) - Enclosure::point(h_.y));
+    m = max(m, abs(r[2]) - Enclosure::point(h_.z));
+    return -m;
+  }
   std::string describe() const override { return "box(" + num(h_.x) + ", " + num(h_.y) + ", " + num(h_.z) + ")"; }
 
  private:
@@ -156,6 +178,15 @@ class Csg final : public CutFunction {
     for (const auto& p : parts_) l = std::max(l, p->lipschitz());
     return l;
   }
+  std::optional<Enclosure> range(const Box3& b) const override {
+    auto v = parts_[0]->range(b);
+    for (size_t i = 1; i < parts_.size() && v; ++i) {
+      const auto w = parts_[i]->range(b);
+      if (!w) return std::nullopt;
+      v = op_ == CsgOp::Union ? max(*v, *w) : op_ == CsgOp::Intersection ? min(*v, *w) : min(*v, -*w);
+    }
+    return v;
+  }
   std::string describe() const override {
     std::string s = op_ == CsgOp::Union ? "union(" : op_ == CsgOp::Intersection ? "intersection(" : "difference(";
     for (size_t i = 0; i < parts_.size(); ++i) s += (i ? ", " : "") + parts_[i]->describe();
@@ -181,6 +212,21 @@ class Affine final : public CutFunction {
     return s;
   }
   double lipschitz() const override { return inner_->lipschitz(); }  // s·f(p/s): same slope
+  std::optional<Enclosure> range(const Box3& b) const override {
+    // The preimage box (p − shift)/scale, enclosed outward, then scale·f.
+    Box3 pre;
+    const auto r = ranges(b);
+    for (int a = 0; a < 3; ++a) {
+      const Enclosure d = r[a] - Enclosure::point(shift_[a]);
+      // Division by scale > 0: divide both ends and widen.
+      const Enclosure q = Enclosure::widen(d.lo / scale_, d.hi / scale_);
+      pre.lo[a] = q.lo;
+      pre.hi[a] = q.hi;
+    }
+    const auto v = inner_->range(pre);
+    if (!v) return std::nullopt;
+    return Enclosure::point(scale_) * *v;
+  }
   std::string describe() const override {
     return "affine(" + num(scale_) + ", " + num(shift_.x) + ", " + num(shift_.y) + ", " + num(shift_.z) + ", " + inner_->describe() + ")";
   }

@@ -9,7 +9,8 @@
 //     predicate on the box corners; Ω ⊂ bounds() is the CutFunction contract), the facet is
 //     a fictive tetrahedron with infinite circumradius and goes to quality enforcement.
 //   * finite cell proven outside Ω (f(centroid) + L·radius < 0 with a rounding margin):
-//     ignored now and dropped from the output (conservative: kept whenever not proven out).
+//     ignored now and dropped from the output (conservative: kept whenever not proven out,
+//     by the shape's interval enclosure over the tetrahedron's box or its Lipschitz bound).
 //   * otherwise, size enforcement, then quality enforcement:
 //       size: the search for empty balls centred in Ω. Candidates: (1) the circumcentre c
 //         (a Voronoi vertex) when f(c) ≥ 0 and R > s(c): the closed ball B(c, s(c)) is
@@ -358,6 +359,12 @@ class Refiner {
     const Vec3d g = 0.25 * (p[0] + p[1] + p[2] + p[3]);
     double rad = 0;
     for (auto& q : p) rad = std::max(rad, norm(q - g));
+    // Analytic shapes bound themselves over the tetrahedron's bounding box (outward-rounded
+    // interval evaluation); every shape may also be bounded through its Lipschitz constant.
+    Box3 box{p[0], p[0]};
+    for (const auto& q : p)
+      for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], q[a]), box.hi[a] = std::max(box.hi[a], q[a]);
+    if (const auto r = f_.range(box); r && r->hi < 0) return true;
     return proven_outside(g, rad);
   }
 
