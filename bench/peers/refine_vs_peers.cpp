@@ -361,8 +361,8 @@ int main(int argc, char** argv) {
      << "). Machine: a shared 2-core VM (" << std::thread::hardware_concurrency()
      << " hardware threads reported); all three meshers ran sequentially in the same process run, "
         "timed with `std::chrono::steady_clock`, quality measured afterwards (not timed). One run each; the VM is shared, "
-        "and trial runs while writing this driver varied by up to ~25% in wall time (tetrahedron counts and angles are deterministic), "
-        "so read time ratios to about ±25%.\n\n";
+        "and wall times vary between runs by up to a factor of 2 on it (measured: 2.96 s and 1.69 s for the same refine run); "
+        "tetrahedron counts and angles are deterministic, so read the time ratios as rough.\n\n";
   md << "## Settings\n\n";
   for (const auto& r : rows) md << "- **" << r.name << "**: " << r.settings << "\n";
   md << "\n## Results\n\n";
