@@ -26,6 +26,8 @@ void guard(i128 x) {
   if (x > lim || x < -lim) throw std::overflow_error("Q6: coefficient overflow");
 }
 int sgn(i128 x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
+}  // namespace
+
 std::string i128_str(i128 v) {
   if (v == 0) return "0";
   const bool neg = v < 0;
@@ -37,7 +39,6 @@ std::string i128_str(i128 v) {
   }
   return neg ? "-" + s : s;
 }
-}  // namespace
 
 Q6 Q6::make(i128 a, i128 b, i128 d) {
   if (d == 0) throw std::domain_error("Q6: zero denominator");

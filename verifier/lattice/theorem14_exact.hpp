@@ -20,6 +20,9 @@ namespace certimesh::verifier::lattice {
 
 using certimesh::lattice::i128;
 
+// Decimal digits of an __int128 (exact).
+std::string i128_str(i128 v);
+
 // (a + b√6) / d, d > 0, kept reduced.
 struct Q6 {
   i128 a = 0, b = 0, d = 1;

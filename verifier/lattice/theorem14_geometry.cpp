@@ -24,17 +24,6 @@ i128 igcd(i128 a, i128 b) {
   }
   return a;
 }
-std::string i128s(i128 v) {
-  if (v == 0) return "0";
-  const bool neg = v < 0;
-  std::string s;
-  while (v != 0) {
-    const int d = int(v % 10);
-    s.insert(s.begin(), char('0' + (d < 0 ? -d : d)));
-    v /= 10;
-  }
-  return neg ? "-" + s : s;
-}
 std::string q6point(const std::array<Q6, 3>& p) { return "(" + p[0].str() + ", " + p[1].str() + ", " + p[2].str() + ")"; }
 
 // The circumcircle of a triangle abc (integer points) in exact scaled form: centre O/δ with
@@ -238,7 +227,7 @@ Connectivity check_connectivity(const Geometry& g) {
       failed = true;
       std::array<Q6, 3> p;
       violating_point(q, g.box, true, p);
-      out.notes.push_back("p = " + q6point(p) + " is not strictly inside the facet plane " + point_str(f.n) + "·x = " + i128s(f.d));
+      out.notes.push_back("p = " + q6point(p) + " is not strictly inside the facet plane " + point_str(f.n) + "·x = " + i128_str(f.d));
     }
   }
   // (2) Every facet is tiled by the Delaunay cells of its points (twice-areas, projected).
@@ -271,7 +260,7 @@ Connectivity check_connectivity(const Geometry& g) {
     }
     if (sum != area) {
       undecided = true;
-      out.notes.push_back("facet " + point_str(f.n) + "·x = " + i128s(f.d) + ": Delaunay cells do not tile it");
+      out.notes.push_back("facet " + point_str(f.n) + "·x = " + i128_str(f.d) + ": Delaunay cells do not tile it");
     }
   }
   // (3) For each p-tetrahedron, every other point of S is strictly outside its circumsphere.
