@@ -7,12 +7,14 @@ namespace certimesh::app {
 
 void add_stuffing_prove_commands(CLI::App& prove, Context& ctx);
 void add_lattice_prove_commands(CLI::App& prove, Context& ctx);
+void add_graded_prove_command(CLI::App& prove, Context& ctx);
 
 void add_prove_command(CLI::App& app, Context& ctx) {
   CLI::App* prove = app.add_subcommand("prove", "Computer-assisted proofs (exit 1 if a statement is found false or undecided)");
   prove->require_subcommand(1);
   add_stuffing_prove_commands(*prove, ctx);
   add_lattice_prove_commands(*prove, ctx);
+  add_graded_prove_command(*prove, ctx);
 }
 
 }  // namespace certimesh::app

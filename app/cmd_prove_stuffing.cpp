@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "reports/table32_report.hpp"
@@ -20,47 +21,9 @@
 namespace certimesh::app {
 namespace {
 
-struct ProveArgs {
-  std::string rows = "all";
-  double tolerance = 1e-4;
-  std::string arith = "double";
-  int precision = 128;
-  int threads = 0;
-  std::string json, markdown, witnesses, compare_mesh, check_against;
-  bool check_published = false;
+struct ProveArgs : ProveCommonArgs {
+  std::string witnesses, compare_mesh;
 };
-
-std::vector<int> parse_rows(const std::string& s) {
-  std::vector<int> rows;
-  if (s == "all") {
-    for (int r = 1; r <= 13; ++r) rows.push_back(r);
-    return rows;
-  }
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto dash = item.find('-');
-    try {
-      const int a = std::stoi(item.substr(0, dash)), b = dash == std::string::npos ? a : std::stoi(item.substr(dash + 1));
-      for (int r = a; r <= b; ++r) {
-        stuffing::alpha_row(r);  // validates
-        rows.push_back(r);
-      }
-    } catch (const std::invalid_argument&) {
-      throw InputError("--rows: '" + item + "' is not a row number or range (e.g. 1,3,5-7 or all)");
-    }
-  }
-  if (rows.empty()) throw InputError("--rows: no rows given");
-  return rows;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Differences of bounds and fingerprints against a reference JSON; empty when identical.
 std::vector<std::string> compare_with_reference(const nlohmann::json& now, const nlohmann::json& ref) {
@@ -92,16 +55,7 @@ void run(const ProveArgs& a, Context& ctx) {
     ctx.exit_code = 1;
     return;
   }
-  if (!(a.tolerance > 0) || a.tolerance > 1) throw InputError("--tolerance must lie in (0, 1] degrees");
-  verifier::ProveOptions o;
-  o.tolerance_deg = a.tolerance;
-  if (a.arith == "double") o.backend = verifier::Backend::Double;
-  else if (a.arith == "mpfr") o.backend = verifier::Backend::Mpfr;
-  else throw InputError("--arith must be double or mpfr, got '" + a.arith + "'");
-  if (a.precision < 53 || a.precision > 4096) throw InputError("--precision must lie in [53, 4096] bits");
-  o.mpfr_precision = a.precision;
-  o.threads = a.threads;
-  o.progress = isatty(STDERR_FILENO) != 0;
+  const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
   const auto rows = parse_rows(a.rows);
   if (!a.witnesses.empty()) {
     std::error_code ec;
@@ -209,16 +163,8 @@ void run(const ProveArgs& a, Context& ctx) {
 void add_stuffing_prove_commands(CLI::App& prove, Context& ctx) {
   auto a = std::make_shared<ProveArgs>();
   CLI::App* c = prove.add_subcommand("table-3.2", "Prove Table 3.2 (isosurface stuffing angle bounds) by enumeration and interval branch and bound");
-  c->add_option("--rows", a->rows, "Rows of Table 3.1: all, or a list like 1,3,5-7")->capture_default_str();
-  c->add_option("--tolerance", a->tolerance, "Branch-and-bound tolerance in degrees")->capture_default_str();
-  c->add_option("--arith", a->arith, "Interval backend: double (Boost.Interval) or mpfr")->capture_default_str();
-  c->add_option("--precision", a->precision, "MPFR precision in bits (mpfr backend, and witnesses)")->capture_default_str();
-  c->add_option("--threads", a->threads, "Threads (0: all cores)")->capture_default_str();
-  c->add_option("--json", a->json, "Write the proof as JSON ('-' for stdout)");
-  c->add_option("--markdown", a->markdown, "Write the table and witnesses as Markdown ('-' for stdout)");
+  add_prove_common_options(c, *a, "the thesis's printed table");
   c->add_option("--witnesses", a->witnesses, "Write every witness as a lattice configuration into this directory");
-  c->add_option("--check-against", a->check_against, "Exit 1 if a bound or fingerprint differs from this reference JSON");
-  c->add_flag("--check-published", a->check_published, "Exit 1 if an entry differs from the thesis's printed table");
   c->add_option("--compare-mesh", a->compare_mesh, "A `stuff --json` file: print its measured angles beside the bounds");
   c->callback([a, &ctx]() { run(*a, ctx); });
 }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "cases/graded_cases.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 
 namespace certimesh::cases {
@@ -210,6 +211,11 @@ std::vector<Rule> all_rules() {
 }
 
 std::string TetCase::id() const {
+  if (graded_class >= 0) {
+    std::string s = graded_classes()[size_t(graded_class)].tag + ":";
+    for (int k = 0; k < 4; ++k) s += (k ? "," : "") + v[k].label();
+    return s;
+  }
   std::string s = "o" + std::to_string(orientation) + ".p" + std::to_string(pattern) + (tet < 0 ? ".qz" : ".t" + std::to_string(tet)) + ":";
   for (int k = 0; k < 4; ++k) {
     s += (k ? "," : "") + v[k].label();

@@ -55,16 +55,41 @@ nlohmann::json toolchain_json() {
   return t;
 }
 
-nlohmann::json table32_json(const std::vector<verifier::RowResult>& rows, const Table32Meta& meta) {
+nlohmann::json table32_meta_json(const Table32Meta& meta, const std::string& table, const std::string& generated_by) {
   nlohmann::json j;
-  j["table"] = "3.2";
-  j["generated_by"] = "certimesh prove table-3.2";
+  j["table"] = table;
+  j["generated_by"] = generated_by;
   j["tolerance_deg"] = meta.tolerance_deg;
   j["arith"] = meta.arith;
   j["precision_bits"] = meta.precision;
   j["stencil_fingerprint"] = meta.stencil_fingerprint;
   j["seconds"] = meta.seconds;
   j["toolchain"] = toolchain_json();
+  return j;
+}
+
+nlohmann::json column_json(const verifier::ColumnResult& col, int column) {
+  nlohmann::json o;
+  if (col.bounded) {
+    o["bound"] = std::stod(outward4(col.bound, is_lower(column)));
+    o["bound_full"] = col.bound;
+    o["witness"] = col.witness;
+    o["witness_enclosure"] = {col.witness_enclosure[0], col.witness_enclosure[1]};
+    o["angle"] = col.angle;
+    o["parameters"] = {col.lambda[0], col.lambda[1], col.lambda[2]};
+  } else {
+    o["bound"] = nullptr;
+    o["unbounded_because"] = col.angle;
+  }
+  o["case"] = col.case_id;
+  o["boxes"] = col.boxes;
+  o["subproblems"] = col.problems;
+  o["tolerance_met"] = col.tolerance_met;
+  return o;
+}
+
+nlohmann::json table32_json(const std::vector<verifier::RowResult>& rows, const Table32Meta& meta) {
+  nlohmann::json j = table32_meta_json(meta, "3.2", "certimesh prove table-3.2");
   j["rows"] = nlohmann::json::array();
   for (const auto& r : rows) {
     nlohmann::json row;
@@ -79,26 +104,9 @@ nlohmann::json table32_json(const std::vector<verifier::RowResult>& rows, const 
                      {"triple_products", r.safety.checked}};
     for (int c = 0; c < verifier::kColumns; ++c) {
       const auto& col = r.column[c];
-      nlohmann::json o;
+      nlohmann::json o = column_json(col, c);
       const double pub = published(r.row, c);
-      if (col.bounded) {
-        const std::string b4 = outward4(col.bound, is_lower(c));
-        o["bound"] = std::stod(b4);
-        o["bound_full"] = col.bound;
-        o["witness"] = col.witness;
-        o["witness_enclosure"] = {col.witness_enclosure[0], col.witness_enclosure[1]};
-        o["angle"] = col.angle;
-        o["parameters"] = {col.lambda[0], col.lambda[1], col.lambda[2]};
-        o["matches_published"] = !std::isnan(pub) && b4 == four(pub);
-      } else {
-        o["bound"] = nullptr;
-        o["unbounded_because"] = col.angle;
-        o["matches_published"] = std::isnan(pub);
-      }
-      o["case"] = col.case_id;
-      o["boxes"] = col.boxes;
-      o["subproblems"] = col.problems;
-      o["tolerance_met"] = col.tolerance_met;
+      o["matches_published"] = col.bounded ? !std::isnan(pub) && outward4(col.bound, is_lower(c)) == four(pub) : std::isnan(pub);
       o["published"] = std::isnan(pub) ? nlohmann::json(nullptr) : nlohmann::json(pub);
       row[verifier::column_name(verifier::Column(c))] = o;
     }

@@ -20,6 +20,11 @@ struct Table32Meta {
   double seconds = 0;
 };
 
+// The header fields every Table 3.2 report carries (table, tool, backend, toolchain).
+nlohmann::json table32_meta_json(const Table32Meta& meta, const std::string& table, const std::string& generated_by);
+// One proven column: bound (outward to 4 decimals), witness, case, boxes; or why unbounded.
+nlohmann::json column_json(const verifier::ColumnResult& col, int column);
+
 nlohmann::json table32_json(const std::vector<verifier::RowResult>& rows, const Table32Meta& meta);
 std::string table32_markdown(const std::vector<verifier::RowResult>& rows, const Table32Meta& meta);
 

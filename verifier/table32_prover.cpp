@@ -143,12 +143,11 @@ SafetyResult decide_safety(const cases::RowSpec& spec) {
   return out;
 }
 
-RowResult prove_row(int row_number, const cases::RowSpec& spec, const stuffing::StencilTable& table, const ProveOptions& o) {
+RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   RowResult r;
   r.row = row_number;
   r.spec = spec;
-  const cases::Enumeration en = cases::enumerate_cases(table, spec, o.count_rules);
   r.cases = int64_t(en.cases.size());
   r.case_fingerprint = en.fingerprint();
   r.per_class = en.per_class;
@@ -182,6 +181,13 @@ RowResult prove_row(int row_number, const cases::RowSpec& spec, const stuffing::
   r.column[3] = prove_column(pla, en, spec, false, o, prefix + "max plane");
   r.column[4] = prove_column(exp, en, spec, true, o, prefix + "min exposed plane");
   r.column[5] = prove_column(exp, en, spec, false, o, prefix + "max exposed plane");
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+RowResult prove_row(int row_number, const cases::RowSpec& spec, const stuffing::StencilTable& table, const ProveOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RowResult r = prove_enumeration(row_number, spec, cases::enumerate_cases(table, spec, o.count_rules), o);
   r.safety = decide_safety(spec);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

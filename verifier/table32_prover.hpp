@@ -59,6 +59,9 @@ struct ProveOptions {
 // Proves one row of Table 3.1 (its α, ordering and sidedness) against `table`.
 RowResult prove_row(int row_number, const cases::RowSpec& spec, const stuffing::StencilTable& table, const ProveOptions& o);
 
+// The six columns over an arbitrary enumeration (no safety decision).
+RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o);
+
 // Is any BCC tetrahedron invertible for these α (any signs, any vertices warped)? Decided
 // exactly: the triple product is multilinear, its extremes are at segment ends, and each
 // corner value is evaluated exactly.

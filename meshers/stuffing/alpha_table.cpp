@@ -52,4 +52,44 @@ const AngleBounds& published_bounds(int row) {
   return table[row - 1];
 }
 
+const AngleBounds& published_graded_bounds(int row) {
+  static const std::array<AngleBounds, 13> table = [] {
+    std::array<AngleBounds, 13> t{};
+    for (int r = 1; r <= 13; ++r) t[size_t(r - 1)] = published_bounds(r);
+    t[10].max_plane = 158.1918;  // row 11, daggered
+    t[12].max_plane = 147.0470;  // row 13, daggered
+    return t;
+  }();
+  alpha_row(row);  // validates
+  return table[size_t(row - 1)];
+}
+
+const AngleBounds& graded_guaranteed_bounds(int row) {
+  static const std::array<AngleBounds, 13> table = [] {
+    std::array<AngleBounds, 13> t{};
+    for (int r = 1; r <= 13; ++r) t[size_t(r - 1)] = published_bounds(r);
+    t[4].min_exposed_plane = 14.3153;   // row 5
+    t[9].max_exposed_plane = 124.5745;  // row 10
+    t[12].min_exposed_plane = 11.9767;  // row 13
+    return t;
+  }();
+  alpha_row(row);
+  return table[size_t(row - 1)];
+}
+
+const std::array<PublishedKind, 4>& published_table33() {
+  static const std::array<PublishedKind, 4> t{{{"BCC", {60, 60, 60, 60, 90, 90}, 0.645},
+                                               {"bisected", {45, 60, 60, 90, 90, 90}, 1.118},
+                                               {"quadrisected", {45, 45, 60, 90, 90, 90}, 0.866},
+                                               {"half-pyramid", {45, 45, 60, 60, 90, 120}, 0.866}}};
+  return t;
+}
+
+bool published_asterisk(int row, int column) {
+  alpha_row(row);
+  // Table 3.2: row 1 max dihedral, row 2 min dihedral, rows 9 and 10 max exposed plane,
+  // row 11 min and max exposed plane.
+  return (row == 1 && column == 1) || (row == 2 && column == 0) || ((row == 9 || row == 10) && column == 5) || (row == 11 && (column == 4 || column == 5));
+}
+
 }  // namespace certimesh::stuffing

@@ -29,5 +29,23 @@ struct AngleBounds {
 const std::array<AlphaRow, 13>& alpha_rows();
 const AlphaRow& alpha_row(int row);  // throws InputError outside 1..13
 const AngleBounds& published_bounds(int row);
+// The thesis's bounds for graded meshes (§3.5.3): Table 3.2 with the two daggered entries
+// deteriorated (row 11 max plane 158.1918°, row 13 max plane 147.0470°). The asterisked
+// entries hold only with the extra leaf octants that protect half-pyramids.
+const AngleBounds& published_graded_bounds(int row);
+// certimesh's proven bounds for graded meshes with the diagonal extra octants (the graded
+// mesher's default), the thresholds of `stuff --graded --check-bounds`: Table 3.2, except
+// three exposed-plane entries (rows 5, 10, 13) where level-1 background tetrahedra may do
+// worse. tests/test_table32_graded.cpp gates them against reports/table-3.2-graded.json.
+const AngleBounds& graded_guaranteed_bounds(int row);
+// Table 3.3: the four kinds of graded background tetrahedra (reference data).
+struct PublishedKind {
+  const char* kind;                   // "BCC", "bisected", "quadrisected", "half-pyramid"
+  std::array<double, 6> dihedral_deg; // ascending
+  double radius_edge;                 // printed as ≈ this, to 3 decimals
+};
+const std::array<PublishedKind, 4>& published_table33();
+// Table 3.2's asterisked entries (column index 0..5 in AngleBounds order).
+bool published_asterisk(int row, int column);
 
 }  // namespace certimesh::stuffing

@@ -1,0 +1,124 @@
+// certimesh prove table-3.2-graded: the angle bounds of graded isosurface stuffing (§3.5.3).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "app/prove_common.hpp"
+#include "geometry/errors.hpp"
+#include "reports/table32_graded_report.hpp"
+#include "verifier/graded_prover.hpp"
+#include "verifier/interval/self_test.hpp"
+
+namespace certimesh::app {
+namespace {
+
+using GradedArgs = ProveCommonArgs;
+
+// Bounds and fingerprints that differ from a reference graded JSON; empty when identical.
+std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json& ref) {
+  std::vector<std::string> diff;
+  if (now["stencil_fingerprint"] != ref["stencil_fingerprint"]) diff.push_back("stencil fingerprint changed");
+  for (const auto& r : now["rows"]) {
+    const auto it = std::find_if(ref["rows"].begin(), ref["rows"].end(), [&](const auto& x) { return x["row"] == r["row"]; });
+    const std::string row = "row " + std::to_string(r["row"].get<int>());
+    if (it == ref["rows"].end()) {
+      diff.push_back(row + ": not in the reference");
+      continue;
+    }
+    if (r["case_fingerprint"] != (*it)["case_fingerprint"]) diff.push_back(row + ": case fingerprints changed");
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      const char* name = verifier::column_name(verifier::Column(c));
+      for (const char* v : {"thesis", "none", "diagonal"})
+        if (r[name][v]["bound"] != (*it)[name][v]["bound"])
+          diff.push_back(row + " " + name + " (" + v + "): bound " + r[name][v]["bound"].dump() + " != reference " + (*it)[name][v]["bound"].dump());
+    }
+  }
+  return diff;
+}
+
+void run(const GradedArgs& a, Context& ctx) {
+  std::string why;
+  if (!verifier::interval_self_test(&why)) {
+    std::fprintf(stderr, "certimesh: the interval self-test failed (%s): refusing to prove anything on this build\n", why.c_str());
+    ctx.exit_code = 1;
+    return;
+  }
+  const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
+  const auto rows = parse_rows(a.rows);
+  const auto& table = stuffing::StencilTable::standard();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<verifier::GradedRowResult> results;
+  for (int row : rows) results.push_back(verifier::prove_graded_row(row, cases::row_spec(row), table, o));
+  reports::Table32Meta meta;
+  meta.tolerance_deg = a.tolerance;
+  meta.arith = a.arith;
+  meta.precision = o.backend == verifier::Backend::Mpfr ? a.precision : 53;
+  meta.stencil_fingerprint = table.fingerprint_hex();
+  meta.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json j = reports::graded_table32_json(results, meta);
+  if (!a.json.empty()) write_json_file(a.json, j.dump(1));
+  if (!a.markdown.empty()) {
+    const std::string md = reports::graded_table32_markdown(results, meta);
+    if (a.markdown == "-") std::printf("%s", md.c_str());
+    else {
+      std::ofstream out(a.markdown);
+      if (!out) throw InputError(a.markdown + ": cannot open for writing");
+      out << md;
+    }
+  }
+  if (a.json != "-" && a.markdown != "-") {
+    std::printf("Table 3.2, graded meshes (%s backend, tolerance %g°): %.1f s\n", a.arith.c_str(), a.tolerance, meta.seconds);
+    for (const char* v : {"thesis", "diagonal", "none"}) {
+      std::printf("\nextra leaf octants: %s\n%4s %13s %13s %13s %13s %13s %13s\n", v, "row", "min dih", "max dih", "min plane", "max plane", "min exp", "max exp");
+      for (const auto& r : results) {
+        std::printf("%4d", r.row);
+        const auto& var = r.variant(v);
+        for (int c = 0; c < verifier::kColumns; ++c) {
+          const auto& col = var.combined[c];
+          std::string s = col.bounded ? reports::outward4(col.bound, c % 2 == 0) : "n/a";
+          if (var.from_extension[c]) s += "g";
+          std::printf(" %13s", s.c_str());
+        }
+        std::printf("\n");
+      }
+    }
+    std::printf("(g: attained by a graded background class, not by a leaf BCC tetrahedron)\n");
+  }
+  int mismatches = 0, gaps = 0;
+  for (const auto& r : j["rows"])
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      for (const char* v : {"thesis", "none", "diagonal"}) {
+        const auto& col = r[verifier::column_name(verifier::Column(c))][v];
+        if (std::string(v) == "thesis") mismatches += !col["matches_published"].get<bool>();
+        if (!col["bound"].is_null() && std::fabs(col["witness"].get<double>() - col["bound_full"].get<double>()) > a.tolerance * (1 + 1e-6)) ++gaps;
+      }
+    }
+  if (gaps) {
+    std::fprintf(stderr, "certimesh: %d bounds are not within the tolerance of their witness\n", gaps);
+    ctx.exit_code = 1;
+  }
+  if (a.check_published && mismatches) {
+    std::fprintf(stderr, "certimesh: %d entries differ from the thesis's graded bounds\n", mismatches);
+    ctx.exit_code = 1;
+  }
+  if (!a.check_against.empty()) {
+    const auto diff = compare(j, nlohmann::json::parse(read_file(a.check_against)));
+    for (const auto& d : diff) std::fprintf(stderr, "certimesh: differs from %s: %s\n", a.check_against.c_str(), d.c_str());
+    if (!diff.empty()) ctx.exit_code = 1;
+  }
+}
+
+}  // namespace
+
+void add_graded_prove_command(CLI::App& prove, Context& ctx) {
+  auto a = std::make_shared<GradedArgs>();
+  CLI::App* c = prove.add_subcommand("table-3.2-graded", "Prove Table 3.2 for graded meshes (§3.5.3): leaf BCC stencils plus the graded background classes");
+  add_prove_common_options(c, *a, "the thesis's graded bounds (§3.5.3)");
+  c->callback([a, &ctx]() { run(*a, ctx); });
+}
+
+}  // namespace certimesh::app

@@ -1,0 +1,72 @@
+#include "app/prove_common.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "geometry/errors.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
+
+namespace certimesh::app {
+
+std::vector<int> parse_rows(const std::string& s) {
+  std::vector<int> rows;
+  if (s == "all") {
+    for (int r = 1; r <= 13; ++r) rows.push_back(r);
+    return rows;
+  }
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto dash = item.find('-');
+    try {
+      const int a = std::stoi(item.substr(0, dash)), b = dash == std::string::npos ? a : std::stoi(item.substr(dash + 1));
+      for (int r = a; r <= b; ++r) {
+        stuffing::alpha_row(r);  // validates
+        rows.push_back(r);
+      }
+    } catch (const std::invalid_argument&) {
+      throw InputError("--rows: '" + item + "' is not a row number or range (e.g. 1,3,5-7 or all)");
+    }
+  }
+  if (rows.empty()) throw InputError("--rows: no rows given");
+  return rows;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void add_prove_common_options(CLI::App* c, ProveCommonArgs& a, const std::string& published_what) {
+  c->add_option("--rows", a.rows, "Rows of Table 3.1: all, or a list like 1,3,5-7")->capture_default_str();
+  c->add_option("--tolerance", a.tolerance, "Branch-and-bound tolerance in degrees")->capture_default_str();
+  c->add_option("--arith", a.arith, "Interval backend: double (Boost.Interval) or mpfr")->capture_default_str();
+  c->add_option("--precision", a.precision, "MPFR precision in bits (mpfr backend, and witnesses)")->capture_default_str();
+  c->add_option("--threads", a.threads, "Threads (0: all cores)")->capture_default_str();
+  c->add_option("--json", a.json, "Write the proof as JSON ('-' for stdout)");
+  c->add_option("--markdown", a.markdown, "Write the table and witnesses as Markdown ('-' for stdout)");
+  c->add_option("--check-against", a.check_against, "Exit 1 if a bound or fingerprint differs from this reference JSON");
+  c->add_flag("--check-published", a.check_published, "Exit 1 if an entry differs from " + published_what);
+}
+
+verifier::ProveOptions prove_options(double tolerance, const std::string& arith, int precision, int threads) {
+  if (!(tolerance > 0) || tolerance > 1) throw InputError("--tolerance must lie in (0, 1] degrees");
+  verifier::ProveOptions o;
+  o.tolerance_deg = tolerance;
+  if (arith == "double") o.backend = verifier::Backend::Double;
+  else if (arith == "mpfr") o.backend = verifier::Backend::Mpfr;
+  else throw InputError("--arith must be double or mpfr, got '" + arith + "'");
+  if (precision < 53 || precision > 4096) throw InputError("--precision must lie in [53, 4096] bits");
+  o.mpfr_precision = precision;
+  o.threads = threads;
+  o.progress = isatty(STDERR_FILENO) != 0;
+  return o;
+}
+
+}  // namespace certimesh::app
