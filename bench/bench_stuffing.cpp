@@ -1,13 +1,15 @@
 // Uniform stuffing throughput on a sphere of more than a million tetrahedra, with and
 // without the cut-function time, beside the thesis's 510 tetrahedra/ms (2.66 GHz Xeon,
 // 2007) and beside a baseline measured in the same run: one pass that reads the four signs
-// of every BCC tetrahedron the mesher visits (the least any stencil mesher must do).
+// of every BCC tetrahedron the mesher visits (the least any stencil mesher must do); and
+// graded-interior stuffing of the same sphere beside the uniform mesher in the same run.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <vector>
 
 #include "meshers/domains/shapes.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 
 using namespace certimesh;
@@ -78,5 +80,41 @@ void BM_StuffSphere(benchmark::State& state) {
   state.counters["x_baseline"] = meshing_rate / (baseline / n);
 }
 BENCHMARK(BM_StuffSphere)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// Graded-interior stuffing (§3.5) of the same sphere at the same leaf width, beside the
+// uniform mesher measured in the same run (untimed passes). "Meshing" is the background
+// grid, warping, stencils and boundary for graded; warping, stencils and boundary for
+// uniform; the octree (continuation, conditions, balance) counts as cut-function time.
+void BM_StuffSphereGraded(benchmark::State& state) {
+  const auto f = make_shape("sphere");
+  const auto o = sphere_options();
+  double tets = 0, meshing = 0, total = 0, octree = 0, u_tets = 0, u_meshing = 0, u_total = 0;
+  for (auto _ : state) {
+    const auto r = stuff_graded(*f, o);
+    tets = double(r.mesh.tets.size());
+    meshing += r.stats.seconds_meshing;
+    total += r.stats.seconds_total;
+    octree += r.stats.graded->seconds_octree;
+    benchmark::DoNotOptimize(r.mesh.tets.data());
+    state.PauseTiming();
+    const auto u = stuff_uniform(*f, o);
+    u_tets = double(u.mesh.tets.size());
+    u_meshing += u.stats.seconds_meshing;
+    u_total += u.stats.seconds_total;
+    state.ResumeTiming();
+  }
+  const double n = double(state.iterations());
+  state.counters["tetrahedra"] = tets;
+  state.counters["uniform_tetrahedra"] = u_tets;
+  state.counters["x_fewer_tetrahedra"] = u_tets / tets;
+  state.counters["tets_per_ms_meshing"] = tets / (meshing / n) / 1000;
+  state.counters["uniform_tets_per_ms_meshing"] = u_tets / (u_meshing / n) / 1000;
+  state.counters["tets_per_ms_total"] = tets / (total / n) / 1000;
+  state.counters["uniform_tets_per_ms_total"] = u_tets / (u_total / n) / 1000;
+  state.counters["ms_octree"] = octree / n * 1000;
+  state.counters["ms_total"] = total / n * 1000;
+  state.counters["uniform_ms_total"] = u_total / n * 1000;
+}
+BENCHMARK(BM_StuffSphereGraded)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

@@ -11,22 +11,14 @@
 #include "meshers/stuffing/lattice_state.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 #include "support_point_location.hpp"
+#include "support_stuffing.hpp"
 
 using namespace certimesh;
 using namespace certimesh::stuffing;
 
 namespace {
 
-StuffingOptions row_options(int row, double h) {
-  StuffingOptions o;
-  const auto& r = alpha_row(row);
-  o.spacing = h;
-  o.alpha_long = r.alpha_long;
-  o.alpha_short = r.alpha_short;
-  o.alpha_row = row;
-  o.ordered_warping = r.ordered_warping;
-  return o;
-}
+using test_support::row_options;
 
 class NanFunction final : public CutFunction {
  public:

@@ -6,9 +6,19 @@
 // lookups are constant index offsets, so hot loops never touch coordinates. Points whose
 // sub-grid coordinates are within `kMargin` of the border are never expanded, so every
 // neighbour of a processed point exists.
+//
+// The cut-point and warping steps (cut_points.cpp, warping.cpp) are written once over a
+// lattice *topology*: LatticeGrid (dense, uniform mesher) and SparseLattice (the graded
+// background grid's vertices and edges) both provide
+//   size(), degree(i), neighbor_at(i, k), edge_at(i, k, &owner), color_at(i, k),
+//   length_at(i, k), odd_end_at(i, k), world(i), lookup(p), for_each_in_order(fn)
+// where k runs over i's incident edges in tie-break order (the uniform grid: k is the
+// bcc::kDirections index).
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "geometry/bcc_lattice.hpp"
@@ -61,13 +71,113 @@ class LatticeGrid {
   // Even anchors whose 12 tetrahedra lie in the grid's interior, in index order.
   bool anchor_ok(int64_t even_idx) const;
 
+  // --- the lattice-topology interface (see the top of this file) ---
+  static constexpr int degree(int64_t) { return 14; }
+  int64_t neighbor_at(int64_t i, int d) const { return neighbor(i, d); }
+  int64_t edge_at(int64_t i, int d, bool* owner) const { return edge(i, d, owner); }
+  static constexpr int color_at(int64_t, int d) { return d >= 6 ? 1 : 0; }  // 0 black, 1 red
+  double length_at(int64_t, int d) const { return d >= 6 ? red_len_ : h_; }
+  bool odd_end_at(int64_t i, int) const { return parity(i) == 1; }
+  int64_t lookup(const Vec3i& p) const { return contains(p) ? index(p) : -1; }
+  // Every slot by ascending doubled z, then y, then x (the default warping order).
+  template <class F>
+  void for_each_in_order(F&& fn) const {
+    for (int64_t kz = 0; kz < 2 * n_.z; ++kz) {
+      const int64_t par = kz & 1, z = kz >> 1;
+      for (int64_t y = 0; y < n_.y; ++y)
+        for (int64_t x = 0; x < n_.x; ++x) fn(par * per_parity_ + (z * n_.y + y) * n_.x + x);
+    }
+  }
+
  private:
   Vec3i lo_{}, n_{};
   Vec3d origin_{};
-  double h_ = 1;
+  double h_ = 1, red_len_ = std::sqrt(3.0) / 2;
   int64_t per_parity_ = 0;
   std::array<std::array<int64_t, 14>, 2> delta_{};
   std::array<TetLookup, 12> tets_{};
 };
+
+// SparseLattice: an arbitrary set of lattice points (doubled coordinates, any integers) and
+// the edges between them, e.g. the graded background grid. Points are indexed in the
+// default warping order (ascending z, then y, then x); each point's incident edges are
+// sorted by the bcc::kDirections index of their direction (longer edges of the same
+// direction after shorter ones; directions that are no BCC direction, the blue edges,
+// last). An edge along BCC direction d is owned by the endpoint it leaves in an even
+// direction, as on the uniform grid, so both meshers measure a cut from the same end.
+class SparseLattice {
+ public:
+  struct Edge {
+    int32_t to;
+    int32_t id;
+    uint8_t color;   // 0 black (axis), 1 red (body diagonal), 2 blue (face diagonal)
+    bool owner;
+    bool odd_end;    // red: this end is the centre of the octant (the Z³+(½,½,½) role)
+    int8_t dir;      // bcc::kDirections index of the unit direction, −1 for blue
+    double length;   // world length
+  };
+  SparseLattice() = default;
+  // `points`: unique, sorted by (z, y, x). `edges`: index pairs, duplicates allowed.
+  SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<int32_t, int32_t>> edges, const Vec3d& origin, double h);
+
+  int64_t size() const { return int64_t(points_.size()); }
+  int64_t edge_count() const { return edge_count_; }
+  const Vec3i& coords(int64_t i) const { return points_[size_t(i)]; }
+  double h() const { return h_; }
+  const Vec3d& origin() const { return origin_; }
+  Vec3d world(const Vec3i& p) const { return {origin_.x + 0.5 * h_ * double(p.x), origin_.y + 0.5 * h_ * double(p.y), origin_.z + 0.5 * h_ * double(p.z)}; }
+  Vec3d world(int64_t i) const { return world(coords(i)); }
+  int64_t lookup(const Vec3i& p) const;  // −1 when p is not a point
+  // The edge between i and j, or nullptr.
+  const Edge* find_edge(int64_t i, int64_t j) const;
+  // All edges of i, in tie-break order.
+  const Edge* edges_begin(int64_t i) const { return adj_.data() + first_[size_t(i)]; }
+  const Edge* edges_end(int64_t i) const { return adj_.data() + first_[size_t(i) + 1]; }
+
+  // --- the lattice-topology interface ---
+  int degree(int64_t i) const { return int(first_[size_t(i) + 1] - first_[size_t(i)]); }
+  int64_t neighbor_at(int64_t i, int k) const { return edges_begin(i)[k].to; }
+  int64_t edge_at(int64_t i, int k, bool* owner) const {
+    const Edge& e = edges_begin(i)[k];
+    *owner = e.owner;
+    return e.id;
+  }
+  int color_at(int64_t i, int k) const { return edges_begin(i)[k].color; }
+  double length_at(int64_t i, int k) const { return edges_begin(i)[k].length; }
+  bool odd_end_at(int64_t i, int k) const { return edges_begin(i)[k].odd_end; }
+  template <class F>
+  void for_each_in_order(F&& fn) const {
+    for (int64_t i = 0; i < size(); ++i) fn(i);
+  }
+
+ private:
+  std::vector<Vec3i> points_;
+  std::vector<int64_t> first_{0};
+  std::vector<Edge> adj_;
+  int64_t edge_count_ = 0;
+  Vec3d origin_{};
+  double h_ = 1;
+};
+
+struct Vec3iHash {
+  size_t operator()(const Vec3i& p) const {
+    uint64_t h = uint64_t(p.x) * 0x9E3779B97F4A7C15ull;
+    h ^= uint64_t(p.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+    h ^= uint64_t(p.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    return size_t(h ^ (h >> 29));
+  }
+};
+
+// Lexicographic (z, y, x): the default warping order.
+inline bool zyx_less(const Vec3i& a, const Vec3i& b) {
+  if (a.z != b.z) return a.z < b.z;
+  if (a.y != b.y) return a.y < b.y;
+  return a.x < b.x;
+}
+struct ZyxLess {
+  bool operator()(const Vec3i& a, const Vec3i& b) const { return zyx_less(a, b); }
+};
+// Distinct points of `v`, sorted by (z, y, x); `index[k]` receives the position of v[k].
+std::vector<Vec3i> sorted_unique_points(const std::vector<Vec3i>& v, std::vector<int32_t>& index);
 
 }  // namespace certimesh::stuffing

@@ -1,4 +1,4 @@
-// Options of the isosurface-stuffing mesher (uniform; the graded mesher reuses them).
+// Options of the isosurface-stuffing meshers (uniform and graded share them).
 #pragma once
 #include <optional>
 #include <string>
@@ -12,6 +12,7 @@ namespace certimesh::stuffing {
 enum class CutMethod { Bisection, Linear };
 enum class DomainSearch { Continuation, Scan };
 enum class QuadrupleZero { Discard, Heuristic, Keep, Detect };
+enum class ExtraOctants { None, Thesis, Diagonal };
 
 struct StuffingOptions {
   double spacing = 0.1;                 // H: black-edge length of the BCC grid (world units)
@@ -31,6 +32,13 @@ struct StuffingOptions {
   // Warping order: these lattice points (doubled coordinates) first, then the default order.
   std::vector<Vec3i> order_first;
   double memory_limit_bytes = 0;        // 0: 80% of physical memory
+  // Graded mesher (§3.5) only: the extra leaf octants that protect half-pyramids. Thesis: a
+  // leaf with a violated centre and a face with two violated opposite corners gets the leaf
+  // across that face (§3.5.3). Diagonal (default): two violated opposite corners suffice; with
+  // it every dihedral and plane-angle bound of Table 3.2 holds for graded meshes
+  // (reports/table-3.2-graded.md), which the thesis's rule does not give. None: only to show
+  // what they prevent.
+  ExtraOctants graded_extra_octants = ExtraOctants::Diagonal;
 };
 
 // Validates ranges (α ∈ (0, 0.5], H > 0, ...) and throws InputError with one clear line.

@@ -67,32 +67,6 @@ LatticeState make_state(const CutFunction& f, const StuffingOptions& o) {
   return s;
 }
 
-// Output vertex ids, created on first use.
-struct VertexMap {
-  const LatticeState& s;
-  TetMesh& mesh;
-  std::vector<int32_t> of_point, of_cut;
-  VertexMap(const LatticeState& st, TetMesh& m) : s(st), mesh(m), of_point(size_t(st.grid.size()), -1), of_cut(st.cuts.size(), -1) {}
-  int32_t point(int64_t i) {
-    int32_t& id = of_point[size_t(i)];
-    if (id < 0) {
-      id = int32_t(mesh.vertices.size());
-      mesh.vertices.push_back(s.warped_to[i] >= 0 ? s.cuts[s.warped_to[i]].pos : s.grid.world(i));
-    }
-    return id;
-  }
-  int32_t cut(int64_t edge) {
-    const int32_t c = s.edge_cut[size_t(edge)];
-    if (c < 0) throw std::logic_error("stencil refers to a cut point that does not exist");
-    int32_t& id = of_cut[size_t(c)];
-    if (id < 0) {
-      id = int32_t(mesh.vertices.size());
-      mesh.vertices.push_back(s.cuts[c].pos);
-    }
-    return id;
-  }
-};
-
 // A point with a grid neighbour outside the evaluated region: tetrahedra through it can
 // have faces on the hull of the meshed box.
 bool near_region_border(const LatticeState& s, int64_t i) {
@@ -127,7 +101,7 @@ StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& o, con
 
   // Step 4: stencils for every BCC tetrahedron with a + vertex (with double_sided, the
   // sign-swapped stencils for every one with a − vertex too).
-  VertexMap vmap(s, mesh);
+  OutputVertices<LatticeGrid> vmap(s, s.grid, mesh.vertices);
   std::vector<QuadrupleZeroCandidate> qz;
   std::vector<SurfaceFace> faces;  // faces whose vertices all lie on the zero-surface
   const LatticeGrid& g = s.grid;
@@ -161,16 +135,8 @@ StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& o, con
               continue;
             }
             for (int t = 0; t < e.count; ++t) {
-              std::array<int32_t, 4> ids;
-              for (int k = 0; k < 4; ++k) {
-                const uint8_t r = e.tets[t].ref[k];
-                if (!is_cut_ref(r)) {
-                  ids[k] = vmap.point(v[r]);
-                } else {
-                  const int ed = r - kCutRef0;
-                  ids[k] = vmap.cut((v[L.edge_owner[ed]]) * bcc::kOwnedDirections + L.edge_slot[ed]);
-                }
-              }
+              const std::array<int32_t, 4> ids =
+                  vmap.stencil_tet(e.tets[t], v, [&](int ed) { return v[L.edge_owner[ed]] * bcc::kOwnedDirections + L.edge_slot[ed]; });
               const int32_t tid = int32_t(mesh.tets.size());
               mesh.tets.push_back(ids);
               if (two_sides) mesh.tet_region.push_back(int8_t(side));

@@ -1,5 +1,7 @@
 // Uniform isosurface stuffing (thesis §3.1): BCC grid, cut points, warping, stencils.
 #pragma once
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +11,21 @@
 #include "meshers/stuffing/stuffing_options.hpp"
 
 namespace certimesh::stuffing {
+
+// What the graded mesher (graded_stuffer.hpp) adds to the statistics. Kinds are indexed by
+// BackgroundKind: BCC, bisected, quadrisected, half-pyramid.
+struct GradedStats {
+  int octree_depth = 0;                       // level of the roots (leaves are level 0)
+  int64_t leaves = 0, octants = 0;
+  int64_t crossing_cubes = 0;                 // leaves found by continuation over cubes
+  int64_t continuation_added = 0;             // leaves the Continuation Condition added
+  int64_t extra_octants = 0;                  // leaves added to protect half-pyramids
+  int64_t balance_added = 0;                  // octants the Weak Balance Condition added
+  int64_t background_vertices = 0;
+  std::array<int64_t, 4> background_tets{};   // per kind
+  std::array<int64_t, 4> output_tets{};       // per kind of the background tetrahedron it came from
+  double seconds_octree = 0;                  // steps (a)–(e), part of seconds_cut_function
+};
 
 struct StuffingStats {
   std::string domain_search;           // "continuation" or "scan (...)"
@@ -25,6 +42,7 @@ struct StuffingStats {
   double seconds_total = 0;
   std::string stencil_fingerprint;
   std::vector<std::string> notes;      // advice (e.g. detect: lattice too coarse)
+  std::optional<GradedStats> graded;   // set by stuff_graded
 };
 
 struct StuffingResult {

@@ -1,0 +1,41 @@
+// The graded background grid (thesis §3.5.1, Fig. 3.23) of a weakly balanced octree: BCC,
+// bisected BCC, quadrisected BCC tetrahedra and half-pyramids (Table 3.3).
+//
+// Fig. 3.23, per octant o with centre c and each square face s of o:
+//   * no vertex at the centre of s, and s shared with an octant o' of o's size (centre c'):
+//     per edge e of s, the BCC tetrahedron conv(e ∪ {c, c'}), or, if e's midpoint m is a
+//     vertex, the bisected tetrahedra conv({p, m, c, c'}) for both endpoints p of e;
+//   * no vertex at the centre of s, s shared with a larger octant or the boundary: two
+//     half-pyramids filling conv(s ∪ {c}), split by the diagonal of s that adjoins a corner
+//     or the centre of o's parent;
+//   * a vertex d at the centre of s: per edge e, the bisected tetrahedron conv(e ∪ {d, c}),
+//     or, if e's midpoint m is a vertex, the quadrisected conv({p, m, d, c}) for each
+//     endpoint p of e at which o has no child.
+// The figure creates a tetrahedron that spans two octants from both; here only the octant
+// on the lower side of the shared face creates it, so every tetrahedron appears once.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "geometry/vec3.hpp"
+#include "meshers/stuffing/graded_octree.hpp"
+
+namespace certimesh::stuffing {
+
+enum class BackgroundKind : uint8_t { BCC, Bisected, Quadrisected, HalfPyramid };
+// "BCC", "bisected", "quadrisected", "half-pyramid".
+std::string_view kind_name(BackgroundKind k);
+inline constexpr int kBackgroundKinds = 4;
+
+struct BackgroundTet {
+  std::array<Vec3i, 4> v;  // leaf-lattice doubled coordinates, positively oriented
+  BackgroundKind kind;
+  int8_t level;            // log2(width / w) of the octant that created it
+};
+
+// Every background tetrahedron, in a deterministic order (octants by level, then (z, y, x)).
+std::vector<BackgroundTet> background_grid(const GradedOctree& tree);
+
+}  // namespace certimesh::stuffing

@@ -1,0 +1,24 @@
+// Graded-interior isosurface stuffing (thesis §3.5): uniformly fine tetrahedra at the
+// boundary, coarse ones inside.
+//
+// The graded octree (graded_octree.hpp) and its background grid (graded_background.hpp)
+// replace the BCC grid; then, as §3.5.5 says, the mesher is the uniform one: f at every
+// background vertex (memoised), cut points on the cut edges and warping by the very code
+// the uniform mesher runs (cut_points.cpp, warping.cpp: same α, same (z, y, x) order and
+// ties, the same ordered-warping cascade), THE stencil table for the BCC tetrahedra, and
+// every other background tetrahedron kept whole iff it has a positive vertex after warping.
+// Memory and evaluations are proportional to the octree, not to the bounding box.
+#pragma once
+#include "meshers/stuffing/uniform_stuffer.hpp"
+
+namespace certimesh::stuffing {
+
+// Meshes {f ≥ 0}; result.stats.graded holds the per-kind counts. Throws InputError on bad
+// options (double-sided and --box clipping are not supported), NaN values, a search that
+// would not fit in memory, or a surface the leaf width does not resolve (an isosurface
+// crossing a background tetrahedron that is not a leaf BCC tetrahedron, e.g. a cut blue
+// edge, or a part of the surface the continuation did not reach).
+StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& options,
+                            const StencilTable& table = StencilTable::standard());
+
+}  // namespace certimesh::stuffing

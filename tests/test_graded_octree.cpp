@@ -1,0 +1,171 @@
+// The graded octree (thesis §3.5.2–3.5.4): the Continuation Condition, the extra leaves that
+// protect half-pyramids and the Weak Balance Condition on hand-made leaf sets, each showing
+// exactly what the rule adds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/errors.hpp"
+#include "meshers/domains/shapes.hpp"
+#include "meshers/stuffing/graded_octree.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
+#include "meshers/stuffing/lattice_state.hpp"
+
+using namespace certimesh;
+using namespace certimesh::stuffing;
+
+namespace {
+
+std::vector<Vec3i> sorted(const CubeSet& s) {
+  std::vector<Vec3i> v(s.begin(), s.end());
+  std::sort(v.begin(), v.end(), zyx_less);
+  return v;
+}
+
+std::vector<Vec3i> sorted_v(std::vector<Vec3i> v) {
+  std::sort(v.begin(), v.end(), zyx_less);
+  return v;
+}
+
+// f = +1 except at the listed lattice points.
+ProbeValues probes_with(std::vector<std::pair<Vec3i, double>> special) {
+  return ProbeValues([special](const Vec3i& p) {
+    for (const auto& [q, v] : special)
+      if (q == p) return v;
+    return 1.0;
+  });
+}
+
+}  // namespace
+
+TEST(GradedOctree, ContinuationConditionAroundANegativeCornerMakesAllEightCubesLeaves) {
+  // One negative corner (2,2,2) of leaf 0: the face rule adds the leaves across the three
+  // faces through it; the corner rule adds the same three; closing over the new leaves
+  // gives every cube incident on that corner, and nothing else.
+  for (double v : {-1.0, 0.0}) {
+    auto f = probes_with({{{2, 2, 2}, v}});
+    CubeSet leaves{{0, 0, 0}};
+    EXPECT_EQ(enforce_continuation_condition(leaves, f), 7);
+    std::vector<Vec3i> want;
+    for (int k = 0; k < 8; ++k) want.push_back({k & 1, (k >> 1) & 1, (k >> 2) & 1});
+    EXPECT_EQ(sorted(leaves), sorted_v(want)) << "corner value " << v;
+  }
+}
+
+TEST(GradedOctree, ContinuationConditionForANegativeCentreAddsTheSixFaceNeighboursOnly) {
+  // Centre negative, corners positive: every corner is opposite the centre, so the corner
+  // rule adds the six face neighbours; their probes are all positive, so nothing more.
+  auto f = probes_with({{{1, 1, 1}, -1.0}});
+  CubeSet leaves{{0, 0, 0}};
+  EXPECT_EQ(enforce_continuation_condition(leaves, f), 6);
+  EXPECT_EQ(sorted(leaves), sorted_v({{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}));
+}
+
+TEST(GradedOctree, ContinuationConditionFaceRuleAlone) {
+  // Centre zero... would trigger every corner; instead: a face with a zero corner and a
+  // centre of the same sign as the other corners. The zero corner (0,0,0) counts as both
+  // signs, so the three faces through it get leaves across (face rule) and the corner rule
+  // adds the same three; closure then surrounds (0,0,0).
+  auto f = probes_with({{{0, 0, 0}, 0.0}});
+  CubeSet leaves{{0, 0, 0}};
+  enforce_continuation_condition(leaves, f);
+  EXPECT_EQ(leaves.size(), 8u);
+  for (const Vec3i& c : leaves)
+    for (int a = 0; a < 3; ++a) EXPECT_TRUE(c[a] == 0 || c[a] == -1);
+  // All-positive probes: the condition holds already.
+  auto g = probes_with({});
+  CubeSet one{{5, 5, 5}};
+  EXPECT_EQ(enforce_continuation_condition(one, g), 0);
+  // The range guard: a leaf outside the allowed range is an InputError, not a runaway.
+  auto plane = ProbeValues([](const Vec3i& p) { return double(p.x) - 0.5; });
+  CubeSet strip{{0, 0, 0}};
+  CubeRange r;
+  r.lo = {-3, -3, -3};
+  r.hi = {3, 3, 3};
+  EXPECT_THROW(enforce_continuation_condition(strip, plane, r), InputError);
+}
+
+TEST(GradedOctree, ExtraOctantsNeedAViolatedCentreAndTwoOppositeViolatedCornersOfAFace) {
+  const CubeSet leaves{{0, 0, 0}};
+  // Face +z of leaf 0 has corners (0,0,2), (2,0,2), (2,2,2), (0,2,2).
+  EXPECT_EQ(extra_octants_for(leaves, {{1, 1, 1}, {0, 0, 2}, {2, 2, 2}}), std::vector<Vec3i>({{0, 0, 1}}));
+  EXPECT_EQ(extra_octants_for(leaves, {{1, 1, 1}, {2, 0, 2}, {0, 2, 2}}), std::vector<Vec3i>({{0, 0, 1}}));
+  // Adjacent (not opposite) corners, or no violated centre: nothing.
+  EXPECT_TRUE(extra_octants_for(leaves, {{1, 1, 1}, {0, 0, 2}, {2, 0, 2}}).empty());
+  EXPECT_TRUE(extra_octants_for(leaves, {{0, 0, 2}, {2, 2, 2}}).empty());
+  // certimesh's diagonal rule: the opposite corners alone decide.
+  EXPECT_EQ(extra_octants_for(leaves, {{0, 0, 2}, {2, 2, 2}}, false), std::vector<Vec3i>({{0, 0, 1}}));
+  EXPECT_TRUE(extra_octants_for(leaves, {{1, 1, 1}, {0, 0, 2}, {2, 0, 2}}, false).empty());
+  // Corners (0,0,0) and (2,2,0) are opposite on face −z, (0,0,0) and (2,0,2) on face −y,
+  // (2,2,0) and (2,0,2) on face +x.
+  EXPECT_EQ(extra_octants_for(leaves, {{1, 1, 1}, {0, 0, 0}, {2, 2, 0}, {2, 0, 2}}), sorted_v({{0, 0, -1}, {0, -1, 0}, {1, 0, 0}}));
+  // Already a leaf across: nothing to add.
+  EXPECT_TRUE(extra_octants_for(CubeSet{{0, 0, 0}, {0, 0, 1}}, {{1, 1, 1}, {0, 0, 2}, {2, 2, 2}}).empty());
+}
+
+TEST(GradedOctree, WeakBalanceRefinesTheCoarseOctantBesideASmallLeaf) {
+  // Leaves 0 and (4,0,0): roots at level 2. Leaf (4,0,0)'s −x face (x = 8 doubled) lies on
+  // the +x face of the level-2 octant 0, whose width is 4× the leaf's: its child (1,0,0) at
+  // level 1, which contains those edges, must exist. Nothing else is added.
+  const std::vector<Vec3i> leaves{{0, 0, 0}, {4, 0, 0}};
+  OctreeOptions no_balance;
+  no_balance.weak_balance = false;
+  const GradedOctree raw(leaves, no_balance), balanced(leaves);
+  ASSERT_EQ(raw.top_level(), 2);
+  EXPECT_EQ(raw.sorted_level(1), sorted_v({{0, 0, 0}, {2, 0, 0}}));
+  EXPECT_EQ(balanced.sorted_level(1), sorted_v({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}));
+  EXPECT_EQ(balanced.sorted_level(2), raw.sorted_level(2));
+  EXPECT_EQ(balanced.sorted_level(0), raw.sorted_level(0));
+  EXPECT_EQ(balanced.stats().balance_added, 1);
+  // A full block of leaves needs nothing.
+  std::vector<Vec3i> block;
+  for (int k = 0; k < 64; ++k) block.push_back({k & 3, (k >> 2) & 3, k >> 4});
+  EXPECT_EQ(GradedOctree(block).stats().balance_added, 0);
+}
+
+TEST(GradedOctree, WeakBalanceCascadesAcrossLevels) {
+  // Leaves 0 and (8,0,0): roots at level 3 (width 16 doubled). Leaf (8,0,0)'s −x face lies
+  // on root 0's +x face: root 0 gets its level-2 child (1,0,0); that child (4× the leaf)
+  // gets its level-1 child (3,0,0); that one is only 2× the leaf: the cascade stops.
+  const std::vector<Vec3i> leaves{{0, 0, 0}, {8, 0, 0}};
+  OctreeOptions raw_o;
+  raw_o.weak_balance = false;
+  const GradedOctree raw(leaves, raw_o), bal(leaves);
+  ASSERT_EQ(bal.top_level(), 3);
+  EXPECT_EQ(raw.sorted_level(2), sorted_v({{0, 0, 0}, {2, 0, 0}}));
+  EXPECT_EQ(bal.sorted_level(2), sorted_v({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}));
+  EXPECT_EQ(raw.sorted_level(1), sorted_v({{0, 0, 0}, {4, 0, 0}}));
+  EXPECT_EQ(bal.sorted_level(1), sorted_v({{0, 0, 0}, {3, 0, 0}, {4, 0, 0}}));
+  EXPECT_EQ(bal.sorted_level(0), raw.sorted_level(0));
+  EXPECT_EQ(bal.stats().balance_added, 2);
+}
+
+TEST(GradedOctree, FromAFunctionFindsTheSurfaceAndStaysSparse) {
+  const auto f = make_shape("sphere");
+  StuffingOptions o;
+  o.spacing = 0.05;
+  Evaluator eval(*f);
+  ProbeValues probes([&](const Vec3i& p) { return eval(Vec3d{0.5 * o.spacing * double(p.x), 0.5 * o.spacing * double(p.y), 0.5 * o.spacing * double(p.z)}); });
+  const GradedOctree t = GradedOctree::from_function(*f, o, probes, eval);
+  EXPECT_EQ(t.stats().domain_search, "continuation");
+  // Every crossing cube of the sphere is a leaf: scan a slab and compare.
+  ProbeValues check([&](const Vec3i& p) { return f->value(Vec3d{0.5 * o.spacing * double(p.x), 0.5 * o.spacing * double(p.y), 0.5 * o.spacing * double(p.z)}); });
+  int64_t crossing = 0;
+  for (int64_t y = -22; y <= 22; ++y)
+    for (int64_t x = -22; x <= 22; ++x)
+      if (crossing_cube({x, y, 0}, check)) {
+        ++crossing;
+        EXPECT_TRUE(t.has(0, {x, y, 0})) << x << "," << y;
+      }
+  EXPECT_GT(crossing, 100);
+  // Sparse: probes ∝ the octree, far below the 2·41³ points of the bounding box.
+  EXPECT_LT(double(probes.size()), 0.5 * 2 * 41.0 * 41 * 41);
+  // Scan gives the same leaves.
+  o.search = DomainSearch::Scan;
+  Evaluator eval2(*f);
+  ProbeValues probes2([&](const Vec3i& p) { return eval2(Vec3d{0.5 * o.spacing * double(p.x), 0.5 * o.spacing * double(p.y), 0.5 * o.spacing * double(p.z)}); });
+  const GradedOctree s = GradedOctree::from_function(*f, o, probes2, eval2);
+  EXPECT_EQ(s.sorted_level(0), t.sorted_level(0));
+  EXPECT_EQ(s.stats().domain_search, "scan");
+}

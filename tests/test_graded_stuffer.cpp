@@ -1,0 +1,294 @@
+// Graded-interior stuffing (thesis §3.5): valid meshes within the (graded) Table 3.2 bounds
+// for sphere, torus and gyroid, boundary identical to the uniform mesher's, far fewer
+// elements at fine resolutions, statistics and bad input.
+#include <gtest/gtest.h>
+
+#include "support_stuffing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "geometry/errors.hpp"
+#include "meshers/domains/shapes.hpp"
+#include "meshers/io/mesh_quality.hpp"
+#include "meshers/stuffing/graded_background.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
+#include "support_cli.hpp"
+
+using namespace certimesh;
+using namespace certimesh::stuffing;
+
+namespace {
+
+using test_support::row_options;
+
+bool within(double v, double lo, double hi, double slack) {
+  return (std::isnan(lo) || v >= lo - slack) && (std::isnan(hi) || v <= hi + slack);
+}
+
+// Closed and consistently oriented: every directed boundary edge (a, b) is cancelled by a
+// reversed one (b, a).
+bool watertight(const std::vector<std::array<int32_t, 3>>& tris) {
+  std::map<std::pair<int32_t, int32_t>, int> balance;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      const int32_t a = t[k], b = t[(k + 1) % 3];
+      balance[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : -1;
+    }
+  return !tris.empty() && std::all_of(balance.begin(), balance.end(), [](const auto& e) { return e.second == 0; });
+}
+
+// The boundary as a set of oriented triangles in world coordinates (rotated to start at
+// the smallest vertex).
+using WorldTri = std::array<std::array<double, 3>, 3>;
+std::multiset<WorldTri> world_boundary(const TetMesh& m) {
+  std::multiset<WorldTri> out;
+  for (const auto& t : m.boundary) {
+    WorldTri a;
+    for (int k = 0; k < 3; ++k) a[size_t(k)] = {m.vertices[t[k]].x, m.vertices[t[k]].y, m.vertices[t[k]].z};
+    const size_t i = size_t(std::min_element(a.begin(), a.end()) - a.begin());
+    out.insert({a[i], a[(i + 1) % 3], a[(i + 2) % 3]});
+  }
+  return out;
+}
+
+struct Cell {
+  int row;
+  bool ordered;
+};
+
+class GradedMatrix : public ::testing::TestWithParam<Cell> {};
+
+TEST_P(GradedMatrix, ValidWithinTheGradedBoundsAndTheSameBoundaryAsUniform) {
+  const Cell c = GetParam();
+  const AngleBounds& b = graded_guaranteed_bounds(c.row);  // the proven graded table, diagonal octants
+  struct ShapeAt {
+    const char* shape;
+    double spacing;
+  };
+  const ShapeAt shapes[] = {{"sphere", 0.21}, {"sphere", 0.13}, {"sphere", 0.083}, {"torus", 0.15},
+                            {"torus", 0.1},   {"torus", 0.067}, {"gyroid", 0.11},  {"gyroid", 0.077}};
+  for (const auto& s : shapes) {
+    SCOPED_TRACE(std::string(s.shape) + " H=" + std::to_string(s.spacing));
+    const auto f = make_shape(s.shape);
+    const StuffingOptions o = row_options(c.row, s.spacing, c.ordered);
+    const auto r = stuff_graded(*f, o);
+    const MeshQuality q = measure_quality(r.mesh);
+    ASSERT_GT(q.tetrahedra, 100);
+    ASSERT_TRUE(r.stats.graded.has_value());
+    const GradedStats& g = *r.stats.graded;
+    int64_t per_kind = 0;
+    for (int64_t n : g.output_tets) per_kind += n;
+    EXPECT_EQ(per_kind + r.stats.quadruple_zero_kept, q.tetrahedra);
+    EXPECT_GT(g.output_tets[size_t(BackgroundKind::HalfPyramid)], 0);
+    constexpr double slack = 1e-9;
+    if (!std::isnan(b.min_dihedral) && q.inverted_tetrahedra == 0) {
+      EXPECT_TRUE(within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral, slack)) << q.dihedral_deg.min;
+      EXPECT_TRUE(within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral, slack)) << q.dihedral_deg.max;
+    }
+    EXPECT_TRUE(within(q.plane_deg.min, b.min_plane, b.max_plane, slack)) << q.plane_deg.min;
+    EXPECT_TRUE(within(q.plane_deg.max, b.min_plane, b.max_plane, slack)) << q.plane_deg.max;
+    EXPECT_TRUE(within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane, slack)) << q.exposed_plane_deg.min;
+    EXPECT_TRUE(within(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane, slack)) << q.exposed_plane_deg.max;
+    if (alpha_row(c.row).safe) {
+      EXPECT_EQ(q.inverted_tetrahedra, 0);
+    }
+    EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+    EXPECT_EQ(r.stats.nonconforming_faces, 0);
+    EXPECT_EQ(q.boundary_mismatch, 0);
+    if (std::string(s.shape) != "gyroid") {
+      EXPECT_TRUE(q.boundary_closed_manifold);
+    }
+    EXPECT_TRUE(watertight(r.mesh.boundary));
+    const double slope = std::string(s.shape) == "gyroid" ? 2.0 : 1.0;
+    double worst = 0;
+    for (const auto& t : r.mesh.boundary)
+      for (int32_t v : t) worst = std::max(worst, std::fabs(f->value(r.mesh.vertices[v])));
+    EXPECT_LE(worst, slope * o.bisection_tolerance * o.spacing + 1e-15);
+    if (std::string(s.shape) == "sphere") {
+      EXPECT_EQ(q.boundary_euler_characteristic, 2);
+    }
+    if (std::string(s.shape) == "torus") {
+      EXPECT_EQ(q.boundary_euler_characteristic, 0);
+    }
+    // Same origin, leaf width and warping order: the boundary triangulation is the uniform
+    // mesher's, triangle for triangle.
+    const auto u = stuff_uniform(*f, o);
+    EXPECT_TRUE(world_boundary(r.mesh) == world_boundary(u.mesh)) << "graded " << r.mesh.boundary.size() << " vs uniform " << u.mesh.boundary.size();
+    EXPECT_EQ(r.stats.warped_positive, u.stats.warped_positive);
+    EXPECT_EQ(r.stats.warped_negative, u.stats.warped_negative);
+    EXPECT_NEAR(q.volume, measure_quality(u.mesh).volume, 1e-9 * q.volume);
+    EXPECT_LE(q.tetrahedra, int64_t(u.mesh.tets.size()));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, GradedMatrix,
+                         ::testing::Values(Cell{1, false}, Cell{2, false}, Cell{3, false}, Cell{3, true}, Cell{5, true}, Cell{9, false},
+                                           Cell{10, true}, Cell{11, false}, Cell{12, false}, Cell{13, true}),
+                         [](const ::testing::TestParamInfo<Cell>& i) {
+                           return "row" + std::to_string(i.param.row) + (i.param.ordered ? "_ordered" : "_anyorder");
+                         });
+
+}  // namespace
+
+TEST(GradedStuffer, ElementCountRatioGrowsWithResolution) {
+  const auto f = make_shape("sphere");
+  double previous = 0, previous_vertices = 0;
+  for (int n : {20, 40, 80}) {
+    const StuffingOptions o = row_options(2, 2.0 / n, false);
+    const auto g = stuff_graded(*f, o);
+    const auto u = stuff_uniform(*f, o);
+    const double ratio = double(u.mesh.tets.size()) / double(g.mesh.tets.size());
+    SCOPED_TRACE("N = " + std::to_string(n) + ": uniform " + std::to_string(u.mesh.tets.size()) + ", graded " + std::to_string(g.mesh.tets.size()));
+    EXPECT_GT(ratio, previous);
+    previous = ratio;
+    if (n == 80) {
+      EXPECT_GE(ratio, 3.0);
+    }
+    // Sparse: the background grows with the surface (×4 per halving of H, plus the octree's
+    // depth), not with the volume (×8), and at N = 80 it is far below the bounding box's
+    // 2·81³ lattice points.
+    const double vertices = double(g.stats.graded->background_vertices);
+    if (previous_vertices > 0) {
+      EXPECT_LT(vertices / previous_vertices, 5.0);
+    }
+    previous_vertices = vertices;
+    if (n == 80) {
+      EXPECT_LT(vertices, 0.2 * 2.0 * std::pow(n + 1.0, 3));
+    }
+  }
+}
+
+TEST(GradedStuffer, ExtraOctantsCanBeSwitchedOffAndAreCounted) {
+  const auto f = make_shape("gyroid");
+  StuffingOptions o = row_options(3, 0.08, false);
+  const auto on = stuff_graded(*f, o);
+  o.graded_extra_octants = ExtraOctants::None;
+  const auto off = stuff_graded(*f, o);
+  EXPECT_GT(on.stats.graded->extra_octants, 0);
+  EXPECT_EQ(off.stats.graded->extra_octants, 0);
+  EXPECT_GE(on.stats.graded->leaves, off.stats.graded->leaves + on.stats.graded->extra_octants);
+  // Both are valid meshes with the uniform boundary.
+  for (const auto* r : {&on, &off}) {
+    const auto q = measure_quality(r->mesh);
+    EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+    EXPECT_EQ(q.boundary_mismatch, 0);
+    EXPECT_EQ(q.inverted_tetrahedra, 0);
+  }
+  EXPECT_TRUE(world_boundary(on.mesh) == world_boundary(off.mesh));
+}
+
+TEST(GradedStuffer, StatsAreConsistentAndOutputIsDeterministic) {
+  const auto f = make_shape("torus");
+  const StuffingOptions o = row_options(5, 0.08, true);
+  const auto a = stuff_graded(*f, o), b = stuff_graded(*f, o);
+  EXPECT_EQ(a.mesh.tets, b.mesh.tets);
+  EXPECT_EQ(a.mesh.boundary, b.mesh.boundary);
+  ASSERT_EQ(a.mesh.vertices.size(), b.mesh.vertices.size());
+  for (size_t i = 0; i < a.mesh.vertices.size(); ++i) EXPECT_EQ(a.mesh.vertices[i], b.mesh.vertices[i]);
+  const GradedStats& g = *a.stats.graded;
+  EXPECT_GE(g.octree_depth, 3);
+  EXPECT_GE(g.leaves, g.crossing_cubes + g.continuation_added + g.extra_octants);
+  for (int k = 0; k < 4; ++k) EXPECT_GT(g.background_tets[size_t(k)], 0) << kind_name(BackgroundKind(k));
+  for (int k = 0; k < 4; ++k) EXPECT_LE(g.output_tets[size_t(k)], k == 0 ? 3 * g.background_tets[0] : g.background_tets[size_t(k)]);
+  EXPECT_EQ(a.stats.domain_search, "continuation");
+  // Scan finds the same mesh.
+  StuffingOptions os = o;
+  os.search = DomainSearch::Scan;
+  const auto s = stuff_graded(*f, os);
+  EXPECT_EQ(s.mesh.tets.size(), a.mesh.tets.size());
+  EXPECT_TRUE(world_boundary(s.mesh) == world_boundary(a.mesh));
+}
+
+namespace {
+
+// A cut function given by a lambda, with the unit box as bounds and the origin as seed.
+class Custom final : public CutFunction {
+ public:
+  explicit Custom(std::function<double(const Vec3d&)> f, std::vector<Vec3d> seeds = {{0, 0, 0}}) : f_(std::move(f)), seeds_(std::move(seeds)) {}
+  double value(const Vec3d& p) const override { return f_(p); }
+  Box3 bounds() const override { return {{-1, -1, -1}, {1, 1, 1}}; }
+  std::vector<Vec3d> seeds() const override { return seeds_; }
+  std::string describe() const override { return "custom"; }
+
+ private:
+  std::function<double(const Vec3d&)> f_;
+  std::vector<Vec3d> seeds_;
+};
+
+}  // namespace
+
+TEST(GradedStuffer, BadInputIsAClearInputError) {
+  const auto sphere = make_shape("sphere");
+  const auto expect_error = [&](const CutFunction& f, StuffingOptions o, const char* what) {
+    try {
+      stuff_graded(f, o);
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  StuffingOptions o;
+  o.double_sided = true;
+  o.box = std::make_pair(Vec3d{-2, -2, -2}, Vec3d{2, 2, 2});
+  expect_error(*sphere, o, "double-sided");
+  o = StuffingOptions{};
+  o.box = std::make_pair(Vec3d{-2, -2, -2}, Vec3d{2, 2, 2});
+  expect_error(*sphere, o, "--box");
+  o = StuffingOptions{};
+  o.spacing = 0;
+  expect_error(*sphere, o, "spacing");
+  o = StuffingOptions{};
+  o.spacing = 0.01;
+  o.memory_limit_bytes = 1e5;
+  expect_error(*sphere, o, "MB");
+  const auto radius = [](const Vec3d& p) { return std::sqrt(dot(p, p)); };
+  expect_error(Custom([&](const Vec3d& p) { return p.x > 0.3 ? std::nan("") : 0.9 - radius(p); }), StuffingOptions{}, "NaN");
+  expect_error(Custom([&](const Vec3d& p) { return 2 - radius(p); }), StuffingOptions{}, "bounds");  // f >= 0 beyond its bounds
+  expect_error(Custom([](const Vec3d&) { return -1.0; }, {}), StuffingOptions{}, "no zero-surface");
+  // A bubble around the origin (a corner of the roots, deep in the coarse interior) that the
+  // continuation from the seed (0.5, 0, 0) never reaches: the surface crosses coarse
+  // background tetrahedra, which is an error, not a silently wrong mesh.
+  const Custom bubble([&](const Vec3d& p) { return std::min(0.9 - radius(p), radius(p) - 0.25); }, {{0.5, 0, 0}});
+  o = StuffingOptions{};
+  o.spacing = 0.05;
+  expect_error(bubble, o, "do not resolve");
+  o.search = DomainSearch::Scan;  // the scan finds the bubble's cubes: a valid mesh with a cavity
+  const auto q = measure_quality(stuff_graded(bubble, o).mesh);
+  EXPECT_TRUE(q.boundary_closed_manifold);
+  EXPECT_EQ(q.boundary_euler_characteristic, 4);  // two spheres
+  EXPECT_EQ(q.inverted_tetrahedra, 0);
+}
+
+TEST(GradedStuffer, CliGradedWritesPerKindCountsAndRejectsDoubleSided) {
+  using test_support::run_cli;
+  const std::string json = test_support::temp_path("graded.json");
+  const auto r = run_cli("stuff --graded --shape sphere --spacing 0.1 --alpha-row 2 --check-bounds -q --json " + json);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  std::filesystem::remove(json);
+  EXPECT_EQ(j["graded"]["extra_octants_rule"], "diagonal");
+  EXPECT_GE(j["graded"]["octree_depth"].get<int>(), 3);
+  EXPECT_GT(j["graded"]["background_tetrahedra"]["half-pyramid"].get<int64_t>(), 0);
+  int64_t sum = 0;
+  for (const auto& [k, v] : j["graded"]["output_tetrahedra"].items()) sum += v.get<int64_t>();
+  EXPECT_EQ(sum, j["tetrahedra"].get<int64_t>());
+  EXPECT_EQ(j["table_3_2_published"]["mesh_within"], true);
+  const auto bad = run_cli("stuff --graded --double-sided --box -2,-2,-2,2,2,2 --shape sphere --spacing 0.2");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("double-sided"), std::string::npos) << bad.err;
+  const auto off = run_cli("stuff --graded --extra-octants none --shape gyroid --spacing 0.08 -q --json -");
+  ASSERT_EQ(off.code, 0) << off.err;
+  EXPECT_EQ(nlohmann::json::parse(off.out)["graded"]["extra_octants"], 0);
+  const auto thesis = run_cli("stuff --graded --extra-octants thesis --shape gyroid --spacing 0.08 -q --json -");
+  ASSERT_EQ(thesis.code, 0) << thesis.err;
+  EXPECT_LE(nlohmann::json::parse(thesis.out)["graded"]["extra_octants"].get<int64_t>(), nlohmann::json::parse(run_cli("stuff --graded --shape gyroid --spacing 0.08 -q --json -").out)["graded"]["extra_octants"].get<int64_t>())
+      << "the diagonal rule adds at least the thesis's leaves";
+  EXPECT_EQ(run_cli("stuff --graded --extra-octants thesis --check-bounds --shape sphere --spacing 0.2").code, 2);
+  EXPECT_EQ(run_cli("stuff --graded --extra-octants sometimes --shape sphere --spacing 0.2").code, 2);
+}
