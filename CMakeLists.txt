@@ -13,6 +13,17 @@ endif()
 # mesher's measured angles must be the ones the `double` formulas define. Never fast-math.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 
+# The libFuzzer targets of the readers build alone, in their own build directory (fuzz/).
+option(CERTIMESH_FUZZ "Build only the libFuzzer targets (needs clang++)" OFF)
+if(CERTIMESH_FUZZ)
+  find_package(Boost 1.74 REQUIRED)
+  find_package(fmt REQUIRED)
+  find_package(ZLIB REQUIRED)
+  include_directories(${PROJECT_SOURCE_DIR})
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)

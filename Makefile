@@ -3,7 +3,12 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: deps build demo test bench clean
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 15
+FUZZ_RUNS ?= 100000
+FUZZ_CXX ?= clang++-14
+
+.PHONY: deps build demo test bench clean fuzz-build fuzz-smoke
 
 deps:
 	bash scripts/install-deps.sh
@@ -17,8 +22,18 @@ build: deps $(BUILD)/CMakeCache.txt
 demo: build
 	bash scripts/demo.sh $(BUILD)/app/certimesh
 
-test: build
+test: build fuzz-smoke
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The reader fuzzers (fuzz/): clang++ with libFuzzer, ASan and UBSan, in their own build
+# directory. fuzz-smoke replays the committed corpus and mutates for FUZZ_SECONDS (at most
+# FUZZ_RUNS inputs) per reader; any crash, hang (> 5 s) or huge allocation fails it.
+fuzz-build: deps
+	cmake -S . -B $(FUZZ_BUILD) -DCERTIMESH_FUZZ=ON -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+
+fuzz-smoke: fuzz-build
+	bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_RUNS)
 
 bench: build
 	bash scripts/install-deps.sh --bench
@@ -27,4 +42,4 @@ bench: build
 	$(BUILD)/bench/peers/certimesh-refine-vs-peers $(BUILD)/refinement-vs-peers.md
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD)

@@ -6,11 +6,16 @@
 
 #include "app/commands.hpp"
 #include "geometry/errors.hpp"
+#include "meshers/domains/image_domain.hpp"
 #include "meshers/domains/lattice_config.hpp"
 #include "meshers/domains/shapes.hpp"
+#include "meshers/domains/evaluation_threads.hpp"
+#include "meshers/domains/triangle_surface.hpp"
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
 #include "meshers/io/mesh_quality.hpp"
+#include "meshers/stuffing/graded_background.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 
 namespace certimesh::app {
@@ -33,7 +38,17 @@ struct StuffArgs {
   std::string json, histogram;
   bool check_bounds = false;
   std::string lattice_config;
+  bool graded = false;             // --graded (§3.5)
+  std::string extra_octants = "diagonal";
   bool quiet = false;
+  std::string image;              // --image FILE: a 3-D image (.nrrd .nhdr .mha .mhd)
+  std::optional<double> iso;      // --iso V: scalar image, domain {I >= V}
+  std::optional<int64_t> label;   // --label L: label image, domain {I == L}
+  bool invert = false;            // --invert: the complement ({I <= V}, {I != L})
+  std::string surface;          // --surface FILE: a triangle surface
+  double cells_across = 0;      // --cells-across N: H = bounding-box diagonal / N
+  bool spacing_given = false;
+  int threads = 0;              // --threads N (0: hardware concurrency)
 };
 
 Vec3d vec3_of(const std::vector<double>& v, size_t at) { return {v[at], v[at + 1], v[at + 2]}; }
@@ -74,6 +89,13 @@ stuffing::StuffingOptions to_options(const StuffArgs& a) {
     o.heuristic_bounds = AngleBounds{q[0], q[1], q[2], q[3], q[4], q[5]};
   }
   o.double_sided = a.double_sided;
+  if (a.extra_octants == "diagonal") o.graded_extra_octants = ExtraOctants::Diagonal;
+  else if (a.extra_octants == "thesis") o.graded_extra_octants = ExtraOctants::Thesis;
+  else if (a.extra_octants == "none") o.graded_extra_octants = ExtraOctants::None;
+  else throw InputError("--extra-octants must be diagonal, thesis or none, got '" + a.extra_octants + "'");
+  if (a.extra_octants != "diagonal" && !a.graded) throw InputError("--extra-octants needs --graded");
+  if (a.graded && a.check_bounds && a.extra_octants != "diagonal")
+    throw InputError("--check-bounds: graded bounds are proven here for --extra-octants diagonal; see reports/table-3.2-graded.md for the others");
   if (!a.box.empty()) {
     if (a.box.size() != 6) throw InputError("--box takes six numbers X0,Y0,Z0,X1,Y1,Z1");
     o.box = std::make_pair(vec3_of(a.box, 0), vec3_of(a.box, 3));
@@ -96,6 +118,8 @@ bool within(double v, double lo, double hi) { return (std::isnan(lo) || v >= lo)
 void run_stuff(const StuffArgs& a, Context& ctx) {
   auto options = to_options(a);
   CutFunctionPtr f;
+  if (!a.surface.empty() && (!a.image.empty() || !a.lattice_config.empty()))
+    throw InputError("--surface cannot be combined with --image or --lattice-config");
   if (!a.lattice_config.empty()) {
     // A lattice configuration (e.g. a proof witness): its values live on the lattice of
     // spacing H with origin 0, and its order goes first when warping.
@@ -103,13 +127,28 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     f = make_lattice_config_function(cfg, options.spacing);
     options.order_first = cfg.order;
     options.origin = {0, 0, 0};
+  } else if (!a.surface.empty()) {
+    f = load_triangle_surface(a.surface);
+  } else if (!a.image.empty()) {
+    f = make_image_cut_function(a.image, a.iso, a.label, a.invert);
   } else {
     f = make_shape(a.shape);
   }
+  if (a.image.empty() && (a.iso || a.label || a.invert)) throw InputError("--iso, --label and --invert need --image FILE");
+  if (a.cells_across != 0) {
+    if (a.spacing_given) throw InputError("give either --spacing or --cells-across, not both");
+    if (!(a.cells_across > 0) || !std::isfinite(a.cells_across)) throw InputError("--cells-across must be a positive number");
+    const auto* surf = dynamic_cast<const TriangleSurface*>(f.get());
+    const Box3 b = surf ? surf->box() : f->bounds();
+    const Vec3d d = b.hi - b.lo;
+    options.spacing = std::sqrt(dot(d, d)) / a.cells_across;
+  }
+  if (a.threads < 0) throw InputError("--threads must be at least 1");
+  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
     if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");
-  const auto result = stuffing::stuff_uniform(*f, options);
+  auto result = a.graded ? stuffing::stuff_graded(*f, options) : stuffing::stuff_uniform(*f, options);
   const MeshQuality q = measure_quality(result.mesh);
 
   nlohmann::json j = quality_to_json(q);
@@ -131,9 +170,28 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   j["seconds"] = {{"cut_function", st.seconds_cut_function}, {"meshing", st.seconds_meshing}, {"total", st.seconds_total}};
   j["stencil_fingerprint"] = st.stencil_fingerprint;
   j["notes"] = st.notes;
+  j["mesher"] = a.graded ? "graded" : "uniform";
+  if (st.graded) {
+    const auto& g = *st.graded;
+    nlohmann::json bg, out;
+    for (int k = 0; k < stuffing::kBackgroundKinds; ++k) {
+      const std::string name(stuffing::kind_name(stuffing::BackgroundKind(k)));
+      bg[name] = g.background_tets[size_t(k)];
+      out[name] = g.output_tets[size_t(k)];
+    }
+    j["graded"] = {{"octree_depth", g.octree_depth}, {"leaves", g.leaves}, {"octants", g.octants}, {"crossing_cubes", g.crossing_cubes},
+                   {"continuation_added", g.continuation_added}, {"extra_octants", g.extra_octants},
+                   {"extra_octants_rule", a.extra_octants}, {"balance_added", g.balance_added},
+                   {"background_vertices", g.background_vertices}, {"background_tetrahedra", bg}, {"output_tetrahedra", out},
+                   {"seconds_octree", g.seconds_octree}};
+  }
   bool inside_bounds = true;
   if (options.alpha_row) {
-    const auto& b = stuffing::published_bounds(*options.alpha_row);
+    // Graded meshes: certimesh's proven graded bounds (diagonal octants); with the thesis's
+    // extra octants or none, the thesis's claims of §3.5.3 for reference (not guarantees).
+    const auto& b = !a.graded ? stuffing::published_bounds(*options.alpha_row)
+                    : a.extra_octants == "diagonal" ? stuffing::graded_guaranteed_bounds(*options.alpha_row)
+                                                    : stuffing::published_graded_bounds(*options.alpha_row);
     inside_bounds = within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral) && within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral) &&
                     within(q.plane_deg.min, b.min_plane, b.max_plane) && within(q.plane_deg.max, b.min_plane, b.max_plane) &&
                     (q.boundary_triangles == 0 || (within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane) &&
@@ -154,6 +212,10 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     std::printf("%s", quality_table(q).c_str());
     std::printf("domain search: %s; %lld cut-function evaluations; %.3f s cut function, %.3f s meshing, %.3f s total\n",
                 st.domain_search.c_str(), (long long)st.cut_function_evaluations, st.seconds_cut_function, st.seconds_meshing, st.seconds_total);
+    if (st.graded)
+      std::printf("graded: octree depth %d, %lld leaves (%lld extra), output tetrahedra BCC %lld, bisected %lld, quadrisected %lld, half-pyramid %lld\n",
+                  st.graded->octree_depth, (long long)st.graded->leaves, (long long)st.graded->extra_octants, (long long)st.graded->output_tets[0],
+                  (long long)st.graded->output_tets[1], (long long)st.graded->output_tets[2], (long long)st.graded->output_tets[3]);
     for (const auto& n : st.notes) std::printf("note: %s\n", n.c_str());
   }
   if (a.check_bounds && (!inside_bounds || q.inverted_tetrahedra > 0 || q.faces_with_more_than_two_owners > 0)) {
@@ -166,10 +228,17 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
 
 void add_stuff_command(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<StuffArgs>();
-  CLI::App* c = app.add_subcommand("stuff", "Uniform isosurface stuffing (thesis §3.1)");
+  CLI::App* c = app.add_subcommand("stuff", "Isosurface stuffing: uniform (thesis §3.1), or graded interior with --graded (§3.5)");
   c->add_option("--shape", args->shape, "Shape expression: " + shape_help())->capture_default_str();
+  c->add_option("--surface", args->surface, "Mesh the inside of a triangle surface (.off .obj .stl .ply, or a tet mesh's boundary)");
+  c->add_option("--cells-across", args->cells_across, "Spacing H = bounding-box diagonal / N (instead of --spacing)");
+  c->add_option("--threads", args->threads, "Threads for cut-function evaluations (default: all cores; the mesh does not depend on it)");
+  c->add_option("--image", args->image, "Mesh a 3-D image (.nrrd .nhdr .mha .mhd) with --iso V or --label L");
+  c->add_option("--iso", args->iso, "Image iso-value: the domain is {I >= V} (trilinear interpolation)");
+  c->add_option("--label", args->label, "Image label: the domain is the voxels of label L (surface halfway to the others)");
+  c->add_flag("--invert", args->invert, "Image: mesh the complement ({I <= V}, or everything but label L)");
   c->add_option("--lattice-config", args->lattice_config, "Mesh a lattice configuration (JSON: points, cuts, order) instead of a shape");
-  c->add_option("--spacing,-H", args->spacing, "Black-edge length H of the BCC grid")->capture_default_str();
+  c->add_option("--spacing,-H", args->spacing, "Black-edge length H of the BCC grid")->capture_default_str()->each([args](const std::string&) { args->spacing_given = true; });
   c->add_option("--alpha-row", args->alpha_row, "Row 1-13 of Table 3.1 (default 3)");
   c->add_option("--alpha-long", args->alpha_long, "Custom alpha for black (long) edges, in (0, 0.5]");
   c->add_option("--alpha-short", args->alpha_short, "Custom alpha for red (short) edges, in (0, 0.5]");
@@ -180,6 +249,8 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--quadruple-zero", args->qz, "discard, heuristic, keep or detect")->capture_default_str();
   c->add_option("--qz-bounds", args->qz_bounds, "Heuristic bounds for custom alpha: six numbers")->delimiter(',');
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
+  c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
+  c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
   c->add_option("--box", args->box, "X0,Y0,Z0,X1,Y1,Z1: lattice box (clip region)")->delimiter(',');
   c->add_option("--origin", args->origin, "X,Y,Z: world position of lattice point (0,0,0)")->delimiter(',');
   c->add_option("-o,--output", args->outputs, "Mesh file(s): .vtu .mesh .msh .node .ele, surface .obj .stl .off");

@@ -153,6 +153,27 @@ TEST(IoMalformed, SurfaceFormats) {
   bin[84 + 12 + 3] = '\x7f';  // first corner x = float with all exponent bits: NaN
   bin[84 + 12 + 2] = '\xc0';
   expect_rejected("nan.stl", bin, "non-finite");
+  // OBJ: corners, continuation lines, line numbers.
+  expect_rejected("corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/x 2 3\n", "corner.obj:4: bad face vertex '1/x'");
+  expect_rejected("slashes.obj", "v 0 0 0\nf 1/1/1/1 1 1\n", "bad face vertex");
+  expect_rejected("two.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n", "two.obj:3: face with 2 vertices");
+  expect_rejected("shortv.obj", "v 0 0\nv 1 0 0\n", "shortv.obj:1: unexpected end of line, expected z");
+  expect_rejected("cont.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 \\\n 2 \\\n 9\n# after\nv 1 1 1 x\n", "cont.obj:4: face vertex 9 out of range");
+  expect_rejected("huge.obj", "v 0 0 0\nf 1 1 99999999999999999999\n", "bad face vertex");
+  expect_rejected("crlf.obj", "v 0 0 0\r\nv 0 0 0\r\nv 0 0 x\r\n", "crlf.obj:3: expected z (a number), got 'x'");
+  // OFF: header variants.
+  expect_rejected("four.off", "4OFF\n1 0 0\n0 0 0 0\n", "only 3-D OFF");
+  expect_rejected("binary.off", "OFF BINARY\n", "binary OFF is not supported");
+  expect_rejected("nan.off", "COFF\n1 0 0\n0 nan 0 1 1 1 1\n", "nan.off:3: y is not finite");
+  expect_rejected("huge.off", "OFF\n99999999999 1 0\n", "more than the rest of the file");
+  expect_rejected("word.off", "OFF\nthree 1 0\n", "word.off:2: expected vertex count");
+  // PLY through read_mesh.
+  expect_rejected("idx.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                  "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n3 0 0 1\n",
+                  "idx.ply:11: face vertex 1 out of range");
+  expect_rejected("trunc.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                  "property float z\nend_header\n\0\0\0\0", "byte offset");
 }
 
 // Fuzz-ish: truncations and byte flips of valid files of every text format either read
@@ -160,7 +181,7 @@ TEST(IoMalformed, SurfaceFormats) {
 TEST(IoMalformed, TruncationsAndFlipsNeverCrash) {
   const TetMesh m = cube_grid_mesh(1, 1, 2);
   std::mt19937 rng(12345);
-  for (const char* ext : {".mesh", ".msh", ".vtu", ".obj", ".off", ".stl", ".node"}) {
+  for (const char* ext : {".mesh", ".msh", ".vtu", ".obj", ".off", ".stl", ".ply", ".node"}) {
     const std::string p = tmp(std::string("fz") + ext);
     write_mesh(m, p);
     const std::string good = slurp(p);

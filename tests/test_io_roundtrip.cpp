@@ -86,7 +86,7 @@ TEST_P(IoSurfaceRoundTrip, SurfaceFormatsKeepTheBoundary) {
   expect_same_surface(m, read_mesh(path));
 }
 
-INSTANTIATE_TEST_SUITE_P(IoFormats, IoSurfaceRoundTrip, ::testing::Values(".obj", ".off", ".stl"),
+INSTANTIATE_TEST_SUITE_P(IoFormats, IoSurfaceRoundTrip, ::testing::Values(".obj", ".off", ".stl", ".ply"),
                          [](const auto& info) { return info.param.substr(1); });
 
 TEST(IoRoundTripMisc, ExtensionIsCaseInsensitive) {
@@ -185,6 +185,32 @@ TEST(IoRoundTripMisc, ObjPolygonsAndRelativeIndices) {
   write_text(p, "o square\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf -4//1 -3//1 -2//1 -1//1\n");
   const TetMesh m = read_mesh(p);
   EXPECT_EQ(m.boundary, (std::vector<std::array<int32_t, 3>>{{0, 1, 2}, {0, 2, 3}}));
+}
+
+TEST(IoRoundTripMisc, OffHeaderVariants) {
+  const std::vector<std::array<int32_t, 3>> quad{{0, 1, 2}, {0, 2, 3}};
+  for (const std::string text : {
+           "OFF 4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n",
+           "# no keyword\n4 1\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n",
+           "COFF\n# colours\n4 1 4\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n1 1 0 1 0 0 1\n0 1 0 1 0 0 1\n4 0 1 2 3 255 0 0\n",
+           "STNOFF\r\n4 1 0\r\n0 0 0 0 0 1 0 0\r\n1 0 0 0 0 1 1 0\r\n1 1 0 0 0 1 1 1\r\n0 1 0 0 0 1 0 1\r\n4 0 1 2 3\r\n",
+       }) {
+    const std::string p = tmp("variant.off");
+    write_text(p, text);
+    const TetMesh m = read_mesh(p);
+    EXPECT_EQ(m.vertices.size(), 4u) << text;
+    EXPECT_EQ(m.vertices[2], (Vec3d{1, 1, 0})) << text;
+    EXPECT_EQ(m.boundary, quad) << text;
+  }
+}
+
+TEST(IoRoundTripMisc, ObjCornerFormsCommentsAndContinuations) {
+  const std::string p = tmp("forms.obj");
+  write_text(p, "# c\r\nv 0 0 0 1\r\nv 1 0 0 # trailing\r\nv 1 1 0\r\nvt 0 0\r\nvn 0 0 1\r\nv 0 1 0 0.5 0.5 0.5\r\n"
+                "f 1/1 2/1/1 \\\r\n  3//1 4\r\nf -3 -2 -1\r\nl 1 2\r\n");
+  const TetMesh m = read_mesh(p);
+  EXPECT_EQ(m.vertices.size(), 4u);
+  EXPECT_EQ(m.boundary, (std::vector<std::array<int32_t, 3>>{{0, 1, 2}, {0, 2, 3}, {1, 2, 3}}));
 }
 
 TEST(IoRoundTripMisc, AsciiStlMergesCorners) {

@@ -11,6 +11,7 @@
 #include "meshers/io/mesh_topology.hpp"
 #include "meshers/io/obj_format.hpp"
 #include "meshers/io/off_format.hpp"
+#include "meshers/io/ply_format.hpp"
 #include "meshers/io/stl_format.hpp"
 #include "meshers/io/tetgen_format.hpp"
 #include "meshers/io/vtu_format.hpp"
@@ -18,7 +19,7 @@
 namespace certimesh {
 
 namespace {
-constexpr const char* kKnown = ".vtu .mesh .msh .node .ele .obj .stl .off";
+constexpr const char* kKnown = ".vtu .mesh .msh .node .ele .obj .stl .off .ply";
 }
 
 std::string mesh_extension(const std::string& path) {
@@ -29,7 +30,7 @@ std::string mesh_extension(const std::string& path) {
 
 bool is_mesh_extension(const std::string& ext) {
   return ext == ".vtu" || ext == ".mesh" || ext == ".msh" || ext == ".node" || ext == ".ele" || ext == ".obj" ||
-         ext == ".stl" || ext == ".off";
+         ext == ".stl" || ext == ".off" || ext == ".ply";
 }
 
 void write_mesh(const TetMesh& mesh, const std::string& path) {
@@ -43,6 +44,7 @@ void write_mesh(const TetMesh& mesh, const std::string& path) {
   if (ext == ".node" || ext == ".ele") return write_tetgen(mesh, path);
   if (ext == ".obj") return write_obj(mesh, path);
   if (ext == ".stl") return write_stl(mesh, path);
+  if (ext == ".ply") return write_ply(mesh, path);
   write_off(mesh, path);
 }
 
@@ -57,6 +59,7 @@ TetMesh read_mesh(const std::string& path) {
   else if (ext == ".node" || ext == ".ele") mesh = read_tetgen(path);
   else if (ext == ".obj") mesh = read_obj(path);
   else if (ext == ".stl") mesh = read_stl(path);
+  else if (ext == ".ply") mesh = read_ply(path);
   else mesh = read_off(path);
   validate_indices(mesh, path);  // the readers check as they go; this is the backstop
   if (std::all_of(mesh.tet_region.begin(), mesh.tet_region.end(), [](int8_t r) { return r == 1; }))

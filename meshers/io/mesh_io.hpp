@@ -1,7 +1,7 @@
 // Mesh files by extension: the one entry point the CLI and the tests use.
 //   .vtu  VTK XML (ParaView)        .mesh Medit            .msh  Gmsh 4.1 ASCII
 //   .node / .ele  TetGen (writes .node, .ele and .face)
-//   .obj .stl .off  boundary surface only
+//   .obj .stl .off .ply  boundary surface only
 // Every failure (unknown extension, unopenable path, malformed content) is an InputError
 // whose message starts with the path, and for text formats "path:line:".
 #pragma once

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
 
 #include "geometry/errors.hpp"
 #include "meshers/io/output_file.hpp"
+#include "meshers/io/scalar_type.hpp"
 #include "meshers/io/text_scanner.hpp"
 
 namespace certimesh {
@@ -79,44 +81,80 @@ void write_stl(const TetMesh& mesh, const std::string& path) {
   out.close();
 }
 
-TetMesh read_stl(const std::string& path) {
-  const std::string data = read_file_bytes(path);
+TetMesh read_stl(const std::string& path) { return parse_stl(read_file_bytes(path), path); }
+
+namespace {
+
+// A normal component: any number, even NaN (exporters write NaN normals for degenerate
+// facets, and the normal is recomputed from the corners anyway).
+void skip_number(TextScanner& in, const char* what) {
+  const std::string_view t = in.token(what);
+  double v;
+  const char* b = t.data();
+  if (!t.empty() && (t[0] == '+')) ++b;
+  const auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
+  if (p != t.data() + t.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
+    in.fail(fmt::format("expected {} (a number), got '{}'", what, t.substr(0, 40)));
+}
+
+bool starts_with_solid(std::string_view d) {
+  size_t i = 0;
+  while (i < d.size() && (d[i] == ' ' || d[i] == '\t' || d[i] == '\r' || d[i] == '\n')) ++i;
+  return d.size() - i >= 5 && iequals(d.substr(i, 5), "solid");
+}
+
+}  // namespace
+
+TetMesh parse_stl(std::string_view data, const std::string& path) {
   TetMesh mesh;
   CornerMerger merge(mesh);
-  if (data.size() >= 84) {
+  const bool sized_binary = data.size() >= 84 && 84 + 50 * uint64_t(get_le<uint32_t>(data.data() + 80)) == data.size();
+  const bool ascii = !sized_binary && starts_with_solid(data) && data.find('\0') == std::string_view::npos;
+  if (!ascii) {
+    if (data.size() < 84)
+      fail_at_byte(path, 0, fmt::format("not an STL file: {} bytes is shorter than a binary STL header (84) and there is no 'solid' header",
+                                        data.size()));
     const uint64_t n = get_le<uint32_t>(data.data() + 80);
-    if (84 + 50 * n == data.size()) {
-      mesh.boundary.reserve(size_t(n));
-      for (uint64_t i = 0; i < n; ++i) {
-        const char* r = data.data() + 84 + 50 * i + 12;  // skip the normal
-        std::array<int32_t, 3> t;
-        for (int k = 0; k < 3; ++k) {
-          const float x = get_le<float>(r + 12 * k), y = get_le<float>(r + 12 * k + 4), z = get_le<float>(r + 12 * k + 8);
-          if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-            throw InputError(fmt::format("{}: triangle {} has a non-finite coordinate", path, i));
-          t[size_t(k)] = merge.add(x, y, z);
-        }
-        mesh.boundary.push_back(t);
+    if (!sized_binary)
+      fail_at_byte(path, 80, fmt::format("binary STL of {} triangles must be 84 + 50·{} = {} bytes long, the file has {} (truncated, or not an STL file)",
+                                         n, n, 84 + 50 * n, data.size()));
+    mesh.boundary.reserve(size_t(n));
+    for (uint64_t i = 0; i < n; ++i) {
+      const uint64_t at = 84 + 50 * i + 12;  // skip the normal
+      const char* r = data.data() + at;
+      std::array<int32_t, 3> t;
+      for (int k = 0; k < 3; ++k) {
+        const float x = get_le<float>(r + 12 * k), y = get_le<float>(r + 12 * k + 4), z = get_le<float>(r + 12 * k + 8);
+        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+          fail_at_byte(path, at + 12 * uint64_t(k), fmt::format("triangle {} has a non-finite coordinate", i));
+        t[size_t(k)] = merge.add(x, y, z);
       }
-      return mesh;
+      mesh.boundary.push_back(t);
     }
+    return mesh;
   }
   TextScanner in(path, data);
-  if (!iequals(in.next(), "solid"))
-    in.fail(fmt::format("not an STL file: {} bytes is no binary STL size and there is no 'solid' header", data.size()));
+  in.expect("solid", true);
   in.rest_of_line();  // solid name
   while (true) {
     const std::string_view kw = in.token("'facet' or 'endsolid'");
-    if (iequals(kw, "endsolid")) break;
-    if (!iequals(kw, "facet")) in.fail(fmt::format("expected 'facet', got '{}'", kw.substr(0, 40)));
+    if (iequals(kw, "endsolid")) {
+      in.rest_of_line();
+      if (in.at_end()) break;
+      in.expect("solid", true);  // another solid follows
+      in.rest_of_line();
+      continue;
+    }
+    if (!iequals(kw, "facet")) in.fail(fmt::format("expected 'facet' or 'endsolid', got '{}'", kw.substr(0, 40)));
     in.expect("normal", true);
-    for (int i = 0; i < 3; ++i) in.real("normal component");
+    for (int i = 0; i < 3; ++i) skip_number(in, "normal component");
     in.expect("outer", true);
     in.expect("loop", true);
     std::array<int32_t, 3> t;
     for (auto& v : t) {
       in.expect("vertex", true);
       const double x = in.real("x"), y = in.real("y"), z = in.real("z");
+      if (mesh.vertices.size() >= size_t(INT32_MAX)) in.fail("too many vertices");
       v = merge.add(x, y, z);
     }
     in.expect("endloop", true);

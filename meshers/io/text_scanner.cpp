@@ -41,8 +41,8 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
-TextScanner::TextScanner(std::string path, std::string_view text, char comment)
-    : path_(std::move(path)), text_(text), comment_(comment) {}
+TextScanner::TextScanner(std::string path, std::string_view text, char comment, int first_line)
+    : path_(std::move(path)), text_(text), line_(first_line), comment_(comment) {}
 
 void TextScanner::fail(const std::string& what) const {
   throw InputError(fmt::format("{}:{}: {}", path_, line_, what));
@@ -90,9 +90,23 @@ bool TextScanner::at_end() {
   return pos_ >= text_.size();
 }
 
+bool TextScanner::more_on_line() {
+  while (pos_ < text_.size()) {
+    const char c = text_[pos_];
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+      ++pos_;
+    } else if (comment_ != '\0' && c == comment_) {
+      while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+    } else {
+      return c != '\n';
+    }
+  }
+  return false;
+}
+
 std::string_view TextScanner::token(const char* what) {
   const std::string_view t = next();
-  if (t.empty()) fail(fmt::format("unexpected end of file, expected {}", what));
+  if (t.empty()) fail(fmt::format("unexpected {}, expected {}", end_name_, what));
   return t;
 }
 
@@ -128,7 +142,7 @@ double TextScanner::real(const char* what) {
 void TextScanner::expect(std::string_view word, bool nocase) {
   const std::string_view t = next();
   if (nocase ? !iequals(t, word) : t != word)
-    fail(fmt::format("expected '{}', got '{}'", word, t.empty() ? "end of file" : t.substr(0, 40)));
+    fail(fmt::format("expected '{}', got '{}'", word, t.empty() ? std::string_view(end_name_) : t.substr(0, 40)));
 }
 
 std::string_view TextScanner::rest_of_line() {

@@ -14,7 +14,8 @@ std::string read_file_bytes(const std::string& path);
 class TextScanner {
  public:
   // `comment` starts a comment that runs to the end of the line ('\0' for none).
-  TextScanner(std::string path, std::string_view text, char comment = '\0');
+  // `first_line` numbers the first line of `text` (for a scanner over one line of a file).
+  TextScanner(std::string path, std::string_view text, char comment = '\0', int first_line = 1);
 
   // Next token, or an empty view at end of input.
   std::string_view next();
@@ -23,6 +24,8 @@ class TextScanner {
   // Peeks without consuming (same rules as next()).
   std::string_view peek();
   bool at_end();
+  // True if another token follows on the current line (skips blanks and a comment, not '\n').
+  bool more_on_line();
 
   int64_t integer(const char* what);
   // An integer in [lo, hi]; the message names `what` and the range.
@@ -39,6 +42,8 @@ class TextScanner {
   // least `min_bytes`), so a lying header cannot make us allocate gigabytes.
   int64_t count(const char* what, int64_t min_bytes);
 
+  // What running out of text is called in messages ("end of file" unless set).
+  void set_end_name(const char* name) { end_name_ = name; }
   int line() const { return line_; }
   const std::string& path() const { return path_; }
   [[noreturn]] void fail(const std::string& what) const;
@@ -50,6 +55,7 @@ class TextScanner {
   size_t pos_ = 0;
   int line_ = 1;
   char comment_;
+  const char* end_name_ = "end of file";
 };
 
 // Case-insensitive equality, for keywords.

@@ -1,21 +1,54 @@
 // Step 1 of isosurface stuffing: find P by continuation over the BCC grid or by a scan.
+//
+// Both evaluate f in batches: continuation grows P breadth first (a batch is the set of
+// new neighbours of the previous batch's nonnegative points), the scan takes the region in
+// blocks. A batch is evaluated on evaluation_threads() threads; since f is a function of
+// the point and the batches themselves do not depend on timing, P and every value in it —
+// hence the mesh — are the same whatever the thread count.
 #include <cmath>
 #include <string>
 
+#include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
 
 namespace certimesh::stuffing {
 namespace {
 
-std::string where(const LatticeState& s, int64_t i) {
-  const Vec3d w = s.grid.world(i);
+// A point queued in the current batch: already "in P" for deduplication.
+constexpr uint8_t kPending = 4;
+// Batches smaller than this are evaluated in order through the Evaluator.
+constexpr size_t kMinParallelBatch = 256;
+
+std::string where(const Vec3d& w) {
   return "(" + std::to_string(w.x) + ", " + std::to_string(w.y) + ", " + std::to_string(w.z) + ")";
 }
+std::string where(const LatticeState& s, int64_t i) { return where(s.grid.world(i)); }
 
 void evaluate(LatticeState& s, Evaluator& f, int64_t i) {
   const double v = f(s.grid.world(i));
   s.value[i] = v;
   s.digit[i] = digit_of(v);
+}
+
+void evaluate_batch(LatticeState& s, Evaluator& f, const std::vector<int64_t>& batch) {
+  const int threads = evaluation_threads();
+  if (threads <= 1 || batch.size() < kMinParallelBatch) {
+    for (int64_t i : batch) evaluate(s, f, i);
+    return;
+  }
+  const CutFunction& fn = f.function();
+  const int64_t n = int64_t(batch.size());
+  std::vector<double> v(batch.size());
+  parallel_chunks(n, threads, 128, [&](int64_t b, int64_t e) {
+    for (int64_t k = b; k < e; ++k) v[k] = fn.value(s.grid.world(batch[k]));
+  });
+  f.add_count(n);
+  add_batch_evaluations(n);
+  for (int64_t k = 0; k < n; ++k) {
+    if (std::isnan(v[k])) throw InputError("cut function " + fn.describe() + " returned NaN at " + where(s, batch[k]));
+    s.value[batch[k]] = v[k];
+    s.digit[batch[k]] = digit_of(v[k]);
+  }
 }
 
 // A point with f ≥ 0 needs all 14 neighbours in P. Beyond a user's clip box they are left
@@ -29,18 +62,25 @@ bool may_expand(const LatticeState& s, int64_t i) {
   throw InputError("cut function is nonnegative at " + where(s, i) + ", at the border of the box it declares as its bounds");
 }
 
-void flood(LatticeState& s, Evaluator& f, std::vector<int64_t>& stack) {
-  while (!stack.empty()) {
-    const int64_t i = stack.back();
-    stack.pop_back();
-    if (s.digit[i] == 0 || !may_expand(s, i)) continue;
-    for (int d = 0; d < 14; ++d) {
-      const int64_t j = s.grid.neighbor(i, d);
-      if (s.in_p(j)) continue;
-      if (!s.in_region(s.grid.coords(j))) continue;
-      evaluate(s, f, j);
-      if (s.digit[j] != 0) stack.push_back(j);
+// Breadth first from the nonnegative points in `frontier`.
+void flood(LatticeState& s, Evaluator& f, std::vector<int64_t> frontier) {
+  std::vector<int64_t> batch;
+  while (!frontier.empty()) {
+    batch.clear();
+    for (int64_t i : frontier) {
+      if (s.digit[i] == 0 || !may_expand(s, i)) continue;
+      for (int d = 0; d < 14; ++d) {
+        const int64_t j = s.grid.neighbor(i, d);
+        if (s.in_p(j)) continue;
+        if (!s.in_region(s.grid.coords(j))) continue;
+        s.digit[j] = kPending;
+        batch.push_back(j);
+      }
     }
+    evaluate_batch(s, f, batch);
+    frontier.clear();
+    for (int64_t j : batch)
+      if (s.digit[j] != 0) frontier.push_back(j);
   }
 }
 
@@ -84,16 +124,23 @@ std::string find_domain(LatticeState& s, Evaluator& f, bool scan) {
         break;
       }
     }
-    if (!scan) flood(s, f, stack);
+    if (!scan) flood(s, f, std::move(stack));
   } else {
     how = "scan";
   }
   if (scan) {
-    for (int64_t i = 0; i < g.size(); ++i) {
-      const Vec3i p = g.coords(i);
-      if (s.in_p(i) || !g.contains(p) || !s.in_region(p)) continue;
-      // Points on the grid's outer layers are never in the region (kMargin ≥ 1).
-      evaluate(s, f, i);
+    // In blocks, so the index list stays small beside the grid.
+    constexpr int64_t kBlock = int64_t(1) << 20;
+    std::vector<int64_t> batch;
+    for (int64_t b = 0; b < g.size(); b += kBlock) {
+      batch.clear();
+      for (int64_t i = b; i < std::min(g.size(), b + kBlock); ++i) {
+        const Vec3i p = g.coords(i);
+        // Points on the grid's outer layers are never in the region (kMargin ≥ 1).
+        if (s.in_p(i) || !g.contains(p) || !s.in_region(p)) continue;
+        batch.push_back(i);
+      }
+      evaluate_batch(s, f, batch);
     }
     for (int64_t i = 0; i < g.size(); ++i)
       if (s.in_p(i) && s.digit[i] != 0) may_expand(s, i);

@@ -1,0 +1,218 @@
+#include "meshers/domains/triangle_bvh.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <limits>
+
+namespace certimesh {
+namespace {
+
+double box_distance_sq(const Vec3d& p, const Vec3d& lo, const Vec3d& hi) {
+  double d = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double e = p[a] < lo[a] ? lo[a] - p[a] : (p[a] > hi[a] ? p[a] - hi[a] : 0.0);
+    d += e * e;
+  }
+  return d;
+}
+
+// Does segment a + t·d, t ∈ [0, 1], meet the box (slab test, padded by `pad`)?
+bool segment_meets_box(const Vec3d& a, const Vec3d& d, const Vec3d& lo, const Vec3d& hi, double pad) {
+  double t0 = 0, t1 = 1;
+  for (int k = 0; k < 3; ++k) {
+    const double l = lo[k] - pad, h = hi[k] + pad;
+    if (d[k] == 0) {
+      if (a[k] < l || a[k] > h) return false;
+      continue;
+    }
+    double u = (l - a[k]) / d[k], v = (h - a[k]) / d[k];
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+double norm(const Vec3d& v) { return std::sqrt(dot(v, v)); }
+
+}  // namespace
+
+Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+  const Vec3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3d bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double den = d1 - d3;
+    return den > 0 ? a + (d1 / den) * ab : a;
+  }
+  const Vec3d cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double den = d2 - d6;
+    return den > 0 ? a + (d2 / den) * ac : a;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double den = (d4 - d3) + (d5 - d6);
+    return den > 0 ? b + ((d4 - d3) / den) * (c - b) : b;
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) {  // degenerate triangle: the nearest of its three edges' endpoints
+    const Vec3d* best = &a;
+    for (const Vec3d* q : {&b, &c})
+      if (dot(p - *q, p - *q) < dot(p - *best, p - *best)) best = q;
+    return *best;
+  }
+  const double denom = 1.0 / sum;
+  return a + (vb * denom) * ab + (vc * denom) * ac;
+}
+
+TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<std::array<int32_t, 3>>& triangles) {
+  const int32_t n = int32_t(triangles.size());
+  std::vector<Vec3d> centroids(triangles.size());
+  for (int32_t i = 0; i < n; ++i) {
+    const auto& t = triangles[i];
+    centroids[i] = (1.0 / 3.0) * (vertices[t[0]] + vertices[t[1]] + vertices[t[2]]);
+  }
+  order_.resize(size_t(n));
+  for (int32_t i = 0; i < n; ++i) order_[i] = i;
+  corners_.resize(size_t(n));
+  for (int32_t i = 0; i < n; ++i) {
+    const auto& t = triangles[i];
+    corners_[i] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
+  }
+  if (n == 0) return;
+  nodes_.reserve(size_t(2 * (n / kLeafSize + 1)));
+  build(0, n, centroids);
+  std::vector<std::array<Vec3d, 3>> sorted(corners_.size());
+  for (int32_t k = 0; k < n; ++k) sorted[k] = corners_[order_[k]];
+  corners_.swap(sorted);
+}
+
+int32_t TriangleBvh::build(int32_t begin, int32_t end, const std::vector<Vec3d>& centroids) {
+  const int32_t id = int32_t(nodes_.size());
+  nodes_.push_back({});
+  Vec3d lo{DBL_MAX, DBL_MAX, DBL_MAX}, hi{-DBL_MAX, -DBL_MAX, -DBL_MAX}, clo = lo, chi = hi;
+  for (int32_t k = begin; k < end; ++k) {
+    for (const Vec3d& v : corners_[order_[k]])
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+    const Vec3d& c = centroids[order_[k]];
+    for (int a = 0; a < 3; ++a) clo[a] = std::min(clo[a], c[a]), chi[a] = std::max(chi[a], c[a]);
+  }
+  nodes_[id].lo = lo;
+  nodes_[id].hi = hi;
+  if (end - begin <= kLeafSize) {
+    nodes_[id].first = begin;
+    nodes_[id].count = end - begin;
+    return id;
+  }
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (chi[a] - clo[a] > chi[axis] - clo[axis]) axis = a;
+  const int32_t mid = begin + (end - begin) / 2;
+  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end, [&](int32_t x, int32_t y) {
+    const double cx = centroids[x][axis], cy = centroids[y][axis];
+    return cx < cy || (cx == cy && x < y);
+  });
+  build(begin, mid, centroids);
+  const int32_t right = build(mid, end, centroids);
+  nodes_[id].first = right;
+  nodes_[id].count = 0;
+  return id;
+}
+
+TriangleBvh::Closest TriangleBvh::closest(const Vec3d& p) const {
+  Closest best;
+  best.distance_sq = std::numeric_limits<double>::infinity();
+  if (nodes_.empty()) return best;
+  // The stack holds each node with its box's distance, nearer child on top.
+  struct Entry {
+    int32_t node;
+    double d2;
+  };
+  Entry stack[128];
+  int top = 0;
+  stack[top++] = {0, box_distance_sq(p, nodes_[0].lo, nodes_[0].hi)};
+  while (top > 0) {
+    const Entry en = stack[--top];
+    if (en.d2 >= best.distance_sq) continue;
+    const Node& nd = nodes_[en.node];
+    if (nd.leaf()) {
+      for (int32_t k = nd.first; k < nd.first + nd.count; ++k) {
+        const auto& c = corners_[k];
+        const Vec3d q = closest_point_on_triangle(p, c[0], c[1], c[2]);
+        const Vec3d d = p - q;
+        const double d2 = dot(d, d);
+        if (d2 < best.distance_sq || (d2 == best.distance_sq && order_[k] < best.triangle)) best = {d2, order_[k], q};
+      }
+      continue;
+    }
+    const int32_t l = en.node + 1, r = nd.first;
+    const double dl = box_distance_sq(p, nodes_[l].lo, nodes_[l].hi), dr = box_distance_sq(p, nodes_[r].lo, nodes_[r].hi);
+    if (dl < dr) {
+      if (dr < best.distance_sq) stack[top++] = {r, dr};
+      stack[top++] = {l, dl};
+    } else {
+      if (dl < best.distance_sq) stack[top++] = {l, dl};
+      if (dr < best.distance_sq) stack[top++] = {r, dr};
+    }
+  }
+  return best;
+}
+
+bool TriangleBvh::segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>& hits) const {
+  hits.clear();
+  if (nodes_.empty()) return true;
+  const Vec3d d = b - a;
+  const double len = norm(d);
+  constexpr double kRel = 64 * DBL_EPSILON;
+  int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[stack[--top]];
+    const double pad = 1e-9 * (len + std::fabs(nd.hi.x - nd.lo.x) + std::fabs(nd.hi.y - nd.lo.y) + std::fabs(nd.hi.z - nd.lo.z));
+    if (!segment_meets_box(a, d, nd.lo, nd.hi, pad)) continue;
+    if (!nd.leaf()) {
+      stack[top++] = nd.first;
+      stack[top++] = int32_t(&nd - nodes_.data()) + 1;
+      continue;
+    }
+    for (int32_t k = nd.first; k < nd.first + nd.count; ++k) {
+      const auto& c = corners_[k];
+      const Vec3d n = cross(c[1] - c[0], c[2] - c[0]);
+      const double nn = norm(n);
+      if (nn == 0) continue;  // zero area: contributes nothing
+      const Vec3d pa = a - c[0], pb = b - c[0];
+      const double va = dot(n, pa), vb = dot(n, pb);
+      const double ea = kRel * nn * (norm(pa) + norm(c[1] - c[0]) + norm(c[2] - c[0]));
+      const double eb = kRel * nn * (norm(pb) + norm(c[1] - c[0]) + norm(c[2] - c[0]));
+      const bool a_off = std::fabs(va) > ea, b_off = std::fabs(vb) > eb;
+      if (a_off && b_off && (va > 0) == (vb > 0)) continue;  // both strictly on one side
+      // Which side of each edge line the segment's line passes.
+      const Vec3d qa = c[0] - a, qb = c[1] - a, qc = c[2] - a;
+      const double w0 = triple(d, qa, qb), w1 = triple(d, qb, qc), w2 = triple(d, qc, qa);
+      const double e0 = kRel * len * norm(qa) * norm(qb), e1 = kRel * len * norm(qb) * norm(qc), e2 = kRel * len * norm(qc) * norm(qa);
+      const bool all_pos = w0 > e0 && w1 > e1 && w2 > e2, all_neg = w0 < -e0 && w1 < -e1 && w2 < -e2;
+      const bool clearly_out = (w0 > e0 && w1 < -e1) || (w0 < -e0 && w1 > e1) || (w1 > e1 && w2 < -e2) || (w1 < -e1 && w2 > e2) ||
+                               (w0 > e0 && w2 < -e2) || (w0 < -e0 && w2 > e2);
+      if (clearly_out) continue;
+      if (!all_pos && !all_neg) return false;  // grazes an edge or a vertex
+      if (!a_off || !b_off) return false;      // an endpoint on the triangle's plane
+      const double t = va / (va - vb);
+      hits.push_back({t, order_[k], va > 0});
+    }
+  }
+  std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.t < y.t || (x.t == y.t && x.triangle < y.triangle); });
+  return true;
+}
+
+}  // namespace certimesh

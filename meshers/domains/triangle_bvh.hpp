@@ -1,0 +1,64 @@
+// TriangleBvh: a bounding-volume hierarchy over a triangle surface, for closest-point and
+// segment queries (the triangle-surface cut function) and as the node tree of the fast
+// winding number. Built by median splits on the longest axis of the centroids' box, with
+// ties broken by triangle index, so the tree is a function of the input alone.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "geometry/vec3.hpp"
+
+namespace certimesh {
+
+class TriangleBvh {
+ public:
+  static constexpr int kLeafSize = 8;
+  struct Node {
+    Vec3d lo, hi;       // box of the node's triangles
+    int32_t first = 0;  // leaf: first slot in order(); inner: index of the right child
+    int32_t count = 0;  // leaf: number of triangles (> 0); inner: 0 (left child = this + 1)
+    bool leaf() const { return count > 0; }
+  };
+  struct Closest {
+    double distance_sq = 0;
+    int32_t triangle = -1;
+    Vec3d point;
+  };
+  // A crossing of segment a→b with a triangle's interior. `entering` is true when the
+  // segment passes from the triangle's front (the side its normal points to) to its back,
+  // where the winding number of a consistently oriented surface increases by one.
+  struct Hit {
+    double t;
+    int32_t triangle;
+    bool entering;
+  };
+
+  TriangleBvh() = default;
+  TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<std::array<int32_t, 3>>& triangles);
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  // Triangle ids in leaf order: a leaf holds order()[first .. first + count).
+  const std::vector<int32_t>& order() const { return order_; }
+  // The corners of the triangle in leaf slot k (a copy, in leaf order, for locality).
+  const std::array<Vec3d, 3>& corners(int32_t slot) const { return corners_[slot]; }
+
+  // The nearest point of the surface to p (triangle −1 if there are no triangles).
+  Closest closest(const Vec3d& p) const;
+  // Every crossing of the open segment a→b with a triangle, sorted by t then triangle.
+  // Returns false (and an unspecified `hits`) when some crossing is too close to call in
+  // double precision: the segment grazes an edge, a vertex or a triangle's plane, or an
+  // endpoint lies on a triangle.
+  bool segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>& hits) const;
+
+ private:
+  int32_t build(int32_t begin, int32_t end, const std::vector<Vec3d>& centroids);
+  std::vector<Node> nodes_;
+  std::vector<int32_t> order_;
+  std::vector<std::array<Vec3d, 3>> corners_;
+};
+
+// The point of triangle (a, b, c) nearest to p (Ericson, Real-Time Collision Detection §5.1.5).
+Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c);
+
+}  // namespace certimesh

@@ -1,0 +1,394 @@
+// The triangle-surface cut function: BVH queries and the fast winding number against brute
+// force, exact crossings against bisection, orientation repair, zero-area triangles,
+// self-intersecting and holed surfaces meshed end to end, and thread-count independence.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <unistd.h>
+
+#include "geometry/errors.hpp"
+#include "meshers/domains/evaluation_threads.hpp"
+#include "meshers/domains/shapes.hpp"
+#include "meshers/domains/triangle_surface.hpp"
+#include "meshers/io/mesh_io.hpp"
+#include "meshers/io/mesh_quality.hpp"
+#include "meshers/stuffing/uniform_stuffer.hpp"
+
+using namespace certimesh;
+using namespace certimesh::stuffing;
+
+namespace {
+
+using Tri = std::array<int32_t, 3>;
+struct Soup {
+  std::vector<Vec3d> v;
+  std::vector<Tri> t;
+};
+
+// A subdivided icosahedron on the sphere of radius r about c, outward oriented; `bumpy`
+// moves every vertex radially by a deterministic pseudo-random amount (a non-convex shape).
+Soup icosphere(int levels, double r = 1, Vec3d c = {0, 0, 0}, double bumpy = 0) {
+  const double g = (1 + std::sqrt(5.0)) / 2;
+  Soup s;
+  s.v = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  s.t = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+         {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (auto& p : s.v) p = (1 / std::sqrt(dot(p, p))) * p;
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<int32_t, int32_t>, int32_t> mid;
+    auto m = [&](int32_t a, int32_t b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      Vec3d p = 0.5 * (s.v[a] + s.v[b]);
+      p = (1 / std::sqrt(dot(p, p))) * p;
+      s.v.push_back(p);
+      return mid[key] = int32_t(s.v.size() - 1);
+    };
+    std::vector<Tri> next;
+    for (const auto& t : s.t) {
+      const int32_t a = m(t[0], t[1]), b = m(t[1], t[2]), cc = m(t[2], t[0]);
+      next.push_back({t[0], a, cc});
+      next.push_back({t[1], b, a});
+      next.push_back({t[2], cc, b});
+      next.push_back({a, b, cc});
+    }
+    s.t.swap(next);
+  }
+  for (size_t i = 0; i < s.v.size(); ++i) {
+    const double k = bumpy * std::sin(7.0 * s.v[i].x + 3.0 * s.v[i].y) * std::cos(5.0 * s.v[i].z);
+    s.v[i] = c + (r * (1 + k)) * s.v[i];
+  }
+  return s;
+}
+
+Soup join(const Soup& a, const Soup& b) {
+  Soup s = a;
+  const int32_t o = int32_t(a.v.size());
+  s.v.insert(s.v.end(), b.v.begin(), b.v.end());
+  for (auto t : b.t) s.t.push_back({t[0] + o, t[1] + o, t[2] + o});
+  return s;
+}
+
+TriangleSurface make(const Soup& s, const std::string& name = "test") { return TriangleSurface(s.v, s.t, name); }
+
+StuffingOptions row3(double h) {
+  StuffingOptions o;
+  const auto& r = alpha_row(3);
+  o.spacing = h;
+  o.alpha_long = r.alpha_long;
+  o.alpha_short = r.alpha_short;
+  o.alpha_row = 3;
+  return o;
+}
+
+void expect_valid_within_row3(const TetMesh& m) {
+  const auto q = measure_quality(m);
+  const auto& b = published_bounds(3);
+  EXPECT_GT(q.tetrahedra, 0);
+  EXPECT_EQ(q.inverted_tetrahedra, 0);
+  EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+  EXPECT_EQ(q.boundary_mismatch, 0);
+  EXPECT_TRUE(q.boundary_closed_manifold);
+  EXPECT_GE(q.dihedral_deg.min, b.min_dihedral);
+  EXPECT_LE(q.dihedral_deg.max, b.max_dihedral);
+}
+
+std::vector<Vec3d> random_points(int n, double half, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-half, half);
+  std::vector<Vec3d> p(static_cast<size_t>(n));
+  for (auto& x : p) x = {u(rng), u(rng), u(rng)};
+  return p;
+}
+
+}  // namespace
+
+TEST(TriangleBvh, ClosestPointEqualsBruteForce) {
+  const Soup s = icosphere(3, 1, {0.1, -0.2, 0.05}, 0.15);
+  const TriangleBvh bvh(s.v, s.t);
+  for (const Vec3d& p : random_points(2000, 1.6, 1)) {
+    double best = INFINITY;
+    for (const auto& t : s.t) {
+      const Vec3d q = closest_point_on_triangle(p, s.v[t[0]], s.v[t[1]], s.v[t[2]]);
+      best = std::min(best, dot(p - q, p - q));
+    }
+    ASSERT_EQ(bvh.closest(p).distance_sq, best) << p.x << " " << p.y << " " << p.z;
+  }
+}
+
+TEST(TriangleBvh, SegmentHitsEqualBruteForce) {
+  const Soup s = icosphere(2, 1, {0, 0, 0}, 0.2);
+  const TriangleBvh bvh(s.v, s.t);
+  const auto pts = random_points(1000, 1.5, 2);
+  std::vector<TriangleBvh::Hit> hits;
+  int with_hits = 0;
+  for (size_t k = 0; k + 1 < pts.size(); k += 2) {
+    ASSERT_TRUE(bvh.segment_hits(pts[k], pts[k + 1], hits));
+    // Brute force: signed volumes of both endpoints and the three edge tests.
+    std::vector<std::pair<double, int32_t>> ref;
+    for (int32_t i = 0; i < int32_t(s.t.size()); ++i) {
+      const Vec3d a = s.v[s.t[i][0]], b = s.v[s.t[i][1]], c = s.v[s.t[i][2]];
+      const Vec3d n = cross(b - a, c - a), d = pts[k + 1] - pts[k];
+      const double va = dot(n, pts[k] - a), vb = dot(n, pts[k + 1] - a);
+      if ((va > 0) == (vb > 0)) continue;
+      const double w0 = triple(d, a - pts[k], b - pts[k]), w1 = triple(d, b - pts[k], c - pts[k]), w2 = triple(d, c - pts[k], a - pts[k]);
+      if ((w0 > 0 && w1 > 0 && w2 > 0) || (w0 < 0 && w1 < 0 && w2 < 0)) ref.push_back({va / (va - vb), i});
+    }
+    std::sort(ref.begin(), ref.end());
+    ASSERT_EQ(hits.size(), ref.size());
+    for (size_t h = 0; h < ref.size(); ++h) {
+      EXPECT_EQ(hits[h].triangle, ref[h].second);
+      EXPECT_NEAR(hits[h].t, ref[h].first, 1e-12);
+    }
+    with_hits += !hits.empty();
+  }
+  EXPECT_GT(with_hits, 100);
+}
+
+TEST(FastWindingNumber, MatchesTheExactSumAndDecidesTheSideCorrectly) {
+  // A closed bumpy sphere and the same with a hole (w then takes every value in [0, 1]).
+  Soup closed = icosphere(4, 1, {0, 0, 0}, 0.2), holed = closed;
+  holed.t.erase(holed.t.begin(), holed.t.begin() + 300);
+  for (const Soup* s : {&closed, &holed}) {
+    const TriangleBvh bvh(s->v, s->t);
+    const FastWindingNumber wn(bvh);
+    double worst = 0, worst8 = 0;
+    int decided = 0;
+    for (const Vec3d& p : random_points(1500, 1.5, 3)) {
+      const double e = wn.exact(p);
+      worst = std::max(worst, std::fabs(wn.approximate(p, 2.0) - e));
+      worst8 = std::max(worst8, std::fabs(wn.approximate(p, 8.0) - e));
+      if (std::fabs(e - 0.5) > 1e-9) {
+        EXPECT_EQ(wn.evaluate(p) >= 0.5, e >= 0.5) << p.x << " " << p.y << " " << p.z << " exact " << e;
+        ++decided;
+      }
+    }
+    EXPECT_LT(worst, 0.1);  // evaluate() trusts beta 2 only 0.25 away from ½
+    EXPECT_LT(worst8, 4e-3);  // ... and beta 8 only 0.02 away
+    EXPECT_LT(worst8, worst / 4);  // a larger beta is more accurate
+    std::printf("fast winding number, max error: %.2e at beta 2, %.2e at beta 8\n", worst, worst8);
+    EXPECT_GT(decided, 1400);
+  }
+  // Closed: 1 inside, 0 outside, far from the surface.
+  const TriangleBvh bvh(closed.v, closed.t);
+  const FastWindingNumber wn(bvh);
+  EXPECT_NEAR(wn.exact({0, 0, 0}), 1.0, 1e-12);
+  EXPECT_NEAR(wn.exact({3, 1, 0}), 0.0, 1e-12);
+  EXPECT_NEAR(wn.evaluate({0, 0, 0}), 1.0, 0.1);
+  EXPECT_NEAR(wn.evaluate({3, 1, 0}), 0.0, 0.1);
+}
+
+TEST(TriangleSurface, ValueIsTheSignedDistance) {
+  const auto f = make(icosphere(4));
+  const double inscribed = 0.99;  // a level-4 icosphere lies within 0.3% of the unit sphere
+  EXPECT_GT(f.value({0, 0, 0}), inscribed);
+  EXPECT_LE(f.value({0, 0, 0}), 1.0);
+  EXPECT_NEAR(f.value({2, 0, 0}), -1.0, 1e-12);  // (1, 0, 0) is a vertex
+  EXPECT_GT(f.value({0.5, 0.1, 0}), 0);
+  EXPECT_LT(f.value({0.3, 0.9, 0.6}), 0);
+  EXPECT_TRUE(f.report().closed);
+  EXPECT_EQ(f.report().components, 1);
+  ASSERT_EQ(f.seeds().size(), 1u);
+  EXPECT_GT(f.value(f.seeds()[0]), 0.5);
+  const Box3 b = f.bounds();
+  EXPECT_LT(b.lo.x, -1);
+  EXPECT_GT(b.hi.z, 1);
+}
+
+TEST(TriangleSurface, CrossingAgreesWithBisection) {
+  for (const bool holed : {false, true}) {
+    Soup s = icosphere(3, 1, {0, 0, 0}, 0.2);
+    if (holed) s.t.erase(s.t.begin() + 100, s.t.begin() + 110);
+    const auto f = make(s);
+    EXPECT_EQ(f.report().closed, !holed);
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    int exact = 0, tested = 0;
+    while (tested < 400) {
+      const Vec3d a{u(rng), u(rng), u(rng)}, b{u(rng) * 0.3, u(rng) * 0.3, u(rng) * 0.3};
+      const double fa = f.value(a), fb = f.value(b);
+      if ((fa > 0) == (fb > 0) || fa == 0 || fb == 0) continue;
+      ++tested;
+      const auto t = f.crossing(a, b);
+      if (!t) continue;
+      ++exact;
+      double lo = 0, hi = 1;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        ((f.value(lerp(a, b, mid)) > 0) == (fa > 0) ? lo : hi) = mid;
+      }
+      // A sign change of f lies at *t (up to the bisection's width).
+      const double len = std::sqrt(dot(b - a, b - a));
+      const bool near_lo = (f.value(lerp(a, b, *t - 1e-9 / len)) > 0) == (fa > 0);
+      const bool near_hi = (f.value(lerp(a, b, *t + 1e-9 / len)) > 0) == (fb > 0);
+      EXPECT_TRUE(near_lo && near_hi) << "t " << *t << " bisection " << lo;
+      if (!holed) {
+        EXPECT_NEAR(*t, lo, 1e-9);  // closed: the only sign change per side run
+      }
+    }
+    EXPECT_GT(exact, holed ? 300 : 395);
+  }
+}
+
+TEST(TriangleSurface, RepairsInconsistentAndInvertedOrientation) {
+  const Soup good = icosphere(3);
+  Soup bad = good;
+  std::mt19937_64 rng(5);
+  int flipped = 0;
+  for (auto& t : bad.t)
+    if (rng() % 4 == 0) std::swap(t[1], t[2]), ++flipped;
+  const auto f = make(bad);
+  EXPECT_EQ(f.report().reoriented, flipped);  // the minority is flipped back
+  EXPECT_TRUE(f.report().closed);
+  EXPECT_FALSE(f.report().inverted);
+  EXPECT_GT(f.value({0, 0, 0}), 0.9);
+  EXPECT_NE(f.describe().find("reoriented"), std::string::npos);
+  // All inverted: flipped whole.
+  Soup inv = good;
+  for (auto& t : inv.t) std::swap(t[1], t[2]);
+  const auto g = make(inv);
+  EXPECT_TRUE(g.report().inverted);
+  EXPECT_EQ(g.report().reoriented, 0);
+  EXPECT_GT(g.value({0, 0, 0}), 0.9);
+  EXPECT_NEAR(g.winding().exact({0, 0, 0}), 1.0, 1e-12);
+  EXPECT_NEAR(g.report().volume, 4.0 / 3.0 * M_PI, 0.05);
+  EXPECT_NE(g.describe().find("inverted"), std::string::npos);
+  // Both at once, and the mesh is the same as for the good surface.
+  Soup both = bad;
+  for (auto& t : both.t) std::swap(t[1], t[2]);
+  const auto h = make(both);
+  EXPECT_TRUE(h.report().inverted);
+  const auto m1 = stuff_uniform(make(good), row3(0.2)).mesh, m2 = stuff_uniform(h, row3(0.2)).mesh;
+  EXPECT_EQ(m1.tets, m2.tets);
+}
+
+TEST(TriangleSurface, ZeroAreaTrianglesAreDroppedAndNeverCrash) {
+  Soup s = icosphere(2);
+  const int32_t n = int32_t(s.v.size());
+  s.v.push_back(s.v[0]);                          // a duplicate of vertex 0
+  s.v.push_back(0.5 * (s.v[0] + s.v[1]));         // on the segment 0–1 (collinear)
+  s.t.push_back({0, 0, 1});                       // repeated corner
+  s.t.push_back({0, n, 1});                       // repeated after merging
+  s.t.push_back({0, 1, n + 1});                   // collinear, exactly zero area? maybe not
+  const auto f = make(s);
+  EXPECT_GE(f.report().degenerate_dropped, 2);
+  EXPECT_EQ(f.report().merged_vertices, 1);
+  for (const Vec3d& p : random_points(200, 1.3, 6)) {
+    EXPECT_FALSE(std::isnan(f.value(p)));
+  }
+  expect_valid_within_row3(stuff_uniform(f, row3(0.15)).mesh);
+  // Nothing but zero-area triangles: a clear error.
+  EXPECT_THROW(TriangleSurface({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {{0, 1, 2}, {0, 0, 1}}, "flat.off"), InputError);
+  try {
+    TriangleSurface({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {{0, 1, 2}}, "flat.off");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("flat.off"), std::string::npos);
+  }
+  EXPECT_THROW(TriangleSurface({{0, 0, NAN}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}, "nan.off"), InputError);
+}
+
+TEST(TriangleSurface, SelfIntersectingSurfaceMeshesItsUnion) {
+  // Two overlapping spheres in one soup: w = 2 in the lens, the domain is the union.
+  const Soup s = join(icosphere(3, 1, {0, 0, 0}, 0.1), icosphere(3, 0.8, {0.9, 0.3, 0}, 0.1));
+  const auto f = make(s);
+  EXPECT_EQ(f.report().components, 2);
+  EXPECT_NEAR(f.winding().exact({0.5, 0.15, 0}), 2.0, 1e-12);
+  EXPECT_GT(f.value({0.5, 0.15, 0}), 0);
+  const auto r = stuff_uniform(f, row3(0.08));
+  expect_valid_within_row3(r.mesh);
+  EXPECT_EQ(r.stats.domain_search, "continuation");
+  // The union's volume is below the sum of the two and above the larger.
+  const double v = measure_quality(r.mesh).volume;
+  EXPECT_GT(v, 4.0 / 3.0 * M_PI * 0.95);
+  EXPECT_LT(v, 4.0 / 3.0 * M_PI * (1 + 0.512));
+}
+
+TEST(TriangleSurface, HoledSurfaceMeshesWithoutError) {
+  Soup s = icosphere(3, 1, {0, 0, 0}, 0.15);
+  s.t.erase(s.t.begin() + 40, s.t.begin() + 52);  // a hole of a few triangles
+  const auto f = make(s);
+  EXPECT_FALSE(f.report().closed);
+  EXPECT_GT(f.report().boundary_edges, 0);
+  const auto r = stuff_uniform(f, row3(0.1));
+  expect_valid_within_row3(r.mesh);
+  // The hole is spanned: the mesh's volume is close to the closed surface's.
+  const auto closed = stuff_uniform(make(icosphere(3, 1, {0, 0, 0}, 0.15)), row3(0.1));
+  const double vh = measure_quality(r.mesh).volume, vc = measure_quality(closed.mesh).volume;
+  EXPECT_NEAR(vh, vc, 0.02 * vc);
+}
+
+TEST(TriangleSurface, MeshIsTheSameWhateverTheThreadCount) {
+  const auto f = make(icosphere(4, 1, {0, 0, 0}, 0.2));
+  const auto torus = make_shape("torus");
+  for (const CutFunction* fn : {static_cast<const CutFunction*>(&f), static_cast<const CutFunction*>(torus.get())}) {
+    for (const bool scan : {false, true}) {
+      auto o = row3(0.08);
+      if (scan) o.search = DomainSearch::Scan;
+      set_evaluation_threads(1);
+      const auto a = stuff_uniform(*fn, o);
+      set_evaluation_threads(2);
+      const int64_t before = batch_evaluations();
+      const auto b = stuff_uniform(*fn, o);
+      const int64_t batched = batch_evaluations() - before;
+      set_evaluation_threads(1);
+      EXPECT_GT(batched, 0);  // the parallel path really ran
+      ASSERT_EQ(a.mesh.tets, b.mesh.tets);
+      ASSERT_EQ(a.mesh.vertices.size(), b.mesh.vertices.size());
+      for (size_t i = 0; i < a.mesh.vertices.size(); ++i) ASSERT_EQ(a.mesh.vertices[i], b.mesh.vertices[i]);
+      EXPECT_EQ(a.mesh.boundary, b.mesh.boundary);
+      EXPECT_EQ(a.stats.cut_function_evaluations, b.stats.cut_function_evaluations) << "parallel evaluations are counted too";
+    }
+  }
+}
+
+TEST(TriangleSurface, LoadingReportsBadFilesByName) {
+  const auto dir = std::filesystem::temp_directory_path() / ("certimesh-ts-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string missing = (dir / "missing.off").string();
+  try {
+    load_triangle_surface(missing);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.off"), std::string::npos) << e.what();
+  }
+  const std::string flat = (dir / "flat.off").string();
+  std::ofstream(flat) << "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n";
+  try {
+    load_triangle_surface(flat);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("flat.off"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TriangleSurface, TriangleSoupsAreWeldedIntoAClosedSurface) {
+  // A soup that repeats every corner per triangle (as STL does) is merged into a closed
+  // surface; through read_mesh too.
+  const Soup s = icosphere(2, 1, {0, 0, 0}, 0.1);
+  Soup soup;
+  for (const auto& t : s.t) {
+    const int32_t o = int32_t(soup.v.size());
+    for (int k = 0; k < 3; ++k) soup.v.push_back(s.v[t[k]]);
+    soup.t.push_back({o, o + 1, o + 2});
+  }
+  const auto direct = make(soup);
+  EXPECT_TRUE(direct.report().closed);
+  EXPECT_EQ(direct.report().merged_vertices, int64_t(soup.v.size() - s.v.size()));
+  TetMesh m;
+  m.vertices = soup.v;
+  m.boundary = soup.t;
+  const std::string path = (std::filesystem::temp_directory_path() / ("certimesh-ts-" + std::to_string(::getpid()) + ".stl")).string();
+  write_mesh(m, path);
+  const auto f = load_triangle_surface(path);
+  std::filesystem::remove(path);
+  const auto& ts = dynamic_cast<const TriangleSurface&>(*f);
+  EXPECT_TRUE(ts.report().closed);
+  EXPECT_EQ(ts.triangles().size(), s.t.size());
+  EXPECT_NEAR(ts.report().volume, direct.report().volume, 1e-5 * direct.report().volume);  // STL stores floats
+}
