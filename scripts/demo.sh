@@ -10,7 +10,10 @@ row=2
 "$cli" stuff --shape torus --spacing 0.05 --alpha-row $row \
   -o demo/torus.vtu -o demo/torus-surface.obj --histogram demo/torus-dihedral.svg --json demo/torus.json --check-bounds
 echo
-echo "wrote demo/torus.vtu (open in ParaView), demo/torus-surface.obj, demo/torus-dihedral.svg, demo/torus.json"
+echo "the same torus with a graded interior (§3.5; same surface triangulation, far fewer tetrahedra):"
+"$cli" stuff --graded --shape torus --spacing 0.05 --alpha-row $row -o demo/torus-graded.vtu --json demo/torus-graded.json --check-bounds
+echo
+echo "wrote demo/torus.vtu (open in ParaView), demo/torus-graded.vtu, demo/torus-surface.obj, demo/torus-dihedral.svg, demo/torus.json"
 if "$cli" prove --help 2>/dev/null | grep -q table-3.2; then
   echo
   echo "proving the angle bounds of Table 3.1 row $row (the guarantee behind the mesh above):"
