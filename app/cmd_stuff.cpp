@@ -46,7 +46,7 @@ struct StuffArgs {
   std::optional<int64_t> label;   // --label L: label image, domain {I == L}
   bool invert = false;            // --invert: the complement ({I <= V}, {I != L})
   std::string surface;          // --surface FILE: a triangle surface
-  double cells_across = 0;      // --cells-across N: H = bounding-box diagonal / N
+  double cells_across = std::nan("");  // --cells-across N: H = bounding-box diagonal / N
   bool spacing_given = false;
   int threads = 0;              // --threads N (0: hardware concurrency)
 };
@@ -135,7 +135,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     f = make_shape(a.shape);
   }
   if (a.image.empty() && (a.iso || a.label || a.invert)) throw InputError("--iso, --label and --invert need --image FILE");
-  if (a.cells_across != 0) {
+  if (!std::isnan(a.cells_across)) {
     if (a.spacing_given) throw InputError("give either --spacing or --cells-across, not both");
     if (!(a.cells_across > 0) || !std::isfinite(a.cells_across)) throw InputError("--cells-across must be a positive number");
     const auto* surf = dynamic_cast<const TriangleSurface*>(f.get());

@@ -133,6 +133,7 @@ TEST(CliRealModels, SurfaceOptionsRejectBadUsageWithOneLine) {
   } cases[] = {
       {"stuff --surface " + path + " --cells-across 20 --spacing 0.1", "--cells-across"},
       {"stuff --surface " + path + " --cells-across -3", "--cells-across"},
+      {"stuff --surface " + path + " --cells-across 0", "--cells-across"},
       {"stuff --surface " + path + " --cells-across 20 --threads -1", "--threads"},
       {"stuff --surface /nonexistent/dir/model.off --cells-across 20", "model.off"},
       {"stuff --surface " + path + " --lattice-config x.json", "--surface"},
