@@ -104,8 +104,12 @@ class Evaluator {
   explicit Evaluator(const CutFunction& f) : f_(f) {}
   double operator()(const Vec3d& p) {
     ++count_;
-    const double v = f_.value(p);
-    if (std::isnan(v)) throw InputError("cut function " + f_.describe() + " returned NaN at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
+    return checked(f_, p);
+  }
+  // f(p), or InputError if it is NaN; thread-safe (no counting).
+  static double checked(const CutFunction& f, const Vec3d& p) {
+    const double v = f.value(p);
+    if (std::isnan(v)) throw InputError("cut function " + f.describe() + " returned NaN at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
     return v;
   }
   int64_t count() const { return count_; }
