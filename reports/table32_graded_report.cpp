@@ -12,16 +12,7 @@
 namespace certimesh::reports {
 namespace {
 
-double column_of(const stuffing::AngleBounds& b, int c) {
-  const double v[6] = {b.min_dihedral, b.max_dihedral, b.min_plane, b.max_plane, b.min_exposed_plane, b.max_exposed_plane};
-  return v[c];
-}
-std::string four(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", v);
-  return buf;
-}
-std::string cell(const verifier::ColumnResult& c, int column) { return c.bounded ? outward4(c.bound, column % 2 == 0) : "n/a"; }
+using stuffing::column_bound;
 std::string vec(const Vec3i& v) { return "(" + std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z) + ")"; }
 // Which part of the graded grid attains a column: leaf BCC tetrahedra or a graded class.
 std::string source(const verifier::ColumnResult& c, bool from_extension) {
@@ -30,10 +21,6 @@ std::string source(const verifier::ColumnResult& c, bool from_extension) {
   return c.case_id.substr(0, colon);
 }
 
-bool matches(const verifier::ColumnResult& col, int c, double pub) {
-  if (!col.bounded) return std::isnan(pub);
-  return !std::isnan(pub) && outward4(col.bound, c % 2 == 0) == four(pub);
-}
 
 }  // namespace
 
@@ -90,26 +77,21 @@ nlohmann::json graded_table32_json(const std::vector<verifier::GradedRowResult>&
   j["table_3_3"] = table33_json();
   j["rows"] = nlohmann::json::array();
   for (const auto& r : rows) {
-    nlohmann::json row;
-    row["row"] = r.row;
-    row["alpha_long"] = r.spec.alpha_long;
-    row["alpha_short"] = r.spec.alpha_short;
-    row["ordered_warping"] = r.spec.ordered_warping;
-    row["double_sided"] = r.spec.double_sided;
+    nlohmann::json row = row_spec_json(r.row, r.spec);
     const auto& pub = stuffing::published_graded_bounds(r.row);
     const auto& uni = stuffing::published_bounds(r.row);
     for (int c = 0; c < verifier::kColumns; ++c) {
       nlohmann::json o;
-      const double p = column_of(pub, c), u = column_of(uni, c);
+      const double p = column_bound(pub, c), u = column_bound(uni, c);
       o["published"] = std::isnan(p) ? nlohmann::json(nullptr) : nlohmann::json(p);
       o["asterisk"] = stuffing::published_asterisk(r.row, c);
-      o["uniform_bound"] = r.uniform.column[c].bounded ? nlohmann::json(std::stod(cell(r.uniform.column[c], c))) : nlohmann::json(nullptr);
+      o["uniform_bound"] = r.uniform.column[c].bounded ? nlohmann::json(std::stod(bound_cell(r.uniform.column[c], c))) : nlohmann::json(nullptr);
       for (const auto& v : r.variants) {
         nlohmann::json x = column_json(v.combined[c], c);
         x["attained_by"] = source(v.combined[c], v.from_extension[c]);
-        x["extension_bound"] = v.extension.column[c].bounded ? nlohmann::json(std::stod(cell(v.extension.column[c], c))) : nlohmann::json(nullptr);
-        x["matches_published"] = matches(v.combined[c], c, p);
-        x["matches_uniform_table"] = matches(v.combined[c], c, u);
+        x["extension_bound"] = v.extension.column[c].bounded ? nlohmann::json(std::stod(bound_cell(v.extension.column[c], c))) : nlohmann::json(nullptr);
+        x["matches_published"] = matches_published(v.combined[c], c, p);
+        x["matches_uniform_table"] = matches_published(v.combined[c], c, u);
         o[v.name] = x;
       }
       row[verifier::column_name(verifier::Column(c))] = o;
@@ -136,9 +118,9 @@ void variant_table(std::ostringstream& m, const std::vector<verifier::GradedRowR
     const auto& v = r.variant(name);
     m << "| " << r.row << " |";
     for (int c = 0; c < verifier::kColumns; ++c) {
-      const double p = column_of(pub, c);
-      m << " " << (stuffing::published_asterisk(r.row, c) ? "*" : "") << cell(v.combined[c], c);
-      if (matches(v.combined[c], c, p)) m << " ✓";
+      const double p = column_bound(pub, c);
+      m << " " << (stuffing::published_asterisk(r.row, c) ? "*" : "") << bound_cell(v.combined[c], c);
+      if (matches_published(v.combined[c], c, p)) m << " ✓";
       else m << " ✗ (" << (std::isnan(p) ? "n/a" : four(p)) << ")";
       if (v.from_extension[c]) m << " [" << source(v.combined[c], true) << "]";
       m << " |";
@@ -177,7 +159,7 @@ std::string graded_table32_markdown(const std::vector<verifier::GradedRowResult>
       }
       char w[32];
       std::snprintf(w, sizeof w, "%.7f", col.witness);
-      m << "| " << r.row << " | " << verifier::column_name(verifier::Column(c)) << " | " << cell(col, c) << " | " << w << " | `" << col.case_id
+      m << "| " << r.row << " | " << verifier::column_name(verifier::Column(c)) << " | " << bound_cell(col, c) << " | " << w << " | `" << col.case_id
         << "` | " << col.angle << " |\n";
     }
   m << "\n## Table 3.3, enclosed\n\nThe four kinds, measured with MPFR intervals (128 bits) on the tetrahedra the proof enumerates; "

@@ -11,13 +11,11 @@
 namespace certimesh::reports {
 namespace {
 
-double published(int row, int column) {
-  const auto& b = stuffing::published_bounds(row);
-  const double v[6] = {b.min_dihedral, b.max_dihedral, b.min_plane, b.max_plane, b.min_exposed_plane, b.max_exposed_plane};
-  return v[column];
-}
+double published(int row, int column) { return stuffing::column_bound(stuffing::published_bounds(row), column); }
 
 bool is_lower(int column) { return column % 2 == 0; }
+
+}  // namespace
 
 std::string four(double v) {
   char buf[32];
@@ -25,7 +23,17 @@ std::string four(double v) {
   return buf;
 }
 
-}  // namespace
+std::string bound_cell(const verifier::ColumnResult& col, int column) { return col.bounded ? outward4(col.bound, is_lower(column)) : "n/a"; }
+
+bool matches_published(const verifier::ColumnResult& col, int column, double published) {
+  if (!col.bounded) return std::isnan(published);
+  return !std::isnan(published) && outward4(col.bound, is_lower(column)) == four(published);
+}
+
+nlohmann::json row_spec_json(int row, const cases::RowSpec& spec) {
+  return {{"row", row}, {"alpha_long", spec.alpha_long}, {"alpha_short", spec.alpha_short}, {"ordered_warping", spec.ordered_warping},
+          {"double_sided", spec.double_sided}};
+}
 
 std::string outward4(double bound, bool lower) {
   // bound·10^4 is exact in 128 bits; floor/ceil it exactly, then print the integer.
@@ -92,12 +100,7 @@ nlohmann::json table32_json(const std::vector<verifier::RowResult>& rows, const 
   nlohmann::json j = table32_meta_json(meta, "3.2", "certimesh prove table-3.2");
   j["rows"] = nlohmann::json::array();
   for (const auto& r : rows) {
-    nlohmann::json row;
-    row["row"] = r.row;
-    row["alpha_long"] = r.spec.alpha_long;
-    row["alpha_short"] = r.spec.alpha_short;
-    row["ordered_warping"] = r.spec.ordered_warping;
-    row["double_sided"] = r.spec.double_sided;
+    nlohmann::json row = row_spec_json(r.row, r.spec);
     row["safe"] = r.safety.safe;
     row["safety"] = {{"witness", r.safety.witness.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.safety.witness)},
                      {"approaches_degenerate", r.safety.approaches_degenerate},
@@ -106,7 +109,7 @@ nlohmann::json table32_json(const std::vector<verifier::RowResult>& rows, const 
       const auto& col = r.column[c];
       nlohmann::json o = column_json(col, c);
       const double pub = published(r.row, c);
-      o["matches_published"] = col.bounded ? !std::isnan(pub) && outward4(col.bound, is_lower(c)) == four(pub) : std::isnan(pub);
+      o["matches_published"] = matches_published(col, c, pub);
       o["published"] = std::isnan(pub) ? nlohmann::json(nullptr) : nlohmann::json(pub);
       row[verifier::column_name(verifier::Column(c))] = o;
     }

@@ -20,6 +20,15 @@ struct Table32Meta {
   double seconds = 0;
 };
 
+// v to 4 decimals, as the thesis prints its tables.
+std::string four(double v);
+// A column's proven bound as the tables print it (outward to 4 decimals), or "n/a".
+std::string bound_cell(const verifier::ColumnResult& col, int column);
+// Does the proven bound, printed to 4 decimals, equal the published value (NaN: n/a)?
+bool matches_published(const verifier::ColumnResult& col, int column, double published);
+// A row's α, ordering and sidedness.
+nlohmann::json row_spec_json(int row, const cases::RowSpec& spec);
+
 // The header fields every Table 3.2 report carries (table, tool, backend, toolchain).
 nlohmann::json table32_meta_json(const Table32Meta& meta, const std::string& table, const std::string& generated_by);
 // One proven column: bound (outward to 4 decimals), witness, case, boxes; or why unbounded.

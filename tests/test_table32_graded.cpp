@@ -78,11 +78,11 @@ TEST(GradedTable, ReproducesTheDaggeredRow11AndTable33) {
 TEST(GradedTable, TheMeshersThresholdsAreTheProvenDiagonalBounds) {
   for (const auto& r : reference()["rows"]) {
     const auto& b = stuffing::graded_guaranteed_bounds(r["row"].get<int>());
-    const double v[6] = {b.min_dihedral, b.max_dihedral, b.min_plane, b.max_plane, b.min_exposed_plane, b.max_exposed_plane};
     for (int c = 0; c < verifier::kColumns; ++c) {
+      const double v = stuffing::column_bound(b, c);
       const auto& x = r[verifier::column_name(verifier::Column(c))]["diagonal"]["bound"];
-      if (x.is_null()) EXPECT_TRUE(std::isnan(v[c]));
-      else EXPECT_EQ(x.get<double>(), v[c]) << "row " << r["row"] << " " << verifier::column_name(verifier::Column(c));
+      if (x.is_null()) EXPECT_TRUE(std::isnan(v));
+      else EXPECT_EQ(x.get<double>(), v) << "row " << r["row"] << " " << verifier::column_name(verifier::Column(c));
     }
   }
 }

@@ -26,6 +26,12 @@ struct AngleBounds {
   double min_dihedral, max_dihedral, min_plane, max_plane, min_exposed_plane, max_exposed_plane;
 };
 
+// Column c (0..5, in the order of the fields above) of a set of bounds.
+inline double column_bound(const AngleBounds& b, int c) {
+  const double v[6] = {b.min_dihedral, b.max_dihedral, b.min_plane, b.max_plane, b.min_exposed_plane, b.max_exposed_plane};
+  return v[c];
+}
+
 const std::array<AlphaRow, 13>& alpha_rows();
 const AlphaRow& alpha_row(int row);  // throws InputError outside 1..13
 const AngleBounds& published_bounds(int row);
