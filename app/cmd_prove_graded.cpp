@@ -1,9 +1,7 @@
 // certimesh prove table-3.2-graded: the angle bounds of graded isosurface stuffing (§3.5.3).
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
@@ -11,7 +9,6 @@
 #include "geometry/errors.hpp"
 #include "reports/table32_graded_report.hpp"
 #include "verifier/graded_prover.hpp"
-#include "verifier/interval/self_test.hpp"
 
 namespace certimesh::app {
 namespace {
@@ -23,9 +20,9 @@ std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json
   std::vector<std::string> diff;
   if (now["stencil_fingerprint"] != ref["stencil_fingerprint"]) diff.push_back("stencil fingerprint changed");
   for (const auto& r : now["rows"]) {
-    const auto it = std::find_if(ref["rows"].begin(), ref["rows"].end(), [&](const auto& x) { return x["row"] == r["row"]; });
+    const nlohmann::json* it = reference_row(ref, r);
     const std::string row = "row " + std::to_string(r["row"].get<int>());
-    if (it == ref["rows"].end()) {
+    if (!it) {
       diff.push_back(row + ": not in the reference");
       continue;
     }
@@ -41,35 +38,17 @@ std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json
 }
 
 void run(const GradedArgs& a, Context& ctx) {
-  std::string why;
-  if (!verifier::interval_self_test(&why)) {
-    std::fprintf(stderr, "certimesh: the interval self-test failed (%s): refusing to prove anything on this build\n", why.c_str());
-    ctx.exit_code = 1;
-    return;
-  }
+  if (!interval_self_test_passes(ctx)) return;
   const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
   const auto rows = parse_rows(a.rows);
   const auto& table = stuffing::StencilTable::standard();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<verifier::GradedRowResult> results;
   for (int row : rows) results.push_back(verifier::prove_graded_row(row, cases::row_spec(row), table, o));
-  reports::Table32Meta meta;
-  meta.tolerance_deg = a.tolerance;
-  meta.arith = a.arith;
-  meta.precision = o.backend == verifier::Backend::Mpfr ? a.precision : 53;
-  meta.stencil_fingerprint = table.fingerprint_hex();
-  meta.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const nlohmann::json j = reports::graded_table32_json(results, meta);
   if (!a.json.empty()) write_json_file(a.json, j.dump(1));
-  if (!a.markdown.empty()) {
-    const std::string md = reports::graded_table32_markdown(results, meta);
-    if (a.markdown == "-") std::printf("%s", md.c_str());
-    else {
-      std::ofstream out(a.markdown);
-      if (!out) throw InputError(a.markdown + ": cannot open for writing");
-      out << md;
-    }
-  }
+  if (!a.markdown.empty()) write_text_file(a.markdown, reports::graded_table32_markdown(results, meta));
   if (a.json != "-" && a.markdown != "-") {
     std::printf("Table 3.2, graded meshes (%s backend, tolerance %g°): %.1f s\n", a.arith.c_str(), a.tolerance, meta.seconds);
     for (const char* v : {"thesis", "diagonal", "none"}) {
@@ -94,7 +73,7 @@ void run(const GradedArgs& a, Context& ctx) {
       for (const char* v : {"thesis", "none", "diagonal"}) {
         const auto& col = r[verifier::column_name(verifier::Column(c))][v];
         if (std::string(v) == "thesis") mismatches += !col["matches_published"].get<bool>();
-        if (!col["bound"].is_null() && std::fabs(col["witness"].get<double>() - col["bound_full"].get<double>()) > a.tolerance * (1 + 1e-6)) ++gaps;
+        gaps += witness_gap(col, a.tolerance);
       }
     }
   if (gaps) {

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 
 #include "app/commands.hpp"
@@ -21,17 +20,6 @@ namespace vl = certimesh::verifier::lattice;
 struct Outputs {
   std::string json, markdown;
 };
-
-void write_text_file(const std::string& path, const std::string& text) {
-  if (path == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return;
-  }
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot open for writing");
-  out << text;
-  if (!out.flush()) throw InputError(path + ": write failed");
-}
 
 void add_outputs(CLI::App* c, Outputs& o) {
   c->add_option("--json", o.json, "Write the result as JSON ('-' for stdout)");

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -14,7 +13,6 @@
 #include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "reports/table32_report.hpp"
-#include "verifier/interval/self_test.hpp"
 #include "verifier/realizer.hpp"
 #include "verifier/table32_prover.hpp"
 
@@ -31,9 +29,9 @@ std::vector<std::string> compare_with_reference(const nlohmann::json& now, const
   if (now["stencil_fingerprint"] != ref["stencil_fingerprint"])
     diff.push_back("stencil fingerprint " + now["stencil_fingerprint"].get<std::string>() + " != reference " + ref["stencil_fingerprint"].get<std::string>());
   for (const auto& r : now["rows"]) {
-    const auto it = std::find_if(ref["rows"].begin(), ref["rows"].end(), [&](const auto& x) { return x["row"] == r["row"]; });
+    const nlohmann::json* it = reference_row(ref, r);
     const std::string row = "row " + std::to_string(r["row"].get<int>());
-    if (it == ref["rows"].end()) {
+    if (!it) {
       diff.push_back(row + ": not in the reference");
       continue;
     }
@@ -49,12 +47,7 @@ std::vector<std::string> compare_with_reference(const nlohmann::json& now, const
 }
 
 void run(const ProveArgs& a, Context& ctx) {
-  std::string why;
-  if (!verifier::interval_self_test(&why)) {
-    std::fprintf(stderr, "certimesh: the interval self-test failed (%s): refusing to prove anything on this build\n", why.c_str());
-    ctx.exit_code = 1;
-    return;
-  }
+  if (!interval_self_test_passes(ctx)) return;
   const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
   const auto rows = parse_rows(a.rows);
   if (!a.witnesses.empty()) {
@@ -66,12 +59,7 @@ void run(const ProveArgs& a, Context& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<verifier::RowResult> results;
   for (int row : rows) results.push_back(verifier::prove_row(row, cases::row_spec(row), table, o));
-  reports::Table32Meta meta;
-  meta.tolerance_deg = a.tolerance;
-  meta.arith = a.arith;
-  meta.precision = o.backend == verifier::Backend::Mpfr ? a.precision : 53;
-  meta.stencil_fingerprint = table.fingerprint_hex();
-  meta.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   nlohmann::json j = reports::table32_json(results, meta);
 
   // Witnesses as lattice configurations, replayed through the mesher.
@@ -93,21 +81,12 @@ void run(const ProveArgs& a, Context& ctx) {
                         {"angle_deg", col.witness}, {"replayed_angle_deg", rep.found ? nlohmann::json(rep.angle_deg) : nlohmann::json(nullptr)},
                         {"replay", "certimesh stuff --lattice-config " + name + ".json --spacing 1 --alpha-row " + std::to_string(r.row) +
                                        (r.spec.ordered_warping ? " --ordered-warping" : "") + (col.witness_case.tet < 0 ? " --quadruple-zero keep" : "")}};
-        std::ofstream out(a.witnesses + "/" + name + ".json");
-        if (!out) throw InputError(a.witnesses + "/" + name + ".json: cannot write");
-        out << w.dump(1) << "\n";
+        write_json_file(a.witnesses + "/" + name + ".json", w.dump(1));
         j["rows"][ri][verifier::column_name(verifier::Column(c))]["replayed_angle"] = rep.found ? nlohmann::json(rep.angle_deg) : nlohmann::json(nullptr);
       }
 
   if (!a.json.empty()) write_json_file(a.json, j.dump(1));
-  if (!a.markdown.empty()) {
-    if (a.markdown == "-") std::printf("%s", reports::table32_markdown(results, meta).c_str());
-    else {
-      std::ofstream out(a.markdown);
-      if (!out) throw InputError(a.markdown + ": cannot open for writing");
-      out << reports::table32_markdown(results, meta);
-    }
-  }
+  if (!a.markdown.empty()) write_text_file(a.markdown, reports::table32_markdown(results, meta));
   // Terminal summary.
   if (a.json != "-" && a.markdown != "-") {
     std::printf("Table 3.2 (%s backend, tolerance %g°): %.1f s\n", a.arith.c_str(), a.tolerance, meta.seconds);
@@ -124,8 +103,7 @@ void run(const ProveArgs& a, Context& ctx) {
     for (int c = 0; c < verifier::kColumns; ++c) {
       const auto& col = r[verifier::column_name(verifier::Column(c))];
       mismatches += !col["matches_published"].get<bool>();
-      // The bound sits up to one tolerance from an attained angle (plus rounding of the two doubles).
-      if (!col["bound"].is_null() && std::fabs(col["witness"].get<double>() - col["bound_full"].get<double>()) > a.tolerance * (1 + 1e-6)) ++gaps;
+      gaps += witness_gap(col, a.tolerance);
     }
   if (gaps) {
     std::fprintf(stderr, "certimesh: %d bounds are not within the tolerance of their witness\n", gaps);

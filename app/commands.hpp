@@ -14,7 +14,9 @@ void add_quality_command(CLI::App& app, Context& ctx);
 void add_prove_command(CLI::App& app, Context& ctx);
 void add_refine_command(CLI::App& app, Context& ctx);
 
-// Writes JSON to path ("-" = stdout); throws InputError if unwritable.
+// Writes text to path ("-" = stdout) as it is; throws InputError if unwritable.
+void write_text_file(const std::string& path, const std::string& text);
+// The same with a final newline (JSON).
 void write_json_file(const std::string& path, const std::string& text);
 
 }  // namespace certimesh::app

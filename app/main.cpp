@@ -8,17 +8,18 @@
 
 namespace certimesh::app {
 
-void write_json_file(const std::string& path, const std::string& text) {
+void write_text_file(const std::string& path, const std::string& text) {
   if (path == "-") {
     std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fputc('\n', stdout);
     return;
   }
   std::ofstream out(path);
   if (!out) throw InputError(path + ": cannot open for writing");
-  out << text << '\n';
+  out << text;
   if (!out.flush()) throw InputError(path + ": write failed");
 }
+
+void write_json_file(const std::string& path, const std::string& text) { write_text_file(path, text + "\n"); }
 
 }  // namespace certimesh::app
 

@@ -2,12 +2,16 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "meshers/stuffing/stencil_table.hpp"
+#include "verifier/interval/self_test.hpp"
 
 namespace certimesh::app {
 
@@ -41,6 +45,35 @@ std::string read_file(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+bool interval_self_test_passes(Context& ctx) {
+  std::string why;
+  if (verifier::interval_self_test(&why)) return true;
+  std::fprintf(stderr, "certimesh: the interval self-test failed (%s): refusing to prove anything on this build\n", why.c_str());
+  ctx.exit_code = 1;
+  return false;
+}
+
+reports::Table32Meta table32_meta(const ProveCommonArgs& a, const verifier::ProveOptions& o, double seconds) {
+  reports::Table32Meta meta;
+  meta.tolerance_deg = a.tolerance;
+  meta.arith = a.arith;
+  meta.precision = o.backend == verifier::Backend::Mpfr ? a.precision : 53;
+  meta.stencil_fingerprint = stuffing::StencilTable::standard().fingerprint_hex();
+  meta.seconds = seconds;
+  return meta;
+}
+
+bool witness_gap(const nlohmann::json& column, double tolerance) {
+  // Plus the rounding of the two doubles.
+  return !column["bound"].is_null() && std::fabs(column["witness"].get<double>() - column["bound_full"].get<double>()) > tolerance * (1 + 1e-6);
+}
+
+const nlohmann::json* reference_row(const nlohmann::json& ref, const nlohmann::json& row) {
+  for (const auto& x : ref["rows"])
+    if (x["row"] == row["row"]) return &x;
+  return nullptr;
 }
 
 void add_prove_common_options(CLI::App* c, ProveCommonArgs& a, const std::string& published_what) {
