@@ -1,5 +1,17 @@
-// Stuffing options for a row of Table 3.1, shared by the mesher tests.
+// Shared by the mesher tests: options for a row of Table 3.1, and the checks every stuffed
+// mesh must pass.
 #pragma once
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "meshers/domains/cut_function.hpp"
+#include "meshers/io/mesh_quality.hpp"
+#include "meshers/io/tet_mesh.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "meshers/stuffing/stuffing_options.hpp"
 
@@ -15,6 +27,51 @@ inline stuffing::StuffingOptions row_options(int row, double h, int ordered = -1
   o.alpha_row = row;
   o.ordered_warping = ordered < 0 ? r.ordered_warping : ordered != 0;
   return o;
+}
+
+// v in [lo − slack, hi + slack]; a NaN bound does not bind.
+inline bool within(double v, double lo, double hi, double slack = 0) {
+  return (std::isnan(lo) || v >= lo - slack) && (std::isnan(hi) || v <= hi + slack);
+}
+
+// The mesh's angles inside the bounds. The bounds are rounded outward to 4 decimals, so a
+// measured angle may touch them only within double rounding. Dihedral angles are checked
+// for a row that bounds them and a mesh without inverted tetrahedra; exposed plane angles
+// when `exposed`.
+inline void expect_angles_within(const MeshQuality& q, const stuffing::AngleBounds& b, bool exposed) {
+  constexpr double slack = 1e-9;
+  if (!std::isnan(b.min_dihedral) && q.inverted_tetrahedra == 0) {
+    EXPECT_TRUE(within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral, slack)) << q.dihedral_deg.min;
+    EXPECT_TRUE(within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral, slack)) << q.dihedral_deg.max;
+  }
+  EXPECT_TRUE(within(q.plane_deg.min, b.min_plane, b.max_plane, slack)) << q.plane_deg.min;
+  EXPECT_TRUE(within(q.plane_deg.max, b.min_plane, b.max_plane, slack)) << q.plane_deg.max;
+  if (exposed) {
+    EXPECT_TRUE(within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane, slack)) << q.exposed_plane_deg.min;
+    EXPECT_TRUE(within(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane, slack)) << q.exposed_plane_deg.max;
+  }
+}
+
+// Every directed boundary edge (a, b) is matched by as many (b, a): closed and consistently
+// oriented, though an edge may be shared by four triangles.
+inline bool watertight(const std::vector<std::array<int32_t, 3>>& tris) {
+  std::vector<std::pair<int32_t, int32_t>> fwd, rev;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      fwd.push_back({t[k], t[(k + 1) % 3]});
+      rev.push_back({t[(k + 1) % 3], t[k]});
+    }
+  std::sort(fwd.begin(), fwd.end());
+  std::sort(rev.begin(), rev.end());
+  return !tris.empty() && fwd == rev;
+}
+
+// max |f| over the boundary's vertices: how far they are from the zero-surface.
+inline double worst_boundary_value(const TetMesh& m, const CutFunction& f) {
+  double worst = 0;
+  for (const auto& t : m.boundary)
+    for (int32_t v : t) worst = std::max(worst, std::fabs(f.value(m.vertices[size_t(v)])));
+  return worst;
 }
 
 }  // namespace certimesh::test_support

@@ -26,21 +26,9 @@ namespace {
 
 using test_support::row_options;
 
-bool within(double v, double lo, double hi, double slack) {
-  return (std::isnan(lo) || v >= lo - slack) && (std::isnan(hi) || v <= hi + slack);
-}
-
-// Closed and consistently oriented: every directed boundary edge (a, b) is cancelled by a
-// reversed one (b, a).
-bool watertight(const std::vector<std::array<int32_t, 3>>& tris) {
-  std::map<std::pair<int32_t, int32_t>, int> balance;
-  for (const auto& t : tris)
-    for (int k = 0; k < 3; ++k) {
-      const int32_t a = t[k], b = t[(k + 1) % 3];
-      balance[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : -1;
-    }
-  return !tris.empty() && std::all_of(balance.begin(), balance.end(), [](const auto& e) { return e.second == 0; });
-}
+using test_support::expect_angles_within;
+using test_support::watertight;
+using test_support::worst_boundary_value;
 
 // The boundary as a set of oriented triangles in world coordinates (rotated to start at
 // the smallest vertex).
@@ -85,15 +73,7 @@ TEST_P(GradedMatrix, ValidWithinTheGradedBoundsAndTheSameBoundaryAsUniform) {
     for (int64_t n : g.output_tets) per_kind += n;
     EXPECT_EQ(per_kind + r.stats.quadruple_zero_kept, q.tetrahedra);
     EXPECT_GT(g.output_tets[size_t(BackgroundKind::HalfPyramid)], 0);
-    constexpr double slack = 1e-9;
-    if (!std::isnan(b.min_dihedral) && q.inverted_tetrahedra == 0) {
-      EXPECT_TRUE(within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral, slack)) << q.dihedral_deg.min;
-      EXPECT_TRUE(within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral, slack)) << q.dihedral_deg.max;
-    }
-    EXPECT_TRUE(within(q.plane_deg.min, b.min_plane, b.max_plane, slack)) << q.plane_deg.min;
-    EXPECT_TRUE(within(q.plane_deg.max, b.min_plane, b.max_plane, slack)) << q.plane_deg.max;
-    EXPECT_TRUE(within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane, slack)) << q.exposed_plane_deg.min;
-    EXPECT_TRUE(within(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane, slack)) << q.exposed_plane_deg.max;
+    expect_angles_within(q, b, true);
     if (alpha_row(c.row).safe) {
       EXPECT_EQ(q.inverted_tetrahedra, 0);
     }
@@ -105,10 +85,7 @@ TEST_P(GradedMatrix, ValidWithinTheGradedBoundsAndTheSameBoundaryAsUniform) {
     }
     EXPECT_TRUE(watertight(r.mesh.boundary));
     const double slope = std::string(s.shape) == "gyroid" ? 2.0 : 1.0;
-    double worst = 0;
-    for (const auto& t : r.mesh.boundary)
-      for (int32_t v : t) worst = std::max(worst, std::fabs(f->value(r.mesh.vertices[v])));
-    EXPECT_LE(worst, slope * o.bisection_tolerance * o.spacing + 1e-15);
+    EXPECT_LE(worst_boundary_value(r.mesh, *f), slope * o.bisection_tolerance * o.spacing + 1e-15);
     if (std::string(s.shape) == "sphere") {
       EXPECT_EQ(q.boundary_euler_characteristic, 2);
     }

@@ -4,6 +4,8 @@
 // figures, until the proof engine's own table is the reference).
 #include <gtest/gtest.h>
 
+#include "support_stuffing.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -52,23 +54,9 @@ struct ShapeAt {
 const ShapeAt kShapes[] = {{"sphere", 0.21}, {"sphere", 0.13}, {"sphere", 0.083}, {"torus", 0.15}, {"torus", 0.1},
                            {"torus", 0.067}, {"gyroid", 0.11}, {"gyroid", 0.077}, {"gyroid", 0.051}};
 
-bool within(double v, double lo, double hi, double slack = 0) {
-  return (std::isnan(lo) || v >= lo - slack) && (std::isnan(hi) || v <= hi + slack);
-}
-
-// Every directed boundary edge (a, b) is matched by as many (b, a): closed and consistently
-// oriented, though an edge may be shared by four triangles.
-bool watertight(const std::vector<std::array<int32_t, 3>>& tris) {
-  std::vector<std::pair<int32_t, int32_t>> fwd, rev;
-  for (const auto& t : tris)
-    for (int k = 0; k < 3; ++k) {
-      fwd.push_back({t[k], t[(k + 1) % 3]});
-      rev.push_back({t[(k + 1) % 3], t[k]});
-    }
-  std::sort(fwd.begin(), fwd.end());
-  std::sort(rev.begin(), rev.end());
-  return !tris.empty() && fwd == rev;
-}
+using test_support::expect_angles_within;
+using test_support::watertight;
+using test_support::worst_boundary_value;
 
 class StuffingMatrix : public ::testing::TestWithParam<Cell> {};
 
@@ -93,20 +81,7 @@ TEST_P(StuffingMatrix, AnglesStayInsideTheRowsBounds) {
     const MeshQuality q = measure_quality(r.mesh);
     SCOPED_TRACE(std::string(s.shape) + " H=" + std::to_string(s.spacing));
     ASSERT_GT(q.tetrahedra, 100);
-    // The published bounds are rounded outward to 4 decimals; a measured angle may touch
-    // them only within double rounding.
-    constexpr double slack = 1e-9;
-    const bool dihedral_bounded = !std::isnan(b.min_dihedral);
-    if (dihedral_bounded && q.inverted_tetrahedra == 0) {
-      EXPECT_TRUE(within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral, slack)) << q.dihedral_deg.min;
-      EXPECT_TRUE(within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral, slack)) << q.dihedral_deg.max;
-    }
-    EXPECT_TRUE(within(q.plane_deg.min, b.min_plane, b.max_plane, slack)) << q.plane_deg.min;
-    EXPECT_TRUE(within(q.plane_deg.max, b.min_plane, b.max_plane, slack)) << q.plane_deg.max;
-    if (!c.double_sided) {
-      EXPECT_TRUE(within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane, slack)) << q.exposed_plane_deg.min;
-      EXPECT_TRUE(within(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane, slack)) << q.exposed_plane_deg.max;
-    }
+    expect_angles_within(q, b, !c.double_sided);
     if (row.safe) EXPECT_EQ(q.inverted_tetrahedra, 0);
     EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
     EXPECT_EQ(r.stats.nonconforming_faces, 0);
@@ -120,10 +95,7 @@ TEST_P(StuffingMatrix, AnglesStayInsideTheRowsBounds) {
       // Every boundary vertex is on the zero-surface: within the bisection tolerance
       // (times the function's slope bound) for these functions.
       const double slope = std::string(s.shape) == "gyroid" ? 2.0 : 1.0;
-      double worst = 0;
-      for (const auto& t : r.mesh.boundary)
-        for (int32_t v : t) worst = std::max(worst, std::fabs(f->value(r.mesh.vertices[v])));
-      EXPECT_LE(worst, slope * o.bisection_tolerance * o.spacing + 1e-15);
+      EXPECT_LE(worst_boundary_value(r.mesh, *f), slope * o.bisection_tolerance * o.spacing + 1e-15);
     }
     if (std::string(s.shape) == "sphere" && !c.double_sided) EXPECT_EQ(q.boundary_euler_characteristic, 2);
     if (std::string(s.shape) == "torus" && !c.double_sided) EXPECT_EQ(q.boundary_euler_characteristic, 0);
