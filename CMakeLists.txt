@@ -36,6 +36,7 @@ pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 include_directories(${PROJECT_SOURCE_DIR})
 
 add_subdirectory(geometry)
+add_subdirectory(mesh)
 add_subdirectory(meshers)
 add_subdirectory(cases)
 add_subdirectory(verifier)

@@ -1,3 +1,12 @@
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(certimesh ${APP_SOURCES})
+# certimesh: the command-line program (stuff, refine, quality, prove ...).
+add_executable(certimesh
+  cmd_prove.cpp
+  cmd_prove_graded.cpp
+  cmd_prove_lattice.cpp
+  cmd_prove_stuffing.cpp
+  cmd_quality.cpp
+  cmd_refine.cpp
+  cmd_stuff.cpp
+  main.cpp
+  prove_common.cpp)
 target_link_libraries(certimesh PRIVATE certimesh_reports certimesh_verifier certimesh_meshers CLI11::CLI11)

@@ -8,9 +8,9 @@
 
 #include "app/commands.hpp"
 #include "geometry/errors.hpp"
-#include "verifier/lattice/lattice_report.hpp"
+#include "reports/lattice_report.hpp"
+#include "reports/theorem14_report.hpp"
 #include "verifier/lattice/theorem14.hpp"
-#include "verifier/lattice/theorem14_report.hpp"
 
 namespace certimesh::app {
 namespace {
@@ -39,8 +39,8 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
   add_outputs(c, *t41);
   c->callback([t41, &ctx]() {
     const vl::Table41 t = vl::table41();
-    if (!t41->json.empty()) write_json_file(t41->json, vl::table41_json(t).dump(2));
-    if (!t41->markdown.empty()) write_text_file(t41->markdown, vl::table41_markdown(t));
+    if (!t41->json.empty()) write_json_file(t41->json, reports::table41_json(t).dump(2));
+    if (!t41->markdown.empty()) write_text_file(t41->markdown, reports::table41_markdown(t));
     summary(*t41, "Table 4.1: " + std::to_string(t.parts[0].rows.size()) + " SC_k rows, " + std::to_string(t.parts[1].rows.size()) + " BCC_k rows");
     (void)ctx;
   });
@@ -50,13 +50,13 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
   add_outputs(c, *l11);
   c->callback([l11, &ctx]() {
     const auto r = vl::prove_lemma11();
-    if (!l11->json.empty()) write_json_file(l11->json, vl::lemma11_json(r).dump(2));
-    if (!l11->markdown.empty()) write_text_file(l11->markdown, vl::lemma11_markdown(r));
+    if (!l11->json.empty()) write_json_file(l11->json, reports::lemma11_json(r).dump(2));
+    if (!l11->markdown.empty()) write_text_file(l11->markdown, reports::lemma11_markdown(r));
     summary(*l11, std::string("Lemma 11: ") + (r.holds() ? "proven" : "FALSE") + " (" + std::to_string(r.stats.tetrahedra) +
                       " tetrahedra examined, " + std::to_string(r.attaining.size()) + " congruence classes attain a bound)");
     if (!r.holds()) {
       for (const auto& x : r.counterexamples)
-        std::fprintf(stderr, "certimesh: Lemma 11 counterexample: %s: %s (%s°)\n", vl::tet_str(x.tet, r.unit).c_str(), x.reason.c_str(), x.angle.str().c_str());
+        std::fprintf(stderr, "certimesh: Lemma 11 counterexample: %s: %s (%s°)\n", reports::tet_str(x.tet, r.unit).c_str(), x.reason.c_str(), x.angle.str().c_str());
       ctx.exit_code = 1;
     }
   });
@@ -66,13 +66,13 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
   add_outputs(c, *l12);
   c->callback([l12, &ctx]() {
     const auto r = vl::prove_lemma12();
-    if (!l12->json.empty()) write_json_file(l12->json, vl::lemma12_json(r).dump(2));
-    if (!l12->markdown.empty()) write_text_file(l12->markdown, vl::lemma12_markdown(r));
+    if (!l12->json.empty()) write_json_file(l12->json, reports::lemma12_json(r).dump(2));
+    if (!l12->markdown.empty()) write_text_file(l12->markdown, reports::lemma12_markdown(r));
     summary(*l12, std::string("Lemma 12: ") + (r.holds() ? "proven" : "FALSE") + " (" + std::to_string(r.stats.tetrahedra) +
                       " tetrahedra examined, " + std::to_string(r.bad_angle) + " with an angle outside the range)");
     if (!r.holds()) {
       for (const auto& x : r.counterexamples)
-        std::fprintf(stderr, "certimesh: Lemma 12 counterexample: %s: %s (%s°)\n", vl::tet_str(x.tet, r.unit).c_str(), x.reason.c_str(), x.angle.str().c_str());
+        std::fprintf(stderr, "certimesh: Lemma 12 counterexample: %s: %s (%s°)\n", reports::tet_str(x.tet, r.unit).c_str(), x.reason.c_str(), x.angle.str().c_str());
       ctx.exit_code = 1;
     }
   });
@@ -90,8 +90,8 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
     o.max_depth = t14->max_depth;
     o.progress = isatty(STDERR_FILENO) != 0;
     const auto r = vl::prove_theorem14(o);
-    if (!t14->json.empty()) write_json_file(t14->json, vl::theorem14_json(r).dump(2));
-    if (!t14->markdown.empty()) write_text_file(t14->markdown, vl::theorem14_markdown(r));
+    if (!t14->json.empty()) write_json_file(t14->json, reports::theorem14_json(r).dump(2));
+    if (!t14->markdown.empty()) write_text_file(t14->markdown, reports::theorem14_markdown(r));
     summary(*t14, "Theorem 14: " + vl::outcome_name(r.outcome()));
     if (r.outcome() != vl::Outcome::Proven) {
       for (const auto& line : r.failure_lines()) std::fprintf(stderr, "certimesh: Theorem 14: %s\n", line.c_str());

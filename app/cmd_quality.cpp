@@ -3,9 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
-#include "meshers/io/mesh_quality.hpp"
 
 namespace certimesh::app {
 

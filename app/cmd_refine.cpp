@@ -6,9 +6,9 @@
 
 #include "app/commands.hpp"
 #include "geometry/errors.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/io/mesh_io.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/refinement/lattice_refinement.hpp"
 
 namespace certimesh::app {

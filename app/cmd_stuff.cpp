@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "geometry/errors.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/image_domain.hpp"
 #include "meshers/domains/lattice_config.hpp"
 #include "meshers/domains/shapes.hpp"
@@ -13,7 +14,6 @@
 #include "meshers/domains/triangle_surface.hpp"
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/stuffing/graded_background.hpp"
 #include "meshers/stuffing/graded_stuffer.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"

@@ -1,12 +1,7 @@
-file(GLOB CASES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(CASES_SOURCES)
-  add_library(certimesh_cases STATIC ${CASES_SOURCES})
-else()
-  add_library(certimesh_cases INTERFACE)
-endif()
-
-if(CASES_SOURCES)
-  target_link_libraries(certimesh_cases PUBLIC certimesh_meshers)
-else()
-  target_link_libraries(certimesh_cases INTERFACE certimesh_meshers)
-endif()
+# certimesh_cases: the case enumerator — every background tetrahedron class, stencil
+# tetrahedron and vertex placement of a scheme, read from the mesher's own tables.
+add_library(certimesh_cases STATIC
+  enumerator.cpp
+  graded_cases.cpp
+  placement.cpp)
+target_link_libraries(certimesh_cases PUBLIC certimesh_meshers)

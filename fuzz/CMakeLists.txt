@@ -1,6 +1,6 @@
 # libFuzzer targets, one per reader. Configure on its own (clang++ only):
 #   cmake -S . -B build-fuzz -DCERTIMESH_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
-# Only the reader sources and the geometry headers are compiled, with ASan + UBSan.
+# Only the reader sources, mesh/'s topology and the geometry headers are compiled, with ASan + UBSan.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CERTIMESH_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -9,7 +9,7 @@ set(CERTIMESH_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefi
 
 set(IO ${PROJECT_SOURCE_DIR}/meshers/io)
 add_library(certimesh_fuzz_readers STATIC
-  ${IO}/text_scanner.cpp ${IO}/scalar_type.cpp ${IO}/output_file.cpp ${IO}/mesh_topology.cpp
+  ${IO}/text_scanner.cpp ${IO}/scalar_type.cpp ${IO}/output_file.cpp ${PROJECT_SOURCE_DIR}/mesh/mesh_topology.cpp
   ${IO}/obj_format.cpp ${IO}/stl_format.cpp ${IO}/off_format.cpp ${IO}/ply_format.cpp
   ${IO}/zlib_codec.cpp ${IO}/volume_image.cpp ${IO}/nrrd_format.cpp ${IO}/metaimage_format.cpp
   ${PROJECT_SOURCE_DIR}/meshers/domains/image_domain.cpp)

@@ -1,4 +1,4 @@
-#include "meshers/io/mesh_quality.hpp"
+#include "mesh/mesh_quality.hpp"
 
 #include "geometry/exact_orientation.hpp"
 
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "geometry/tet_measures.hpp"
-#include "meshers/io/mesh_topology.hpp"
+#include "mesh/mesh_topology.hpp"
 
 namespace certimesh {
 

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "meshers/io/tet_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
 
 namespace certimesh {
 

@@ -1,4 +1,4 @@
-#include "meshers/io/mesh_topology.hpp"
+#include "mesh/mesh_topology.hpp"
 
 #include <fmt/format.h>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "meshers/io/tet_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
 
 namespace certimesh {
 

@@ -1,8 +1,10 @@
-#include "verifier/lattice/lattice_report.hpp"
+#include "reports/lattice_report.hpp"
 
 #include <sstream>
 
-namespace certimesh::verifier::lattice {
+namespace certimesh::reports {
+
+using namespace certimesh::verifier::lattice;
 
 namespace lat = certimesh::lattice;
 using nlohmann::json;
@@ -210,4 +212,4 @@ std::string lemma12_markdown(const Lemma12Result& r) {
   return o.str();
 }
 
-}  // namespace certimesh::verifier::lattice
+}  // namespace certimesh::reports

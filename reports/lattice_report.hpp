@@ -9,20 +9,20 @@
 #include "verifier/lattice/proposition2.hpp"
 #include "verifier/lattice/table41.hpp"
 
-namespace certimesh::verifier::lattice {
+namespace certimesh::reports {
 
-nlohmann::json tet_json(const Tet& t);
-std::string tet_str(const Tet& t, int unit);
+nlohmann::json tet_json(const verifier::lattice::Tet& t);
+std::string tet_str(const verifier::lattice::Tet& t, int unit);
 
 nlohmann::json proposition2_json();
 std::string proposition2_markdown();
 
-nlohmann::json table41_json(const Table41& t);
-std::string table41_markdown(const Table41& t);
+nlohmann::json table41_json(const verifier::lattice::Table41& t);
+std::string table41_markdown(const verifier::lattice::Table41& t);
 
-nlohmann::json lemma11_json(const Lemma11Result& r);
-std::string lemma11_markdown(const Lemma11Result& r);
-nlohmann::json lemma12_json(const Lemma12Result& r);
-std::string lemma12_markdown(const Lemma12Result& r);
+nlohmann::json lemma11_json(const verifier::lattice::Lemma11Result& r);
+std::string lemma11_markdown(const verifier::lattice::Lemma11Result& r);
+nlohmann::json lemma12_json(const verifier::lattice::Lemma12Result& r);
+std::string lemma12_markdown(const verifier::lattice::Lemma12Result& r);
 
-}  // namespace certimesh::verifier::lattice
+}  // namespace certimesh::reports

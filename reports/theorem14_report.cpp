@@ -1,4 +1,4 @@
-#include "verifier/lattice/theorem14_report.hpp"
+#include "reports/theorem14_report.hpp"
 
 #include <mpfr.h>
 
@@ -8,7 +8,9 @@
 
 #include "verifier/lattice/grading_constants.hpp"
 
-namespace certimesh::verifier::lattice {
+namespace certimesh::reports {
+
+using namespace certimesh::verifier::lattice;
 
 using nlohmann::json;
 
@@ -120,4 +122,4 @@ std::string theorem14_markdown(const Theorem14Result& r) {
   return o.str();
 }
 
-}  // namespace certimesh::verifier::lattice
+}  // namespace certimesh::reports

@@ -6,9 +6,9 @@
 
 #include "verifier/lattice/theorem14.hpp"
 
-namespace certimesh::verifier::lattice {
+namespace certimesh::reports {
 
-nlohmann::json theorem14_json(const Theorem14Result& r);
-std::string theorem14_markdown(const Theorem14Result& r);
+nlohmann::json theorem14_json(const verifier::lattice::Theorem14Result& r);
+std::string theorem14_markdown(const verifier::lattice::Theorem14Result& r);
 
-}  // namespace certimesh::verifier::lattice
+}  // namespace certimesh::reports

@@ -1,7 +1,47 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(certimesh-tests ${TEST_SOURCES})
+# certimesh-tests: every GoogleTest suite (one test_*.cpp per source unit) and the tests'
+# support code (support_*), in one binary; CTest sees each test through gtest_discover_tests.
+add_executable(certimesh-tests
+  support_cube_grid_mesh.cpp
+  test_angle_bnb.cpp
+  test_case_enumerator.cpp
+  test_cli_image.cpp
+  test_cli_real_models.cpp
+  test_cli_stuff.cpp
+  test_exact_orientation.cpp
+  test_graded_background.cpp
+  test_graded_octree.cpp
+  test_graded_proof.cpp
+  test_graded_stuffer.cpp
+  test_image_domain.cpp
+  test_image_io.cpp
+  test_interval_atan2.cpp
+  test_interval_enclosure.cpp
+  test_interval_mpfr.cpp
+  test_interval_rounding.cpp
+  test_io_histogram_svg.cpp
+  test_io_malformed.cpp
+  test_io_ply.cpp
+  test_io_roundtrip.cpp
+  test_io_stl_binary.cpp
+  test_lattice_exact_tet.cpp
+  test_lattice_lattices.cpp
+  test_lattice_lemmas.cpp
+  test_lattice_reports.cpp
+  test_lattice_table41.cpp
+  test_lattice_theorem14.cpp
+  test_mesh_quality.cpp
+  test_refine_cli.cpp
+  test_refine_lattice_refinement.cpp
+  test_shapes.cpp
+  test_stencil_table.cpp
+  test_stuffing_matrix.cpp
+  test_table32_graded.cpp
+  test_table32_mutations.cpp
+  test_table32_reference.cpp
+  test_triangle_surface.cpp
+  test_uniform_stuffer.cpp)
 target_link_libraries(certimesh-tests PRIVATE certimesh_reports certimesh_verifier certimesh_meshers GTest::gtest GTest::gtest_main)
 target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,9 +1,9 @@
-#include "meshers/io/cube_grid_mesh.hpp"
+#include "support_cube_grid_mesh.hpp"
 
 #include <algorithm>
 
 #include "geometry/tet_measures.hpp"
-#include "meshers/io/mesh_topology.hpp"
+#include "mesh/mesh_topology.hpp"
 
 namespace certimesh {
 

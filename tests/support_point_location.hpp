@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "geometry/tet_measures.hpp"
-#include "meshers/io/tet_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
 
 namespace certimesh::test_support {
 

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "mesh/mesh_quality.hpp"
+#include "mesh/tet_mesh.hpp"
 #include "meshers/domains/cut_function.hpp"
-#include "meshers/io/mesh_quality.hpp"
-#include "meshers/io/tet_mesh.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "meshers/stuffing/stuffing_options.hpp"
 

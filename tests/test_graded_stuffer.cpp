@@ -13,8 +13,8 @@
 #include <set>
 
 #include "geometry/errors.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/stuffing/graded_background.hpp"
 #include "meshers/stuffing/graded_stuffer.hpp"
 #include "support_cli.hpp"

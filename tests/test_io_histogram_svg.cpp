@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "geometry/errors.hpp"
-#include "meshers/io/cube_grid_mesh.hpp"
 #include "meshers/io/histogram_svg.hpp"
+#include "support_cube_grid_mesh.hpp"
 
 namespace certimesh {
 namespace {

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "geometry/errors.hpp"
-#include "meshers/io/cube_grid_mesh.hpp"
 #include "meshers/io/mesh_io.hpp"
+#include "support_cube_grid_mesh.hpp"
 
 namespace certimesh {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
-#include "meshers/io/cube_grid_mesh.hpp"
+#include "mesh/mesh_topology.hpp"
 #include "meshers/io/mesh_io.hpp"
-#include "meshers/io/mesh_topology.hpp"
+#include "support_cube_grid_mesh.hpp"
 
 namespace certimesh {
 namespace {

@@ -9,12 +9,13 @@
 #include <sstream>
 #include <string>
 
-#include "verifier/lattice/lattice_report.hpp"
+#include "reports/lattice_report.hpp"
+#include "reports/theorem14_report.hpp"
 #include "verifier/lattice/theorem14.hpp"
-#include "verifier/lattice/theorem14_report.hpp"
 
 namespace {
 using namespace certimesh::verifier::lattice;
+using namespace certimesh::reports;
 
 std::string slurp(const std::string& rel) {
   std::ifstream in(std::string(CERTIMESH_SOURCE_DIR) + "/reports/" + rel);

@@ -11,8 +11,8 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/lattices.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/refinement/lattice_refinement.hpp"
 #include "support_point_location.hpp"
 

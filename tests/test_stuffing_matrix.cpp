@@ -10,8 +10,8 @@
 #include <cmath>
 
 #include "geometry/tet_measures.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 
 using namespace certimesh;

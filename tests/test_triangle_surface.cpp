@@ -11,11 +11,11 @@
 #include <unistd.h>
 
 #include "geometry/errors.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/domains/triangle_surface.hpp"
 #include "meshers/io/mesh_io.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 
 using namespace certimesh;

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "geometry/errors.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 #include "support_point_location.hpp"

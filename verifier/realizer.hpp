@@ -15,8 +15,8 @@
 #include <string>
 
 #include "cases/enumerator.hpp"
+#include "mesh/tet_mesh.hpp"
 #include "meshers/domains/lattice_config.hpp"
-#include "meshers/io/tet_mesh.hpp"
 #include "verifier/angle_problem.hpp"
 
 namespace certimesh::verifier {

@@ -2,7 +2,7 @@
 # certimesh refine vs CGAL Mesh_3 (perturb + exude) vs TetGen -q (the Debian `tetgen`
 # binary, called through std::system; skipped with a message when absent). Writes the
 # Markdown report reports/refinement-vs-peers.md (or argv[1]).
-# A separate executable because bench/ globs its *.cpp into one benchmark_main binary.
+# A separate executable: bench/'s sources form one benchmark_main binary.
 # CGAL 5.5 is header-only and used directly, as in meshers/refinement/ (no
 # find_package(CGAL): its FindMPFR clashes with the top level's pkg_check_modules); it needs
 # GMP and MPFR at link time and -frounding-math for its interval filters under GCC.

@@ -42,9 +42,9 @@
 #include <CGAL/version.h>
 #include <unistd.h>
 
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/io/mesh_io.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/refinement/lattice_refinement.hpp"
 
 using namespace certimesh;

@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "meshers/io/tet_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
 
 namespace certimesh {
 

@@ -6,7 +6,7 @@
 #pragma once
 #include <string>
 
-#include "meshers/io/mesh_quality.hpp"
+#include "mesh/mesh_quality.hpp"
 
 namespace certimesh {
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "geometry/errors.hpp"
+#include "mesh/mesh_topology.hpp"
 #include "meshers/io/gmsh_format.hpp"
 #include "meshers/io/medit_format.hpp"
-#include "meshers/io/mesh_topology.hpp"
 #include "meshers/io/obj_format.hpp"
 #include "meshers/io/off_format.hpp"
 #include "meshers/io/ply_format.hpp"

@@ -3,7 +3,7 @@
 #include <charconv>
 
 #include "geometry/errors.hpp"
-#include "meshers/io/mesh_topology.hpp"
+#include "mesh/mesh_topology.hpp"
 #include "meshers/io/output_file.hpp"
 #include "meshers/io/text_scanner.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "meshers/io/mesh_topology.hpp"
+#include "mesh/mesh_topology.hpp"
 #include "meshers/io/output_file.hpp"
 #include "meshers/io/text_scanner.hpp"
 

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "geometry/errors.hpp"
-#include "meshers/io/mesh_topology.hpp"
+#include "mesh/mesh_topology.hpp"
 #include "meshers/io/output_file.hpp"
 #include "meshers/io/scalar_type.hpp"
 #include "meshers/io/text_scanner.hpp"

@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-#include "meshers/io/tet_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
 
 namespace certimesh {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "meshers/io/tet_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
 
 namespace certimesh {
 

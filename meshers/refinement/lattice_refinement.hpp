@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "geometry/vec3.hpp"
+#include "mesh/tet_mesh.hpp"
 #include "meshers/domains/cut_function.hpp"
-#include "meshers/io/tet_mesh.hpp"
 
 namespace certimesh::refinement {
 

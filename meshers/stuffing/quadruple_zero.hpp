@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "mesh/tet_mesh.hpp"
 #include "meshers/domains/cut_function.hpp"
-#include "meshers/io/tet_mesh.hpp"
 #include "meshers/stuffing/stuffing_options.hpp"
 
 namespace certimesh::stuffing {

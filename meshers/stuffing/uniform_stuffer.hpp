@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "mesh/tet_mesh.hpp"
 #include "meshers/domains/cut_function.hpp"
-#include "meshers/io/tet_mesh.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
 #include "meshers/stuffing/stuffing_options.hpp"
 
