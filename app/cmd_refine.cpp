@@ -9,6 +9,7 @@
 #include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/io/mesh_io.hpp"
+#include "meshers/io/points_file.hpp"
 #include "meshers/refinement/lattice_refinement.hpp"
 
 namespace certimesh::app {

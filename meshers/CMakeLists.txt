@@ -31,6 +31,7 @@ add_library(certimesh_meshers STATIC
   io/off_format.cpp
   io/output_file.cpp
   io/ply_format.cpp
+  io/points_file.cpp
   io/scalar_type.cpp
   io/stl_format.cpp
   io/tetgen_format.cpp

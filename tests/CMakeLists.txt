@@ -23,6 +23,7 @@ add_executable(certimesh-tests
   test_io_histogram_svg.cpp
   test_io_malformed.cpp
   test_io_ply.cpp
+  test_io_points_file.cpp
   test_io_roundtrip.cpp
   test_io_stl_binary.cpp
   test_lattice_exact_tet.cpp
@@ -33,7 +34,10 @@ add_executable(certimesh-tests
   test_lattice_theorem14.cpp
   test_mesh_quality.cpp
   test_refine_cli.cpp
+  test_refine_exact_radicals.cpp
+  test_refine_lattice_choice.cpp
   test_refine_lattice_refinement.cpp
+  test_refine_quality_test.cpp
   test_shapes.cpp
   test_stencil_table.cpp
   test_stuffing_matrix.cpp

@@ -256,29 +256,4 @@ TEST(RefineInput, Rejected) {
   EXPECT_THROW(refine(*empty, o), InputError);
 }
 
-TEST(RefineInput, PointsFile) {
-  const std::string path = ::testing::TempDir() + "refine-points.txt";
-  {
-    FILE* fp = std::fopen(path.c_str(), "w");
-    std::fputs("# comment\n0.1 0.2 0.3\n\n  -1e-3 2 3   # trailing\n", fp);
-    std::fclose(fp);
-  }
-  const auto pts = read_points_file(path);
-  ASSERT_EQ(pts.size(), 2u);
-  EXPECT_EQ(pts[1].x, -1e-3);
-  EXPECT_THROW(read_points_file(path + ".missing"), InputError);
-  {
-    FILE* fp = std::fopen(path.c_str(), "w");
-    std::fputs("0 0 nan\n", fp);
-    std::fclose(fp);
-  }
-  EXPECT_THROW(read_points_file(path), InputError);
-  {
-    FILE* fp = std::fopen(path.c_str(), "w");
-    std::fputs("0 0\n", fp);
-    std::fclose(fp);
-  }
-  EXPECT_THROW(read_points_file(path), InputError);
-}
-
 }  // namespace

@@ -1,5 +1,7 @@
 // Lattice refinement on CGAL's Delaunay_triangulation_3 (thesis Algorithms 1–6).
-// The only translation unit that includes CGAL; see lattice_refinement.hpp for the contract.
+// The only translation unit that includes CGAL's triangulation; see lattice_refinement.hpp for
+// the contract. The exact radicals (exact_radicals.*), the lattice-point choices
+// (lattice_choice.*) and the exact quality test (quality_test.*) live beside it.
 //
 // How the loop runs. A FIFO queue holds cells, named by their four vertex handles (vertices
 // are never removed, so handles stay valid; a popped cell that no longer exists is skipped
@@ -32,28 +34,25 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Gmpq.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
-#include <mpfr.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
-#include <unordered_map>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "geometry/errors.hpp"
 #include "geometry/lattices.hpp"
+#include "meshers/refinement/exact_radicals.hpp"
+#include "meshers/refinement/lattice_choice.hpp"
+#include "meshers/refinement/quality_test.hpp"
 
 namespace certimesh::refinement {
 namespace {
 
 namespace lat = certimesh::lattice;
-using Q = CGAL::Gmpq;
-using QV = Vec3<Q>;
 
 struct VInfo {
   LabelKind kind = LabelKind::SC;
@@ -70,236 +69,14 @@ using Point = K::Point_3;
 using VH = DT::Vertex_handle;
 using CH = DT::Cell_handle;
 
+// The CGAL point overloads beside the Vec3d / rational ones of exact_radicals.hpp.
+using refinement::vd;
+using refinement::vq;
 Vec3d vd(const Point& p) { return {p.x(), p.y(), p.z()}; }
 QV vq(const Point& p) { return {Q(p.x()), Q(p.y()), Q(p.z())}; }
-QV vq(const Vec3d& p) { return {Q(p.x), Q(p.y), Q(p.z)}; }
-double qd(const Q& q) { return q.to_double(); }
-Vec3d vd(const QV& p) { return {qd(p.x), qd(p.y), qd(p.z)}; }
-double norm(const Vec3d& v) { return std::sqrt(dot(v, v)); }
-
-Q pow2(int k) {
-  Q r(1);
-  if (k >= 0) mpq_mul_2exp(r.mpq(), r.mpq(), unsigned(k));
-  else mpq_div_2exp(r.mpq(), r.mpq(), unsigned(-k));
-  return r;
-}
-int64_t qfloor(const Q& q) {
-  mpz_t z;
-  mpz_init(z);
-  mpz_fdiv_q(z, mpq_numref(q.mpq()), mpq_denref(q.mpq()));
-  const int64_t r = mpz_get_si(z);
-  mpz_clear(z);
-  return r;
-}
-
-// ---- exact comparison of a rational with c0 + c2√2 + c3√3 + c5√5 + c6√6 ----------------------
-struct Rad {
-  Q c0 = 0, c2 = 0, c3 = 0, c5 = 0, c6 = 0;
-};
-
-void rad_bounds(const Rad& k, mpfr_prec_t prec, mpfr_t lo, mpfr_t hi) {
-  mpfr_t s, c, t;
-  mpfr_inits2(prec, s, c, t, (mpfr_ptr)0);
-  mpfr_set_q(lo, k.c0.mpq(), MPFR_RNDD);
-  mpfr_set_q(hi, k.c0.mpq(), MPFR_RNDU);
-  const std::pair<const Q*, unsigned> terms[] = {{&k.c2, 2}, {&k.c3, 3}, {&k.c5, 5}, {&k.c6, 6}};
-  for (const auto& [coef, n] : terms) {
-    if (*coef == 0) continue;
-    const bool pos = *coef > 0;
-    // lower bound of coef·√n
-    mpfr_sqrt_ui(s, n, pos ? MPFR_RNDD : MPFR_RNDU);
-    mpfr_set_q(c, coef->mpq(), MPFR_RNDD);
-    mpfr_mul(t, c, s, MPFR_RNDD);
-    mpfr_add(lo, lo, t, MPFR_RNDD);
-    mpfr_sqrt_ui(s, n, pos ? MPFR_RNDU : MPFR_RNDD);
-    mpfr_set_q(c, coef->mpq(), MPFR_RNDU);
-    mpfr_mul(t, c, s, MPFR_RNDU);
-    mpfr_add(hi, hi, t, MPFR_RNDU);
-  }
-  mpfr_clears(s, c, t, (mpfr_ptr)0);
-}
-
-// sign(x − K) for x ≥ 0 rational and K > 0; with `square`, sign(x − K²) (i.e. √x vs K).
-int cmp_rad(const Q& x, const Rad& k, bool square) {
-  const int nrad = (k.c2 != 0) + (k.c3 != 0) + (k.c5 != 0) + (k.c6 != 0);
-  const auto sgn = [](const Q& q) { return q > 0 ? 1 : q < 0 ? -1 : 0; };
-  if (nrad == 0) return sgn(x - (square ? k.c0 * k.c0 : k.c0));
-  if (nrad == 1 && k.c0 == 0 && !square) {  // x vs c√n, c > 0: compare squares
-    const Q c = k.c2 != 0 ? k.c2 : k.c3 != 0 ? k.c3 : k.c5 != 0 ? k.c5 : k.c6;
-    const int n = k.c2 != 0 ? 2 : k.c3 != 0 ? 3 : k.c5 != 0 ? 5 : 6;
-    return sgn(x * x - c * c * Q(n));
-  }
-  if (nrad == 1 && k.c0 == 0 && square) {
-    const Q c = k.c2 != 0 ? k.c2 : k.c3 != 0 ? k.c3 : k.c5 != 0 ? k.c5 : k.c6;
-    const int n = k.c2 != 0 ? 2 : k.c3 != 0 ? 3 : k.c5 != 0 ? 5 : 6;
-    return sgn(x - c * c * Q(n));
-  }
-  // K is irrational (a nonzero combination of independent square roots plus a rational),
-  // so x ≠ K: intervals of growing precision separate them.
-  for (mpfr_prec_t prec = 96; prec <= 16384; prec *= 2) {
-    mpfr_t lo, hi, xl, xh;
-    mpfr_inits2(prec, lo, hi, xl, xh, (mpfr_ptr)0);
-    rad_bounds(k, prec, lo, hi);
-    if (square) {
-      if (mpfr_sgn(lo) <= 0) throw std::logic_error("cmp_rad: K not positive");
-      mpfr_sqr(lo, lo, MPFR_RNDD);
-      mpfr_sqr(hi, hi, MPFR_RNDU);
-    }
-    mpfr_set_q(xl, x.mpq(), MPFR_RNDD);
-    mpfr_set_q(xh, x.mpq(), MPFR_RNDU);
-    int r = 0;
-    if (mpfr_cmp(xl, hi) > 0) r = 1;
-    else if (mpfr_cmp(xh, lo) < 0) r = -1;
-    mpfr_clears(lo, hi, xl, xh, (mpfr_ptr)0);
-    if (r) return r;
-  }
-  throw std::logic_error("cmp_rad: could not separate a rational from an irrational constant");
-}
-
-// Constants (thesis §4.4–4.5), as multiples of 2^k.
-const Q kHalf = Q(1, 2);
-Rad rad_sqrt3_half() { return Rad{0, 0, Q(1, 2), 0, 0}; }  // √3/2 = r(SC_0)
-Rad rad_sqrt5_half() { return Rad{0, 0, 0, Q(1, 2), 0}; }  // √5/2 = 2 r(BCC_0)
-// with ρ = √3(2+√6)/4 = √3/2 + (3/4)√2:
-Rad rad_A_rho() { return Rad{0, Q(3, 4), 1, 0, 0}; }                 // √3/2 + ρ
-Rad rad_B_rho() { return Rad{0, Q(3, 4), Q(1, 2), Q(1, 2), 0}; }     // √5/2 + ρ
-// (√3 + 2ρ = 2(√3/2 + ρ): the upper end of Algorithm 2's case 2 is the next j's case-1 start.)
-Rad rad_alg5_radius() { return Rad{0, Q(3, 8), Q(3, 4), 0, 0}; }     // √3/2 + ρ/2 = r(SC_0) + ρ/2
-Rad rad_alg5_dist() { return Rad{0, Q(3, 4), Q(3, 2), 0, 0}; }       // √3 + ρ (Lemma 16)
-Rad rad_sigma() { return Rad{Q(1, 2), 0, 0, 0, Q(1, 4)}; }           // σ = (2+√6)/4
-
-// r(L)² exactly (Proposition 2): r(SC_k)² = 3·4^k/4, r(BCC_k)² = 5·4^k/16.
-Q covering_radius2(const lat::Lattice& L) {
-  const Q f = pow2(2 * L.level);
-  return L.kind == lat::LatticeKind::SC ? Q(3, 4) * f : Q(5, 16) * f;
-}
 
 int finer_rank(LabelKind kind, int level) { return kind == LabelKind::SC ? -2 * level : -2 * level + 1; }
 bool is_zero(const QV& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
-
-// ---- the exact quality test ----------------------------------------------------------------
-// A magnitude type for a semi-static error bound: evaluating the same straight-line program
-// on |inputs| with every − turned into + bounds |value|; the rounding error of the double
-// evaluation (≤ 40 operations deep) is below 40·2^-53 times that bound.
-struct Mag {
-  double v = 0;
-  Mag() = default;
-  Mag(double x) : v(std::fabs(x)) {}
-};
-inline Mag operator+(Mag a, Mag b) { Mag r; r.v = a.v + b.v; return r; }
-inline Mag operator-(Mag a, Mag b) { Mag r; r.v = a.v + b.v; return r; }
-inline Mag operator*(Mag a, Mag b) { Mag r; r.v = a.v * b.v; return r; }
-
-template <class T>
-struct TetPolys {
-  T dotn[6], n1[6], n2[6], e2[6];  // per edge: n1·n2, |n1|², |n2|², edge length²
-  T D2, N2;                         // R² = N2 / D2
-};
-constexpr int kEdge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
-
-template <class T>
-TetPolys<T> tet_polys(const Vec3<T>* p) {
-  TetPolys<T> r;
-  for (int e = 0; e < 6; ++e) {
-    const Vec3<T> a = p[kEdge[e][0]], ab = p[kEdge[e][1]] - a, ac = p[kEdge[e][2]] - a, ad = p[kEdge[e][3]] - a;
-    const Vec3<T> m1 = cross(ab, ac), m2 = cross(ab, ad);
-    r.dotn[e] = dot(m1, m2);
-    r.n1[e] = dot(m1, m1);
-    r.n2[e] = dot(m2, m2);
-    r.e2[e] = dot(ab, ab);
-  }
-  const Vec3<T> u = p[1] - p[0], v = p[2] - p[0], w = p[3] - p[0];
-  const Vec3<T> vw = cross(v, w), wu = cross(w, u), uv = cross(u, v);
-  const T D = T(2) * dot(u, vw);
-  const Vec3<T> N = dot(u, u) * vw + dot(v, v) * wu + dot(w, w) * uv;
-  r.D2 = D * D;
-  r.N2 = dot(N, N);
-  return r;
-}
-
-// The sign tests of "bad": any edge with θ < 30° (n1·n2 > 0, 4(n1·n2)² > 3|n1|²|n2|²) or
-// θ > 135° (n1·n2 < 0, 2(n1·n2)² > |n1|²|n2|²), or R² > β² e² for some edge.
-template <class T>
-std::array<T, 18 + 6> bad_terms(const TetPolys<T>& t, const T& beta2) {
-  std::array<T, 24> s;
-  for (int e = 0; e < 6; ++e) {
-    s[e] = t.dotn[e];
-    s[6 + e] = T(4) * t.dotn[e] * t.dotn[e] - T(3) * t.n1[e] * t.n2[e];
-    s[12 + e] = T(2) * t.dotn[e] * t.dotn[e] - t.n1[e] * t.n2[e];
-    s[18 + e] = t.N2 - beta2 * t.e2[e] * t.D2;
-  }
-  return s;
-}
-template <class S>
-bool bad_from_signs(const S& sg) {
-  for (int e = 0; e < 6; ++e) {
-    if (sg(e) > 0 && sg(6 + e) > 0) return true;
-    if (sg(e) < 0 && sg(12 + e) > 0) return true;
-    if (sg(18 + e) > 0) return true;
-  }
-  return false;
-}
-
-struct QualityTester {
-  Q beta2_q;
-  double beta2_d;
-  int64_t* exact_count;
-  bool bad(const Point* pts) const {
-    Vec3d pd[4];
-    Vec3<Mag> pm[4];
-    for (int i = 0; i < 4; ++i) pd[i] = vd(pts[i]), pm[i] = Vec3<Mag>{Mag(pd[i].x), Mag(pd[i].y), Mag(pd[i].z)};
-    const auto vals = bad_terms(tet_polys(pd), beta2_d);
-    const auto mags = bad_terms(tet_polys(pm), Mag(beta2_d * (1 + 1e-15)));
-    int sg[24];
-    bool decided = true;
-    for (int i = 0; i < 24; ++i) {
-      const double tol = 1e-12 * mags[i].v;
-      sg[i] = vals[i] > tol ? 1 : vals[i] < -tol ? -1 : 0;
-      if (sg[i] == 0) decided = false;
-    }
-    // If every sign is certain (or the undecided ones cannot change the answer), done.
-    if (decided) return bad_from_signs([&](int i) { return sg[i]; });
-    ++*exact_count;
-    QV pq[4];
-    for (int i = 0; i < 4; ++i) pq[i] = vq(pts[i]);
-    const auto ex = bad_terms(tet_polys(pq), beta2_q);
-    return bad_from_signs([&](int i) { return ex[i] > 0 ? 1 : ex[i] < 0 ? -1 : 0; });
-  }
-};
-
-// Exact circumcentre and squared circumradius of four points.
-struct QSphere {
-  QV c;
-  Q r2;
-};
-QSphere circumsphere_q(const Point* pts) {
-  const QV a = vq(pts[0]), u = vq(pts[1]) - a, v = vq(pts[2]) - a, w = vq(pts[3]) - a;
-  const QV vw = cross(v, w), wu = cross(w, u), uv = cross(u, v);
-  const Q D = Q(2) * dot(u, vw);
-  const QV N = dot(u, u) * vw + dot(v, v) * wu + dot(w, w) * uv;
-  const QV off{N.x / D, N.y / D, N.z / D};
-  return {a + off, dot(off, off)};
-}
-
-// Lattice points of L in the world box [lo, hi] (padded by one lattice step).
-template <class F>
-void lattice_points_near(const lat::Lattice& L, const Vec3d& lo, const Vec3d& hi, F&& f) {
-  const int u = lat::finest_unit(L);
-  Vec3i a, b;
-  for (int i = 0; i < 3; ++i) {
-    a[i] = int64_t(std::floor(std::ldexp(lo[i], -u))) - 1;
-    b[i] = int64_t(std::ceil(std::ldexp(hi[i], -u))) + 1;
-  }
-  lat::for_each_point_in_box(L, u, a, b, [&](const Vec3i& p) {
-    const Vec3d w{std::ldexp(double(p.x), u), std::ldexp(double(p.y), u), std::ldexp(double(p.z), u)};
-    f(w);
-  });
-}
-
-struct Choice {
-  Vec3d w;
-  lat::Lattice L;
-};
 
 // ---- the refiner -----------------------------------------------------------------------------
 class Refiner {
@@ -392,92 +169,10 @@ class Refiner {
   }
 
   // -- forbidden regions (Definition 8) --
-  // Is u in R(w, k) = {q : ‖q − w‖∞ ≤ 2^k (2+√6)/4}? Exact.
-  bool in_forbidden(const Vec3d& u, const Vec3d& w, int k) const {
-    const double h = std::ldexp(1.0, k);
-    for (int a = 0; a < 3; ++a)
-      if (std::fabs(u[a] - w[a]) > 1.2 * h) return false;
-    const Q s = pow2(-k);
-    for (int a = 0; a < 3; ++a) {
-      Q d = Q(u[a]) - Q(w[a]);
-      if (d < 0) d = -d;
-      if (cmp_rad(d * s, rad_sigma(), false) > 0) return false;
-    }
-    return true;
-  }
   std::optional<Vec3d> forbidden_input(const Vec3d& w, int k) const {
     for (const auto& u : inputs_)
       if (in_forbidden(u, w, k)) return u;
     return std::nullopt;
-  }
-
-  // -- Algorithm 2: refine an empty ball (centre c, squared radius r2) with safety 0 or ρ --
-  Choice algorithm2(const QV& c, const Q& r2, bool safety) const {
-    const Rad A = safety ? rad_A_rho() : rad_sqrt3_half();
-    const Rad B = safety ? rad_B_rho() : rad_sqrt5_half();
-    const double Ad = safety ? std::sqrt(3.0) + 0.75 * std::sqrt(2.0) : std::sqrt(3.0) / 2;
-    const double rd = std::sqrt(qd(r2));
-    if (!(rd > 0)) throw std::logic_error("algorithm 2: empty radius");
-    int j = int(std::floor(std::log2(rd / Ad)));
-    // r ∈ (2^j A, 2^(j+1) A]: exact.
-    const auto gt = [&](int jj, const Rad& K) { return cmp_rad(r2 * pow2(-2 * jj), K, true) > 0; };
-    for (int it = 0; it < 8 && !gt(j, A); ++it) --j;
-    for (int it = 0; it < 8 && gt(j + 1, A); ++it) ++j;
-    if (!gt(j, A) || gt(j + 1, A)) throw std::logic_error("algorithm 2: level search failed");
-    const bool case1 = !gt(j, B);
-    const lat::Lattice L = case1 ? lat::SC(j) : lat::BCC(j + 1);
-    // The nearest point of L to c, exactly (Lemma 10 bounds its distance by r(L)).
-    const Q step = case1 ? pow2(j) : pow2(j + 1);
-    const auto round_coset = [&](const Q& shift) {
-      QV w;
-      for (int a = 0; a < 3; ++a) w[a] = Q(qfloor((c[a] - shift) / step + kHalf)) * step + shift;
-      return w;
-    };
-    QV w = round_coset(Q(0));
-    if (!case1) {
-      const QV w2 = round_coset(pow2(j));
-      if (dot(w2 - c, w2 - c) < dot(w - c, w - c)) w = w2;
-    }
-    return {vd(w), L};
-  }
-
-  // -- the point of lattice L in the closed ball of squared radius rB2 tangent at v in
-  // direction dir (|dir|² = dir2), other than v; among those, nearest the ball's centre.
-  // Exact membership: d = (w−v)·dir > 0 and |w−v|⁴·|dir|² ≤ 4·rB2·d².
-  std::optional<Vec3d> tangent_ball_point(const lat::Lattice& L, const Point& vp, const QV& dir, const Q& dir2, const Q& rB2) const {
-    const Vec3d v = vd(vp);
-    const QV vqq = vq(vp);
-    const double rb = std::sqrt(qd(rB2));
-    const Vec3d dd = vd(dir);
-    const Vec3d cen = v + (rb / norm(dd)) * dd;
-    const Vec3d ext{rb, rb, rb};
-    std::optional<Vec3d> best;
-    double best_d = 1e300;
-    lattice_points_near(L, cen - ext, cen + ext, [&](const Vec3d& w) {
-      if (w == v) return;
-      const QV x = vq(w) - vqq;
-      const Q d = dot(x, dir);
-      if (!(d > 0)) return;
-      const Q x2 = dot(x, x);
-      if (x2 * x2 * dir2 > Q(4) * rB2 * d * d) return;
-      const double dc = norm(w - cen);
-      if (!best || dc < best_d) best = w, best_d = dc;
-    });
-    return best;
-  }
-  // Points of L strictly inside the sphere (c, r2), nearest the centre (Lemma 12).
-  std::optional<Vec3d> inside_sphere_point(const lat::Lattice& L, const QSphere& s) const {
-    const Vec3d c = vd(s.c);
-    const double r = std::sqrt(qd(s.r2));
-    std::optional<Vec3d> best;
-    double best_d = 1e300;
-    lattice_points_near(L, c - Vec3d{r, r, r}, c + Vec3d{r, r, r}, [&](const Vec3d& w) {
-      const QV x = vq(w) - s.c;
-      if (!(dot(x, x) < s.r2)) return;
-      const double dc = norm(w - c);
-      if (!best || dc < best_d) best = w, best_d = dc;
-    });
-    return best;
   }
 
   // A fictive or real tetrahedron handed to quality enforcement.
@@ -496,9 +191,9 @@ class Refiner {
   }
   bool radius_gt(const Bad& t, const Q& r2) const { return t.hull || t.sphere.r2 > r2; }
   std::optional<Vec3d> tangent_in(const Bad& t, const lat::Lattice& L, VH v, const Q& rB2) const {
-    if (t.hull) return tangent_ball_point(L, v->point(), t.n, t.n2, rB2);
+    if (t.hull) return tangent_ball_point(L, vd(v->point()), t.n, t.n2, rB2);
     const QV dir = t.sphere.c - vq(v->point());
-    return tangent_ball_point(L, v->point(), dir, t.sphere.r2, rB2);
+    return tangent_ball_point(L, vd(v->point()), dir, t.sphere.r2, rB2);
   }
 
   VH finest_refinement_vertex(const Bad& t) const {
@@ -763,10 +458,12 @@ bool Refiner::process_cell(CH c) {
       }
     }
   }
-  if (tester_.bad(pts)) {
+  Vec3d ptsd[4];
+  for (int i = 0; i < 4; ++i) ptsd[i] = vd(pts[i]);
+  if (tester_.bad(ptsd)) {
     Bad t;
     for (int i = 0; i < 4; ++i) t.verts.push_back(c->vertex(i));
-    t.sphere = circumsphere_q(pts);
+    t.sphere = circumsphere_q(ptsd);
     enforce_quality(t);
     return true;
   }
@@ -946,40 +643,6 @@ void Refiner::finish(RefineResult& out) {
 RefineResult refine(const CutFunction& f, const RefineOptions& options) {
   Refiner r(f, options);
   return r.run();
-}
-
-std::vector<Vec3d> read_points_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open points file");
-  std::vector<Vec3d> pts;
-  std::string line;
-  int no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream ss(line);
-    std::string tok[4];
-    int n = 0;
-    while (n < 4 && ss >> tok[n]) ++n;
-    if (n == 0) continue;
-    if (n != 3) throw InputError(path + ":" + std::to_string(no) + ": expected three coordinates 'x y z'");
-    Vec3d p;
-    for (int a = 0; a < 3; ++a) {
-      size_t used = 0;
-      double v;
-      try {
-        v = std::stod(tok[a], &used);
-      } catch (const std::exception&) {
-        throw InputError(path + ":" + std::to_string(no) + ": '" + tok[a] + "' is not a number");
-      }
-      if (used != tok[a].size()) throw InputError(path + ":" + std::to_string(no) + ": '" + tok[a] + "' is not a number");
-      if (!std::isfinite(v)) throw InputError(path + ":" + std::to_string(no) + ": coordinate '" + tok[a] + "' is not finite");
-      p[a] = v;
-    }
-    pts.push_back(p);
-  }
-  return pts;
 }
 
 }  // namespace certimesh::refinement

@@ -19,7 +19,8 @@
 // triggers refinement is exact too (a filtered double evaluation with a GMP fallback),
 // because Table 4.1 holds tetrahedra exactly at 30°, 135° and √5/2.
 //
-// This header is CGAL-free; the implementation lives in one translation unit.
+// This header is CGAL-free; CGAL is used in lattice_refinement.cpp only. The input vertices
+// of Algorithm 3 are read by meshers/io/points_file.hpp.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -102,10 +103,6 @@ struct RefineResult {
 // Throws InputError for bad input (size ≤ 0 or not finite, NaN coordinates, duplicate input
 // vertices, a domain with no volume, rate outside [0, 1]).
 RefineResult refine(const CutFunction& f, const RefineOptions& options);
-
-// Reads "x y z" per line; '#' starts a comment; blank lines ignored. Throws InputError
-// naming file:line on malformed lines, NaN/inf coordinates, or a missing file.
-std::vector<Vec3d> read_points_file(const std::string& path);
 
 // Radius-edge ratio bound and dihedral window of the algorithm that runs.
 inline constexpr double kBetaLattice = 1.1180339887498949;  // √5/2
