@@ -1,6 +1,7 @@
 # libFuzzer targets, one per reader. Configure on its own (clang++ only):
 #   cmake -S . -B build-fuzz -DCERTIMESH_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
-# Only the reader sources, mesh/'s topology and the geometry headers are compiled, with ASan + UBSan.
+# Only the reader sources, mesh/'s topology and the geometry headers are compiled, with
+# ASan + UBSan.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CERTIMESH_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()

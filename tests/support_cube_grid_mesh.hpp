@@ -1,6 +1,6 @@
 // A grid of unit cubes, each split into the 6 Kuhn tetrahedra around its main diagonal:
-// conforming across cubes, exactly known volume and topology. For tests and benchmarks of
-// the writers, readers and quality checks (not a mesher).
+// conforming across cubes, exactly known volume and topology. Test support for the writers,
+// readers and quality checks (not a mesher).
 #pragma once
 #include <functional>
 
