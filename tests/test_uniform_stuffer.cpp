@@ -158,7 +158,8 @@ TEST(UniformStuffer, NoViolatedPointSurvivesWarping) {
     Evaluator e(*f);
     find_domain(s, e, true);
     compute_cut_points(s, e, false, 1e-12);
-    const auto ws = warp_lattice(s, o.alpha_long, o.alpha_short, ordered, {});
+    const WarpingRule rule(o.alpha_long, o.alpha_short, ordered);
+    const auto ws = warp_lattice(s, rule, {});
     EXPECT_GT(ws.warped_positive + ws.warped_negative, 100);
     int violated = 0;
     for (int64_t i = 0; i < s.grid.size(); ++i) {
@@ -169,7 +170,7 @@ TEST(UniformStuffer, NoViolatedPointSurvivesWarping) {
         bool owner;
         const int64_t ed = s.grid.edge(i, d, &owner);
         const double t = owner ? s.cuts[s.edge_cut[ed]].t : 1 - s.cuts[s.edge_cut[ed]].t;
-        violated += t < (d < 6 ? o.alpha_long : o.alpha_short);
+        violated += rule.violates(t, bcc::direction_color(d), s.grid.parity(i) == 1);
       }
     }
     EXPECT_EQ(violated, 0) << (ordered ? "ordered" : "any order");

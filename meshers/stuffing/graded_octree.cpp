@@ -356,7 +356,7 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     ps.edge_cut.assign(size_t(lat.edge_count()), -1);
     ps.warped_to.assign(pts.size(), -1);
     compute_cut_points(ps, lat, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, &cuts);
-    const std::vector<uint8_t> vio = violated_points(ps, lat, o.alpha_long, o.alpha_short);
+    const std::vector<uint8_t> vio = violated_points(ps, lat, warping_rule(o));
     PointSet violated;
     for (size_t i = 0; i < pts.size(); ++i)
       if (vio[i]) violated.insert(pts[i]);

@@ -157,7 +157,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   st.seconds_cut_function = seconds_since(t_start) - seconds_background;
   const auto t_mesh = std::chrono::steady_clock::now();
 
-  const WarpStats ws = warp_lattice(s, lat, o.alpha_long, o.alpha_short, o.ordered_warping, o.order_first);
+  const WarpStats ws = warp_lattice(s, lat, warping_rule(o), o.order_first);
   st.warped_positive = ws.warped_positive;
   st.warped_negative = ws.warped_negative;
 

@@ -13,6 +13,7 @@
 #include "meshers/domains/cut_function.hpp"
 #include "meshers/stuffing/lattice_grid.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
+#include "meshers/stuffing/warping_rule.hpp"
 
 namespace certimesh::stuffing {
 
@@ -143,13 +144,13 @@ void compute_cut_points(PointState& s, const SparseLattice& g, Evaluator& f, boo
 struct WarpStats {
   int64_t warped_positive = 0, warped_negative = 0;
 };
-// Step 3 (§3.1.3): warp violated points onto their nearest violating cut point. One
-// implementation for both topologies (warping.cpp).
-WarpStats warp_lattice(LatticeState& s, double alpha_long, double alpha_short, bool ordered, const std::vector<Vec3i>& order_first);
-WarpStats warp_lattice(PointState& s, const SparseLattice& g, double alpha_long, double alpha_short, bool ordered,
-                       const std::vector<Vec3i>& order_first);
-// Which points a surviving cut point violates (before warping: every cut), by the same rule
-// warping uses; 1 per violated point.
-std::vector<uint8_t> violated_points(const PointState& s, const SparseLattice& g, double alpha_long, double alpha_short);
+// Step 3 (§3.1.3): warp violated points onto their nearest violating cut point, by `rule`
+// (warping_rule.hpp), `order_first` first. One implementation for both topologies
+// (warping.cpp).
+WarpStats warp_lattice(LatticeState& s, const WarpingRule& rule, const std::vector<Vec3i>& order_first);
+WarpStats warp_lattice(PointState& s, const SparseLattice& g, const WarpingRule& rule, const std::vector<Vec3i>& order_first);
+// Which points a surviving cut point violates by `rule` (before warping: every cut); 1 per
+// violated point.
+std::vector<uint8_t> violated_points(const PointState& s, const SparseLattice& g, const WarpingRule& rule);
 
 }  // namespace certimesh::stuffing

@@ -23,6 +23,8 @@ void validate(const StuffingOptions& o) {
   }
 }
 
+WarpingRule warping_rule(const StuffingOptions& o) { return WarpingRule(o.alpha_long, o.alpha_short, o.ordered_warping, o.warping); }
+
 double corollary5_omega_v(double al, double as) {
   return std::max(std::sqrt(al * al + al + 5.0 / 16.0), 0.5 * std::sqrt(3 * as * as + 3 * as + 5.0 / 4.0));
 }

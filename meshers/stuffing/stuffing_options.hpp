@@ -6,6 +6,7 @@
 
 #include "geometry/vec3.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "meshers/stuffing/warping_rule.hpp"
 
 namespace certimesh::stuffing {
 
@@ -21,6 +22,7 @@ struct StuffingOptions {
   double alpha_short = 0.40173;
   std::optional<int> alpha_row = 3;     // ... recorded so heuristics can use its bounds
   bool ordered_warping = false;
+  WarpingConventions warping;           // the thesis's; other values are test mutations
   CutMethod cut = CutMethod::Bisection;
   double bisection_tolerance = 1e-12;   // cut point within this·H of the zero (bracket width)
   DomainSearch search = DomainSearch::Continuation;
@@ -40,6 +42,9 @@ struct StuffingOptions {
   // what they prevent.
   ExtraOctants graded_extra_octants = ExtraOctants::Diagonal;
 };
+
+// The warping rule of these options (their α, ordering and conventions).
+WarpingRule warping_rule(const StuffingOptions& o);
 
 // Validates ranges (α ∈ (0, 0.5], H > 0, ...) and throws InputError with one clear line.
 void validate(const StuffingOptions& o);

@@ -95,7 +95,7 @@ StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& o, con
   st.seconds_cut_function = seconds_since(t_start);
   const auto t_mesh = std::chrono::steady_clock::now();
 
-  const WarpStats ws = warp_lattice(s, o.alpha_long, o.alpha_short, o.ordered_warping, o.order_first);
+  const WarpStats ws = warp_lattice(s, warping_rule(o), o.order_first);
   st.warped_positive = ws.warped_positive;
   st.warped_negative = ws.warped_negative;
 
