@@ -1,6 +1,7 @@
 #include "cases/enumerator.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "cases/graded_cases.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
@@ -17,51 +18,33 @@ struct Labels {
 bool rule_on(const RowSpec& r, Rule rule) { return (r.rules & rule) != 0; }
 
 // The asterisk placements of BCC vertex k (labelled 0, or a ± vertex when
-// signed-vertices-fixed is off) of orientation o.
-std::vector<Placement> asterisk(int o, int k, const Labels& lab, const RowSpec& row) {
+// signed-vertices-fixed is off) of orientation o: on each of its seven lines the whole line,
+// or, along a tetrahedron edge to another 0-labelled vertex, the half away from it and —
+// where the rule lets a warp aim at a point that warps — the half toward it.
+std::vector<Placement> asterisk(int o, int k, const Labels& lab, const stuffing::WarpingRule& rule) {
   const auto& off = bcc::kOrientations[o].offset;
   const Vec3i P = off[k];
-  const bool odd = bcc::parity(P) == 1;
-  const bool ordered = row.ordered_warping && rule_on(row, kOrderedWarping);
   std::vector<Placement> out;
   for (int line = 0; line < 7; ++line) {
-    const Vec3i D = bcc::kDirections[2 * line];
-    const bcc::EdgeColor color = line < 3 ? bcc::EdgeColor::Black : bcc::EdgeColor::Red;
-    const double alpha = color == bcc::EdgeColor::Black ? row.alpha_long : row.alpha_short;
-    // With α = 1/2 on red edges the odd end's halves are closed (it takes the midpoint cut).
-    const bool far_closed = color == bcc::EdgeColor::Red && alpha == 0.5 && odd && rule_on(row, kMidpointConvention);
+    const int d = bcc::owned_direction(line);
+    const Vec3i D = bcc::kDirections[d];
     int plus_vertex = -1, minus_vertex = -1;  // 0-labelled tetrahedron vertex at P + D / P − D
     for (int u = 0; u < 4; ++u) {
       if (u == k || !lab.zero[u]) continue;
       if (off[u] == P + D) plus_vertex = u;
       if (off[u] == P - D) minus_vertex = u;
     }
-    Placement base;
-    base.kind = PlacementKind::Zero;
-    base.seg.P = P;
-    base.seg.D = D;
-    base.seg.color = color;
-    Placement half_plus = base, half_minus = base;  // [0, α) and (−α, 0]
-    half_plus.seg.lo = {0, 0};
-    half_plus.seg.hi = {0, 1};
-    half_plus.seg.hi_closed = far_closed;
-    half_minus.seg.lo = {0, -1};
-    half_minus.seg.hi = {0, 0};
-    half_minus.seg.lo_closed = far_closed;
+    const AsteriskLine halves = asterisk_line(rule, P, d);
     const int toward = plus_vertex >= 0 ? plus_vertex : minus_vertex;
     if (toward < 0) {
-      Placement full = base;  // (−α, α)
-      full.seg.lo = {0, -1};
-      full.seg.hi = {0, 1};
-      full.seg.lo_closed = full.seg.hi_closed = far_closed;
-      out.push_back(full);
+      out.push_back(halves.whole);
       continue;
     }
-    Placement to = plus_vertex >= 0 ? half_plus : half_minus;
-    Placement away = plus_vertex >= 0 ? half_minus : half_plus;
+    Placement to = plus_vertex >= 0 ? halves.plus : halves.minus;
+    Placement away = plus_vertex >= 0 ? halves.minus : halves.plus;
     to.toward_vertex = int8_t(toward);
     away.away_from_vertex = int8_t(toward);
-    if (!ordered) out.push_back(to);  // ordered warping: never toward a 0-labelled vertex
+    if (rule.warps_toward_warping_points()) out.push_back(to);  // ordered warping: never toward a 0-labelled vertex
     out.push_back(away);
   }
   return out;
@@ -74,8 +57,8 @@ Placement fixed_point(int o, int k) {
   return p;
 }
 
-// The cut point on tetrahedron edge e; false if the central part is empty.
-bool cut_placement(int o, int e, const RowSpec& row, Placement* out) {
+// The cut point on tetrahedron edge e; false if no cut survives on it.
+bool cut_placement(int o, int e, const RowSpec& row, const stuffing::WarpingRule& rule, Placement* out) {
   const auto& off = bcc::kOrientations[o].offset;
   const auto [i, j] = bcc::kTetEdgeVertices[e];
   Placement p;
@@ -83,12 +66,13 @@ bool cut_placement(int o, int e, const RowSpec& row, Placement* out) {
   p.seg.P = off[i];
   p.seg.D = off[j] - off[i];
   p.seg.color = bcc::tet_edge_color(e);
-  const double alpha = p.seg.color == bcc::EdgeColor::Black ? row.alpha_long : row.alpha_short;
   if (rule_on(row, kCutCentralPart)) {
-    p.seg.lo = {0, 1};   // α
-    p.seg.hi = {1, -1};  // 1 − α
-    // α = 1/2 on a red edge: the midpoint violates the odd end, nothing survives.
-    if (alpha == 0.5 && p.seg.color == bcc::EdgeColor::Red && rule_on(row, kMidpointConvention)) return false;
+    const auto central = rule.surviving_cuts(p.seg.color, bcc::parity(p.seg.P) == 1);
+    if (!central) return false;
+    p.seg.lo = {central->lo.one, central->lo.alpha};
+    p.seg.hi = {central->hi.one, central->hi.alpha};
+    p.seg.lo_closed = central->lo.closed;
+    p.seg.hi_closed = central->hi.closed;
   } else {
     p.seg.lo = {0, 0};
     p.seg.hi = {1, 0};
@@ -132,10 +116,10 @@ std::string class_name(int pattern) {
   return std::to_string(plus) + "+" + std::to_string(zero) + "z" + std::to_string(minus) + "-";
 }
 
-// With α_short = 1/2 (and the midpoint convention) every cut on a red edge violates an end:
-// a BCC tetrahedron whose red edge keeps a + and a − end cannot occur.
-bool red_cut_impossible(int pattern, const RowSpec& row) {
-  if (!(row.alpha_short == 0.5 && rule_on(row, kMidpointConvention))) return false;
+// Where no cut survives on a red edge (α_short = 1/2 with the midpoint convention), a BCC
+// tetrahedron whose red edge keeps a + and a − end cannot occur.
+bool red_cut_impossible(int pattern, const stuffing::WarpingRule& rule) {
+  if (rule.cuts_survive(bcc::EdgeColor::Red)) return false;
   for (int e = 0; e < 6; ++e) {
     if (bcc::tet_edge_color(e) != bcc::EdgeColor::Red) continue;
     const auto [i, j] = bcc::kTetEdgeVertices[e];
@@ -148,13 +132,14 @@ bool red_cut_impossible(int pattern, const RowSpec& row) {
 void enumerate_into(const stuffing::StencilTable& table, const RowSpec& row, std::vector<TetCase>& out, std::map<std::string, int64_t>* per_class,
                     int64_t* count_only = nullptr) {
   const bool keep_qz = row.double_sided || !rule_on(row, kQuadrupleZeroExcluded);
+  const stuffing::WarpingRule rule = warping_rule(row);
   for (int o = 0; o < 12; ++o)
     for (int p = 0; p < stuffing::kPatterns; ++p) {
       const auto& e = table.entry(o, p);
       if (e.count == 0 || (e.quadruple_zero && !keep_qz)) continue;
       Labels lab;
       for (int v = 0; v < 4; ++v) lab.zero[v] = stuffing::pattern_sign(p, v) == Sign::Zero;
-      if (red_cut_impossible(p, row)) continue;
+      if (red_cut_impossible(p, rule)) continue;
       const size_t before = out.size();
       for (int t = 0; t < e.count; ++t) {
         std::array<std::vector<Placement>, 4> lists;
@@ -163,10 +148,10 @@ void enumerate_into(const stuffing::StencilTable& table, const RowSpec& row, std
           const uint8_t r = e.tets[t].ref[k];
           if (stuffing::is_cut_ref(r)) {
             Placement c;
-            if (cut_placement(o, r - stuffing::kCutRef0, row, &c)) lists[k].push_back(c);
+            if (cut_placement(o, r - stuffing::kCutRef0, row, rule, &c)) lists[k].push_back(c);
           } else {
             bcc_vertex[k] = r;
-            if (lab.zero[r] || !rule_on(row, kSignedVerticesFixed)) lists[k] = asterisk(o, r, lab, row);
+            if (lab.zero[r] || !rule_on(row, kSignedVerticesFixed)) lists[k] = asterisk(o, r, lab, rule);
             else lists[k].push_back(fixed_point(o, r));
           }
         }
@@ -182,6 +167,40 @@ void enumerate_into(const stuffing::StencilTable& table, const RowSpec& row, std
 }
 
 }  // namespace
+
+stuffing::WarpingRule warping_rule(const RowSpec& row) {
+  stuffing::WarpingConventions c = row.warping;
+  if (!rule_on(row, kMidpointConvention)) c.midpoint = stuffing::MidpointEnd::Neither;
+  if (!rule_on(row, kOrderedWarping)) c.ordered_targets_unviolated = false;
+  return stuffing::WarpingRule(row.alpha_long, row.alpha_short, row.ordered_warping, c);
+}
+
+AsteriskLine asterisk_line(const stuffing::WarpingRule& rule, const Vec3i& P, int d) {
+  AsteriskLine line;
+  Placement base;
+  base.kind = PlacementKind::Zero;
+  base.seg.P = P;
+  base.seg.D = bcc::kDirections[d];
+  base.seg.color = bcc::direction_color(d);
+  // Along +D and −D alike (one colour, P's parity) P lands where the rule says; s = 0 is P
+  // itself (an exact zero). The halves are [0, far end] and its mirror, so the landing
+  // fractions must start at P.
+  const stuffing::FractionRange land = rule.landing(base.seg.color, bcc::parity(P) == 1);
+  if (land.lo.one != 0 || land.lo.alpha != 0)
+    throw std::logic_error("the warping rule's landing fractions do not start at the lattice point, as asterisk halves do");
+  line.plus = line.minus = line.whole = base;
+  line.plus.seg.lo = {0, 0};
+  line.plus.seg.hi = {land.hi.one, land.hi.alpha};
+  line.plus.seg.hi_closed = land.hi.closed;
+  line.minus.seg.lo = {int8_t(-land.hi.one), int8_t(-land.hi.alpha)};
+  line.minus.seg.lo_closed = land.hi.closed;
+  line.minus.seg.hi = {0, 0};
+  line.whole.seg.lo = line.minus.seg.lo;
+  line.whole.seg.lo_closed = line.minus.seg.lo_closed;
+  line.whole.seg.hi = line.plus.seg.hi;
+  line.whole.seg.hi_closed = line.plus.seg.hi_closed;
+  return line;
+}
 
 RowSpec row_spec(int row) {
   const auto& r = stuffing::alpha_row(row);
@@ -260,6 +279,7 @@ Enumeration enumerate_cases(const stuffing::StencilTable& table, const RowSpec& 
 
 std::vector<std::array<Placement, 4>> warped_bcc_placements(int o, const RowSpec& row) {
   std::vector<std::array<Placement, 4>> out;
+  const stuffing::WarpingRule rule = warping_rule(row);
   // Every split of the four vertices into labelled 0 (on an asterisk, the centre meaning
   // an exact zero) and labelled ± (fixed): the union covers every BCC tetrahedron with
   // any signs and any of its vertices warped.
@@ -267,7 +287,7 @@ std::vector<std::array<Placement, 4>> warped_bcc_placements(int o, const RowSpec
     Labels lab;
     for (int v = 0; v < 4; ++v) lab.zero[v] = (zmask >> v & 1) != 0;
     std::array<std::vector<Placement>, 4> lists;
-    for (int v = 0; v < 4; ++v) lists[v] = lab.zero[v] ? asterisk(o, v, lab, row) : std::vector<Placement>{fixed_point(o, v)};
+    for (int v = 0; v < 4; ++v) lists[v] = lab.zero[v] ? asterisk(o, v, lab, rule) : std::vector<Placement>{fixed_point(o, v)};
     std::vector<TetCase> cases;
     product(lists, {0, 1, 2, 3}, row, TetCase{}, cases);
     for (const auto& c : cases) out.push_back(c.v);

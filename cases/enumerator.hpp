@@ -21,6 +21,11 @@
 //   midpoint-convention      α_short = 0.5: a cut at a red edge's midpoint violates the odd
 //                            end only, so no red cut survives (no BCC tetrahedron keeps a red
 //                            edge labelled +/−) and the odd end's red asterisk halves are closed
+// The warping facts among them (where a warped vertex can lie, where a cut survives, the
+// midpoint convention, the ordered-warping exclusion) are not stated here: they are the
+// answers of the mesher's own stuffing::WarpingRule (warping_rule.hpp), built by
+// warping_rule(row); switching ordered-warping or midpoint-convention off asks a rule
+// without them.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -30,6 +35,7 @@
 
 #include "cases/placement.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
+#include "meshers/stuffing/warping_rule.hpp"
 
 namespace certimesh::cases {
 
@@ -52,7 +58,23 @@ struct RowSpec {
   bool double_sided = false;
   uint32_t rules = kAllRules;  // rules in force (ordered-warping and quadruple-zero-excluded
                                // apply only where the row calls for them)
+  stuffing::WarpingConventions warping;  // the mesher's (the thesis's); others are test mutations
 };
+
+// The warping rule the row's mesher runs (its α, ordering and conventions), as the
+// enumerator applies it: without the rule midpoint-convention a cut at a red edge's
+// midpoint violates neither end; without ordered-warping an ordered warp may aim at a point
+// that warps.
+stuffing::WarpingRule warping_rule(const RowSpec& row);
+
+// One line of the asterisk of lattice point P, along ±kDirections[d], as placements of a
+// vertex labelled 0 (parameter s of X = P + s·D): P itself (s = 0, an exact zero) and every
+// point the rule lets it land on. `plus`: the half toward P + D, [0, α) (or [0, α] where a
+// cut at α violates P); `minus`: the half toward P − D, its mirror (−α, 0]; `whole`: both.
+struct AsteriskLine {
+  Placement plus, minus, whole;
+};
+AsteriskLine asterisk_line(const stuffing::WarpingRule& rule, const Vec3i& P, int d);
 
 // The spec of row `row` (1..13) of Table 3.1: its α, ordering and sidedness.
 RowSpec row_spec(int row);

@@ -47,12 +47,6 @@ std::array<Vec3i, 4> oriented(std::array<Vec3i, 4> t) {
   return t;
 }
 
-bool far_end_closed(const Vec3i& p, int d, const RowSpec& row) {
-  // α_short = 1/2: a cut at a red edge's midpoint violates the odd end (§3.6).
-  return bcc::direction_color(d) == bcc::EdgeColor::Red && row.alpha_short == 0.5 && bcc::parity(p) == 1 &&
-         (row.rules & kMidpointConvention) != 0;
-}
-
 std::vector<int> admissible(const GradedClass& g, int k) {
   std::vector<int> out;
   for (int d = 0; d < 14; ++d) {
@@ -199,15 +193,16 @@ bool red_target_neighbours_warped(const GradedClass& gc, const TetCase& c) {
   return true;
 }
 
-bool half_red_rule_applies(const RowSpec& row, const GradedSpec& g) {
-  return g.red_target_neighbours_warp && row.ordered_warping && (row.rules & kOrderedWarping) && row.alpha_short == 0.5 &&
-         (row.rules & kMidpointConvention);
+// Ordered warping where no red cut survives (α_short = 1/2 with the midpoint convention).
+bool half_red_rule_applies(const RowSpec& row, const stuffing::WarpingRule& rule, const GradedSpec& g) {
+  return g.red_target_neighbours_warp && rule.ordered() && (row.rules & kOrderedWarping) && !rule.cuts_survive(bcc::EdgeColor::Red);
 }
 
 void enumerate_graded_into(const RowSpec& row, const GradedSpec& g, std::vector<TetCase>* out, std::map<std::string, int64_t>* per_class,
                            int64_t* count) {
   const auto& classes = graded_classes();
-  const bool half_red = half_red_rule_applies(row, g);
+  const stuffing::WarpingRule rule = warping_rule(row);
+  const bool half_red = half_red_rule_applies(row, rule, g);
   for (size_t ci = 0; ci < classes.size(); ++ci) {
     const GradedClass& gc = classes[ci];
     int protected_mask = 0;
@@ -226,17 +221,7 @@ void enumerate_graded_into(const RowSpec& row, const GradedSpec& g, std::vector<
           lists[k].push_back(p);
           continue;
         }
-        for (int d : gc.warp_directions[k]) {
-          Placement p;
-          p.kind = PlacementKind::Zero;
-          p.seg.P = gc.v[k];
-          p.seg.D = bcc::kDirections[d];
-          p.seg.color = bcc::direction_color(d);
-          p.seg.lo = {0, 0};
-          p.seg.hi = {0, 1};
-          p.seg.hi_closed = far_end_closed(gc.v[k], d, row);
-          lists[k].push_back(p);
-        }
+        for (int d : gc.warp_directions[k]) lists[k].push_back(asterisk_line(rule, gc.v[k], d).plus);
       }
       uint8_t faces = 0;
       for (int f = 0; f < 4; ++f) {

@@ -8,7 +8,8 @@
 //     (Continuation Condition; a lattice point with f = 0 makes all eight leaf cubes around
 //     it leaves, so it is never a vertex of another kind.) So such a tetrahedron is output
 //     whole; a vertex is either fixed, or warped toward a negative neighbour along a cut
-//     leaf edge, by less than α of that edge (≤ α with the midpoint convention at odd ends).
+//     leaf edge, to where the warping rule lets it land (stuffing::WarpingRule::landing:
+//     less than α of that edge, ≤ α where the midpoint convention gives it the cut).
 //   * A cut leaf edge vu has all of its leaf BCC tetrahedra (its "fan") in the grid. So v can
 //     warp along leaf direction d only if that fan can coexist with the tetrahedron T:
 //       - level 0 (T is a half-pyramid in a leaf cube o over a face s): no fan tetrahedron

@@ -180,6 +180,7 @@ Replay replay(const Realization& r, const AngleProblem& p, const cases::RowSpec&
   o.alpha_short = row.alpha_short;
   o.alpha_row.reset();
   o.ordered_warping = row.ordered_warping;
+  o.warping = row.warping;  // the rule the cases were enumerated under
   o.quadruple_zero = keep_qz ? stuffing::QuadrupleZero::Keep : stuffing::QuadrupleZero::Discard;
   o.order_first = r.config.order;
   const auto res = stuffing::stuff_uniform(*f, o);
