@@ -21,6 +21,7 @@ add_library(certimesh_meshers STATIC
   stuffing/stuffing_options.cpp
   stuffing/uniform_stuffer.cpp
   stuffing/warping.cpp
+  stuffing/warping_rule.cpp
   io/gmsh_format.cpp
   io/histogram_svg.cpp
   io/medit_format.cpp

@@ -45,7 +45,8 @@ add_executable(certimesh-tests
   test_table32_mutations.cpp
   test_table32_reference.cpp
   test_triangle_surface.cpp
-  test_uniform_stuffer.cpp)
+  test_uniform_stuffer.cpp
+  test_warping_rule.cpp)
 target_link_libraries(certimesh-tests PRIVATE certimesh_reports certimesh_verifier certimesh_meshers GTest::gtest GTest::gtest_main)
 target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
