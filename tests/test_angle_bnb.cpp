@@ -1,12 +1,14 @@
 // Soundness of the angle branch and bound: proven bounds hold against dense sampling, the
 // Dual enclosures contain MPFR point values and derivatives on a million random boxes, and
-// the double and MPFR backends agree.
+// the double and MPFR backends agree; the engine's leaves tile every parameter box and each
+// one's bound holds at its region's centre.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "support_bnb_tiling.hpp"
 #include "verifier/angle_bnb.hpp"
 #include "verifier/angle_problem.hpp"
 #include "verifier/dual.hpp"
@@ -27,7 +29,68 @@ const ProblemSet& problems() {
   return ps;
 }
 
+struct RecordAngleLeaves : AngleLeafObserver {
+  test::LeafRecorder<3> rec;
+  void closed(const bnb::Leaf<3>& leaf) override { rec.closed(leaf); }
+};
+
+bnb::Box<3> parameter_box(const AngleProblem& p) {
+  bnb::Box<3> b;
+  int n = 0;
+  for (int k = 0; k < (p.kind == AngleKind::Dihedral ? 2 : 3); ++k) n += !p.seg[k].is_point();
+  for (int i = 0; i < n; ++i) b.hi[i] = 1;
+  return b;
+}
+
 }  // namespace
+
+TEST(AngleBnb, LeavesTileTheParameterBoxAndHoldTheirBounds) {
+  // The observer sees every closed box: the regions tile [0, 1]^n, the bound is the
+  // least (greatest) leaf bound, each leaf's bound holds at its region's centre (MPFR),
+  // and observing changes nothing. With a small budget, BoundAsIs leaves tile it too.
+  const auto row = spec(2);
+  int leaves = 0, exhausted = 0;
+  for (const auto* list : {&problems().dihedral, &problems().plane})
+    for (size_t i = 0; i < list->size(); i += list->size() / 12 + 1) {
+      const AngleProblem& p = (*list)[i];
+      for (bool minimize : {true, false})
+        for (int64_t budget : {int64_t(4'000'000), int64_t(7)}) {
+          BnbSettings st;
+          st.max_boxes = budget;
+          RecordAngleLeaves obs;
+          const BnbResult r = solve_angle(p, row, minimize, minimize ? 1e9 : -1e9, st, Backend::Double, &obs);
+          const BnbResult plain = solve_angle(p, row, minimize, minimize ? 1e9 : -1e9, st, Backend::Double);
+          EXPECT_EQ(r.bound, plain.bound);
+          EXPECT_EQ(r.boxes, plain.boxes);
+          EXPECT_EQ(r.best, plain.best);
+          const auto& ls = obs.rec.leaves;
+          ASSERT_FALSE(ls.empty());
+          std::vector<bnb::Box<3>> regions;
+          double extreme = minimize ? 1e300 : -1e300;
+          for (const auto& l : ls) {
+            regions.push_back(l.region);
+            extreme = minimize ? std::min(extreme, l.bound) : std::max(extreme, l.bound);
+            exhausted += l.exhaustion != bnb::Exhaustion::None;
+            std::array<double, 3> c;
+            for (int d = 0; d < 3; ++d) c[d] = l.region.midpoint(d);
+            const auto a = angle_at(p, row, c, 128);
+            if (minimize) EXPECT_GE(a[1], l.bound) << bnb::closure_name(l.closure);
+            else EXPECT_LE(a[0], l.bound) << bnb::closure_name(l.closure);
+            // The box the test ran on is the region with the pinned parameters on a face.
+            for (int d = 0; d < 3; ++d) {
+              const bool pinned = std::any_of(l.pins.begin(), l.pins.end(), [d](const bnb::Pin& q) { return q.dim == d; });
+              if (!pinned) EXPECT_TRUE(l.box.lo[d] == l.region.lo[d] && l.box.hi[d] == l.region.hi[d]);
+              else EXPECT_EQ(l.box.lo[d], l.box.hi[d]);
+            }
+          }
+          EXPECT_TRUE(test::tiles(parameter_box(p), regions));
+          EXPECT_EQ(extreme, r.bound);
+          leaves += int(ls.size());
+        }
+    }
+  EXPECT_GT(leaves, 1000);
+  EXPECT_GT(exhausted, 0);
+}
 
 TEST(AngleBnb, ProvenBoundsHoldAgainstDenseSampling) {
   const auto row = spec(2);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/tet_measures.hpp"
+#include "verifier/bnb/branch_and_bound.hpp"
 #include "verifier/dual.hpp"
 #include "verifier/interval/atan2_bounds.hpp"
 #include "verifier/interval/mpfr_interval.hpp"
@@ -124,24 +125,114 @@ SinCos sincos_enclosure(double deg) {
   return value = sincos_enclosure_uncached(deg);
 }
 
+// One angle subproblem as a branch-and-bound problem (verifier/bnb): a single component
+// (the angle) over the box of its parameters; the incumbent is the best angle found at a
+// box centre, the threshold follows it (see the header).
 template <class I>
-struct Solver {
+class AngleSearch {
+ public:
+  static constexpr int kDims = 3;
+  struct State {};
+  using Evidence = bnb::NoEvidence;
+  using NodeT = bnb::Node<kDims, State>;
+
+  AngleSearch(const AngleProblem& pr, const cases::RowSpec& r, bool mn, const BnbSettings& st, double seed)
+      : p(pr), row(r), dims(pr), minimize(mn), s(st), best(seed), thr(threshold(seed, mn, st.tolerance_deg)), sc(sincos_enclosure(thr)) {}
+
+  // The parameter box [0, 1]^n × {0}^(3−n).
+  bnb::Box<kDims> root() const {
+    bnb::Box<kDims> b;
+    for (int i = 0; i < kDims; ++i) b.lo[i] = 0, b.hi[i] = i < dims.n ? 1.0 : 0.0;
+    return b;
+  }
+  bnb::Settings engine_settings() const {
+    return {.order = bnb::Order::DepthFirst, .split = bnb::SplitRule::AllFreeDims, .max_boxes = s.max_boxes, .min_width = s.min_width,
+            .on_exhausted = bnb::OnExhausted::BoundAsIs};
+  }
+
+  template <class Closer>
+  bool evaluate(NodeT& node, Closer& closer) {
+    usable = pin_monotone(node);
+    if (!usable) return true;
+    const bnb::Box<kDims>& b = node.box;
+    double width = 0;
+    std::array<double, 3> mid{};
+    for (int i = 0; i < dims.n; ++i) {
+      width = std::max(width, b.width(i));
+      mid[i] = b.midpoint(i);
+    }
+    // Prune: h = sin t·x − cos t·y ≤ 0 (min) or ≥ 0 (max) over the box.
+    const I S(sc.s_lo, sc.s_hi), C(sc.c_lo, sc.c_hi);
+    const D h = D(S, {}) * g.x - D(C, {}) * g.y;
+    I hb = h.v;
+    if (width > 0) {
+      const Atan2Args<I> gm = eval_point(mid);
+      I mv = S * gm.x - C * gm.y;
+      for (int i = 0; i < dims.n; ++i) mv = mv + h.d[i] * (I(b.lo[i], b.hi[i]) - I(mid[i]));
+      // Both enclose the same values, so they overlap unless the mean-value form is
+      // not finite (a degenerate simplex makes a derivative infinite): then skip it.
+      const bool finite = std::isfinite(mv.lower()) && std::isfinite(mv.upper());
+      if (finite) {
+        if (mv.lower() > hb.upper() || mv.upper() < hb.lower()) throw std::logic_error("angle_bnb: disjoint enclosures of one quantity");
+        hb = I(std::max(hb.lower(), mv.lower()), std::min(hb.upper(), mv.upper()));
+      }
+    }
+    const bool trivial = trivially_true(thr, minimize);
+    if (trivial || (minimize ? hb.upper() <= 0 : hb.lower() >= 0)) {
+      note(thr);
+      closer.close(0, trivial ? bnb::Closure::TrivialThreshold : bnb::Closure::ThresholdSign, thr);
+      return false;
+    }
+    // A better point? (centre of the box, double estimate)
+    const Atan2Args<I> gm = eval_point(mid);
+    const double th = rad2deg(std::atan2(0.5 * (gm.y.lower() + gm.y.upper()), 0.5 * (gm.x.lower() + gm.x.upper())));
+    if (minimize ? th < best : th > best) {
+      best = th;
+      found_here = true;
+      res.best_lambda = mid;
+      const double t2 = threshold(best, minimize, s.tolerance_deg);
+      if (t2 != thr) {
+        thr = t2;
+        sc = sincos_enclosure(thr);
+      }
+    }
+    return true;
+  }
+
+  // Out of boxes or below min_width: bound the box as it is (the last evaluation, g, is
+  // of this node's box).
+  template <class Closer>
+  void exhausted(NodeT&, bnb::Exhaustion, Closer& closer) {
+    res.tolerance_met = false;
+    if (!usable) {
+      res.degenerate = true;
+      note(minimize ? 0.0 : 180.0);
+      closer.close(0, bnb::Closure::Degenerate, minimize ? 0.0 : 180.0);
+      return;
+    }
+    const AngleRangeDeg r = atan2_bounds(g.y.v, g.x.v);
+    const double b = r.ok ? (minimize ? r.lo_deg : r.hi_deg) : (minimize ? 0.0 : 180.0);
+    note(b);
+    closer.close(0, r.ok ? bnb::Closure::BoundAsIs : bnb::Closure::Degenerate, b);
+  }
+
+  BnbResult result(const bnb::Stats& st) {
+    res.bound = proven;
+    res.best = found_here ? best : (minimize ? kInf : -kInf);
+    res.boxes = st.boxes;
+    return res;
+  }
+
+ private:
   using D = Dual<I, 3>;
-  const AngleProblem& p;
-  const cases::RowSpec& row;
-  const Dims dims;
-  bool minimize;
-  const BnbSettings& s;
 
-  Solver(const AngleProblem& pr, const cases::RowSpec& r, bool mn, const BnbSettings& st) : p(pr), row(r), dims(pr), minimize(mn), s(st) {}
-
-  Atan2Args<D> eval_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi) const {
+  Atan2Args<D> eval_box(const bnb::Box<kDims>& b) const {
     std::array<Vec3<D>, 4> v;
     for (int k = 0; k < segments_used(p); ++k) {
       const int d = dims.dim_of_seg[k];
       D lam(0);
       if (d >= 0) {
-        lam.v = I(lo[d], hi[d]);
+        lam.v = I(b.lo[d], b.hi[d]);
         lam.d[d] = I(1);
       }
       v[k] = segment_point<D>(p.seg[k], lam, row);
@@ -157,138 +248,65 @@ struct Solver {
     return angle_args(p, v);
   }
 
-  BnbResult run(double seed) {
-    BnbResult res;
-    double best = seed;
-    bool found_here = false;
-    double thr = threshold(best, minimize, s.tolerance_deg);
-    SinCos sc = sincos_enclosure(thr);
-    double proven = minimize ? kInf : -kInf;  // the bound so far over discarded boxes
-    const auto note = [&](double b) { proven = minimize ? std::min(proven, b) : std::max(proven, b); };
-
-    struct Box {
-      std::array<double, 3> lo, hi;
-    };
-    std::vector<Box> stack;
-    Box root;
-    for (int i = 0; i < 3; ++i) root.lo[i] = 0, root.hi[i] = i < dims.n ? 1.0 : 0.0;
-    stack.push_back(root);
-    while (!stack.empty()) {
-      Box b = stack.back();
-      stack.pop_back();
-      ++res.boxes;
-      bool pinned = true;
-      Atan2Args<D> g;
-      bool usable = true;
-      // Pin parameters in which the angle is proven monotone, then re-evaluate.
-      for (int rounds = 0; pinned && rounds <= dims.n; ++rounds) {
-        pinned = false;
-        try {
-          g = eval_box(b.lo, b.hi);
-        } catch (const std::domain_error&) {
-          usable = false;
-          break;
-        }
-        const bool nonzero = g.y.v.lower() > 0 || g.x.v.lower() > 0 || g.x.v.upper() < 0;
-        if (!nonzero || !(g.y.v.upper() >= 0)) {
-          usable = false;
-          break;
-        }
-        for (int i = 0; i < dims.n; ++i) {
-          if (b.lo[i] == b.hi[i]) continue;
-          const I m = g.x.v * g.y.d[i] - g.y.v * g.x.d[i];  // sign of ∂θ/∂λ_i
-          const bool up = m.lower() > 0, down = m.upper() < 0;
-          if (!up && !down) continue;
-          // Increasing: a minimum lies at the low face, a maximum at the high face.
-          const bool low_face = up == minimize;
-          if (low_face) b.hi[i] = b.lo[i];
-          else b.lo[i] = b.hi[i];
-          pinned = true;
-        }
+  // Pins the parameters in which the angle is proven monotone (the sign of
+  // x·∂y − y·∂x is fixed) to the face where the extreme lies, re-evaluating after each
+  // round; leaves g evaluated on the final box. Returns false when the evaluation is not
+  // usable (y may be 0 with x = 0, or y < 0: a flat or inverted simplex).
+  bool pin_monotone(NodeT& node) {
+    bool pinned = true;
+    for (int rounds = 0; pinned && rounds <= dims.n; ++rounds) {
+      pinned = false;
+      try {
+        g = eval_box(node.box);
+      } catch (const std::domain_error&) {
+        return false;
       }
-      double width = 0;
-      std::array<double, 3> mid{};
+      const bool nonzero = g.y.v.lower() > 0 || g.x.v.lower() > 0 || g.x.v.upper() < 0;
+      if (!nonzero || !(g.y.v.upper() >= 0)) return false;
       for (int i = 0; i < dims.n; ++i) {
-        width = std::max(width, b.hi[i] - b.lo[i]);
-        mid[i] = 0.5 * (b.lo[i] + b.hi[i]);
-      }
-      if (usable) {
-        // Prune: h = sin t·x − cos t·y ≤ 0 (min) or ≥ 0 (max) over the box.
-        const I S(sc.s_lo, sc.s_hi), C(sc.c_lo, sc.c_hi);
-        const D h = D(S, {}) * g.x - D(C, {}) * g.y;
-        I hb = h.v;
-        if (width > 0) {
-          const Atan2Args<I> gm = eval_point(mid);
-          I mv = S * gm.x - C * gm.y;
-          for (int i = 0; i < dims.n; ++i) mv = mv + h.d[i] * (I(b.lo[i], b.hi[i]) - I(mid[i]));
-          // Both enclose the same values, so they overlap unless the mean-value form is
-          // not finite (a degenerate simplex makes a derivative infinite): then skip it.
-          const bool finite = std::isfinite(mv.lower()) && std::isfinite(mv.upper());
-          if (finite) {
-            if (mv.lower() > hb.upper() || mv.upper() < hb.lower()) throw std::logic_error("angle_bnb: disjoint enclosures of one quantity");
-            hb = I(std::max(hb.lower(), mv.lower()), std::min(hb.upper(), mv.upper()));
-          }
-        }
-        if (trivially_true(thr, minimize) || (minimize ? hb.upper() <= 0 : hb.lower() >= 0)) {
-          note(thr);
-          continue;
-        }
-        // A better point? (centre of the box, double estimate)
-        const Atan2Args<I> gm = eval_point(mid);
-        const double th = rad2deg(std::atan2(0.5 * (gm.y.lower() + gm.y.upper()), 0.5 * (gm.x.lower() + gm.x.upper())));
-        if (minimize ? th < best : th > best) {
-          best = th;
-          found_here = true;
-          res.best_lambda = mid;
-          const double t2 = threshold(best, minimize, s.tolerance_deg);
-          if (t2 != thr) {
-            thr = t2;
-            sc = sincos_enclosure(thr);
-          }
-        }
-      }
-      if (width <= s.min_width || res.boxes >= s.max_boxes) {
-        // Bound the box as it is.
-        res.tolerance_met = false;
-        if (!usable) {
-          res.degenerate = true;
-          note(minimize ? 0.0 : 180.0);
-        } else {
-          const AngleRangeDeg r = atan2_bounds(g.y.v, g.x.v);
-          note(r.ok ? (minimize ? r.lo_deg : r.hi_deg) : (minimize ? 0.0 : 180.0));
-        }
-        continue;
-      }
-      // Split every parameter in two (quadtree / octree).
-      const int n = dims.n;
-      for (int code = 0; code < (1 << n); ++code) {
-        Box c = b;
-        bool same = false;
-        for (int i = 0; i < n; ++i) {
-          if (b.lo[i] == b.hi[i]) {
-            same |= (code >> i & 1) != 0;  // a pinned parameter is not split
-            continue;
-          }
-          if (code >> i & 1) c.lo[i] = mid[i];
-          else c.hi[i] = mid[i];
-        }
-        if (!same) stack.push_back(c);
+        if (node.box.is_point(i)) continue;
+        const I m = g.x.v * g.y.d[i] - g.y.v * g.x.d[i];  // sign of ∂θ/∂λ_i
+        const bool up = m.lower() > 0, down = m.upper() < 0;
+        if (!up && !down) continue;
+        // Increasing: a minimum lies at the low face, a maximum at the high face.
+        node.pin(i, up ? 1 : -1, /*high_face=*/up != minimize);
+        pinned = true;
       }
     }
-    res.bound = proven;
-    res.best = found_here ? best : (minimize ? kInf : -kInf);
-    return res;
+    return true;
   }
+  void note(double b) { proven = minimize ? std::min(proven, b) : std::max(proven, b); }
+
+  const AngleProblem& p;
+  const cases::RowSpec& row;
+  const Dims dims;
+  const bool minimize;
+  const BnbSettings& s;
+  BnbResult res;
+  double best;              // the incumbent: best angle at a box centre (or the seed)
+  bool found_here = false;  // best was found in this subproblem
+  double thr;               // the threshold the sign test proves
+  SinCos sc;                // enclosure of sin thr, cos thr
+  double proven = minimize ? kInf : -kInf;  // the bound so far over closed boxes
+  Atan2Args<D> g;           // the last box evaluation
+  bool usable = true;
 };
+
+template <class I>
+BnbResult solve_with(const AngleProblem& p, const cases::RowSpec& row, bool minimize, double seed, const BnbSettings& s, AngleLeafObserver* observer) {
+  AngleSearch<I> search(p, row, minimize, s, seed);
+  return search.result(bnb::run(search, search.root(), {}, search.engine_settings(), observer));
+}
 
 }  // namespace
 
-BnbResult solve_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, double seed, const BnbSettings& s, Backend backend) {
+BnbResult solve_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, double seed, const BnbSettings& s, Backend backend,
+                      AngleLeafObserver* observer) {
   if (backend == Backend::Double) {
     RoundingScope up;
-    return Solver<IntervalFast>(p, row, minimize, s).run(seed);
+    return solve_with<IntervalFast>(p, row, minimize, seed, s, observer);
   }
-  return Solver<MpfrInterval>(p, row, minimize, s).run(seed);
+  return solve_with<MpfrInterval>(p, row, minimize, seed, s, observer);
 }
 
 double sample_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, std::array<double, 3>* lambda) {

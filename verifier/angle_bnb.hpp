@@ -13,12 +13,16 @@
 // The threshold follows the best value U found at box centres: t = max(⌊U⌋₄, U − tol) for
 // a minimum (⌊·⌋₄: rounded down to 4 decimals, then up to a double), so the bound both
 // rounds to the best 4-decimal figure and stays within tol of an attained angle.
+// The search is the verifier's one engine (verifier/bnb/branch_and_bound.hpp): depth
+// first, every free parameter bisected, the box bounded as it is once max_boxes boxes
+// were evaluated or it is below min_width.
 #pragma once
 #include <array>
 #include <cstdint>
 
 #include "cases/enumerator.hpp"
 #include "verifier/angle_problem.hpp"
+#include "verifier/bnb/leaf.hpp"
 
 namespace certimesh::verifier {
 
@@ -39,8 +43,19 @@ struct BnbResult {
 
 enum class Backend : uint8_t { Double, Mpfr };
 
+// Receives every closed box of the search (verifier/bnb/leaf.hpp): one component (0), regions
+// tiling [0, 1]^n × {0}^(3−n) (dimension i: the i-th moving segment's λ), closed by
+//   ThresholdSign     (bound t: sin t·x − cos t·y ≤ 0, resp. ≥ 0, over leaf.box, with y > 0),
+//   TrivialThreshold  (bound t ≤ 0°, resp. ≥ 180°),
+//   BoundAsIs         (budget or min_width reached: the atan2 enclosure over leaf.box),
+//   Degenerate        (budget or min_width reached, y not certainly > 0: bound 0°, resp. 180°),
+// after the pins (monotone parameters) in leaf.pins.
+using AngleLeafObserver = bnb::LeafObserver<3>;
+
 // seed: an angle known to be attained elsewhere (or ±inf), used for the first threshold.
-BnbResult solve_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, double seed, const BnbSettings& s, Backend backend);
+// observer (optional): see AngleLeafObserver; it does not change the search.
+BnbResult solve_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, double seed, const BnbSettings& s, Backend backend,
+                      AngleLeafObserver* observer = nullptr);
 
 // Quick double-precision evaluation at the segment ends and centre (for seeding).
 double sample_angle(const AngleProblem& p, const cases::RowSpec& row, bool minimize, std::array<double, 3>* lambda);
