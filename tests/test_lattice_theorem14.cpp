@@ -1,7 +1,8 @@
 // Theorem 14 / Table 4.2: the enumeration (removed points, face vertices, hull facets,
 // p-tetrahedra with both diagonals of every square), the exact Q(√6) predicates, an
 // independent floating-point re-check of the connectivity claim at sampled p, the σ-shrunk
-// counterexample, and Table 4.2 to its printed precision.
+// counterexample, Table 4.2 to its printed precision, and the branch and bound's leaves
+// tiling the box of p for every search and p-tetrahedron.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,8 +11,10 @@
 #include <random>
 #include <string>
 
+#include "support_bnb_tiling.hpp"
 #include "verifier/lattice/theorem14.hpp"
 #include "verifier/lattice/theorem14_exact.hpp"
+#include "verifier/lattice/theorem14_functions.hpp"
 #include "verifier/lattice/theorem14_geometry.hpp"
 
 namespace {
@@ -56,11 +59,19 @@ TEST(LatticeTheorem14, EnumerationSizes) {
       int n = 0;
       for (const auto& s : g.star) n += s.facet == f;
       const int k = int(g.facets[f].pts.size());
-      if (k == 3) EXPECT_EQ(n, 1);
+      if (k == 3) {
+        EXPECT_EQ(n, 1);
+      }
       // A 1×w grid of unit cells (w squares or √2×1 rectangles): both diagonals of each.
-      if (k == 4) EXPECT_EQ(n, 4);
-      if (k == 6) EXPECT_EQ(n, 8);
-      if (k == 9) EXPECT_EQ(n, 16);
+      if (k == 4) {
+        EXPECT_EQ(n, 4);
+      }
+      if (k == 6) {
+        EXPECT_EQ(n, 8);
+      }
+      if (k == 9) {
+        EXPECT_EQ(n, 16);
+      }
     }
   }
 }
@@ -177,6 +188,64 @@ TEST(LatticeTheorem14, Table42ToPrintedPrecision) {
   }
   EXPECT_NEAR(r.cases[2].max_dih.hi, 127.902, 5e-4);
   for (int i : {0, 1, 3}) EXPECT_NEAR(r.cases[i].max_dih.hi, 125.264, 5e-4);
+}
+
+struct RecordTheorem14Leaves : Theorem14Observer {
+  std::map<int, certimesh::test::LeafRecorder<3>> objective;  // by objective
+  certimesh::test::LeafRecorder<3, MinAngle30Evidence> statement;
+  void objective_closed(int case_id, Objective o, const certimesh::verifier::bnb::Leaf<3>& leaf) override {
+    EXPECT_EQ(case_id, 3);
+    objective[int(o)].closed(leaf);
+  }
+  void min_angle_30_closed(int case_id, const certimesh::verifier::bnb::Leaf<3, MinAngle30Evidence>& leaf) override {
+    EXPECT_EQ(case_id, 3);
+    statement.closed(leaf);
+  }
+};
+
+TEST(LatticeTheorem14, LeavesTileTheBoxOfPForEverySearchAndTetrahedron) {
+  // Case 3 runs all four searches (three objectives and the 30° statement).
+  using certimesh::verifier::bnb::Closure;
+  RecordTheorem14Leaves obs;
+  Theorem14Options o;
+  o.only_case = 3;
+  const auto plain = prove_theorem14(o);
+  o.observer = &obs;
+  const auto r = prove_theorem14(o);
+  ASSERT_EQ(r.cases.size(), 1u);
+  const auto& c = r.cases[0];
+  EXPECT_EQ(c.boxes, plain.cases[0].boxes);  // observing changes nothing
+  EXPECT_EQ(c.min_dih.lo, plain.cases[0].min_dih.lo);
+  EXPECT_EQ(c.notes, plain.cases[0].notes);
+  const t14::Geometry g = t14::build_geometry(3);
+  const auto root = t14::p_box(g);
+  ASSERT_EQ(obs.objective.size(), 3u);
+  for (const auto& [obj, rec] : obs.objective) {
+    const auto by = rec.regions_by_component();
+    ASSERT_EQ(by.size(), g.star.size()) << obj;
+    for (const auto& [tet, regions] : by) EXPECT_TRUE(certimesh::test::tiles(root, regions)) << obj << " " << tet;
+    for (const auto& l : rec.leaves) EXPECT_TRUE(l.closure == Closure::EnclosureBound || l.closure == Closure::QueuedBound) << obj;
+  }
+  // Every leaf's bound is within the reported supremum (of the ratio, squared here).
+  double ub = -1e300;
+  for (const auto& l : obs.objective[int(Objective::RadiusEdgeRatioSquared)].leaves) ub = std::max(ub, l.bound);
+  EXPECT_LE(std::sqrt(ub), c.max_ratio.hi);
+  EXPECT_GE(std::sqrt(ub), c.max_ratio.lo - 1e-6);
+  const auto by = obs.statement.regions_by_component();
+  ASSERT_EQ(by.size(), g.star.size());
+  for (const auto& [tet, regions] : by) EXPECT_TRUE(certimesh::test::tiles(root, regions)) << tet;
+  int exact = 0;
+  for (const auto& l : obs.statement.leaves) {
+    ASSERT_EQ(l.closure, Closure::Conjunction);
+    for (const auto& e : l.evidence) {
+      EXPECT_TRUE(e.closure == Closure::EnclosureBound || e.closure == Closure::ExactCorner || e.closure == Closure::ExactSegment);
+      if (e.closure == Closure::ExactSegment) {
+        EXPECT_GE(e.segment_axis, 0);
+      }
+      exact += e.closure != Closure::EnclosureBound;
+    }
+  }
+  EXPECT_GT(exact, 0);
 }
 
 int run(const std::string& args) {

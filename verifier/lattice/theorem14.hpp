@@ -28,6 +28,8 @@
 #include <string>
 #include <vector>
 
+#include "verifier/lattice/theorem14_observer.hpp"
+
 namespace certimesh::verifier::lattice {
 
 enum class Outcome { Proven, Counterexample, Undecided };
@@ -38,6 +40,7 @@ struct Theorem14Options {
   bool progress = false;     // progress on stderr
   double sigma_scale = 1.0;  // tests: σ' = σ·scale (a dyadic rational; same points removed)
   int only_case = 0;         // 0: all four cases; 1..4: that case only (tests, benchmark)
+  Theorem14Observer* observer = nullptr;  // receives every closed box of the branch and bound
 };
 
 // A proven enclosure [lo, hi] of an infimum or supremum, with the point of the closed box
