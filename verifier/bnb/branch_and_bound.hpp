@@ -5,11 +5,13 @@
 // ---------------------------------------------------------------------------------------
 // WHAT run() GUARANTEES
 // ---------------------------------------------------------------------------------------
-//  * Coverage. Every point of the root box, for every component of the problem, is in the
-//    region of exactly one closure (one call of Closer::close): the closed regions of each
-//    component tile the root (box.hpp: splits share their double split point). A problem
-//    that closes every component it drops, and only those, thus proves its statement over
-//    the whole root once run() returns — except where it closed with Undecided.
+//  * Coverage. The nodes run() hands to the problem form a bisection tree of the root: the
+//    children's regions tile their parent's exactly (box.hpp: both halves share the double
+//    split point), and a node that is not split is closed or exhausted. So when the problem
+//    closes each component once on every path from the root — where it drops it from a
+//    node (evaluate, still_open) or at exhaustion — the closures' regions of each component
+//    tile the root exactly, and its statement holds over the whole root except on the
+//    regions closed Undecided. The tests check this tiling for every problem.
 //  * Termination. Every evaluated node is closed, or split into proper halves, or handed
 //    to the problem's exhausted() hook: once Settings::max_boxes boxes were evaluated
 //    (Exhaustion::BoxBudget), or when no dimension may be split (Exhaustion::Resolution:
@@ -42,11 +44,12 @@
 //    key is its bound), and re-tested by still_open() when it is taken (the incumbent may
 //    have improved since).
 //  Taking a node that stays open: if max_boxes boxes were evaluated, exhausted(BoxBudget);
-//    else choose the dimensions to split (SplitRule); none: exhausted(Resolution); else
-//    bisect each chosen dimension at its midpoint (box.hpp) and create the 2^k children in
-//    child order: child c takes the upper half of the j-th chosen dimension d iff bit d of
-//    c is set, c increasing. A child inherits the node's region and box halves, depths
-//    (+1 in split dimensions), pins and state.
+//    else choose the dimensions to split (SplitRule; a pinned dimension, a point of the box,
+//    is never split); none: exhausted(Resolution); else bisect each chosen dimension at its
+//    midpoint (box.hpp) and create the 2^k children in child order: codes c = 0 … 2^N − 1
+//    whose set bits are all chosen dimensions, increasing; child c takes the upper half of
+//    dimension d iff bit d of c is set. A child inherits the node's region and box halves,
+//    depths (+1 in split dimensions), pins and state.
 //  Settings::max_boxes counts evaluations (the number reported as Stats::boxes); the nodes
 //    already created when it is reached are each still evaluated (depth-first) or re-tested
 //    (best-first) once, then exhausted, so Stats::boxes may exceed it by the open frontier.
