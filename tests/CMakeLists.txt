@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(certimesh-tests
   support_cube_grid_mesh.cpp
   test_angle_bnb.cpp
+  test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
   test_cli_image.cpp
   test_cli_real_models.cpp
