@@ -1,10 +1,30 @@
-// orient3d_sign(a, b, c, d): the exact sign of the determinant [b−a, c−a, d−a] for double
-// inputs — +1 if abcd is positively oriented, −1 if negatively, 0 if exactly coplanar.
+// orient3d_sign(a, b, c, d): the exact sign of the determinant [b−a, c−a, d−a] for finite
+// double inputs — +1 if abcd is positively oriented, −1 if negatively, 0 if exactly coplanar.
 //
-// Guarantee: the returned sign is that of the exact real determinant of the given doubles.
-// A floating-point evaluation decides when its magnitude exceeds the error bound of
-// Shewchuk's orient3d (stage A: (7 + 56ε)ε times the permanent); otherwise the determinant
-// is evaluated exactly in rational arithmetic (every double is a rational).
+// Guarantee: the returned sign is that of the exact real determinant of the given doubles,
+// at every magnitude (subnormal, huge, mixed). A floating-point filter decides when it can;
+// otherwise the determinant is evaluated exactly in rational arithmetic (every double is a
+// rational). The filter is valid only in a stated range, and goes exact outside it:
+//
+//  * Range guard. Every nonzero computed difference (b−a, c−a, d−a, nine numbers) must have
+//    magnitude in [2^-320, 2^320]. Then nothing underflows or overflows: a product v·w of two
+//    such numbers is ≥ 2^-640 (normal); a difference s of two such products is zero or a
+//    nonzero multiple of 2^-692 (both are multiples of it); u·s is ≥ 2^-1012 (normal); every
+//    sum is exact or within the relative error of a normal result; every magnitude is
+//    below 2^964. Without the guard, inputs scaled to 2^-356 gave wrong signs: the products
+//    u·s underflow and their error is absolute, not relative to the permanent.
+//  * Error bound, inside the range (round to nearest, u = 2^-53, no contraction into FMAs:
+//    the build uses -ffp-contract=off). Each of the six monomials Ux·Vy·Wz of the exact
+//    determinant reaches the computed det through at most 8 roundings (3 differences, the
+//    product v·w, the difference s, the product u·s, two final sums), so
+//    |det − D| ≤ γ8·Perm with γ8 = 8u/(1−8u) and Perm = Σ|Ux||Vy||Wz| (exact differences).
+//    The computed permanent P goes through the same 8 roundings, all of magnitudes ≥ 0, so
+//    Perm ≤ P/(1−u)^8. The bound itself is the rounded product fl(C·P) ≥ (1−u)·C·P (C·P ≥
+//    2^-1010 or 0), so C must satisfy C·(1−u) ≥ γ8/(1−u)^8 = 8u + 128u² + O(u³):
+//    C = (8 + 256u)u does, with 119u² to spare. (Shewchuk's stage-A orient3d bound is
+//    (7 + 56u)u·P for his evaluation order; this one counts the differences' roundings in.)
+//  * A det that is zero, within the bound, NaN or infinite (not possible inside the range,
+//    but the inputs may be anything) goes exact; so does every input outside the range.
 #pragma once
 #include <boost/multiprecision/cpp_int.hpp>
 #include <cmath>
@@ -27,14 +47,18 @@ inline int orient3d_sign(const Vec3d& a, const Vec3d& b, const Vec3d& c, const V
   const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
   const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
   const double wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
+  // The range guard (see the top of the file); written so that a NaN fails it too.
+  for (const double x : {ux, uy, uz, vx, vy, vz, wx, wy, wz}) {
+    const double m = std::fabs(x);
+    if (m != 0 && !(m >= 0x1p-320 && m <= 0x1p320)) return orient3d_exact(a, b, c, d);
+  }
   const double t1 = vy * wz, t2 = vz * wy, t3 = vx * wz, t4 = vz * wx, t5 = vx * wy, t6 = vy * wx;
   const double det = ux * (t1 - t2) - uy * (t3 - t4) + uz * (t5 - t6);
   const double permanent = std::fabs(ux) * (std::fabs(t1) + std::fabs(t2)) + std::fabs(uy) * (std::fabs(t3) + std::fabs(t4)) +
                            std::fabs(uz) * (std::fabs(t5) + std::fabs(t6));
-  constexpr double eps = 0x1p-53;
-  // The differences b−a etc. are themselves rounded; bound them together with the products
-  // generously (the exact path is cheap when it is rare).
-  const double bound = (16 + 256 * eps) * eps * permanent;
+  constexpr double u = 0x1p-53;
+  constexpr double C = (8 + 256 * u) * u;  // exact: 2^-50 + 2^-98
+  const double bound = C * permanent;
   if (det > bound) return 1;
   if (-det > bound) return -1;
   return orient3d_exact(a, b, c, d);

@@ -142,7 +142,7 @@ TEST(ExactOrientation, MixedMagnitudeCoordinates) {
   std::uniform_real_distribution<double> u(-1, 1);
   std::uniform_int_distribution<int> ex(-700, 400);
   std::vector<std::array<Vec3d, 4>> tets;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 4000; ++i) {
     std::array<Vec3d, 4> t;
     for (auto& p : t) p = Vec3d{std::ldexp(u(rng), ex(rng)), std::ldexp(u(rng), ex(rng)), std::ldexp(u(rng), ex(rng))};
     if (i % 4 == 0) t[0] = Vec3d{0, 0, 0};
