@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cases/graded_cases.hpp"
+#include "geometry/fnv1a.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 
 namespace certimesh::cases {
@@ -229,18 +230,10 @@ std::string TetCase::id() const {
 }
 
 std::string Enumeration::fingerprint() const {
-  uint64_t h = 1469598103934665603ull;
-  const auto mix = [&](const std::string& s) {
-    for (unsigned char c : s) {
-      h ^= c;
-      h *= 1099511628211ull;
-    }
-  };
-  for (const auto& [k, n] : per_class) mix(k + "=" + std::to_string(n) + ";");
-  for (const auto& c : cases) mix(c.id() + ";");
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  Fnv1a h;
+  for (const auto& [k, n] : per_class) h.bytes(k + "=" + std::to_string(n) + ";");
+  for (const auto& c : cases) h.bytes(c.id() + ";");
+  return h.hex();
 }
 
 Enumeration enumerate_cases(const stuffing::StencilTable& table, const RowSpec& row, bool count_rules) {

@@ -5,6 +5,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "geometry/fnv1a.hpp"
 #include "geometry/tet_measures.hpp"
 #include "verifier/interval/rounding.hpp"
 #include "verifier/parallel_for.hpp"
@@ -14,12 +15,9 @@ namespace certimesh::verifier {
 namespace {
 
 using Key = std::array<int8_t, 56>;
+// The hash of both byte keys (Key and CaseKey below).
 struct KeyHash {
-  size_t operator()(const Key& k) const {
-    uint64_t h = 1469598103934665603ull;
-    for (int8_t c : k) h = (h ^ uint8_t(c)) * 1099511628211ull;
-    return size_t(h);
-  }
+  size_t operator()(std::span<const int8_t> k) const { return size_t(Fnv1a().bytes(k).value()); }
 };
 
 void put(Key& k, int& at, const cases::Segment& s) {
@@ -183,14 +181,6 @@ CaseKey case_congruence_key(const cases::TetCase& c) {
   return best;
 }
 
-struct CaseKeyHash {
-  size_t operator()(const CaseKey& k) const {
-    uint64_t h = 1469598103934665603ull;
-    for (int8_t c : k) h = (h ^ uint8_t(c)) * 1099511628211ull;
-    return size_t(h);
-  }
-};
-
 // Subproblems of cases [begin, end), exact duplicates removed (first occurrence kept).
 struct Chunk {
   std::vector<AngleProblem> dihedral, plane;
@@ -274,7 +264,7 @@ ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& ro
   parallel_for(int64_t(en.cases.size()), 0, [&](int64_t i) { ckeys[i] = case_congruence_key(en.cases[i]); });
   std::vector<int> reps;
   {
-    std::unordered_map<CaseKey, int, CaseKeyHash> seen;
+    std::unordered_map<CaseKey, int, KeyHash> seen;
     for (int i = 0; i < int(en.cases.size()); ++i)
       if (seen.emplace(ckeys[i], i).second) reps.push_back(i);
   }

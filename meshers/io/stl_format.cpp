@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "geometry/errors.hpp"
+#include "geometry/fnv1a.hpp"
 #include "meshers/io/output_file.hpp"
 #include "meshers/io/scalar_type.hpp"
 #include "meshers/io/text_scanner.hpp"
@@ -35,8 +36,9 @@ T get_le(const char* p) {
 
 struct CornerHash {
   size_t operator()(const std::array<double, 3>& c) const {
-    uint64_t h = 1469598103934665603ull;
-    for (double d : c) h = (h ^ std::bit_cast<uint64_t>(d + 0.0)) * 1099511628211ull;  // +0.0: -0 == 0
+    Fnv1a f;
+    for (double d : c) f.word(std::bit_cast<uint64_t>(d + 0.0));  // +0.0: -0 == 0
+    const uint64_t h = f.value();
     return size_t(h ^ (h >> 29));
   }
 };

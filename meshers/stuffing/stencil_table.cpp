@@ -1,11 +1,11 @@
 #include "meshers/stuffing/stencil_table.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <stdexcept>
 #include <tuple>
 
+#include "geometry/fnv1a.hpp"
 #include "geometry/tet_measures.hpp"
 
 namespace certimesh::stuffing {
@@ -258,11 +258,8 @@ struct Builder {
 }  // namespace
 
 StencilTable::StencilTable(const StencilRules& rules) : rules_(rules) {
-  uint64_t h = 1469598103934665603ull;
-  const auto mix = [&](uint64_t v) {
-    h ^= v;
-    h *= 1099511628211ull;
-  };
+  Fnv1a h;
+  const auto mix = [&](uint64_t v) { h.word(v); };
   for (int o = 0; o < 12; ++o)
     for (int p = 0; p < kPatterns; ++p) {
       Builder b{bcc::kOrientations[o], {pattern_sign(p, 0), pattern_sign(p, 1), pattern_sign(p, 2), pattern_sign(p, 3)}, rules_, &ambiguous_};
@@ -276,7 +273,7 @@ StencilTable::StencilTable(const StencilRules& rules) : rules_(rules) {
         mix(e.tets[t].surface_faces);
       }
     }
-  fingerprint_ = h;
+  fingerprint_ = h.value();
 }
 
 const StencilTable& StencilTable::standard() {
@@ -285,9 +282,7 @@ const StencilTable& StencilTable::standard() {
 }
 
 std::string StencilTable::fingerprint_hex() const {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fingerprint_));
-  return buf;
+  return Fnv1a::hex16(fingerprint_);
 }
 
 }  // namespace certimesh::stuffing
