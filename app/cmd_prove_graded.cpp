@@ -76,19 +76,8 @@ void run(const GradedArgs& a, Context& ctx) {
         gaps += witness_gap(col, a.tolerance);
       }
     }
-  if (gaps) {
-    std::fprintf(stderr, "certimesh: %d bounds are not within the tolerance of their witness\n", gaps);
-    ctx.exit_code = 1;
-  }
-  if (a.check_published && mismatches) {
-    std::fprintf(stderr, "certimesh: %d entries differ from the thesis's graded bounds\n", mismatches);
-    ctx.exit_code = 1;
-  }
-  if (!a.check_against.empty()) {
-    const auto diff = compare(j, nlohmann::json::parse(read_file(a.check_against)));
-    for (const auto& d : diff) std::fprintf(stderr, "certimesh: differs from %s: %s\n", a.check_against.c_str(), d.c_str());
-    if (!diff.empty()) ctx.exit_code = 1;
-  }
+  const auto diff = a.check_against.empty() ? std::vector<std::string>{} : compare(j, nlohmann::json::parse(read_file(a.check_against)));
+  finish_proof(ctx, table32_failures(a, gaps, mismatches, "the thesis's graded bounds", diff));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
 #include "verifier/lattice/lattice_report.hpp"
 #include "verifier/lattice/theorem14.hpp"
@@ -29,6 +30,15 @@ void add_outputs(CLI::App* c, Outputs& o) {
 // The one-line summary goes to stdout unless stdout carries a document.
 void summary(const Outputs& o, const std::string& line) {
   if (o.json != "-" && o.markdown != "-") std::printf("%s\n", line.c_str());
+}
+
+// A lemma's failures: one line per counterexample (Lemma 11 and 12 results alike).
+template <class LemmaResult>
+ProofFailures counterexample_lines(const std::string& lemma, const LemmaResult& r) {
+  ProofFailures f;
+  for (const auto& x : r.counterexamples)
+    f.push_back(lemma + " counterexample: " + vl::tet_str(x.tet, r.unit) + ": " + x.reason + " (" + x.angle.str() + "°)");
+  return f;
 }
 
 }  // namespace
@@ -54,11 +64,7 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
     if (!l11->markdown.empty()) write_text_file(l11->markdown, vl::lemma11_markdown(r));
     summary(*l11, std::string("Lemma 11: ") + (r.holds() ? "proven" : "FALSE") + " (" + std::to_string(r.stats.tetrahedra) +
                       " tetrahedra examined, " + std::to_string(r.attaining.size()) + " congruence classes attain a bound)");
-    if (!r.holds()) {
-      for (const auto& x : r.counterexamples)
-        std::fprintf(stderr, "certimesh: Lemma 11 counterexample: %s: %s (%s°)\n", vl::tet_str(x.tet, r.unit).c_str(), x.reason.c_str(), x.angle.str().c_str());
-      ctx.exit_code = 1;
-    }
+    finish_proof(ctx, counterexample_lines("Lemma 11", r));  // holds() == no counterexample
   });
 
   auto l12 = std::make_shared<Outputs>();
@@ -70,11 +76,7 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
     if (!l12->markdown.empty()) write_text_file(l12->markdown, vl::lemma12_markdown(r));
     summary(*l12, std::string("Lemma 12: ") + (r.holds() ? "proven" : "FALSE") + " (" + std::to_string(r.stats.tetrahedra) +
                       " tetrahedra examined, " + std::to_string(r.bad_angle) + " with an angle outside the range)");
-    if (!r.holds()) {
-      for (const auto& x : r.counterexamples)
-        std::fprintf(stderr, "certimesh: Lemma 12 counterexample: %s: %s (%s°)\n", vl::tet_str(x.tet, r.unit).c_str(), x.reason.c_str(), x.angle.str().c_str());
-      ctx.exit_code = 1;
-    }
+    finish_proof(ctx, counterexample_lines("Lemma 12", r));  // holds() == no counterexample
   });
 
   struct T14Args : Outputs {
@@ -93,10 +95,12 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
     if (!t14->json.empty()) write_json_file(t14->json, vl::theorem14_json(r).dump(2));
     if (!t14->markdown.empty()) write_text_file(t14->markdown, vl::theorem14_markdown(r));
     summary(*t14, "Theorem 14: " + vl::outcome_name(r.outcome()));
+    ProofFailures failures;
     if (r.outcome() != vl::Outcome::Proven) {
-      for (const auto& line : r.failure_lines()) std::fprintf(stderr, "certimesh: Theorem 14: %s\n", line.c_str());
-      ctx.exit_code = 1;
+      failures.push_back("Theorem 14: " + vl::outcome_name(r.outcome()));  // also when no case says why
+      for (const auto& line : r.failure_lines()) failures.push_back("Theorem 14: " + line);
     }
+    finish_proof(ctx, failures);
   });
 }
 

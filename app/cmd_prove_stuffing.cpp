@@ -105,23 +105,11 @@ void run(const ProveArgs& a, Context& ctx) {
       mismatches += !col["matches_published"].get<bool>();
       gaps += witness_gap(col, a.tolerance);
     }
-  if (gaps) {
-    std::fprintf(stderr, "certimesh: %d bounds are not within the tolerance of their witness\n", gaps);
-    ctx.exit_code = 1;
-  }
-  if (replay_failures) {
-    std::fprintf(stderr, "certimesh: %d witnesses did not replay through the mesher\n", replay_failures);
-    ctx.exit_code = 1;
-  }
-  if (a.check_published && mismatches) {
-    std::fprintf(stderr, "certimesh: %d entries differ from the thesis's Table 3.2\n", mismatches);
-    ctx.exit_code = 1;
-  }
-  if (!a.check_against.empty()) {
-    const auto diff = compare_with_reference(j, nlohmann::json::parse(read_file(a.check_against)));
-    for (const auto& d : diff) std::fprintf(stderr, "certimesh: differs from %s: %s\n", a.check_against.c_str(), d.c_str());
-    if (!diff.empty()) ctx.exit_code = 1;
-  }
+  const auto diff = a.check_against.empty() ? std::vector<std::string>{}
+                                            : compare_with_reference(j, nlohmann::json::parse(read_file(a.check_against)));
+  ProofFailures failures = table32_failures(a, gaps, mismatches, "the thesis's Table 3.2", diff);
+  if (replay_failures) failures.push_back(std::to_string(replay_failures) + " witnesses did not replay through the mesher");
+  finish_proof(ctx, failures);
   if (!a.compare_mesh.empty()) {
     const auto m = nlohmann::json::parse(read_file(a.compare_mesh));
     std::printf("\nproven bounds beside the angles measured on %s:\n", a.compare_mesh.c_str());

@@ -47,11 +47,24 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
+void finish_proof(Context& ctx, const ProofFailures& failures) {
+  for (const auto& line : failures) std::fprintf(stderr, "certimesh: %s\n", line.c_str());
+  if (!failures.empty()) ctx.exit_code = 1;
+}
+
+ProofFailures table32_failures(const ProveCommonArgs& a, int gaps, int mismatches, const std::string& published_what,
+                               const std::vector<std::string>& reference_diff) {
+  ProofFailures f;
+  if (gaps) f.push_back(std::to_string(gaps) + " bounds are not within the tolerance of their witness");
+  if (a.check_published && mismatches) f.push_back(std::to_string(mismatches) + " entries differ from " + published_what);
+  for (const auto& d : reference_diff) f.push_back("differs from " + a.check_against + ": " + d);
+  return f;
+}
+
 bool interval_self_test_passes(Context& ctx) {
   std::string why;
   if (verifier::interval_self_test(&why)) return true;
-  std::fprintf(stderr, "certimesh: the interval self-test failed (%s): refusing to prove anything on this build\n", why.c_str());
-  ctx.exit_code = 1;
+  finish_proof(ctx, {"the interval self-test failed (" + why + "): refusing to prove anything on this build"});
   return false;
 }
 

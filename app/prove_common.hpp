@@ -22,6 +22,18 @@ struct ProveCommonArgs {
 };
 void add_prove_common_options(CLI::App* c, ProveCommonArgs& a, const std::string& published_what);
 
+// What a prove command found wrong, one line per failure; empty when the statement is
+// proven and every check asked for holds.
+using ProofFailures = std::vector<std::string>;
+// How every prove command ends: each failure as one line on stderr ("certimesh: <line>"),
+// and exit code 1 if there is one. (Bad input never gets here: it is an InputError, exit 2.)
+void finish_proof(Context& ctx, const ProofFailures& failures);
+// The checks both Table 3.2 proofs (uniform and graded) end with: `gaps` bounds farther than
+// the tolerance from their witness; with --check-published, `mismatches` entries that differ
+// from `published_what`; with --check-against, every line of `reference_diff`.
+ProofFailures table32_failures(const ProveCommonArgs& a, int gaps, int mismatches, const std::string& published_what,
+                               const std::vector<std::string>& reference_diff);
+
 // The interval self-test; on failure says so on stderr, sets exit code 1 and returns false.
 bool interval_self_test_passes(Context& ctx);
 // The report header of a proof run that took `seconds`.
