@@ -1,4 +1,4 @@
-// Triangle-surface input (issue 7): the cut function's queries on CGAL's bunny00 (75,408
+// Triangle-surface input (`certimesh stuff --surface`): the cut function's queries on CGAL's bunny00 (75,408
 // triangles, from libcgal-demo's data tarball), and uniform stuffing of it at about 1 M
 // tetrahedra on 1 and 2 threads, with the cut-function share of the time. Quartet, for
 // comparison, spends 18.2 s of 18.8 s building a signed-distance grid for the same model

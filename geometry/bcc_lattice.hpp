@@ -1,4 +1,5 @@
-// The BCC lattice in doubled integer coordinates (see shared/design.md).
+// The BCC lattice in doubled integer coordinates, the one convention of the whole tree (the
+// mesher, the case enumerator, lattice configurations and witnesses all use it).
 //
 // A lattice point is (i,j,k) with all three coordinates of one parity: all even is the
 // cubical lattice Z³ (the thesis's black points), all odd is Z³+(½,½,½) (red points).

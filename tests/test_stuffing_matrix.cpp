@@ -1,4 +1,4 @@
-// The guarantee matrix of issue 2: for sphere, torus and gyroid at three spacings, every
+// The mesher's guarantee matrix: for sphere, torus and gyroid at three spacings, every
 // row of Table 3.1 in the warping orders whose bounds it claims, with the quadruple-zero
 // policies; every emitted angle must lie inside that row's Table 3.2 bounds (the published
 // figures, until the proof engine's own table is the reference).

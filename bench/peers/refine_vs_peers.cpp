@@ -1,4 +1,4 @@
-// certimesh-refine-vs-peers (issue 5): one run, same domain (the unit sphere of
+// certimesh-refine-vs-peers (lattice refinement against CGAL Mesh_3 and TetGen): one run, same domain (the unit sphere of
 // make_shape("sphere")), same target size S: certimesh refine (uniform sizing S) vs CGAL
 // Mesh_3 on the implicit sphere (cell_size = facet_size = S, facet_distance = S/10,
 // cell_radius_edge_ratio = 2, facet_angle = 25°, then perturb_mesh_3 and exude_mesh_3 with
@@ -354,7 +354,7 @@ int main(int argc, char** argv) {
   // ---- report ----
   const Row& ours = rows[0];
   std::ostringstream md;
-  md << "# Lattice refinement vs peers (issue 5)\n\n";
+  md << "# Lattice refinement vs peers (CGAL Mesh_3, TetGen)\n\n";
   md << "Unit sphere (`make_shape(\"sphere\")`, f = 1 − |p|), target size S = " << S << ", one run of\n\n";
   md << "    " << command << "    # from the repository root, after building target certimesh-refine-vs-peers\n\n";
   md << "(built from `bench/peers/`, Release, g++ " << __GNUC__ << "." << __GNUC_MINOR__ << ", CGAL " << CGAL_VERSION_STR

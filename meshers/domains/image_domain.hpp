@@ -18,7 +18,7 @@
 // coordinates) of the cell's four edge differences along axis a divided by |spacing_a|, so
 // |∂f/∂x_a| ≤ D_a/|s_a| with D_a the largest difference of neighbouring grid values along a;
 // f is continuous and piecewise smooth, hence Lipschitz with L = √Σ(D_a/s_a)², which is at
-// most √3·max D_a / min |s_a| (the bound); clamping outside is a projection (1-
+// most √3·max D_a / min |s_a| (the simpler, coarser bound); clamping outside is a projection (1-
 // Lipschitz), so L holds everywhere. We report √Σ(D_a/s_a)² rounded up by a relative 1e-9.
 //
 // seeds(): the centre of the largest-g voxel of each 6-connected component of voxels with
