@@ -88,6 +88,7 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
   c->add_option("--max-depth", t14->max_depth, "Maximum halvings of each coordinate of a box before a leaf is reported undecided")->capture_default_str();
   c->callback([t14, &ctx]() {
     if (t14->max_depth < 0 || t14->max_depth > 40) throw InputError("--max-depth must be in [0, 40]");
+    if (!interval_self_test_passes(ctx)) return;  // its branch and bound is interval arithmetic
     vl::Theorem14Options o;
     o.max_depth = t14->max_depth;
     o.progress = isatty(STDERR_FILENO) != 0;
