@@ -12,6 +12,16 @@ endif()
 # No contraction anywhere: an FMA changes a rounding the proofs reason about, and the
 # mesher's measured angles must be the ones the `double` formulas define. Never fast-math.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+# GCC 12's -Wrestrict misfires inside libstdc++'s std::string operator+ (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  add_compile_options(-Wno-restrict)
+endif()
+# CI (the Makefile's default flags) builds warning-free: every warning in every target of the
+# tree, the fuzz build's included, is an error. Set here, before any target exists.
+option(CERTIMESH_WERROR "Treat compiler warnings as errors" OFF)
+if(CERTIMESH_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # The libFuzzer targets of the readers build alone, in their own build directory (fuzz/).
 option(CERTIMESH_FUZZ "Build only the libFuzzer targets (needs clang++)" OFF)

@@ -1,7 +1,8 @@
 # certimesh top-level driver. `make demo` and `make test` each install, build and run.
 BUILD ?= build
 JOBS  ?= $(shell nproc)
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# CERTIMESH_WERROR: the tree builds warning-free, and CI keeps it so (every warning an error).
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DCERTIMESH_WERROR=ON
 
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 15
@@ -29,7 +30,7 @@ test: build fuzz-smoke
 # directory. fuzz-smoke replays the committed corpus and mutates for FUZZ_SECONDS (at most
 # FUZZ_RUNS inputs) per reader; any crash, hang (> 5 s) or huge allocation fails it.
 fuzz-build: deps
-	cmake -S . -B $(FUZZ_BUILD) -DCERTIMESH_FUZZ=ON -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(FUZZ_BUILD) -DCERTIMESH_FUZZ=ON -DCERTIMESH_WERROR=ON -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
 
 fuzz-smoke: fuzz-build

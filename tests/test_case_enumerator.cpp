@@ -109,7 +109,7 @@ TEST(CaseEnumerator, NoCutBesideWarpedIsImpliedByTheStencils) {
     for (const auto& p : c.v)
       if (p.kind == PlacementKind::Cut)
         for (const auto& q : c.v)
-          if (q.kind == PlacementKind::Zero) EXPECT_FALSE(q.seg.P == p.seg.P || q.seg.P == p.seg.P + p.seg.D) << c.id();
+          if (q.kind == PlacementKind::Zero) { EXPECT_FALSE(q.seg.P == p.seg.P || q.seg.P == p.seg.P + p.seg.D) << c.id(); }
 }
 
 TEST(CaseEnumerator, WarpedBccPlacementsCoverEveryLabelling) {

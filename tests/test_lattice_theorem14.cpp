@@ -56,11 +56,11 @@ TEST(LatticeTheorem14, EnumerationSizes) {
       int n = 0;
       for (const auto& s : g.star) n += s.facet == f;
       const int k = int(g.facets[f].pts.size());
-      if (k == 3) EXPECT_EQ(n, 1);
+      if (k == 3) { EXPECT_EQ(n, 1); }
       // A 1×w grid of unit cells (w squares or √2×1 rectangles): both diagonals of each.
-      if (k == 4) EXPECT_EQ(n, 4);
-      if (k == 6) EXPECT_EQ(n, 8);
-      if (k == 9) EXPECT_EQ(n, 16);
+      if (k == 4) { EXPECT_EQ(n, 4); }
+      if (k == 6) { EXPECT_EQ(n, 8); }
+      if (k == 9) { EXPECT_EQ(n, 16); }
     }
   }
 }

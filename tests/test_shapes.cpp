@@ -76,7 +76,7 @@ TEST(Shapes, TortureIsAFunctionOfThePoint) {
     const double r = std::sqrt(dot(p, p));
     if (r < 0.3) positive_near += a->value(p) > 0;
     if (r > 0.9) positive_far += a->value(p) > 0;
-    if (r >= 1) EXPECT_LT(a->value(p), 0);
+    if (r >= 1) { EXPECT_LT(a->value(p), 0); }
   }
   EXPECT_GT(differ, 19000);
   EXPECT_GT(positive_near, 10 * std::max(1, positive_far) / 10);

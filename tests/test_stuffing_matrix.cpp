@@ -82,7 +82,7 @@ TEST_P(StuffingMatrix, AnglesStayInsideTheRowsBounds) {
     SCOPED_TRACE(std::string(s.shape) + " H=" + std::to_string(s.spacing));
     ASSERT_GT(q.tetrahedra, 100);
     expect_angles_within(q, b, !c.double_sided);
-    if (row.safe) EXPECT_EQ(q.inverted_tetrahedra, 0);
+    if (row.safe) { EXPECT_EQ(q.inverted_tetrahedra, 0); }
     EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
     EXPECT_EQ(r.stats.nonconforming_faces, 0);
     if (!c.double_sided) {
@@ -90,15 +90,15 @@ TEST_P(StuffingMatrix, AnglesStayInsideTheRowsBounds) {
       // Sphere and torus are resolved: their boundary is a closed 2-manifold. The gyroid
       // clipped to a ball has a sharp crease the lattice does not always resolve, where two
       // sheets may touch along an edge; it is still watertight and consistently oriented.
-      if (std::string(s.shape) != "gyroid") EXPECT_TRUE(q.boundary_closed_manifold);
+      if (std::string(s.shape) != "gyroid") { EXPECT_TRUE(q.boundary_closed_manifold); }
       EXPECT_TRUE(watertight(r.mesh.boundary));
       // Every boundary vertex is on the zero-surface: within the bisection tolerance
       // (times the function's slope bound) for these functions.
       const double slope = std::string(s.shape) == "gyroid" ? 2.0 : 1.0;
       EXPECT_LE(worst_boundary_value(r.mesh, *f), slope * o.bisection_tolerance * o.spacing + 1e-15);
     }
-    if (std::string(s.shape) == "sphere" && !c.double_sided) EXPECT_EQ(q.boundary_euler_characteristic, 2);
-    if (std::string(s.shape) == "torus" && !c.double_sided) EXPECT_EQ(q.boundary_euler_characteristic, 0);
+    if (std::string(s.shape) == "sphere" && !c.double_sided) { EXPECT_EQ(q.boundary_euler_characteristic, 2); }
+    if (std::string(s.shape) == "torus" && !c.double_sided) { EXPECT_EQ(q.boundary_euler_characteristic, 0); }
   }
 }
 

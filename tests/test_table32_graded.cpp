@@ -54,13 +54,13 @@ TEST_P(GradedRow, MatchesTheReference) {
     // A graded bound is never better than the uniform one: the leaf BCC tetrahedra are there.
     const auto& u = r.uniform.column[c];
     for (const auto& v : r.variants)
-      if (u.bounded && v.combined[c].bounded) EXPECT_TRUE(c % 2 == 0 ? v.combined[c].bound <= u.bound : v.combined[c].bound >= u.bound);
+      if (u.bounded && v.combined[c].bounded) { EXPECT_TRUE(c % 2 == 0 ? v.combined[c].bound <= u.bound : v.combined[c].bound >= u.bound); }
     // The protections are ordered: diagonal ⊂ thesis ⊂ none (as case sets).
     const auto& th = r.variant("thesis").combined[c];
     const auto& no = r.variant("none").combined[c];
     const auto& di = r.variant("diagonal").combined[c];
-    if (th.bounded && no.bounded) EXPECT_TRUE(c % 2 == 0 ? no.bound <= th.bound : no.bound >= th.bound);
-    if (th.bounded && di.bounded) EXPECT_TRUE(c % 2 == 0 ? di.bound >= th.bound : di.bound <= th.bound);
+    if (th.bounded && no.bounded) { EXPECT_TRUE(c % 2 == 0 ? no.bound <= th.bound : no.bound >= th.bound); }
+    if (th.bounded && di.bounded) { EXPECT_TRUE(c % 2 == 0 ? di.bound >= th.bound : di.bound <= th.bound); }
   }
 }
 

@@ -47,7 +47,7 @@ TEST(UniformStuffer, SphereVolumeConvergesAndIsWithinOnePercentAtH005) {
     const double err = std::fabs(measure_quality(r.mesh).volume - exact) / exact;
     EXPECT_LT(err, previous) << "H = " << h;
     previous = err;
-    if (h == 0.05) EXPECT_LT(err, 0.01);
+    if (h == 0.05) { EXPECT_LT(err, 0.01); }
   }
 }
 
