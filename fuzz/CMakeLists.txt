@@ -12,11 +12,13 @@ add_library(certimesh_fuzz_readers STATIC
   ${IO}/text_scanner.cpp ${IO}/scalar_type.cpp ${IO}/output_file.cpp ${IO}/mesh_topology.cpp
   ${IO}/obj_format.cpp ${IO}/stl_format.cpp ${IO}/off_format.cpp ${IO}/ply_format.cpp
   ${IO}/zlib_codec.cpp ${IO}/volume_image.cpp ${IO}/nrrd_format.cpp ${IO}/metaimage_format.cpp
+  ${IO}/vtu_format.cpp ${IO}/gmsh_format.cpp ${IO}/medit_format.cpp ${IO}/tetgen_format.cpp
+  ${IO}/mesh_io.cpp ${IO}/mesh_quality.cpp
   ${PROJECT_SOURCE_DIR}/meshers/domains/image_domain.cpp)
 target_compile_options(certimesh_fuzz_readers PRIVATE -fsanitize=fuzzer-no-link ${CERTIMESH_SANITIZE})
-target_link_libraries(certimesh_fuzz_readers PUBLIC fmt::fmt ZLIB::ZLIB Boost::headers)
+target_link_libraries(certimesh_fuzz_readers PUBLIC fmt::fmt ZLIB::ZLIB Boost::headers nlohmann_json::nlohmann_json)
 
-foreach(format obj stl off ply nrrd metaimage)
+foreach(format obj stl off ply nrrd metaimage vtu gmsh medit tetgen)
   add_executable(fuzz-${format} fuzz_${format}.cpp)
   target_compile_options(fuzz-${format} PRIVATE -fsanitize=fuzzer ${CERTIMESH_SANITIZE})
   target_link_options(fuzz-${format} PRIVATE -fsanitize=fuzzer ${CERTIMESH_SANITIZE})

@@ -12,6 +12,8 @@
 
 #include "geometry/errors.hpp"
 #include "meshers/domains/image_domain.hpp"
+#include "meshers/io/mesh_io.hpp"
+#include "meshers/io/mesh_quality.hpp"
 
 namespace certimesh::fuzz {
 
@@ -44,6 +46,13 @@ inline void exercise_image(const VolumeImage& im, size_t size) {
     if (r && !(r->lo <= v && v <= r->hi)) __builtin_trap();
   }
   f->seeds();
+}
+
+// What `certimesh quality` does with a tetrahedral mesh a reader returned: read_mesh's
+// normalisation (index check, labels, implied boundary), then every quality statistic.
+inline void exercise_tet_mesh(TetMesh mesh, const std::string& path) {
+  normalize_read_mesh(mesh, path);
+  measure_quality(mesh);
 }
 
 template <class F>

@@ -79,3 +79,102 @@ put("metaimage", "ascii.mha", mha("MET_DOUBLE", " ".join(map(str, lab)).encode()
 put("metaimage", "detached.mhd", b"ObjectType = Image\nNDims = 3\nDimSize = 8 8 8\nElementType = MET_CHAR\nHeaderSize = -1\nElementDataFile = x.raw\n")
 put("metaimage", "rotated.mha", mha("MET_UCHAR", lab).replace(b"1 0 0 0 1 0 0 0 -1", b"0 1 0 1 0 0 0 0 1"))
 put("metaimage", "trunc.mha", mha("MET_INT", lab))
+
+# Tetrahedral meshes (VTU, Gmsh, Medit, TetGen): the unit cube as six positively oriented
+# tetrahedra around its diagonal (regions 1 and 2), with its 12 outward boundary triangles.
+cube_v = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
+def orient(a, b, c, d):
+    u, v, w = ([q[i] - a[i] for i in range(3)] for q in (b, c, d))
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])
+cube_t = []
+for a, b in ((1, 2), (1, 4), (2, 1), (2, 4), (4, 1), (4, 2)):
+    t = [0, a, a + b, 7]
+    if orient(*(cube_v[i] for i in t)) < 0:
+        t[1], t[2] = t[2], t[1]
+    cube_t.append(tuple(t))
+cube_r = [1, 1, 1, 2, 2, 2]
+faces = {}
+for t in cube_t:
+    for k in range(4):
+        f = tuple(sorted(t[:k] + t[k + 1:]))
+        faces.setdefault(f, []).append(t[k])
+cube_b = []
+for f, opp in faces.items():
+    if len(opp) == 1:  # outward: the opposite vertex on the negative side
+        cube_b.append(f if orient(*(cube_v[i] for i in f), cube_v[opp[0]]) < 0 else (f[0], f[2], f[1]))
+
+# VTU: appended raw with UInt64 headers as certimesh writes it, and ascii with UInt32 headers,
+# a comment and the boundary as triangle cells.
+def vtu_appended():
+    blocks = [struct.pack("<24d", *[c for p in cube_v for c in p]), struct.pack("<24i", *[i for t in cube_t for i in t]),
+              struct.pack("<6q", *range(4, 28, 4)), bytes([10] * 6), struct.pack("<6i", *cube_r),
+              struct.pack("<36i", *[i for f in cube_b for i in f])]
+    off, at = [], 0
+    for b in blocks:
+        off.append(at)
+        at += 8 + len(b)
+    xml = (f'<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">\n'
+           f'  <UnstructuredGrid>\n    <FieldData>\n      <DataArray type="Int32" Name="boundary_triangles" NumberOfTuples="12" NumberOfComponents="3" format="appended" offset="{off[5]}"/>\n    </FieldData>\n'
+           f'    <Piece NumberOfPoints="8" NumberOfCells="6">\n      <Points>\n        <DataArray type="Float64" Name="Points" NumberOfComponents="3" format="appended" offset="{off[0]}"/>\n      </Points>\n'
+           f'      <Cells>\n        <DataArray type="Int32" Name="connectivity" format="appended" offset="{off[1]}"/>\n'
+           f'        <DataArray type="Int64" Name="offsets" format="appended" offset="{off[2]}"/>\n'
+           f'        <DataArray type="UInt8" Name="types" format="appended" offset="{off[3]}"/>\n      </Cells>\n'
+           f'      <CellData Scalars="region">\n        <DataArray type="Int32" Name="region" format="appended" offset="{off[4]}"/>\n      </CellData>\n'
+           f'    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding="raw">\n   _').encode()
+    return xml + b"".join(struct.pack("<Q", len(b)) + b for b in blocks) + b"\n  </AppendedData>\n</VTKFile>\n"
+put("vtu", "cube-appended.vtu", vtu_appended())
+cells = [list(t) for t in cube_t] + [list(f) for f in cube_b]
+ends = []
+for c in cells:
+    ends.append((ends[-1] if ends else 0) + len(c))
+put("vtu", "cube-ascii.vtu", '<?xml version="1.0"?>\n<!-- ascii arrays, boundary as triangle cells -->\n'
+    '<VTKFile type="UnstructuredGrid" version="0.1" header_type="UInt32">\n<UnstructuredGrid>\n<Piece NumberOfPoints="8" NumberOfCells="18">\n'
+    '<PointData></PointData>\n<Points><DataArray type="Float32" NumberOfComponents="3" format="ascii">\n'
+    + "\n".join(f"{x} {y} {z}" for x, y, z in cube_v) + '\n</DataArray></Points>\n<Cells>\n'
+    '<DataArray type="Int64" Name="connectivity" format="ascii">' + " ".join(str(i) for c in cells for i in c) + '</DataArray>\n'
+    '<DataArray type="Int64" Name="offsets" format="ascii">' + " ".join(map(str, ends)) + '</DataArray>\n'
+    "<DataArray type='UInt8' Name='types' format='ascii'>" + " ".join("10" if len(c) == 4 else "5" for c in cells) + '</DataArray>\n'
+    '</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n')
+
+# Gmsh 4.1: as certimesh writes it (one volume entity per region, dense node tags), and with
+# sparse node tags in two blocks, a skipped section, skipped line elements and physical tags.
+def msh(node_tags, blocks_of_nodes, extra=""):
+    s = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n" + extra
+    s += "$Entities\n0 0 1 2\n1 0 0 0 1 1 1 1 1 0\n1 0 0 0 1 1 1 1 11 1 1\n2 0 0 0 1 1 1 1 12 1 1\n$EndEntities\n"
+    s += f"$Nodes\n{len(blocks_of_nodes)} 8 {min(node_tags)} {max(node_tags)}\n"
+    for idx in blocks_of_nodes:
+        s += f"3 1 0 {len(idx)}\n" + "".join(f"{node_tags[i]}\n" for i in idx) + "".join("{} {} {}\n".format(*cube_v[i]) for i in idx)
+    s += "$EndNodes\n$Elements\n4 19 1 19\n"
+    for r in (1, 2):
+        ts = [k for k in range(6) if cube_r[k] == r]
+        s += f"3 {r} 4 {len(ts)}\n" + "".join(f"{k + 1} " + " ".join(str(node_tags[i]) for i in cube_t[k]) + "\n" for k in ts)
+    s += "2 1 2 12\n" + "".join(f"{7 + k} " + " ".join(str(node_tags[i]) for i in f) + "\n" for k, f in enumerate(cube_b))
+    s += f"1 1 1 1\n19 {node_tags[0]} {node_tags[7]}\n$EndElements\n"
+    return s
+put("gmsh", "cube.msh", msh([i + 1 for i in range(8)], [range(8)]))
+put("gmsh", "cube-sparse.msh", msh([1000 * (i + 1) for i in range(8)], [range(0, 3), range(3, 8)],
+    '$PhysicalNames\n2\n3 11 "inside"\n3 12 "outside"\n$EndPhysicalNames\n'))
+
+# Medit: as certimesh writes it, and with comments, lower-case keywords, skipped sections and
+# no Triangles (the boundary is then implied).
+def medit(extra="", triangles=True, kw=lambda k: k):
+    s = f"MeshVersionFormatted 2\n{kw('Dimension')} 3\n{extra}\n{kw('Vertices')}\n8\n" + "".join("{} {} {} 0\n".format(*p) for p in cube_v)
+    s += f"\n{kw('Tetrahedra')}\n6\n" + "".join(" ".join(str(i + 1) for i in t) + f" {r}\n" for t, r in zip(cube_t, cube_r))
+    if triangles:
+        s += f"\n{kw('Triangles')}\n12\n" + "".join(" ".join(str(i + 1) for i in f) + " 1\n" for f in cube_b)
+    return s + f"\n{kw('End')}\n"
+put("medit", "cube.mesh", medit())
+put("medit", "cube-extras.mesh", medit("# a comment\nEdges\n1\n1 2 0\nCorners\n2\n1 8\nRequiredVertices 1 1\n", False, str.lower))
+
+# TetGen: .node, .ele and .face joined by "%%" lines (the target splits them there): 1-based
+# with region attributes and a .face file; 0-based with a point attribute, boundary markers
+# and no .face.
+def tetgen(base, attrs, markers, face):
+    node = f"# cube\n8 3 {attrs} {markers}\n" + "".join(f"{i + base} {x} {y} {z}" + " 0.5" * attrs + " 1" * markers + "\n" for i, (x, y, z) in enumerate(cube_v))
+    ele = f"6 4 1\n" + "".join(f"{k + base} " + " ".join(str(i + base) for i in t) + f" {cube_r[k]}\n" for k, t in enumerate(cube_t))
+    parts = [node, ele]
+    if face:
+        parts.append("12 1\n" + "".join(f"{k + base} " + " ".join(str(i + base) for i in f) + " 1\n" for k, f in enumerate(cube_b)))
+    return "".join(p + "%%\n" for p in parts)
+put("tetgen", "cube-1based", tetgen(1, 0, 0, True))
+put("tetgen", "cube-0based", tetgen(0, 1, 1, False))

@@ -12,7 +12,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
 status=0
-for format in obj stl off ply nrrd metaimage; do
+for format in obj stl off ply nrrd metaimage vtu gmsh medit tetgen; do
   scratch=$(mktemp -d)
   log="$build/fuzz-$format.log"
   if "$build/fuzz/fuzz-$format" -runs="$runs" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -max_len=65536 \

@@ -118,6 +118,8 @@ TEST(IoMalformed, Vtu) {
   expect_rejected("conn.vtu", head + cells("0 1 2 7", "4", "10"), "connectivity entry 3 value 7");
   expect_rejected("offs.vtu", head + cells("0 1 2 3", "9", "10"), "cell offset");
   expect_rejected("ctype.vtu", head + cells("0 1 2 3", "4", "12"), "VTK type 12");
+  // A type beyond every integer (the fuzzer's regress-395129fa5a34): rejected, never cast.
+  expect_rejected("hugetype.vtu", head + cells("0 1 2 3", "4", "1e300"), "VTK type 1e+300");
   expect_rejected("count.vtu", head + cells("0 1 2 3", "4", "10 10"), "more than 1 values");
   expect_rejected("missing.vtu", head + "</Piece></UnstructuredGrid></VTKFile>", "missing DataArray Cells/types");
   const std::string nan_pts =

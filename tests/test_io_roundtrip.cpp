@@ -9,8 +9,13 @@
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/io/cube_grid_mesh.hpp"
+#include "meshers/io/gmsh_format.hpp"
+#include "meshers/io/medit_format.hpp"
 #include "meshers/io/mesh_io.hpp"
 #include "meshers/io/mesh_topology.hpp"
+#include "meshers/io/tetgen_format.hpp"
+#include "meshers/io/text_scanner.hpp"
+#include "meshers/io/vtu_format.hpp"
 
 namespace certimesh {
 namespace {
@@ -88,6 +93,40 @@ TEST_P(IoSurfaceRoundTrip, SurfaceFormatsKeepTheBoundary) {
 
 INSTANTIATE_TEST_SUITE_P(IoFormats, IoSurfaceRoundTrip, ::testing::Values(".obj", ".off", ".stl", ".ply"),
                          [](const auto& info) { return info.param.substr(1); });
+
+// The in-memory parsers (what the fuzz targets call) read bytes exactly as the file readers
+// read the file, and normalize_read_mesh adds what read_mesh adds.
+TEST(IoRoundTripMisc, InMemoryParsersAgreeWithTheFileReaders) {
+  const TetMesh m = grid_with_regions();
+  const auto same = [&](const std::string& ext, TetMesh (*parse)(std::string_view, const std::string&)) {
+    const std::string path = tmp("mem" + ext);
+    write_mesh(m, path);
+    TetMesh p = parse(read_file_bytes(path), path);
+    normalize_read_mesh(p, path);
+    expect_same(read_mesh(path), p);
+  };
+  same(".vtu", parse_vtu);
+  same(".msh", parse_gmsh);
+  same(".mesh", parse_medit);
+  write_mesh(m, tmp("mem.node"));
+  const std::string node = read_file_bytes(tmp("mem.node")), ele = read_file_bytes(tmp("mem.ele"));
+  TetMesh t = parse_tetgen(node, ele, read_file_bytes(tmp("mem.face")), tmp("mem"));
+  normalize_read_mesh(t, tmp("mem.node"));
+  expect_same(read_mesh(tmp("mem.node")), t);
+  TetMesh no_face = parse_tetgen(node, ele, std::nullopt, tmp("mem"));
+  EXPECT_TRUE(no_face.boundary.empty());
+  normalize_read_mesh(no_face, tmp("mem.node"));
+  EXPECT_EQ(no_face.boundary, boundary_faces(no_face));
+  EXPECT_EQ(no_face.boundary.size(), m.boundary.size());
+  // Errors name the given path (and, for TetGen, which of the files).
+  try {
+    parse_tetgen(node, "1 4 0\n1 1 2 3 999\n", std::nullopt, "in-memory");
+    ADD_FAILURE() << "accepted a vertex out of range";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("in-memory.ele:2: tetrahedron vertex 999 out of range", 0), 0u) << e.what();
+  }
+  EXPECT_THROW(parse_gmsh("$MeshFormat\n2.2 0 8\n", "bytes.msh"), InputError);
+}
 
 TEST(IoRoundTripMisc, ExtensionIsCaseInsensitive) {
   const TetMesh m = bcc_patch();

@@ -104,8 +104,9 @@ void skip_section(TextScanner& in, std::string_view name) {
 
 }  // namespace
 
-TetMesh read_gmsh(const std::string& path) {
-  const std::string text = read_file_bytes(path);
+TetMesh read_gmsh(const std::string& path) { return parse_gmsh(read_file_bytes(path), path); }
+
+TetMesh parse_gmsh(std::string_view text, const std::string& path) {
   TextScanner in(path, text);
   TetMesh mesh;
   bool have_format = false, have_nodes = false;

@@ -40,8 +40,9 @@ int skipped_arity(std::string_view kw) {
 
 }  // namespace
 
-TetMesh read_medit(const std::string& path) {
-  const std::string text = read_file_bytes(path);
+TetMesh read_medit(const std::string& path) { return parse_medit(read_file_bytes(path), path); }
+
+TetMesh parse_medit(std::string_view text, const std::string& path) {
   TextScanner in(path, text, '#');
   TetMesh mesh;
   bool have_vertices = false, have_version = false;

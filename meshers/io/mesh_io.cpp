@@ -61,11 +61,15 @@ TetMesh read_mesh(const std::string& path) {
   else if (ext == ".stl") mesh = read_stl(path);
   else if (ext == ".ply") mesh = read_ply(path);
   else mesh = read_off(path);
+  normalize_read_mesh(mesh, path);
+  return mesh;
+}
+
+void normalize_read_mesh(TetMesh& mesh, const std::string& path) {
   validate_indices(mesh, path);  // the readers check as they go; this is the backstop
   if (std::all_of(mesh.tet_region.begin(), mesh.tet_region.end(), [](int8_t r) { return r == 1; }))
     mesh.tet_region.clear();
   if (mesh.boundary.empty() && !mesh.tets.empty()) mesh.boundary = boundary_faces(mesh);
-  return mesh;
 }
 
 }  // namespace certimesh

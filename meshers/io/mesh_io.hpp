@@ -17,6 +17,8 @@ void write_mesh(const TetMesh& mesh, const std::string& path);
 // boundary triangles gets its one-owner faces as boundary; region labels that are all 1
 // are dropped (empty tet_region means region 1). Surface formats fill vertices+boundary.
 TetMesh read_mesh(const std::string& path);
+// What read_mesh does to a reader's result (the steps above), for the in-memory parsers.
+void normalize_read_mesh(TetMesh& mesh, const std::string& path);
 
 // Lower-case extension with the dot (".vtu"), or "" if none.
 std::string mesh_extension(const std::string& path);

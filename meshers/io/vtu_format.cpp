@@ -98,7 +98,7 @@ struct Tag {
 
 class VtuParser {
  public:
-  VtuParser(const std::string& path, const std::string& data) : path_(path), data_(data) {}
+  VtuParser(const std::string& path, std::string_view data) : path_(path), data_(data) {}
 
   int line_at(size_t pos) const {
     int line = 1;
@@ -113,15 +113,15 @@ class VtuParser {
   std::optional<Tag> next_tag(size_t limit) {
     while (true) {
       const size_t lt = data_.find('<', pos_);
-      if (lt == std::string::npos || lt >= limit) return std::nullopt;
+      if (lt == std::string_view::npos || lt >= limit) return std::nullopt;
       if (data_.compare(lt, 4, "<!--") == 0) {
         const size_t e = data_.find("-->", lt);
-        if (e == std::string::npos) fail_at(lt, "unterminated comment");
+        if (e == std::string_view::npos) fail_at(lt, "unterminated comment");
         pos_ = e + 3;
         continue;
       }
       const size_t gt = data_.find('>', lt);
-      if (gt == std::string::npos || gt >= limit) fail_at(lt, "unterminated tag");
+      if (gt == std::string_view::npos || gt >= limit) fail_at(lt, "unterminated tag");
       pos_ = gt + 1;
       if (data_[lt + 1] == '?') continue;
       Tag tag;
@@ -145,8 +145,8 @@ class VtuParser {
         if (i >= gt || (data_[i] != '"' && data_[i] != '\'')) fail_at(lt, fmt::format("unquoted attribute '{}'", key));
         const char q = data_[i++];
         const size_t close = data_.find(q, i);
-        if (close == std::string::npos || close >= gt) fail_at(lt, fmt::format("unterminated attribute '{}'", key));
-        tag.attrs[key] = data_.substr(i, close - i);
+        if (close == std::string_view::npos || close >= gt) fail_at(lt, fmt::format("unterminated attribute '{}'", key));
+        tag.attrs[key] = std::string(data_.substr(i, close - i));
         i = close + 1;
       }
       return tag;
@@ -157,7 +157,7 @@ class VtuParser {
 
  private:
   const std::string& path_;
-  const std::string& data_;
+  std::string_view data_;
   size_t pos_ = 0;
 };
 
@@ -199,11 +199,12 @@ void load(const std::string& t, const char* p, size_t n, double* out) {
 
 }  // namespace
 
-TetMesh read_vtu(const std::string& path) {
-  const std::string data = read_file_bytes(path);
+TetMesh read_vtu(const std::string& path) { return parse_vtu(read_file_bytes(path), path); }
+
+TetMesh parse_vtu(std::string_view data, const std::string& path) {
   VtuParser xml(path, data);
   size_t appended_tag = data.find("<AppendedData");
-  const size_t limit = appended_tag == std::string::npos ? data.size() : appended_tag;
+  const size_t limit = appended_tag == std::string_view::npos ? data.size() : appended_tag;
 
   std::string header_type = "UInt32";
   bool seen_vtkfile = false;
@@ -249,7 +250,7 @@ TetMesh read_vtu(const std::string& path) {
       if (!self_closing) {
         spec.text_begin = tag->end;
         const size_t close = data.find("</DataArray>", tag->end);
-        if (close == std::string::npos || close > limit) xml.fail_at(tag->begin, "unterminated <DataArray>");
+        if (close == std::string_view::npos || close > limit) xml.fail_at(tag->begin, "unterminated <DataArray>");
         spec.text_end = close;
         xml.seek(close + 12);
       }
@@ -262,13 +263,13 @@ TetMesh read_vtu(const std::string& path) {
   if (npoints < 0) throw InputError(fmt::format("{}: no <Piece> with NumberOfPoints", path));
 
   size_t raw_base = std::string::npos;
-  if (appended_tag != std::string::npos) {
+  if (appended_tag != std::string_view::npos) {
     xml.seek(appended_tag);
     auto tag = xml.next_tag(data.size());
     if (tag && tag->attrs["encoding"] != "raw")
       xml.fail_at(appended_tag, fmt::format("appended encoding '{}' is not supported (only raw)", tag->attrs["encoding"]));
     const size_t underscore = data.find('_', xml.pos());
-    if (underscore == std::string::npos) xml.fail_at(appended_tag, "no '_' starting the appended data");
+    if (underscore == std::string_view::npos) xml.fail_at(appended_tag, "no '_' starting the appended data");
     raw_base = underscore + 1;
   }
 
@@ -350,7 +351,7 @@ TetMesh read_vtu(const std::string& path) {
   int64_t prev = 0;
   for (int64_t c = 0; c < ncells; ++c) {
     const int64_t end = as_index(offs[size_t(c)], int64_t(conn.size()), "cell offset", c);
-    const int64_t type = int64_t(types[size_t(c)]);
+    const double type = types[size_t(c)];  // compared as read: any finite double may come in
     const int64_t need = type == kVtkTetra ? 4 : type == kVtkTriangle ? 3 : -1;
     if (need < 0) throw InputError(fmt::format("{}: cell {} has unsupported VTK type {} (tetra 10 or triangle 5)", path, c, types[size_t(c)]));
     if (end - prev != need) throw InputError(fmt::format("{}: cell {} has {} points, its type needs {}", path, c, end - prev, need));

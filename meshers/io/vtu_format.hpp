@@ -6,6 +6,7 @@
 // does not get in the way.
 #pragma once
 #include <string>
+#include <string_view>
 
 #include "meshers/io/tet_mesh.hpp"
 
@@ -16,5 +17,7 @@ void write_vtu(const TetMesh& mesh, const std::string& path);
 // tetrahedra (10) or triangles (5, taken as boundary); "boundary_triangles" field data,
 // when present, is taken as boundary too.
 TetMesh read_vtu(const std::string& path);
+// The same over bytes in memory; `path` only names them in errors.
+TetMesh parse_vtu(std::string_view data, const std::string& path);
 
 }  // namespace certimesh

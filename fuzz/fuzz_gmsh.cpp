@@ -1,0 +1,8 @@
+// libFuzzer target: the .msh reader (parse_gmsh over the input bytes), then what
+// `certimesh quality` does with the mesh it returns.
+#include "fuzz/fuzz_support.hpp"
+#include "meshers/io/gmsh_format.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return certimesh::fuzz::run([&] { certimesh::fuzz::exercise_tet_mesh(certimesh::parse_gmsh(certimesh::fuzz::bytes(data, size), "fuzz.msh"), "fuzz.msh"); });
+}
