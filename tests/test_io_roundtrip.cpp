@@ -72,7 +72,8 @@ class IoRoundTrip : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IoRoundTrip, VolumeFormatsKeepEverything) {
   for (const TetMesh& m : {cube_grid_mesh(1, 1, 1), bcc_patch(), grid_with_regions()}) {
-    const std::string path = tmp("vol" + GetParam());
+    // Per-format stem: .node and .ele both write foo.node/.ele/.face, and ctest -j runs them at once.
+    const std::string path = tmp("vol-" + GetParam().substr(1) + GetParam());
     write_mesh(m, path);
     expect_same(m, read_mesh(path));
   }
