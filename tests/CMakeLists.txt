@@ -7,4 +7,6 @@ target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CERTIMESH_CLI="$<TARGET_FILE:certimesh>")
 add_dependencies(certimesh-tests certimesh)
-gtest_discover_tests(certimesh-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(certimesh-tests TEST_LIST certimesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# Labels fast / slow / proof / cli by test name (ctest -L fast: the edit-test loop).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)

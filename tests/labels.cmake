@@ -1,0 +1,51 @@
+# CTest labels of the discovered certimesh-tests, by test name ("Suite.Test", with the
+# instantiation prefix of parameterized suites). CTest reads this file after the discovered
+# tests (tests/CMakeLists.txt appends it to TEST_INCLUDE_FILES), so certimesh_tests lists them.
+#   fast   everything not slow: `ctest -L fast` is the edit-test loop (under a minute, 2 cores)
+#   slow   whole-table proofs (every row of Table 3.2, uniform and graded; the mutations), the
+#          mesher matrices and refinement property runs, real models, Theorem 14, the CLI end to
+#          end, the large random property tests
+#   proof  the proofs and what they stand on: enumeration, branch and bound, intervals, ch. 4
+#   cli    runs the certimesh binary
+# `ctest` without -L runs everything.
+set(certimesh_slow_tests
+  "^AllRows/"                      # Table32Row, GradedRow (every row), StuffingMatrix
+  "^Rows/GradedMatrix\\."
+  "^Table32Mutations\\."
+  "^AngleBnb\\."
+  "^IntervalEnclosure\\.MillionBoxesTetMeasures$"
+  "^IntervalAtan2\\.CornersMatchDenseSampling$"
+  "^GradedCases\\.MesherWarpsStayInsideTheCaseModel$"
+  "^GradedStuffer\\.ElementCountRatioGrowsWithResolution$"
+  "^(Inputs|Shapes)/RefineAlgorithm[0-9]\\."
+  "^RefineAlgorithm1\\.GradedUsesFewerVerticesThanUniform$"
+  "^LatticeTheorem14\\."
+  "^LatticeReports\\.Theorem14MatchesCommitted$"
+  "^CliRealModels\\."
+  "^CliProve\\."
+  "^RefineCli\\."
+  "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
+  "^GradedStuffer\\.Cli")
+set(certimesh_proof_tests
+  "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^CaseEnumerator\\."
+  "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\.")
+set(certimesh_cli_tests "^Cli" "^RefineCli\\." "\\.Cli")
+
+foreach(test IN LISTS certimesh_tests)
+  set(labels fast)
+  foreach(pattern IN LISTS certimesh_slow_tests)
+    if(test MATCHES "${pattern}")
+      set(labels slow)
+      break()
+    endif()
+  endforeach()
+  foreach(kind proof cli)
+    foreach(pattern IN LISTS certimesh_${kind}_tests)
+      if(test MATCHES "${pattern}")
+        list(APPEND labels ${kind})
+        break()
+      endif()
+    endforeach()
+  endforeach()
+  set_tests_properties("${test}" PROPERTIES LABELS "${labels}")
+endforeach()
