@@ -53,6 +53,11 @@ add_subdirectory(verifier)
 add_subdirectory(reports)
 add_subdirectory(app)
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+# The test suite and the benchmarks (GoogleTest, Google Benchmark). `make demo` builds without
+# them: the certimesh binary needs neither, nor their packages.
+option(CERTIMESH_TESTS "Build the test suite and the benchmarks" ON)
+if(CERTIMESH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

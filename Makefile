@@ -1,4 +1,6 @@
 # certimesh top-level driver. `make demo` and `make test` each install, build and run.
+# `make demo` installs the demo packages and builds only the certimesh binary (the quick first
+# result); `make test` installs everything and builds the rest (tests, benchmarks, fuzzers).
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 # CERTIMESH_WERROR: the tree builds warning-free, and CI keeps it so (every warning an error).
@@ -9,18 +11,24 @@ FUZZ_SECONDS ?= 15
 FUZZ_RUNS ?= 100000
 FUZZ_CXX ?= clang++-14
 
-.PHONY: deps build demo test bench clean fuzz-build fuzz-smoke
+.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke
 
 deps:
 	bash scripts/install-deps.sh
 
-$(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+deps-demo:
+	bash scripts/install-deps.sh --demo
 
-build: deps $(BUILD)/CMakeCache.txt
+# The whole tree: CERTIMESH_TESTS on (GoogleTest suite and benchmarks).
+build: deps
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DCERTIMESH_TESTS=ON
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# A new build directory is configured without the tests (their packages may be missing);
+# one that `make build` or `make test` configured keeps them, and only certimesh is built.
+demo: deps-demo
+	[ -f $(BUILD)/CMakeCache.txt ] || cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DCERTIMESH_TESTS=OFF
+	cmake --build $(BUILD) -j $(JOBS) --target certimesh
 	bash scripts/demo.sh $(BUILD)/app/certimesh
 
 test: build fuzz-smoke

@@ -1,28 +1,36 @@
 #!/usr/bin/env bash
 # Installs the Debian packages certimesh needs, only those that are missing.
-# Usage: scripts/install-deps.sh            (build + test dependencies)
-#        scripts/install-deps.sh --bench    (also the peers the benchmarks compare with)
+# Usage: scripts/install-deps.sh            (everything: the demo set and the test set)
+#        scripts/install-deps.sh --demo     (only the demo set: what building `certimesh` needs)
+#        scripts/install-deps.sh --bench    (everything, and the peers the benchmarks compare with)
 set -euo pipefail
+mode=${1:-}
+# The demo set: the certimesh binary (make demo) needs nothing else.
 packages=(
   build-essential cmake pkg-config
   libboost-dev            # Boost.Interval
   libmpfr-dev libgmp-dev  # correctly rounded transcendentals, exact rationals
-  libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libcgal-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev libcgal-dev
   zlib1g-dev              # gzip/zlib-compressed NRRD and MetaImage image data
-  clang-14 libclang-rt-14-dev  # libFuzzer + ASan/UBSan runtimes for the reader fuzzers (fuzz/)
-  libcgal-demo            # test data only: its data.tar.gz holds bunny00, elephant, fandisk, ChineseDragon-10kv
-  nodejs                  # test data only: converts the npm package `bunny` (install-test-models.sh)
 )
+# The test set (make test): the test suite, benchmarks, fuzzers and test models.
+if [ "$mode" != "--demo" ]; then
+  packages+=(
+    libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
+    clang-14 libclang-rt-14-dev  # libFuzzer + ASan/UBSan runtimes for the reader fuzzers (fuzz/)
+    libcgal-demo            # test data only: its data.tar.gz holds bunny00, elephant, fandisk, ChineseDragon-10kv
+    nodejs                  # test data only: converts the npm package `bunny` (install-test-models.sh)
+  )
+fi
 # TetGen: a peer for the lattice-refinement benchmark only (bench/peers), never a test.
-[ "${1:-}" = "--bench" ] && packages+=(tetgen)
+[ "$mode" = "--bench" ] && packages+=(tetgen)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 # npm: Debian packages it apart from nodejs, other Node.js builds bundle it; ask for the
 # package only when the command is missing.
-command -v npm >/dev/null 2>&1 || missing+=(npm)
+[ "$mode" = "--demo" ] || command -v npm >/dev/null 2>&1 || missing+=(npm)
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
 else
@@ -34,4 +42,4 @@ else
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 # Test models downloaded into the (git-ignored) third_party/npm: never committed.
-bash "$(dirname "$0")/install-test-models.sh"
+[ "$mode" = "--demo" ] || bash "$(dirname "$0")/install-test-models.sh"
