@@ -49,8 +49,8 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
   add_outputs(c, *t41);
   c->callback([t41, &ctx]() {
     const vl::Table41 t = vl::table41();
-    if (!t41->json.empty()) write_json_file(t41->json, vl::table41_json(t).dump(2));
-    if (!t41->markdown.empty()) write_text_file(t41->markdown, vl::table41_markdown(t));
+    if (!t41->json.empty()) write_json_file(t41->json, reports::table41_json(t).dump(2));
+    if (!t41->markdown.empty()) write_text_file(t41->markdown, reports::table41_markdown(t));
     summary(*t41, "Table 4.1: " + std::to_string(t.parts[0].rows.size()) + " SC_k rows, " + std::to_string(t.parts[1].rows.size()) + " BCC_k rows");
     (void)ctx;
   });
