@@ -13,6 +13,7 @@
 #include "verifier/lattice/theorem14.hpp"
 #include "verifier/lattice/theorem14_exact.hpp"
 #include "verifier/lattice/theorem14_geometry.hpp"
+#include "verifier/lattice/theorem14_symmetry.hpp"
 
 namespace {
 using namespace certimesh::verifier::lattice;
@@ -177,6 +178,118 @@ TEST(LatticeTheorem14, Table42ToPrintedPrecision) {
   }
   EXPECT_NEAR(r.cases[2].max_dih.hi, 127.902, 5e-4);
   for (int i : {0, 1, 3}) EXPECT_NEAR(r.cases[i].max_dih.hi, 125.264, 5e-4);
+}
+
+// The two sanity checks of the enumeration decide the outcome: a failure is never "proven".
+// (0) The removed points are the lattice points of R(p, 0): flipping the axis type of case 1's
+// x axis makes the check derive σ from the wrong end of the range (3 − σ), which removes the
+// wrong points; nothing else reads the axis types.
+TEST(LatticeTheorem14, RemovedPointsCheckFailureIsNotProven) {
+  auto g = t14::build_geometry(1);
+  g.J[0] = true;
+  const auto con = t14::check_connectivity(g);
+  ASSERT_FALSE(con.notes.empty());
+  EXPECT_NE(con.notes[0].find("R(p,0) does not remove exactly"), std::string::npos) << con.notes[0];
+  EXPECT_NE(con.outcome, Outcome::Proven);
+  Theorem14Options o;
+  o.only_case = 1;
+  o.mutate_before_connectivity = [](t14::Geometry& x) { x.J[0] = true; };
+  const auto r = prove_theorem14(o);
+  EXPECT_NE(r.cases.at(0).connectivity, Outcome::Proven);
+  EXPECT_NE(r.outcome(), Outcome::Proven);  // so `prove theorem-14` exits 1
+}
+
+// (1) Every empty non-unit-cube sphere passes through box face vertices only: moving case
+// 4's face centre (0,2,2) out of the face-vertex list (after the connectivity check, which
+// reads it) leaves the sphere of centre (2,2,2) through a point that is no longer a face
+// vertex.
+TEST(LatticeTheorem14, EmptySphereThroughNonFaceVertexIsNotProven) {
+  const auto move_face_centre = [](t14::Geometry& x) {
+    for (auto& v : x.F)
+      if (v == Vec3i{0, 2, 2}) v = Vec3i{-100, -100, -100};
+  };
+  auto g = t14::build_geometry(4);
+  move_face_centre(g);
+  const auto lt = t14::lattice_tetrahedra(g);
+  ASSERT_FALSE(lt.notes.empty());
+  EXPECT_NE(lt.notes[0].find("non-face vertex (0,2,2)"), std::string::npos) << lt.notes[0];
+  Theorem14Options o;
+  o.only_case = 4;
+  o.mutate_before_lattice_tetrahedra = move_face_centre;
+  const auto r = prove_theorem14(o);
+  EXPECT_EQ(r.cases.at(0).connectivity, Outcome::Proven);
+  EXPECT_NE(r.cases.at(0).angles, Outcome::Proven);
+  EXPECT_NE(r.outcome(), Outcome::Proven);  // so `prove theorem-14` exits 1
+}
+
+// The emptiness search window (outward-rounded, not long-double estimates): the integers
+// just outside it on each axis are farther than radius + 1 from the centre, decided exactly
+// in integers — at magnitudes where a double estimate of the centre is already inexact.
+TEST(LatticeTheorem14, SphereWindowHoldsEveryPointWithinRadiusPlusOne) {
+  std::mt19937_64 rng(14);
+  for (int n = 0; n < 20000; ++n) {
+    const i128 D = i128(1 + rng() % 1000000) * (rng() % 2 ? 1 : -1);
+    const int64_t scale = int64_t(1) << (rng() % 40);
+    std::array<i128, 3> N;
+    for (auto& c : N) c = i128(int64_t(rng() % 2000001) - 1000000) * scale + int64_t(rng() % 1000);
+    const i128 r = i128(rng() % 1000000) * (D < 0 ? -D : D) / 1000;
+    const i128 R2N = r * r + i128(rng() % 1000);
+    const auto w = t14::sphere_window(N, D, R2N);
+    const i128 ad = D < 0 ? -D : D;
+    for (int a = 0; a < 3; ++a) {
+      ASSERT_LE(w[a].first, w[a].second);
+      for (const int64_t q : {w[a].first - 1, w[a].second + 1}) {
+        const i128 num = (D < 0 ? -N[a] : N[a]);
+        const i128 dist = ad * q - num;          // |D|·(q − centre)
+        const i128 excess = (dist < 0 ? -dist : dist) - ad;  // |D|·(|q − centre| − 1)
+        ASSERT_GT(excess, 0) << "axis " << a;
+        ASSERT_GT(excess * excess, R2N) << "axis " << a << ": q = " << q << " is within radius + 1";
+      }
+    }
+  }
+}
+
+// Checked __int128 arithmetic: an intermediate product that wraps throws instead of
+// passing the guard on its (wrapped) result.
+TEST(LatticeTheorem14, Q6OverflowIsLoud) {
+  const Q6 big = Q6::make(i128(1) << 100, 0, 1);
+  EXPECT_THROW(big * big, std::overflow_error);  // 2^200 wraps to 0 in plain __int128
+  EXPECT_THROW(Q6::make(0, i128(1) << 99, 1) * Q6::make(0, i128(1) << 30, 1), std::overflow_error);
+  EXPECT_THROW((Q6::make(i128(1) << 70, 1, 1) * Q6::make(i128(1) << 70, 0, 1)), std::overflow_error);
+  EXPECT_THROW(Q6::make(i128(1) << 100, 1, 3) + Q6::make(i128(1) << 100, 1, (i128(1) << 40) + 1), std::overflow_error);
+  EXPECT_THROW(cmul(i128(1) << 64, i128(1) << 63), std::overflow_error);
+  EXPECT_EQ(cmul(i128(1) << 62, i128(1) << 63), i128(1) << 125);
+  EXPECT_EQ((Q6::make(3, 1, 2) * Q6::make(3, -1, 2)), Q6::rational(3, 4));  // (9 − 6)/4
+}
+
+// The reduction of every p to the four boxes, machine-checked: it holds for the theorem's σ,
+// and a σ whose I and J leave a gap (or overlap the other class) is caught.
+TEST(LatticeTheorem14, ReductionToFourBoxesBySymmetry) {
+  const Q6 sigma = Q6::make(2, 1, 4);
+  const AxisRange I = t14::build_geometry(1).box[0], J = t14::build_geometry(4).box[0];
+  const auto r = t14::check_symmetry_reduction(I, J, sigma);
+  EXPECT_TRUE(r.holds) << (r.notes.empty() ? "" : r.notes[0]);
+  EXPECT_EQ(r.patterns, 8);
+  EXPECT_GE(r.images, 4);
+  // I cut short at 1.4: (1.4, 1.6) and its translates are in no box's image.
+  AxisRange short_I = I;
+  short_I.hi = Q6::rational(7, 5);
+  const auto gap = t14::check_symmetry_reduction(short_I, J, sigma);
+  EXPECT_FALSE(gap.holds);
+  ASSERT_FALSE(gap.notes.empty());
+  EXPECT_NE(gap.notes.back().find("gap"), std::string::npos) << gap.notes.back();
+  // J reaching below 3 − σ: points there have two removed points per axis, not three.
+  AxisRange wide_J = J;
+  wide_J.lo = Q6::rational(29, 10) - sigma;
+  EXPECT_FALSE(t14::check_symmetry_reduction(I, wide_J, sigma).holds);
+  // I closed at σ: the point σ itself (three points removed) would be counted as I.
+  AxisRange closed_I = I;
+  closed_I.lo_open = false;
+  EXPECT_FALSE(t14::check_symmetry_reduction(closed_I, J, sigma).holds);
+  Theorem14Options o;
+  o.max_depth = 2;
+  o.only_case = 1;
+  EXPECT_EQ(prove_theorem14(o).reduction, Outcome::Proven);
 }
 
 int run(const std::string& args) {

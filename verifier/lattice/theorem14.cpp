@@ -14,6 +14,7 @@
 #include "verifier/lattice/theorem14_geometry.hpp"
 #include "verifier/lattice/theorem14_min_angle30.hpp"
 #include "verifier/lattice/theorem14_objective.hpp"
+#include "verifier/lattice/theorem14_symmetry.hpp"
 
 namespace certimesh::verifier::lattice {
 
@@ -27,7 +28,7 @@ std::string outcome_name(Outcome o) {
 }
 
 Outcome Theorem14Result::outcome() const {
-  Outcome o = Outcome::Proven;
+  Outcome o = reduction == Outcome::Proven ? Outcome::Proven : Outcome::Undecided;
   for (const auto& c : cases)
     for (Outcome x : {c.connectivity, c.angles}) {
       if (x == Outcome::Counterexample) return Outcome::Counterexample;
@@ -155,7 +156,7 @@ Extremum extremum_of(const Geometry& g, const ObjectiveMax& b, Objective obj, co
 }
 
 // Sizes of the enumeration, connectivity and the tetrahedra without p (exact).
-Theorem14Case exact_part(const Geometry& g, t14::LatticeTets& lt) {
+Theorem14Case exact_part(Geometry& g, t14::LatticeTets& lt, const Theorem14Options& opt) {
   Theorem14Case c;
   c.id = g.id;
   c.box = g.name;
@@ -167,6 +168,7 @@ Theorem14Case exact_part(const Geometry& g, t14::LatticeTets& lt) {
   c.connectivity_checks = con.checks;
   c.connectivity = con.outcome;
   for (const auto& n : con.notes) c.notes.push_back("connectivity: " + n);
+  if (opt.mutate_before_lattice_tetrahedra) opt.mutate_before_lattice_tetrahedra(g);
   lt = t14::lattice_tetrahedra(g);
   c.lattice_spheres = lt.spheres_kept;
   c.lattice_tetrahedra = lt.tets_kept;
@@ -254,9 +256,10 @@ void decide_statement(const Geometry& g, const std::vector<t14::TetD>& tets, con
 }
 
 Theorem14Case prove_case(int id, const Theorem14Options& opt) {
-  const Geometry g = t14::build_geometry(id, opt.sigma_scale);
+  Geometry g = t14::build_geometry(id, opt.sigma_scale);
+  if (opt.mutate_before_connectivity) opt.mutate_before_connectivity(g);
   t14::LatticeTets lt;
-  Theorem14Case c = exact_part(g, lt);
+  Theorem14Case c = exact_part(g, lt, opt);
   const std::vector<t14::TetD> tets = t14::star_tets(g);
   const bool undecided = bound_objectives(g, tets, lt, opt, c);
   decide_statement(g, tets, opt, undecided, c);
@@ -267,6 +270,11 @@ Theorem14Case prove_case(int id, const Theorem14Options& opt) {
 
 Theorem14Result prove_theorem14(const Theorem14Options& options) {
   Theorem14Result r;
+  // The boxes of cases 1 (I³) and 4 (J³) give I and J as the proof uses them.
+  const t14::SymmetryReduction red =
+      t14::check_symmetry_reduction(t14::build_geometry(1, options.sigma_scale).box[0], t14::build_geometry(4, options.sigma_scale).box[0], Q6::make(2, 1, 4));
+  r.reduction = red.holds ? Outcome::Proven : Outcome::Undecided;
+  for (const auto& n : red.notes) r.notes.push_back("reduction to four boxes: " + n);
   for (int id = 1; id <= 4; ++id) {
     if (options.only_case != 0 && options.only_case != id) continue;
     if (options.progress) std::fprintf(stderr, "theorem-14: case %d ...\n", id);

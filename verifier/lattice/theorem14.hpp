@@ -25,12 +25,17 @@
 // Undecided (a box the branch and bound could not close, or a part not checked).
 #pragma once
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "verifier/lattice/theorem14_observer.hpp"
 
 namespace certimesh::verifier::lattice {
+
+namespace t14 {
+struct Geometry;
+}
 
 enum class Outcome { Proven, Counterexample, Undecided };
 std::string outcome_name(Outcome o);
@@ -41,6 +46,9 @@ struct Theorem14Options {
   double sigma_scale = 1.0;  // tests: σ' = σ·scale (a dyadic rational; same points removed)
   int only_case = 0;         // 0: all four cases; 1..4: that case only (tests, benchmark)
   Theorem14Observer* observer = nullptr;  // receives every closed box of the branch and bound
+  // Tests only: alter a case's geometry before its connectivity check, or before its
+  // tetrahedra without p are enumerated (to show that a failed sanity check is not proven).
+  std::function<void(t14::Geometry&)> mutate_before_connectivity, mutate_before_lattice_tetrahedra;
 };
 
 // A proven enclosure [lo, hi] of an infimum or supremum, with the point of the closed box
@@ -70,6 +78,9 @@ struct Theorem14Case {
 
 struct Theorem14Result {
   std::vector<Theorem14Case> cases;
+  // The reduction of every p ∈ R³ to the four boxes by symmetry (theorem14_symmetry.hpp):
+  // Proven when machine-checked; otherwise the theorem is not proven.
+  Outcome reduction = Outcome::Undecided;
   std::vector<std::string> notes;
   Outcome outcome() const;
   std::vector<std::string> failure_lines() const;

@@ -20,13 +20,16 @@ i128 gcd(i128 a, i128 b) {
   }
   return a;
 }
-// Overflow guard: every Theorem 14 quantity stays far below 2^100; refuse silently wrong math.
+// Range guard on a reduced coefficient: every Theorem 14 quantity stays far below 2^100
+// (the products themselves are checked: cmul, cadd).
 void guard(i128 x) {
   const i128 lim = i128(1) << 100;
   if (x > lim || x < -lim) throw std::overflow_error("Q6: coefficient overflow");
 }
 int sgn(i128 x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
 }  // namespace
+
+void throw_i128_overflow(const char* op) { throw std::overflow_error(std::string("theorem 14: __int128 overflow in ") + op); }
 
 std::string i128_str(i128 v) {
   if (v == 0) return "0";
@@ -59,10 +62,14 @@ Q6 Q6::make(i128 a, i128 b, i128 d) {
   return {a, b, d};
 }
 Q6 Q6::rational(i128 n, i128 den) { return make(n, 0, den); }
-Q6 operator+(const Q6& x, const Q6& y) { return Q6::make(x.a * y.d + y.a * x.d, x.b * y.d + y.b * x.d, x.d * y.d); }
+Q6 operator+(const Q6& x, const Q6& y) {
+  return Q6::make(cadd(cmul(x.a, y.d), cmul(y.a, x.d)), cadd(cmul(x.b, y.d), cmul(y.b, x.d)), cmul(x.d, y.d));
+}
 Q6 operator-(const Q6& x) { return {-x.a, -x.b, x.d}; }
 Q6 operator-(const Q6& x, const Q6& y) { return x + (-y); }
-Q6 operator*(const Q6& x, const Q6& y) { return Q6::make(x.a * y.a + 6 * x.b * y.b, x.a * y.b + x.b * y.a, x.d * y.d); }
+Q6 operator*(const Q6& x, const Q6& y) {
+  return Q6::make(cadd(cmul(x.a, y.a), cmul(6, x.b, y.b)), cadd(cmul(x.a, y.b), cmul(x.b, y.a)), cmul(x.d, y.d));
+}
 
 int Q6::sign() const {
   const int sa = sgn(a), sb = sgn(b);
@@ -70,7 +77,7 @@ int Q6::sign() const {
   if (sa == 0) return sb;
   if (sa == sb) return sa;
   // a and b√6 of opposite signs: compare a² with 6b².
-  const i128 a2 = a * a, b2 = 6 * b * b;
+  const i128 a2 = cmul(a, a), b2 = cmul(6, b, b);
   guard(a2);
   guard(b2);
   if (a2 == b2) return 0;  // impossible for b != 0 (√6 irrational), kept for completeness

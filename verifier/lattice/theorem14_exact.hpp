@@ -23,6 +23,27 @@ using certimesh::lattice::i128;
 // Decimal digits of an __int128 (exact).
 std::string i128_str(i128 v);
 
+// Checked __int128 arithmetic: every product and sum of Theorem 14's exact predicates goes
+// through these, so an overflow throws std::overflow_error instead of wrapping (a wrapped
+// intermediate product would pass a guard on the result).
+[[noreturn]] void throw_i128_overflow(const char* op);
+inline i128 cadd(i128 a, i128 b) {
+  i128 r;
+  if (__builtin_add_overflow(a, b, &r)) throw_i128_overflow("+");
+  return r;
+}
+inline i128 csub(i128 a, i128 b) {
+  i128 r;
+  if (__builtin_sub_overflow(a, b, &r)) throw_i128_overflow("-");
+  return r;
+}
+inline i128 cmul(i128 a, i128 b) {
+  i128 r;
+  if (__builtin_mul_overflow(a, b, &r)) throw_i128_overflow("*");
+  return r;
+}
+inline i128 cmul(i128 a, i128 b, i128 c) { return cmul(cmul(a, b), c); }
+
 // (a + b√6) / d, d > 0, kept reduced.
 struct Q6 {
   i128 a = 0, b = 0, d = 1;

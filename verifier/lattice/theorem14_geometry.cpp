@@ -7,13 +7,23 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "verifier/interval/rounding.hpp"
+
 namespace certimesh::verifier::lattice::t14 {
 
 namespace {
 using V = Vec3i;
 
-i128 idot(const V& a, const V& b) { return i128(a.x) * b.x + i128(a.y) * b.y + i128(a.z) * b.z; }
-V icross(const V& a, const V& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+// All integer arithmetic below is checked (cadd, csub, cmul): an overflow throws.
+i128 idot(const V& a, const V& b) { return cadd(cadd(cmul(a.x, b.x), cmul(a.y, b.y)), cmul(a.z, b.z)); }
+int64_t to_i64(i128 v) {
+  if (v > i128(INT64_MAX) || v < i128(INT64_MIN)) throw_i128_overflow("narrowing to int64");
+  return int64_t(v);
+}
+V icross(const V& a, const V& b) {
+  return {to_i64(csub(cmul(a.y, b.z), cmul(a.z, b.y))), to_i64(csub(cmul(a.z, b.x), cmul(a.x, b.z))), to_i64(csub(cmul(a.x, b.y), cmul(a.y, b.x)))};
+}
+V isub(const V& a, const V& b) { return {to_i64(csub(a.x, b.x)), to_i64(csub(a.y, b.y)), to_i64(csub(a.z, b.z))}; }
 i128 igcd(i128 a, i128 b) {
   a = a < 0 ? -a : a;
   b = b < 0 ? -b : b;
@@ -24,6 +34,39 @@ i128 igcd(i128 a, i128 b) {
   }
   return a;
 }
+// Outward-rounded enclosures for the search windows (Interval: safe in any rounding mode).
+Interval enclosure(i128 v) {
+  const int64_t hi = int64_t(v >> 64);
+  const uint64_t lo = uint64_t(v);
+  return Interval(hi) * 0x1p64 + Interval(lo);  // hi·2^64 exact; each conversion and the sum outward
+}
+Interval enclosure(const Q6& q) {
+  double lo = 0, hi = 0;
+  q.enclose(lo, hi);
+  return Interval(lo, hi);
+}
+
+// The integer range [floor(inf(c − w)), ceil(sup(c + w))] on one axis: it holds every real
+// within w of c (both enclosures).
+std::pair<int64_t, int64_t> window_axis(const Interval& c, const Interval& w) {
+  const double lo = std::floor((c - w).lower()), hi = std::ceil((c + w).upper());
+  if (!(lo > -0x1p62 && hi < 0x1p62)) throw std::overflow_error("theorem 14: search window out of range");
+  return {int64_t(lo), int64_t(hi)};
+}
+
+}  // namespace
+
+std::array<std::pair<int64_t, int64_t>, 3> sphere_window(const std::array<i128, 3>& centre_num, i128 D, i128 R2N) {
+  if (D == 0) throw std::invalid_argument("sphere_window: degenerate sphere");
+  const Interval d = abs(enclosure(D));
+  const Interval r = sqrt(enclosure(R2N)) / d + Interval(1.0);  // radius + 1
+  std::array<std::pair<int64_t, int64_t>, 3> w;
+  for (int a = 0; a < 3; ++a) w[a] = window_axis(enclosure(D < 0 ? -centre_num[a] : centre_num[a]) / d, r);
+  return w;
+}
+
+namespace {
+
 std::string q6point(const std::array<Q6, 3>& p) { return "(" + p[0].str() + ", " + p[1].str() + ", " + p[2].str() + ")"; }
 
 // The circumcircle of a triangle abc (integer points) in exact scaled form: centre O/δ with
@@ -37,32 +80,32 @@ struct Circle {
   i128 P0(const V& x) const {
     i128 s = 0;
     for (int i = 0; i < 3; ++i) {
-      const i128 d = delta * x[i] - O[i];
-      s += d * d;
+      const i128 d = csub(cmul(delta, x[i]), O[i]);
+      s = cadd(s, cmul(d, d));
     }
-    return s - rho2;
+    return csub(s, rho2);
   }
   i128 h(const V& x) const {
     i128 s = 0;
-    for (int i = 0; i < 3; ++i) s += i128(n[i]) * (delta * x[i] - O[i]);
+    for (int i = 0; i < 3; ++i) s = cadd(s, cmul(n[i], csub(cmul(delta, x[i]), O[i])));
     return s;
   }
-  i128 nO() const { return i128(n.x) * O[0] + i128(n.y) * O[1] + i128(n.z) * O[2]; }
-  i128 O2() const { return O[0] * O[0] + O[1] * O[1] + O[2] * O[2]; }
+  i128 nO() const { return cadd(cadd(cmul(n.x, O[0]), cmul(n.y, O[1])), cmul(n.z, O[2])); }
+  i128 O2() const { return cadd(cadd(cmul(O[0], O[0]), cmul(O[1], O[1])), cmul(O[2], O[2])); }
 };
 Circle circle(const V& a, const V& b, const V& c) {
   Circle k;
-  const V u = b - a, v = c - a;
+  const V u = isub(b, a), v = isub(c, a);
   k.n = icross(u, v);
   const i128 nn = idot(k.n, k.n);
-  k.delta = 2 * nn;
+  k.delta = cmul(2, nn);
   const V nu = icross(k.n, u), vn = icross(v, k.n);
   const i128 uu = idot(u, u), vv = idot(v, v);
-  for (int i = 0; i < 3; ++i) k.O[i] = k.delta * a[i] + vv * nu[i] + uu * vn[i];
+  for (int i = 0; i < 3; ++i) k.O[i] = cadd(cadd(cmul(k.delta, a[i]), cmul(vv, nu[i])), cmul(uu, vn[i]));
   i128 s = 0;
   for (int i = 0; i < 3; ++i) {
-    const i128 d = k.delta * a[i] - k.O[i];
-    s += d * d;
+    const i128 d = csub(cmul(k.delta, a[i]), k.O[i]);
+    s = cadd(s, cmul(d, d));
   }
   k.rho2 = s;
   return k;
@@ -74,7 +117,7 @@ i128 hull_area2(std::vector<std::pair<i128, i128>> p) {
   p.erase(std::unique(p.begin(), p.end()), p.end());
   if (p.size() < 3) return 0;
   const auto cr = [](const std::pair<i128, i128>& o, const std::pair<i128, i128>& a, const std::pair<i128, i128>& b) {
-    return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+    return csub(cmul(csub(a.first, o.first), csub(b.second, o.second)), cmul(csub(a.second, o.second), csub(b.first, o.first)));
   };
   std::vector<std::pair<i128, i128>> h(2 * p.size());
   size_t k = 0;
@@ -91,7 +134,7 @@ i128 hull_area2(std::vector<std::pair<i128, i128>> p) {
   for (size_t i = 0; i < h.size(); ++i) {
     const auto& P = h[i];
     const auto& Q = h[(i + 1) % h.size()];
-    a += P.first * Q.second - P.second * Q.first;
+    a = cadd(a, csub(cmul(P.first, Q.second), cmul(P.second, Q.first)));
   }
   return a < 0 ? -a : a;
 }
@@ -153,14 +196,14 @@ Geometry build_geometry(int id, double sigma_scale) {
   for (int i = 0; i < nF; ++i)
     for (int j = i + 1; j < nF; ++j)
       for (int k = j + 1; k < nF; ++k) {
-        V n = icross(g.F[j] - g.F[i], g.F[k] - g.F[i]);
+        V n = icross(isub(g.F[j], g.F[i]), isub(g.F[k], g.F[i]));
         if (n == V{0, 0, 0}) continue;
         const int64_t gg = int64_t(igcd(igcd(n.x, n.y), n.z));
         n = V{n.x / gg, n.y / gg, n.z / gg};
         i128 d = idot(n, g.F[i]);
         bool pos = false, neg = false;
         for (int l = 0; l < nF && !(pos && neg); ++l) {
-          const i128 s = idot(n, g.F[l]) - d;
+          const i128 s = csub(idot(n, g.F[l]), d);
           pos = pos || s > 0;
           neg = neg || s < 0;
         }
@@ -185,7 +228,7 @@ Geometry build_geometry(int id, double sigma_scale) {
       for (int j = i + 1; j < k; ++j)
         for (int l = j + 1; l < k; ++l) {
           V a = g.F[f.pts[i]], b = g.F[f.pts[j]], c = g.F[f.pts[l]];
-          V n = icross(b - a, c - a);
+          V n = icross(isub(b, a), isub(c, a));
           if (n == V{0, 0, 0}) continue;
           if (idot(n, f.n) < 0) std::swap(b, c);
           const Circle cc = circle(a, b, c);
@@ -256,7 +299,7 @@ Connectivity check_connectivity(const Geometry& g) {
     for (const auto& cell : cells) {
       std::vector<std::pair<i128, i128>> pts;
       for (int t : cell) pts.push_back(proj(g.F[t]));
-      sum += hull_area2(pts);
+      sum = cadd(sum, hull_area2(pts));
     }
     if (sum != area) {
       undecided = true;
@@ -270,25 +313,25 @@ Connectivity check_connectivity(const Geometry& g) {
     const Circle cc = circle(s.a, s.b, s.c);
     const i128 d = cc.delta;
     // Search window: the centre is o + t·n with t = P0'(p)/(2δ h'(p)); bound t over the box.
-    const SepQuad P0q{d * d, {-2 * d * cc.O[0], -2 * d * cc.O[1], -2 * d * cc.O[2]}, cc.O2() - cc.rho2};
-    const SepQuad hq{0, {d * cc.n.x, d * cc.n.y, d * cc.n.z}, -cc.nO()};
-    const long double P0min = strictly_positive(P0q, g.box).infimum.approx(), P0max = -strictly_positive(-P0q, g.box).infimum.approx();
-    const long double hmax = -strictly_positive(-hq, g.box).infimum.approx();  // h' < 0 on the box
-    if (!(hmax < 0)) {
+    const SepQuad P0q{cmul(d, d), {cmul(-2, d, cc.O[0]), cmul(-2, d, cc.O[1]), cmul(-2, d, cc.O[2])}, csub(cc.O2(), cc.rho2)};
+    const SepQuad hq{0, {cmul(d, cc.n.x), cmul(d, cc.n.y), cmul(d, cc.n.z)}, -cc.nO()};
+    // Exact extremes over the box (Q(√6)), then outward-rounded arithmetic (Interval): the
+    // window is never smaller than the real one.
+    const Q6 P0min = strictly_positive(P0q, g.box).infimum, P0max = -strictly_positive(-P0q, g.box).infimum;
+    const Q6 hmax = -strictly_positive(-hq, g.box).infimum;  // h' < 0 on the box
+    if (hmax.sign() >= 0) {
       failed = true;
       out.notes.push_back("p on the outer side of a p-tetrahedron face");
       continue;
     }
-    const long double tmax = std::max(std::fabs(P0min), std::fabs(P0max)) / (2.0L * (long double)d * -hmax);
-    const long double nlen = std::sqrt((long double)idot(cc.n, cc.n));
-    const long double R = std::sqrt((long double)cc.rho2 / ((long double)d * d) + tmax * tmax * nlen * nlen);
-    const long double win = tmax * nlen + R + 2.0L;
+    const Interval absP0 = Interval(0.0, std::max(abs(enclosure(P0min)).upper(), abs(enclosure(P0max)).upper()));
+    const Interval dd = enclosure(d);
+    const Interval tmax = Interval((absP0 / (Interval(2.0) * dd * -enclosure(hmax))).upper());
+    const Interval nlen = sqrt(enclosure(idot(cc.n, cc.n)));
+    const Interval R = sqrt(enclosure(cc.rho2) / (dd * dd) + square(tmax * nlen));
+    const Interval win = tmax * nlen + R + Interval(2.0);
     std::array<int64_t, 3> lo{}, hi{};
-    for (int i = 0; i < 3; ++i) {
-      const long double o = (long double)cc.O[i] / (long double)d;
-      lo[i] = int64_t(std::floor(o - win));
-      hi[i] = int64_t(std::ceil(o + win));
-    }
+    for (int i = 0; i < 3; ++i) std::tie(lo[i], hi[i]) = window_axis(enclosure(cc.O[i]) / dd, win);
     for (int64_t x = lo[0]; x <= hi[0]; ++x)
       for (int64_t y = lo[1]; y <= hi[1]; ++y)
         for (int64_t z = lo[2]; z <= hi[2]; ++z) {
@@ -308,9 +351,9 @@ Connectivity check_connectivity(const Geometry& g) {
           }
           // G(p) = P0'(p) h'(q) − P0'(q) h'(p) > 0  <=>  q strictly outside sphere(p, a, b, c).
           SepQuad G;
-          G.M = hqv * d * d;
-          for (int i = 0; i < 3; ++i) G.N[i] = -2 * d * hqv * cc.O[i] - P0v * d * cc.n[i];
-          G.C = hqv * (cc.O2() - cc.rho2) + P0v * cc.nO();
+          G.M = cmul(hqv, d, d);
+          for (int i = 0; i < 3; ++i) G.N[i] = csub(cmul(cmul(-2, d, hqv), cc.O[i]), cmul(P0v, d, cc.n[i]));
+          G.C = cadd(cmul(hqv, csub(cc.O2(), cc.rho2)), cmul(P0v, cc.nO()));
           if (strictly_positive(G, g.box).strictly_positive) continue;
           failed = true;
           if (reported.insert(q).second && out.notes.size() < 12) {
@@ -378,20 +421,16 @@ LatticeTets lattice_tetrahedra(const Geometry& g) {
           const Tet t{{g.F[i], g.F[j], g.F[k], g.F[l]}};
           const Circumsphere s = circumsphere(t);
           if (s.degenerate()) continue;
-          if (4 * s.R2N > bound4 * s.D * s.D) continue;  // not empty (radius bound)
+          if (cmul(4, s.R2N) > cmul(bound4, s.D, s.D)) continue;  // not empty (radius bound)
           i128 gg = igcd(igcd(igcd(s.centre_num[0], s.centre_num[1]), s.centre_num[2]), s.D);
           const auto key = std::make_tuple(s.centre_num[0] / gg, s.centre_num[1] / gg, s.centre_num[2] / gg, s.D / gg, s.R2N / (gg * gg));
           if (!seen.insert(key).second) continue;
           // Exact emptiness against S \ {p} and the points on the sphere.
-          const long double r = std::sqrt((long double)s.R2N) / (long double)s.D;
           bool empty = true;
           std::vector<V> on;
+          const auto w = sphere_window(s.centre_num, s.D, s.R2N);
           std::array<int64_t, 3> lo{}, hi{};
-          for (int a = 0; a < 3; ++a) {
-            const long double c = (long double)s.centre_num[a] / (long double)s.D;
-            lo[a] = int64_t(std::floor(c - r - 1));
-            hi[a] = int64_t(std::ceil(c + r + 1));
-          }
+          for (int a = 0; a < 3; ++a) std::tie(lo[a], hi[a]) = w[a];
           for (int64_t x = lo[0]; x <= hi[0] && empty; ++x)
             for (int64_t y = lo[1]; y <= hi[1] && empty; ++y)
               for (int64_t z = lo[2]; z <= hi[2] && empty; ++z) {
@@ -407,9 +446,10 @@ LatticeTets lattice_tetrahedra(const Geometry& g) {
               out.notes.push_back("empty sphere through a non-face vertex " + point_str(q) + " (contradicts the Voronoi-cube argument)");
           // Can p be outside (or on) it? E(p) = |Dp − N|² − R2N >= 0 for some p of the box.
           SepQuad E;
-          E.M = s.D * s.D;
-          for (int a = 0; a < 3; ++a) E.N[a] = -2 * s.D * s.centre_num[a];
-          E.C = s.centre_num[0] * s.centre_num[0] + s.centre_num[1] * s.centre_num[1] + s.centre_num[2] * s.centre_num[2] - s.R2N;
+          E.M = cmul(s.D, s.D);
+          for (int a = 0; a < 3; ++a) E.N[a] = cmul(-2, s.D, s.centre_num[a]);
+          E.C = csub(cadd(cadd(cmul(s.centre_num[0], s.centre_num[0]), cmul(s.centre_num[1], s.centre_num[1])), cmul(s.centre_num[2], s.centre_num[2])),
+                     s.R2N);
           if (strictly_positive(-E, g.box).strictly_positive) {
             ++out.spheres_always_containing_p;
             continue;

@@ -11,6 +11,7 @@
 #pragma once
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/vec3.hpp"
@@ -76,5 +77,10 @@ struct LatticeTets {
 LatticeTets lattice_tetrahedra(const Geometry& g);
 
 std::string point_str(const Vec3i& v);
+
+// The lattice search window of a sphere of centre centre_num/D and radius √R2N/|D|: per axis
+// an integer range holding the centre ± (radius + 1), from outward-rounded arithmetic (so
+// never smaller than the exact one).
+std::array<std::pair<int64_t, int64_t>, 3> sphere_window(const std::array<i128, 3>& centre_num, i128 D, i128 R2N);
 
 }  // namespace certimesh::verifier::lattice::t14
