@@ -1,7 +1,8 @@
 // The CI gate of the graded proof: every row of the graded Table 3.2 is proven again (the
 // uniform proof plus the graded extension under each protection of half-pyramids) and must
-// equal the committed reports/table-3.2-graded.json — bounds, case fingerprints — and keep
-// what the report claims about the thesis.
+// equal the committed reports/table-3.2-graded.json — printed bounds, full bounds (to
+// kBoundFullRelTol, see tests/support_reference_compare.hpp), subproblem counts, case
+// fingerprints and counts — and keep what the report claims about the thesis.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "meshers/stuffing/alpha_table.hpp"
 #include "reports/table32_graded_report.hpp"
+#include "tests/support_reference_compare.hpp"
 #include "verifier/graded_prover.hpp"
 
 using namespace certimesh;
@@ -45,7 +47,7 @@ TEST_P(GradedRow, MatchesTheReference) {
     const char* name = verifier::column_name(verifier::Column(c));
     SCOPED_TRACE(name);
     for (const auto& v : r.variants) {
-      EXPECT_EQ(j[name][v.name]["bound"], jr[name][v.name]["bound"]) << v.name << ": bound changed against the reference";
+      test_support::expect_column_matches_reference(j[name][v.name], jr[name][v.name], v.name);
       const auto& col = v.combined[c];
       if (!col.bounded) continue;
       EXPECT_LE(std::fabs(col.witness - col.bound), o.tolerance_deg * (1 + 1e-6)) << v.name;

@@ -1,7 +1,9 @@
 // The CI gate of the proof: every row of Table 3.2 is proven again on the double backend at
-// the reference's tolerance and must equal the committed reports/table-3.2.json — bounds,
-// safety, stencil and case fingerprints — and the thesis's printed values; every witness
-// must replay through the real stuffing mesher.
+// the reference's tolerance and must equal the committed reports/table-3.2.json — printed
+// bounds, full bounds (to kBoundFullRelTol, see tests/support_reference_compare.hpp), case
+// and subproblem counts, safety, stencil and case fingerprints — and the thesis's printed
+// values; every witness must replay through the real stuffing mesher.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "meshers/stuffing/alpha_table.hpp"
+#include "tests/support_reference_compare.hpp"
 #include "reports/table32_report.hpp"
 #include "verifier/realizer.hpp"
 #include "verifier/table32_prover.hpp"
@@ -44,12 +47,15 @@ TEST_P(Table32Row, MatchesTheReferenceAndTheThesisAndReplays) {
   const auto& jr = ref["rows"][row - 1];
   ASSERT_EQ(jr["row"], row);
   EXPECT_EQ(j["case_fingerprint"]["hash"], jr["case_fingerprint"]["hash"]) << "the case enumeration changed";
+  EXPECT_EQ(j["case_fingerprint"]["cases"], jr["case_fingerprint"]["cases"]);
+  EXPECT_EQ(j["case_fingerprint"]["per_class"], jr["case_fingerprint"]["per_class"]);
+  EXPECT_EQ(j["subproblems"], jr["subproblems"]) << "the subproblem counts changed";
   EXPECT_EQ(j["safe"], jr["safe"]);
   EXPECT_EQ(j["safe"].get<bool>(), R.safe) << "Table 3.1's safe column";
   for (int c = 0; c < verifier::kColumns; ++c) {
     const char* name = verifier::column_name(verifier::Column(c));
     SCOPED_TRACE(name);
-    EXPECT_EQ(j[name]["bound"], jr[name]["bound"]) << "bound changed against the reference";
+    test_support::expect_column_matches_reference(j[name], jr[name], name);
     EXPECT_TRUE(j[name]["matches_published"].get<bool>()) << "differs from the thesis: " << j[name].dump();
     const auto& col = r.column[c];
     if (!col.bounded) continue;
@@ -62,6 +68,20 @@ TEST_P(Table32Row, MatchesTheReferenceAndTheThesisAndReplays) {
     ASSERT_TRUE(rep.found) << rep.why << " for " << col.case_id;
     EXPECT_NEAR(rep.angle_deg, col.witness, 1e-4);
   }
+}
+
+// The gate itself: a full bound moved by 1e-9 relative (far below the 4-decimal figure,
+// which stays the same) or a subproblem dropped is a failure; the reference itself passes.
+TEST(Table32ReferenceGate, CatchesFullBoundAndSubproblemChanges) {
+  const auto& col = reference()["rows"][7]["max_exposed_plane"];
+  test_support::expect_column_matches_reference(col, col, "unchanged");
+  auto moved = col;
+  moved["bound_full"] = col["bound_full"].get<double>() * (1 + 1e-9);
+  ASSERT_EQ(reports::outward4(moved["bound_full"].get<double>(), false), reports::outward4(col["bound_full"].get<double>(), false));
+  EXPECT_NONFATAL_FAILURE(test_support::expect_column_matches_reference(moved, col, "moved"), "full bound");
+  auto fewer = col;
+  fewer["subproblems"] = col["subproblems"].get<int64_t>() - 1;
+  EXPECT_NONFATAL_FAILURE(test_support::expect_column_matches_reference(fewer, col, "fewer"), "subproblem count");
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRows, Table32Row, ::testing::Range(1, 14), [](const auto& i) { return "row" + std::to_string(i.param); });
