@@ -4,6 +4,7 @@
 // one's bound holds at its region's centre.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "geometry/tet_measures.hpp"
@@ -118,16 +119,18 @@ TEST(AngleBnb, ProvenBoundsHoldAgainstDenseSampling) {
 }
 
 TEST(AngleBnb, DualEnclosuresContainPointValuesAndDerivatives) {
-  // A million random boxes on random subproblems: the Dual<IntervalFast> value of the
-  // atan2 arguments over the box contains the 256-bit MPFR value at a random point inside,
-  // and its gradient contains the MPFR Dual gradient there.
+  // A million random boxes on random subproblems, each evaluated in Dual<IntervalFast>
+  // (its enclosures must be proper: finite, lower <= upper); every 16th is compared with
+  // MPFR (the slow part): the enclosure of the atan2 arguments over the box contains the
+  // 256-bit MPFR value at a random point inside, and its gradient contains the MPFR Dual
+  // gradient there. The counts are of boxes that passed those checks, not loop iterations.
   const auto row = spec(2);
   const auto& list = problems().dihedral;
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(0, 1);
   using DF = Dual<IntervalFast, 3>;
   using DM = Dual<MpfrInterval, 3>;
-  int64_t boxes = 0, failures = 0;
+  int64_t proper = 0, compared = 0, failures = 0;
   MpfrInterval::PrecisionScope prec(256);
   for (int64_t n = 0; n < 1000000; ++n) {
     const AngleProblem& p = list[size_t(rng() % list.size())];
@@ -152,8 +155,10 @@ TEST(AngleBnb, DualEnclosuresContainPointValuesAndDerivatives) {
       }
       gf = dihedral_args(v[0], v[1], v[2], v[3]);
     }
-    // Sparse MPFR reference (it is the slow part): every 16th box.
-    ++boxes;
+    const auto is_proper = [](const IntervalFast& x) { return std::isfinite(x.lower()) && std::isfinite(x.upper()) && x.lower() <= x.upper(); };
+    bool good = is_proper(gf.y.v) && is_proper(gf.x.v);
+    for (int d = 0; d < 2; ++d) good &= is_proper(gf.y.d[d]) && is_proper(gf.x.d[d]);
+    proper += good;
     if (n % 16 != 0) continue;
     std::array<Vec3<DM>, 4> w;
     for (int k = 0; k < 4; ++k) {
@@ -169,8 +174,10 @@ TEST(AngleBnb, DualEnclosuresContainPointValuesAndDerivatives) {
     bool ok = inside(gf.y.v, gm.y.v) && inside(gf.x.v, gm.x.v);
     for (int d = 0; d < 2; ++d) ok &= inside(gf.y.d[d], gm.y.d[d]) && inside(gf.x.d[d], gm.x.d[d]);
     failures += !ok;
+    compared += ok;
   }
-  EXPECT_EQ(boxes, 1000000);
+  EXPECT_EQ(proper, 1000000);
+  EXPECT_EQ(compared, 1000000 / 16);
   EXPECT_EQ(failures, 0);
 }
 
