@@ -130,6 +130,26 @@ bool red_cut_impossible(int pattern, const stuffing::WarpingRule& rule) {
   return false;
 }
 
+// no-cut-beside-warped (§3.3: a warped vertex removes the cuts on its incident edges): a
+// BCC vertex of the stencil tetrahedron that shares a BCC edge with one of its cut points is
+// not warped, so it sits at its lattice point. The stencil table's labels imply this when
+// signed-vertices-fixed holds (a cut edge has a + and a − end, and those are fixed), so then
+// it removes nothing; with signed-vertices-fixed off it removes the warps of ± vertices
+// beside a cut.
+void keep_unwarped_beside_cuts(int o, const stuffing::StencilTet& tet, const std::array<int, 4>& bcc_vertex,
+                               std::array<std::vector<Placement>, 4>& lists) {
+  for (int k = 0; k < 4; ++k) {
+    if (bcc_vertex[k] < 0) continue;
+    bool beside_cut = false;
+    for (int u = 0; u < 4; ++u) {
+      if (!stuffing::is_cut_ref(tet.ref[u])) continue;
+      const auto [i, j] = bcc::kTetEdgeVertices[tet.ref[u] - stuffing::kCutRef0];
+      beside_cut |= i == bcc_vertex[k] || j == bcc_vertex[k];
+    }
+    if (beside_cut) lists[k] = {fixed_point(o, bcc_vertex[k])};
+  }
+}
+
 void enumerate_into(const stuffing::StencilTable& table, const RowSpec& row, std::vector<TetCase>& out, std::map<std::string, int64_t>* per_class,
                     int64_t* count_only = nullptr) {
   const bool keep_qz = row.double_sided || !rule_on(row, kQuadrupleZeroExcluded);
@@ -156,6 +176,7 @@ void enumerate_into(const stuffing::StencilTable& table, const RowSpec& row, std
             else lists[k].push_back(fixed_point(o, r));
           }
         }
+        if (rule_on(row, kNoCutBesideWarped)) keep_unwarped_beside_cuts(o, e.tets[t], bcc_vertex, lists);
         TetCase proto;
         proto.orientation = o;
         proto.pattern = p;

@@ -9,7 +9,11 @@
 // Constraints, each a named rule that can be switched off to show what it excludes:
 //   signed-vertices-fixed    + and − vertices are not warped (they sit at lattice points)
 //   cut-central-part         a surviving cut point lies on its edge's central part [α, 1−α]
-//   no-cut-beside-warped     no cut point on an edge adjoining a warped vertex
+//   no-cut-beside-warped     no cut point on an edge adjoining a warped vertex: a BCC vertex
+//                            of a stencil tetrahedron at an end of one of its cut points'
+//                            edges is not warped. Implied by the labels (a cut edge has ±
+//                            ends) while signed-vertices-fixed holds; an explicit check so
+//                            that it binds when that rule is off
 //   no-mutual-warp           two vertices sharing an edge do not both warp toward each other
 //                            along it (the first one to warp removes the cut between them)
 //   ordered-warping          (ordered rows) no vertex warps along an edge whose other end

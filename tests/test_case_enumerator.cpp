@@ -62,6 +62,31 @@ TEST(CaseEnumerator, SignedVerticesFixedRemovesWarpsOfPlusVertices) {
   EXPECT_GT(enumerated(1).removed_by_rule.at("signed-vertices-fixed"), 1000000);
 }
 
+TEST(CaseEnumerator, NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem) {
+  // With signed-vertices-fixed every vertex beside a cut (a + or − end) is fixed already,
+  // so the rule removes nothing ...
+  for (int row : {1, 5, 13}) EXPECT_EQ(enumerated(row).removed_by_rule.at("no-cut-beside-warped"), 0) << row;
+  // ... without it, a warped ± vertex beside a cut point is removed: fewer cases, none of
+  // which has a BCC vertex off its lattice point beside a cut of the same stencil tetrahedron.
+  RowSpec loose = spec(13);
+  loose.rules &= ~uint32_t(kSignedVerticesFixed);
+  const auto with_rule = enumerate_cases(stuffing::StencilTable::standard(), loose, false);
+  loose.rules &= ~uint32_t(kNoCutBesideWarped);
+  const auto without_rule = enumerate_cases(stuffing::StencilTable::standard(), loose, false);
+  EXPECT_LT(with_rule.cases.size(), without_rule.cases.size());
+  EXPECT_NE(with_rule.fingerprint(), without_rule.fingerprint());
+  // With the rule, no BCC vertex off its lattice point is an end of a cut point's edge.
+  for (const auto& c : with_rule.cases)
+    for (int k = 0; k < 4; ++k) {
+      if (c.v[k].kind == PlacementKind::Cut || c.v[k].seg.is_point()) continue;
+      for (const auto& q : c.v)
+        if (q.kind == PlacementKind::Cut) {
+          EXPECT_NE(q.seg.P, c.v[k].seg.P) << c.id();
+          EXPECT_NE(q.seg.P + q.seg.D, c.v[k].seg.P) << c.id();
+        }
+    }
+}
+
 TEST(CaseEnumerator, NoMutualWarpRemovesFacingHalves) {
   // Any-order rows: pairs of 0 vertices warping toward each other are removed ...
   EXPECT_EQ(enumerated(1).removed_by_rule.at("no-mutual-warp"), 1512);
