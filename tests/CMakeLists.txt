@@ -21,6 +21,7 @@ add_executable(certimesh-tests
   test_interval_enclosure.cpp
   test_interval_mpfr.cpp
   test_interval_rounding.cpp
+  test_interval_shadow.cpp
   test_io_histogram_svg.cpp
   test_io_malformed.cpp
   test_io_ply.cpp

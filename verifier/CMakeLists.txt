@@ -15,6 +15,7 @@ add_library(certimesh_verifier STATIC
   interval/mpfr_real.cpp
   interval/oracle.cpp
   interval/self_test.cpp
+  interval/shadow.cpp
   lattice/decimal.cpp
   lattice/exact_tet.cpp
   lattice/grading_constants.cpp
@@ -31,4 +32,10 @@ add_library(certimesh_verifier STATIC
   lattice/theorem14_objective.cpp
   lattice/theorem14_symmetry.cpp)
 target_compile_options(certimesh_verifier PUBLIC -frounding-math)
+# Shadow mode (verifier/interval/shadow.hpp): every rounded endpoint of Interval and
+# IntervalFast is checked against MPFR. A debug build; CI runs it on one row (make shadow-test).
+option(CERTIMESH_SHADOW "Check every interval endpoint against MPFR (slow; debug)" OFF)
+if(CERTIMESH_SHADOW)
+  target_compile_definitions(certimesh_verifier PUBLIC CERTIMESH_SHADOW=1)
+endif()
 target_link_libraries(certimesh_verifier PUBLIC certimesh_cases certimesh_meshers certimesh_mesh PkgConfig::MPFR PkgConfig::GMP)

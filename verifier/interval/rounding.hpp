@@ -69,6 +69,8 @@
 
 #include <boost/numeric/interval.hpp>
 
+#include "verifier/interval/shadow.hpp"
+
 #if defined(__x86_64__)
 #include <xmmintrin.h>
 #endif
@@ -166,7 +168,9 @@ struct OpaqueRoundedArith : RoundingControl {
       static_assert(std::is_integral_v<U>, "OpaqueRoundedArith: convert from integers or double");
       if (interval_detail::int_fits_double(v)) return static_cast<T>(v);
       this->downward();
-      return interval_detail::opaque(static_cast<T>(interval_detail::opaque_any(v)));
+      const T r = interval_detail::opaque(static_cast<T>(interval_detail::opaque_any(v)));
+      CERTIMESH_SHADOW_CHECK_CONV(v, false, r);
+      return r;
     }
   }
   template <class U>
@@ -177,23 +181,27 @@ struct OpaqueRoundedArith : RoundingControl {
       static_assert(std::is_integral_v<U>, "OpaqueRoundedArith: convert from integers or double");
       if (interval_detail::int_fits_double(v)) return static_cast<T>(v);
       this->upward();
-      return interval_detail::opaque(static_cast<T>(interval_detail::opaque_any(v)));
+      const T r = interval_detail::opaque(static_cast<T>(interval_detail::opaque_any(v)));
+      CERTIMESH_SHADOW_CHECK_CONV(v, true, r);
+      return r;
     }
   }
 
-#define CERTIMESH_IA_OP2(NAME, OP, DIR)                                                \
-  T NAME(const T& x, const T& y) {                                                    \
-    this->DIR();                                                                      \
-    return interval_detail::opaque(interval_detail::opaque(x) OP interval_detail::opaque(y)); \
+#define CERTIMESH_IA_OP2(NAME, OP, DIR, SOP, UP)                                                    \
+  T NAME(const T& x, const T& y) {                                                                 \
+    this->DIR();                                                                                   \
+    const T r = interval_detail::opaque(interval_detail::opaque(x) OP interval_detail::opaque(y)); \
+    CERTIMESH_SHADOW_CHECK(SOP, UP, x, y, r);                                                      \
+    return r;                                                                                      \
   }
-  CERTIMESH_IA_OP2(add_down, +, downward)
-  CERTIMESH_IA_OP2(sub_down, -, downward)
-  CERTIMESH_IA_OP2(mul_down, *, downward)
-  CERTIMESH_IA_OP2(div_down, /, downward)
-  CERTIMESH_IA_OP2(add_up, +, upward)
-  CERTIMESH_IA_OP2(sub_up, -, upward)
-  CERTIMESH_IA_OP2(mul_up, *, upward)
-  CERTIMESH_IA_OP2(div_up, /, upward)
+  CERTIMESH_IA_OP2(add_down, +, downward, Add, false)
+  CERTIMESH_IA_OP2(sub_down, -, downward, Sub, false)
+  CERTIMESH_IA_OP2(mul_down, *, downward, Mul, false)
+  CERTIMESH_IA_OP2(div_down, /, downward, Div, false)
+  CERTIMESH_IA_OP2(add_up, +, upward, Add, true)
+  CERTIMESH_IA_OP2(sub_up, -, upward, Sub, true)
+  CERTIMESH_IA_OP2(mul_up, *, upward, Mul, true)
+  CERTIMESH_IA_OP2(div_up, /, upward, Div, true)
 #undef CERTIMESH_IA_OP2
 
   T median(const T& x, const T& y) {
@@ -202,11 +210,15 @@ struct OpaqueRoundedArith : RoundingControl {
   }
   T sqrt_down(const T& x) {
     this->downward();
-    return interval_detail::opaque(std::sqrt(interval_detail::opaque(x)));
+    const T r = interval_detail::opaque(std::sqrt(interval_detail::opaque(x)));
+    CERTIMESH_SHADOW_CHECK(Sqrt, false, x, 0.0, r);
+    return r;
   }
   T sqrt_up(const T& x) {
     this->upward();
-    return interval_detail::opaque(std::sqrt(interval_detail::opaque(x)));
+    const T r = interval_detail::opaque(std::sqrt(interval_detail::opaque(x)));
+    CERTIMESH_SHADOW_CHECK(Sqrt, true, x, 0.0, r);
+    return r;
   }
   // floor/ceil are exact and independent of the rounding mode.
   T int_down(const T& x) { return std::floor(x); }
@@ -232,6 +244,7 @@ struct OpaqueRoundedArithUp : RoundingControl {
       this->downward();
       const T r = interval_detail::opaque(static_cast<T>(interval_detail::opaque_any(v)));
       this->upward();
+      CERTIMESH_SHADOW_CHECK_CONV(v, false, r);
       return r;
     }
   }
@@ -242,28 +255,43 @@ struct OpaqueRoundedArithUp : RoundingControl {
     } else {
       static_assert(std::is_integral_v<U>, "OpaqueRoundedArithUp: convert from integers or double");
       if (interval_detail::int_fits_double(v)) return static_cast<T>(v);
-      return interval_detail::opaque(static_cast<T>(interval_detail::opaque_any(v)));
+      const T r = interval_detail::opaque(static_cast<T>(interval_detail::opaque_any(v)));
+      CERTIMESH_SHADOW_CHECK_CONV(v, true, r);
+      return r;
     }
   }
 
-  T add_up(const T& x, const T& y) { return interval_detail::opaque(interval_detail::opaque(x) + interval_detail::opaque(y)); }
-  T sub_up(const T& x, const T& y) { return interval_detail::opaque(interval_detail::opaque(x) - interval_detail::opaque(y)); }
-  T mul_up(const T& x, const T& y) { return interval_detail::opaque(interval_detail::opaque(x) * interval_detail::opaque(y)); }
-  T div_up(const T& x, const T& y) { return interval_detail::opaque(interval_detail::opaque(x) / interval_detail::opaque(y)); }
-  T add_down(const T& x, const T& y) { return -interval_detail::opaque(interval_detail::opaque(-x) - interval_detail::opaque(y)); }
-  T sub_down(const T& x, const T& y) { return -interval_detail::opaque(interval_detail::opaque(y) - interval_detail::opaque(x)); }
-  T mul_down(const T& x, const T& y) { return -interval_detail::opaque(interval_detail::opaque(-x) * interval_detail::opaque(y)); }
-  T div_down(const T& x, const T& y) { return -interval_detail::opaque(interval_detail::opaque(-x) / interval_detail::opaque(y)); }
+#define CERTIMESH_IA_UP(NAME, EXPR, SOP, UP)       \
+  T NAME(const T& x, const T& y) {                 \
+    using interval_detail::opaque;                 \
+    const T r = EXPR;                              \
+    CERTIMESH_SHADOW_CHECK(SOP, UP, x, y, r);      \
+    return r;                                      \
+  }
+  CERTIMESH_IA_UP(add_up, opaque(opaque(x) + opaque(y)), Add, true)
+  CERTIMESH_IA_UP(sub_up, opaque(opaque(x) - opaque(y)), Sub, true)
+  CERTIMESH_IA_UP(mul_up, opaque(opaque(x) * opaque(y)), Mul, true)
+  CERTIMESH_IA_UP(div_up, opaque(opaque(x) / opaque(y)), Div, true)
+  CERTIMESH_IA_UP(add_down, -opaque(opaque(-x) - opaque(y)), Add, false)
+  CERTIMESH_IA_UP(sub_down, -opaque(opaque(y) - opaque(x)), Sub, false)
+  CERTIMESH_IA_UP(mul_down, -opaque(opaque(-x) * opaque(y)), Mul, false)
+  CERTIMESH_IA_UP(div_down, -opaque(opaque(-x) / opaque(y)), Div, false)
+#undef CERTIMESH_IA_UP
 
   // Any point of [x, y] will do for a median; rounding upward keeps it <= y.
   T median(const T& x, const T& y) {
     return interval_detail::opaque((interval_detail::opaque(x) + interval_detail::opaque(y)) / 2);
   }
-  T sqrt_up(const T& x) { return interval_detail::opaque(std::sqrt(interval_detail::opaque(x))); }
+  T sqrt_up(const T& x) {
+    const T r = interval_detail::opaque(std::sqrt(interval_detail::opaque(x)));
+    CERTIMESH_SHADOW_CHECK(Sqrt, true, x, 0.0, r);
+    return r;
+  }
   T sqrt_down(const T& x) {
     this->downward();
     const T r = interval_detail::opaque(std::sqrt(interval_detail::opaque(x)));
     this->upward();
+    CERTIMESH_SHADOW_CHECK(Sqrt, false, x, 0.0, r);
     return r;
   }
   T int_down(const T& x) { return std::floor(x); }
