@@ -23,6 +23,15 @@ if(CERTIMESH_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# The sanitizer build (`make asan-test`, part of `make test`): the whole tree and test suite
+# with AddressSanitizer and UndefinedBehaviorSanitizer, any finding fatal. -O1 keeps it
+# affordable; it comes after CMAKE_BUILD_TYPE's -O3, so it wins.
+option(CERTIMESH_SANITIZE "Build with -fsanitize=address,undefined (-fno-sanitize-recover)" OFF)
+if(CERTIMESH_SANITIZE)
+  add_compile_options(-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The libFuzzer targets of the readers build alone, in their own build directory (fuzz/).
 option(CERTIMESH_FUZZ "Build only the libFuzzer targets (needs clang++)" OFF)
 if(CERTIMESH_FUZZ)

@@ -11,7 +11,16 @@ FUZZ_SECONDS ?= 15
 FUZZ_RUNS ?= 100000
 FUZZ_CXX ?= clang++-14
 
-.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke
+# The sanitizer build: the whole test suite built with ASan + UBSan (-O1, any finding fatal)
+# in its own build directory, run by `make test` beside the fuzzers.
+ASAN_BUILD ?= build-asan
+ASAN_ENV ?= ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The shadow build (verifier/interval/shadow.hpp): every interval endpoint checked against
+# MPFR, on one row of Table 3.2 against the committed reference.
+SHADOW_BUILD ?= build-shadow
+SHADOW_ROW ?= 13
+
+.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke asan-build asan-test shadow-build shadow-test
 
 deps:
 	bash scripts/install-deps.sh
@@ -31,8 +40,23 @@ demo: deps-demo
 	cmake --build $(BUILD) -j $(JOBS) --target certimesh
 	bash scripts/demo.sh $(BUILD)/app/certimesh
 
-test: build fuzz-smoke
+test: build fuzz-smoke asan-test shadow-test
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+asan-build: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCERTIMESH_WERROR=ON -DCERTIMESH_SANITIZE=ON -DCERTIMESH_TESTS=ON
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target certimesh certimesh-tests
+
+# Every test of the suite, sanitized (the same tests as `build`, nothing reduced).
+asan-test: asan-build
+	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS)
+
+shadow-build: deps
+	cmake -S . -B $(SHADOW_BUILD) -DCMAKE_BUILD_TYPE=Release -DCERTIMESH_WERROR=ON -DCERTIMESH_SHADOW=ON -DCERTIMESH_TESTS=OFF
+	cmake --build $(SHADOW_BUILD) -j $(JOBS) --target certimesh
+
+shadow-test: shadow-build
+	$(SHADOW_BUILD)/app/certimesh prove table-3.2 --rows $(SHADOW_ROW) --tolerance 1e-5 --check-against reports/table-3.2.json
 
 # The reader fuzzers (fuzz/): clang++ with libFuzzer, ASan and UBSan, in their own build
 # directory. fuzz-smoke replays the committed corpus and mutates for FUZZ_SECONDS (at most
@@ -51,4 +75,4 @@ bench: build
 	$(BUILD)/bench/peers/certimesh-refine-vs-peers $(BUILD)/refinement-vs-peers.md
 
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(SHADOW_BUILD)
