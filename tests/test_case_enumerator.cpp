@@ -59,7 +59,9 @@ TEST(CaseEnumerator, ReadsTheMeshersTable) {
 }
 
 TEST(CaseEnumerator, SignedVerticesFixedRemovesWarpsOfPlusVertices) {
-  EXPECT_GT(enumerated(1).removed_by_rule.at("signed-vertices-fixed"), 1000000);
+  // Counted with every other rule on: no-cut-beside-warped keeps the ± vertices beside a cut
+  // fixed even without this rule (1,040,448 before it was implemented).
+  EXPECT_EQ(enumerated(1).removed_by_rule.at("signed-vertices-fixed"), 876288);
 }
 
 TEST(CaseEnumerator, NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem) {
