@@ -68,16 +68,19 @@ void run(const GradedArgs& a, Context& ctx) {
     std::printf("(g: attained by a graded background class, not by a leaf BCC tetrahedron)\n");
   }
   int mismatches = 0, gaps = 0;
+  std::vector<std::string> loose;
   for (const auto& r : j["rows"])
     for (int c = 0; c < verifier::kColumns; ++c) {
       for (const char* v : {"thesis", "none", "diagonal"}) {
-        const auto& col = r[verifier::column_name(verifier::Column(c))][v];
+        const char* name = verifier::column_name(verifier::Column(c));
+        const auto& col = r[name][v];
         if (std::string(v) == "thesis") mismatches += !col["matches_published"].get<bool>();
         gaps += witness_gap(col, a.tolerance);
+        note_loose(col, "row " + r["row"].dump() + " " + name + " (" + v + ")", loose);
       }
     }
   const auto diff = a.check_against.empty() ? std::vector<std::string>{} : compare(j, nlohmann::json::parse(read_file(a.check_against)));
-  finish_proof(ctx, table32_failures(a, gaps, mismatches, "the thesis's graded bounds", diff));
+  finish_proof(ctx, table32_failures(a, gaps, mismatches, "the thesis's graded bounds", diff, loose));
 }
 
 }  // namespace

@@ -99,15 +99,18 @@ void run(const ProveArgs& a, Context& ctx) {
     }
   }
   int mismatches = 0, gaps = 0;
+  std::vector<std::string> loose;
   for (const auto& r : j["rows"])
     for (int c = 0; c < verifier::kColumns; ++c) {
-      const auto& col = r[verifier::column_name(verifier::Column(c))];
+      const char* name = verifier::column_name(verifier::Column(c));
+      const auto& col = r[name];
       mismatches += !col["matches_published"].get<bool>();
       gaps += witness_gap(col, a.tolerance);
+      note_loose(col, "row " + r["row"].dump() + " " + name, loose);
     }
   const auto diff = a.check_against.empty() ? std::vector<std::string>{}
                                             : compare_with_reference(j, nlohmann::json::parse(read_file(a.check_against)));
-  ProofFailures failures = table32_failures(a, gaps, mismatches, "the thesis's Table 3.2", diff);
+  ProofFailures failures = table32_failures(a, gaps, mismatches, "the thesis's Table 3.2", diff, loose);
   if (replay_failures) failures.push_back(std::to_string(replay_failures) + " witnesses did not replay through the mesher");
   finish_proof(ctx, failures);
   if (!a.compare_mesh.empty()) {

@@ -52,9 +52,21 @@ void finish_proof(Context& ctx, const ProofFailures& failures) {
   if (!failures.empty()) ctx.exit_code = 1;
 }
 
+void note_loose(const nlohmann::json& column, const std::string& where, std::vector<std::string>& loose) {
+  if (column["bound"].is_null() || column["tolerance_met"].get<bool>()) return;
+  char gap[64];
+  std::snprintf(gap, sizeof gap, "%.3g", column["witness_gap_deg"].get<double>());
+  loose.push_back(where + ": loose (a subproblem reached the box budget or the minimum width), bound " + column["bound"].dump() +
+                  " proven but the tolerance is not shown; gap |witness - bound| = " + gap + "°");
+}
+
 ProofFailures table32_failures(const ProveCommonArgs& a, int gaps, int mismatches, const std::string& published_what,
-                               const std::vector<std::string>& reference_diff) {
+                               const std::vector<std::string>& reference_diff, const std::vector<std::string>& loose) {
   ProofFailures f;
+  for (const auto& l : loose) {
+    if (a.strict) f.push_back(l + " (--strict)");
+    else std::fprintf(stderr, "certimesh: warning: %s\n", l.c_str());
+  }
   if (gaps) f.push_back(std::to_string(gaps) + " bounds are not within the tolerance of their witness");
   if (a.check_published && mismatches) f.push_back(std::to_string(mismatches) + " entries differ from " + published_what);
   for (const auto& d : reference_diff) f.push_back("differs from " + a.check_against + ": " + d);
@@ -99,6 +111,7 @@ void add_prove_common_options(CLI::App* c, ProveCommonArgs& a, const std::string
   c->add_option("--markdown", a.markdown, "Write the table and witnesses as Markdown ('-' for stdout)");
   c->add_option("--check-against", a.check_against, "Exit 1 if a bound or fingerprint differs from this reference JSON");
   c->add_flag("--check-published", a.check_published, "Exit 1 if an entry differs from " + published_what);
+  c->add_flag("--strict", a.strict, "Exit 1 if an entry is loose (a subproblem reached the box budget: the tolerance is not shown)");
 }
 
 verifier::ProveOptions prove_options(double tolerance, const std::string& arith, int precision, int threads) {

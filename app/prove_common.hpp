@@ -19,6 +19,7 @@ struct ProveCommonArgs {
   int threads = 0;
   std::string json, markdown, check_against;
   bool check_published = false;
+  bool strict = false;  // a loose entry (tolerance not shown) is a failure, not only a warning
 };
 void add_prove_common_options(CLI::App* c, ProveCommonArgs& a, const std::string& published_what);
 
@@ -31,8 +32,12 @@ void finish_proof(Context& ctx, const ProofFailures& failures);
 // The checks both Table 3.2 proofs (uniform and graded) end with: `gaps` bounds farther than
 // the tolerance from their witness; with --check-published, `mismatches` entries that differ
 // from `published_what`; with --check-against, every line of `reference_diff`.
+// `loose` names each loose entry (see reports::is_loose) with its gap: each is a warning on
+// stderr, and a failure under --strict.
 ProofFailures table32_failures(const ProveCommonArgs& a, int gaps, int mismatches, const std::string& published_what,
-                               const std::vector<std::string>& reference_diff);
+                               const std::vector<std::string>& reference_diff, const std::vector<std::string>& loose);
+// If this column (JSON as the reports write it) is loose, appends "<where>: ... gap ..." to `loose`.
+void note_loose(const nlohmann::json& column, const std::string& where, std::vector<std::string>& loose);
 
 // The interval self-test; on failure says so on stderr, sets exit code 1 and returns false.
 bool interval_self_test_passes(Context& ctx);

@@ -123,10 +123,15 @@ void variant_table(std::ostringstream& m, const std::vector<verifier::GradedRowR
       if (matches_published(v.combined[c], c, p)) m << " ✓";
       else m << " ✗ (" << (std::isnan(p) ? "n/a" : four(p)) << ")";
       if (v.from_extension[c]) m << " [" << source(v.combined[c], true) << "]";
-      m << " |";
+      m << loose_mark(v.combined[c]) << " |";
     }
     m << "\n";
   }
+  std::vector<std::pair<std::string, const verifier::ColumnResult*>> entries;
+  for (const auto& r : rows)
+    for (int c = 0; c < verifier::kColumns; ++c)
+      entries.push_back({"row " + std::to_string(r.row) + " " + verifier::column_name(verifier::Column(c)), &r.variant(name).combined[c]});
+  m << loose_footnote(entries);
 }
 
 }  // namespace

@@ -25,6 +25,29 @@ std::string four(double v) {
 
 std::string bound_cell(const verifier::ColumnResult& col, int column) { return col.bounded ? outward4(col.bound, is_lower(column)) : "n/a"; }
 
+double witness_gap_deg(const verifier::ColumnResult& col) { return std::fabs(col.witness - col.bound); }
+
+bool is_loose(const verifier::ColumnResult& col) { return col.bounded && !col.tolerance_met; }
+
+std::string loose_mark(const verifier::ColumnResult& col) { return is_loose(col) ? " ‡" : ""; }
+
+std::string loose_footnote(const std::vector<std::pair<std::string, const verifier::ColumnResult*>>& entries) {
+  std::ostringstream m;
+  bool any = false;
+  for (const auto& [where, col] : entries) {
+    if (!is_loose(*col)) continue;
+    if (!any) m << "\n‡ loose: " << kLooseWarning << " Gap (|witness − bound|) of each:";
+    any = true;
+    char g[64];
+    std::snprintf(g, sizeof g, "%.3g°", witness_gap_deg(*col));
+    m << " " << where << " " << g << ";";
+  }
+  if (!any) return "";
+  std::string s = m.str();
+  s.back() = '.';
+  return s + "\n";
+}
+
 bool matches_published(const verifier::ColumnResult& col, int column, double published) {
   if (!col.bounded) return std::isnan(published);
   return !std::isnan(published) && outward4(col.bound, is_lower(column)) == four(published);
@@ -85,6 +108,8 @@ nlohmann::json column_json(const verifier::ColumnResult& col, int column) {
     o["witness_enclosure"] = {col.witness_enclosure[0], col.witness_enclosure[1]};
     o["angle"] = col.angle;
     o["parameters"] = {col.lambda[0], col.lambda[1], col.lambda[2]};
+    o["witness_gap_deg"] = witness_gap_deg(col);
+    if (!col.tolerance_met) o["warning"] = kLooseWarning;
   } else {
     o["bound"] = nullptr;
     o["unbounded_because"] = col.angle;
@@ -144,10 +169,14 @@ std::string table32_markdown(const std::vector<verifier::RowResult>& rows, const
         continue;
       }
       const std::string b4 = outward4(col.bound, is_lower(c));
-      m << " " << b4 << (b4 == four(pub) ? " ✓" : (" ✗ (thesis " + (std::isnan(pub) ? std::string("n/a") : four(pub)) + ")")) << " |";
+      m << " " << b4 << (b4 == four(pub) ? " ✓" : (" ✗ (thesis " + (std::isnan(pub) ? std::string("n/a") : four(pub)) + ")")) << loose_mark(col) << " |";
     }
     m << "\n";
   }
+  std::vector<std::pair<std::string, const verifier::ColumnResult*>> entries;
+  for (const auto& r : rows)
+    for (int c = 0; c < verifier::kColumns; ++c) entries.push_back({"row " + std::to_string(r.row) + " " + verifier::column_name(verifier::Column(c)), &r.column[c]});
+  m << loose_footnote(entries);
   m << "\n## Witnesses\n\nFor each bound, the configuration that attains it to within the tolerance: its case (orientation, sign "
        "pattern, stencil tetrahedron, vertex placements), the angle, and the angle at the witness parameters evaluated in MPFR "
        "at 128 bits. `certimesh prove table-3.2 --witnesses DIR` writes each as a lattice configuration that "

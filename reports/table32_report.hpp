@@ -3,6 +3,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "verifier/table32_prover.hpp"
@@ -24,6 +25,19 @@ struct Table32Meta {
 std::string four(double v);
 // A column's proven bound as the tables print it (outward to 4 decimals), or "n/a".
 std::string bound_cell(const verifier::ColumnResult& col, int column);
+// |witness − bound| of a bounded column, in degrees.
+double witness_gap_deg(const verifier::ColumnResult& col);
+// A loose entry: bounded, but some subproblem reached the box budget (or the minimum box
+// width) and was bounded by its own enclosure, so the tolerance is not shown; the bound is
+// still proven. The reports mark it (JSON "warning", Markdown ‡ and a footnote).
+bool is_loose(const verifier::ColumnResult& col);
+inline constexpr const char* kLooseWarning =
+    "a subproblem reached the box budget or the minimum box width and was bounded by its own enclosure: the bound is proven, but it is "
+    "not shown to be within the tolerance of the extremum; only its gap to the witness is known.";
+// " ‡" for a loose entry, else "".
+std::string loose_mark(const verifier::ColumnResult& col);
+// The Markdown footnote naming each loose entry ("row 8 max_exposed_plane") and its gap; "" if none.
+std::string loose_footnote(const std::vector<std::pair<std::string, const verifier::ColumnResult*>>& entries);
 // Does the proven bound, printed to 4 decimals, equal the published value (NaN: n/a)?
 bool matches_published(const verifier::ColumnResult& col, int column, double published);
 // A row's α, ordering and sidedness.

@@ -34,6 +34,23 @@ TEST(CliProve, Table32DifferingReferenceIsOneLinePerDifferenceAndExitOne) {
                        "certimesh: differs from " + tampered + ": row 1 min_dihedral: bound 8.9716 != reference 9.5\n");
 }
 
+// Row 13's minimum exposed plane angle at 1e-5° (the committed reference's tolerance) is
+// loose: a subproblem reaches the minimum box width. The bound is proven, so the run passes,
+// but stderr names the entry and its gap, the Markdown marks it, and --strict fails.
+TEST(CliProve, LooseEntryIsAWarningAndFailsUnderStrict) {
+  const auto r = run_cli("prove table-3.2 --rows 13 --tolerance 1e-5 --markdown -");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("certimesh: warning: row 13 min_exposed_plane: loose"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gap |witness - bound| = 1e-05°"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("max_exposed_plane"), std::string::npos) << r.err;  // row 13's other entries meet the tolerance
+  EXPECT_NE(r.out.find("16.4299 ✓ ‡"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("‡ loose:"), std::string::npos);
+  const auto s = run_cli("prove table-3.2 --rows 13 --tolerance 1e-5 --strict");
+  EXPECT_EQ(s.code, 1) << s.err;
+  EXPECT_NE(s.err.find("certimesh: row 13 min_exposed_plane: loose"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("(--strict)"), std::string::npos) << s.err;
+}
+
 TEST(CliProve, UndecidedTheorem14SaysSoFirstAndExitsOne) {
   const auto r = run_cli("prove theorem-14 --max-depth 3");
   EXPECT_EQ(r.code, 1);
