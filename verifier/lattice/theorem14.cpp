@@ -261,7 +261,9 @@ Theorem14Case prove_case(int id, const Theorem14Options& opt) {
   t14::LatticeTets lt;
   Theorem14Case c = exact_part(g, lt, opt);
   const std::vector<t14::TetD> tets = t14::star_tets(g);
-  const bool undecided = bound_objectives(g, tets, lt, opt, c);
+  // The angles rest on the complete list of tetrahedra without p: if that list's sanity
+  // check failed, they are undecided.
+  const bool undecided = bound_objectives(g, tets, lt, opt, c) || !lt.consistent;
   decide_statement(g, tets, opt, undecided, c);
   return c;
 }

@@ -36,8 +36,8 @@ i128 igcd(i128 a, i128 b) {
 }
 // Outward-rounded enclosures for the search windows (Interval: safe in any rounding mode).
 Interval enclosure(i128 v) {
-  const int64_t hi = int64_t(v >> 64);
-  const uint64_t lo = uint64_t(v);
+  if (v < 0) return -enclosure(cmul(-1, v));  // (the low word of a negative v would lose its digits)
+  const uint64_t hi = uint64_t(v >> 64), lo = uint64_t(v);
   return Interval(hi) * 0x1p64 + Interval(lo);  // hi·2^64 exact; each conversion and the sum outward
 }
 Interval enclosure(const Q6& q) {
@@ -257,6 +257,7 @@ Connectivity check_connectivity(const Geometry& g) {
       const bool lower_ok = (r.lo_open ? lo_m.sign() >= 0 : lo_m.sign() > 0) && cmp(hi_m, Q6::rational(1)) < 0;
       const bool upper_ok = cmp(lo_p, Q6::rational(g.m[i] - 1)) >= 0 && cmp(hi_p, Q6::rational(g.m[i])) < 0;
       if (!lower_ok || !upper_ok) {
+        undecided = true;  // the proof below would be about another point set
         out.notes.push_back("axis " + std::to_string(i) + ": R(p,0) does not remove exactly the points 1.." + std::to_string(g.m[i] - 1) +
                             " for every p of the range (σ = " + sigma.str() + ")");
       }
@@ -442,8 +443,10 @@ LatticeTets lattice_tetrahedra(const Geometry& g) {
               }
           if (!empty) continue;
           for (const V& q : on)
-            if (std::find(g.F.begin(), g.F.end(), q) == g.F.end())
+            if (std::find(g.F.begin(), g.F.end(), q) == g.F.end()) {
+              out.consistent = false;
               out.notes.push_back("empty sphere through a non-face vertex " + point_str(q) + " (contradicts the Voronoi-cube argument)");
+            }
           // Can p be outside (or on) it? E(p) = |Dp − N|² − R2N >= 0 for some p of the box.
           SepQuad E;
           E.M = cmul(s.D, s.D);

@@ -72,6 +72,9 @@ struct LatticeTets {
   int spheres_always_containing_p = 0;
   LatticeExtreme min_angle, max_angle, max_ratio;
   bool min_angle_is_30 = false;
+  // false: an empty sphere passes through a point that is not a box face vertex, so the
+  // enumeration's completeness argument (the Voronoi cubes) fails and nothing is proven.
+  bool consistent = true;
   std::vector<std::string> notes;
 };
 LatticeTets lattice_tetrahedra(const Geometry& g);
