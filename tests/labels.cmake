@@ -13,6 +13,7 @@ set(certimesh_slow_tests
   "^Rows/GradedMatrix\\."
   "^Table32Mutations\\."
   "^AngleBnb\\."
+  "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
   "^IntervalEnclosure\\.MillionBoxesTetMeasures$"
   "^IntervalAtan2\\.CornersMatchDenseSampling$"
   "^GradedCases\\.MesherWarpsStayInsideTheCaseModel$"
