@@ -92,6 +92,7 @@ void run_refine(const RefineArgs& a, Context& ctx) {
   j["max_circumradius_over_sizing"] = st.max_circumradius_over_sizing;
   j["lattice_levels"] = {{"finest", st.finest_level}, {"coarsest", st.coarsest_level}};
   j["triangulation"] = {{"vertices", st.triangulation_vertices}, {"cells", st.triangulation_cells}, {"dropped_outside", st.dropped_tetrahedra}};
+  j["quality_tests"] = {{"integer", st.quality_tests_integer}, {"filter", st.quality_tests_filter}, {"rational", st.exact_fallbacks}};
   j["exact_quality_fallbacks"] = st.exact_fallbacks;
   j["hit_vertex_limit"] = st.hit_vertex_limit;
   j["seconds"] = {{"refinement", st.seconds_refine}, {"total", st.seconds_total}};

@@ -6,6 +6,7 @@
 # filters under GCC (what CGAL::CGAL would add); both are PRIVATE so nothing leaks into the
 # rest of the project's flags.
 add_library(certimesh_refinement STATIC
+  dyadic_grid.cpp
   exact_radicals.cpp
   lattice_choice.cpp
   lattice_refinement.cpp

@@ -81,12 +81,10 @@ bool is_zero(const QV& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 // ---- the refiner -----------------------------------------------------------------------------
 class Refiner {
  public:
-  Refiner(const CutFunction& f, const RefineOptions& o) : f_(f), o_(o) {
-    const bool inputs = !o.input_vertices.empty();
-    beta_ = inputs ? kBetaInput : kBetaLattice;
-    tester_.beta2_q = inputs ? Q(1368 * 1368, 1000 * 1000) : Q(5, 4);
-    tester_.beta2_d = inputs ? 1.368 * 1.368 : 1.25;
-    tester_.exact_count = &stats_.exact_fallbacks;
+  // β² exactly: (√5/2)² = 5/4 without input vertices, 1.368² = (171/125)² = 29241/15625 with.
+  Refiner(const CutFunction& f, const RefineOptions& o)
+      : f_(f), o_(o), tester_(o.input_vertices.empty() ? 5 : 29241, o.input_vertices.empty() ? 4 : 15625, &quality_counts_) {
+    beta_ = o.input_vertices.empty() ? kBetaLattice : kBetaInput;
     box_ = f.bounds();
     Vec3d ext = box_.hi - box_.lo;
     diam_ = norm(ext);
@@ -102,6 +100,7 @@ class Refiner {
   const CutFunction& f_;
   const RefineOptions& o_;
   DT dt_;
+  QualityCounts quality_counts_;
   QualityTester tester_;
   double beta_ = kBetaLattice;
   Box3 box_;
@@ -579,6 +578,9 @@ RefineResult Refiner::run() {
 }
 
 void Refiner::finish(RefineResult& out) {
+  stats_.quality_tests_integer = quality_counts_.integer;
+  stats_.quality_tests_filter = quality_counts_.filter;
+  stats_.exact_fallbacks = quality_counts_.rational;
   stats_.triangulation_vertices = int64_t(dt_.number_of_vertices());
   stats_.triangulation_cells = int64_t(dt_.number_of_finite_cells());
   std::unordered_map<const void*, int32_t> index;

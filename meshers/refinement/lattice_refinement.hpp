@@ -79,7 +79,9 @@ struct RefineStats {
   int64_t algorithm5_calls = 0;
   int64_t algorithm5_fallbacks = 0;  // no candidate found (not expected; falls back to Algorithm 6)
   int64_t skipped_choices = 0;       // size-enforcement choices rejected by an exact check
-  int64_t exact_fallbacks = 0;       // quality tests the double filter could not decide
+  int64_t quality_tests_integer = 0;  // quality tests decided in __int128 (vertices on a common dyadic grid)
+  int64_t quality_tests_filter = 0;   // decided by the double filter
+  int64_t exact_fallbacks = 0;        // decided in GMP rationals (neither of the above applied)
   int64_t triangulation_vertices = 0;
   int64_t triangulation_cells = 0;
   int64_t dropped_tetrahedra = 0;

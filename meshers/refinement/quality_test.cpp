@@ -2,6 +2,10 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
+
+#include "meshers/refinement/dyadic_grid.hpp"
+#include "meshers/refinement/exact_radicals.hpp"
 
 namespace certimesh::refinement {
 
@@ -47,15 +51,16 @@ TetPolys<T> tet_polys(const Vec3<T>* p) {
 }
 
 // The sign tests of "bad": any edge with θ < 30° (n1·n2 > 0, 4(n1·n2)² > 3|n1|²|n2|²) or
-// θ > 135° (n1·n2 < 0, 2(n1·n2)² > |n1|²|n2|²), or R² > β² e² for some edge.
+// θ > 135° (n1·n2 < 0, 2(n1·n2)² > |n1|²|n2|²), or R² > β² e² for some edge, i.e.
+// den·N2 − num·e²·D2 > 0 with β² = num/den.
 template <class T>
-std::array<T, 18 + 6> bad_terms(const TetPolys<T>& t, const T& beta2) {
+std::array<T, 24> bad_terms(const TetPolys<T>& t, const T& num, const T& den) {
   std::array<T, 24> s;
   for (int e = 0; e < 6; ++e) {
     s[e] = t.dotn[e];
     s[6 + e] = T(4) * t.dotn[e] * t.dotn[e] - T(3) * t.n1[e] * t.n2[e];
     s[12 + e] = T(2) * t.dotn[e] * t.dotn[e] - t.n1[e] * t.n2[e];
-    s[18 + e] = t.N2 - beta2 * t.e2[e] * t.D2;
+    s[18 + e] = den * t.N2 - num * t.e2[e] * t.D2;
   }
   return s;
 }
@@ -68,28 +73,85 @@ bool bad_from_signs(const S& sg) {
   }
   return false;
 }
+template <class T>
+int sign_of(const T& v) {
+  return v > 0 ? 1 : v < 0 ? -1 : 0;
+}
 
 }  // namespace
 
-bool QualityTester::bad(const Vec3d* pts) const {
+// The integer bound. With every coordinate difference |d| < 2^B (grid units) and β² = num/den,
+// num, den < 2^b: cross products < 2^(2B+1) per component; n1·n2, |n1|², |n2|² < 3·2^(4B+2);
+// so 4(n1·n2)² + 3|n1|²|n2|² < 63·2^(8B+4) < 2^(8B+10). |u|² < 2^(2B+2), N < 9·2^(4B+1)
+// per component, N2 < 243·2^(8B+2) < 2^(8B+10); D < 3·2^(3B+2), e²·D2 < 2^(8B+10); so
+// den·N2 + num·e²·D2 < 2^(8B+11+b). Every intermediate is bounded by its term's sum of
+// magnitudes, so all of them stay below 2^127 when 8B + 11 + b ≤ 127.
+QualityTester::QualityTester(int64_t beta2_num, int64_t beta2_den, QualityCounts* counts)
+    : num_(beta2_num), den_(beta2_den), counts_(counts) {
+  if (!(num_ > 0 && den_ > 0 && num_ < (int64_t(1) << 20) && den_ < (int64_t(1) << 20)))
+    throw std::invalid_argument("QualityTester: beta² must be a ratio of positive integers below 2^20");
+  const int b = std::max(bit_length(num_), bit_length(den_));
+  max_diff_bits_ = (127 - 11 - b) / 8;
+}
+
+bool QualityTester::bad_integer(const Vec3d* pts, bool* decided) const {
+  double xs[12];
+  for (int i = 0; i < 4; ++i)
+    for (int a = 0; a < 3; ++a) xs[3 * i + a] = pts[i][a];
+  int64_t m[12];
+  int unit = 0;
+  *decided = false;
+  if (!to_common_grid(xs, 12, 61, m, &unit)) return false;
+  const int64_t lim = int64_t(1) << max_diff_bits_;
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const int64_t d = m[3 * i + a] - m[3 * j + a];  // |m| < 2^61: no overflow
+        if (d >= lim || d <= -lim) return false;
+      }
+  Vec3<i128> p[4];
+  for (int i = 0; i < 4; ++i) p[i] = {m[3 * i], m[3 * i + 1], m[3 * i + 2]};
+  const auto s = bad_terms(tet_polys(p), i128(num_), i128(den_));
+  *decided = true;
+  return bad_from_signs([&](int i) { return sign_of(s[i]); });
+}
+
+bool QualityTester::bad_filter(const Vec3d* pts, bool* decided) const {
   Vec3<Mag> pm[4];
   for (int i = 0; i < 4; ++i) pm[i] = Vec3<Mag>{Mag(pts[i].x), Mag(pts[i].y), Mag(pts[i].z)};
-  const auto vals = bad_terms(tet_polys(pts), beta2_d);
-  const auto mags = bad_terms(tet_polys(pm), Mag(beta2_d * (1 + 1e-15)));
+  const auto vals = bad_terms(tet_polys(pts), double(num_), double(den_));  // num, den exact in double
+  const auto mags = bad_terms(tet_polys(pm), Mag(double(num_)), Mag(double(den_)));
   int sg[24];
-  bool decided = true;
+  *decided = true;
   for (int i = 0; i < 24; ++i) {
     const double tol = 1e-12 * mags[i].v;
     sg[i] = vals[i] > tol ? 1 : vals[i] < -tol ? -1 : 0;
-    if (sg[i] == 0) decided = false;
+    if (sg[i] == 0) *decided = false;
   }
-  // If every sign is certain (or the undecided ones cannot change the answer), done.
-  if (decided) return bad_from_signs([&](int i) { return sg[i]; });
-  ++*exact_count;
+  return *decided && bad_from_signs([&](int i) { return sg[i]; });
+}
+
+bool QualityTester::bad_rational(const Vec3d* pts) const {
   QV pq[4];
   for (int i = 0; i < 4; ++i) pq[i] = vq(pts[i]);
-  const auto ex = bad_terms(tet_polys(pq), beta2_q);
-  return bad_from_signs([&](int i) { return ex[i] > 0 ? 1 : ex[i] < 0 ? -1 : 0; });
+  const auto ex = bad_terms(tet_polys(pq), Q(num_), Q(den_));
+  return bad_from_signs([&](int i) { return sign_of(ex[i]); });
+}
+
+bool QualityTester::bad(const Vec3d* pts) const {
+  bool decided = false;
+  bool r = bad_integer(pts, &decided);
+  if (decided) {
+    if (counts_) ++counts_->integer;
+    return r;
+  }
+  r = bad_filter(pts, &decided);
+  if (decided) {
+    if (counts_) ++counts_->filter;
+    return r;
+  }
+  if (counts_) ++counts_->rational;
+  return bad_rational(pts);
 }
 
 }  // namespace certimesh::refinement
