@@ -3,8 +3,10 @@
 // circumsphere and the forbidden regions, each checked against its exact definition.
 #include <gtest/gtest.h>
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "geometry/lattices.hpp"
 #include "meshers/refinement/lattice_choice.hpp"
@@ -84,6 +86,71 @@ TEST(RefineLatticeChoice, TangentBallPoint) {
   EXPECT_LE(x2 * x2, Q(4) * Q(5, 4) * d * d);
   // A ball too small to hold a point of SC_2 other than its tangent point.
   EXPECT_FALSE(tangent_ball_point(lat::SC(2), Vec3d{0, 0, 0}, dir, Q(1), Q(1, 4)).has_value());
+}
+
+// The tangent-ball point against its definition, with an independent exact membership test
+// (boost cpp_rational): the chosen w is a member, and no member is nearer the ball's centre
+// (double distance, the choice's tie-break); no point iff no member. Directions of small
+// integers, some with lattice points exactly on the sphere (the __int128 test), and with
+// denominators 3^45 (numerators beyond int64: the rational test).
+TEST(RefineLatticeChoice, TangentBallPointIsTheNearestMember) {
+  using R = boost::multiprecision::cpp_rational;
+  const auto rq = [](const Q& q) {
+    std::ostringstream os;
+    os << q;
+    return R(os.str());
+  };
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> small(-4, 4), coin(0, 1);
+  int found = 0, none = 0, ties = 0;
+  for (int it = 0; it < 300; ++it) {
+    const bool huge = it % 5 == 0;
+    const lat::Lattice L = coin(rng) ? lat::BCC(int(rng() % 3) - 2) : lat::SC(int(rng() % 3) - 3);
+    const Vec3d v{small(rng) * 0x1p-4, small(rng) * 0x1p-4, small(rng) * 0x1p-4};
+    QV dir{Q(small(rng)), Q(small(rng)), Q(small(rng))};
+    if (it % 3 == 2) dir = {Q(coin(rng) ? 1 : -1), Q(coin(rng) ? 3 : -3), Q(coin(rng) ? 3 : -3)};  // |dir| = √19 ...
+    if (it % 6 == 2) dir = {Q(coin(rng) ? 1 : -1), Q(coin(rng) ? 1 : -1), Q(coin(rng) ? 1 : -1)};  // ... √3: ties with SC
+    if (dir.x == 0 && dir.y == 0 && dir.z == 0) dir.x = 1;
+    if (huge)
+      for (int a = 0; a < 3; ++a) dir[a] = dir[a] / Q(2954312706550833698643.0) + Q(1, 3);  // ~3^45
+    const Q dir2 = dot(dir, dir);
+    const Q rB2 = covering_radius2(L) * Q(1 + int(rng() % 3), it % 3 == 1 ? 16 : 1);  // r(L)/4: often no member
+    const auto w = tangent_ball_point(L, v, dir, dir2, rB2);
+    const R d2 = rq(dir2), r2 = rq(rB2);
+    const R dx = rq(dir.x), dy = rq(dir.y), dz = rq(dir.z);
+    const auto member = [&](const Vec3d& p) {
+      if (p == v) return false;
+      const R x = R(p.x) - R(v.x), y = R(p.y) - R(v.y), z = R(p.z) - R(v.z);
+      const R d = x * dx + y * dy + z * dz, n = x * x + y * y + z * z;
+      return d > 0 && n * n * d2 <= 4 * r2 * d * d;
+    };
+    const double rb = std::sqrt(qd(rB2));
+    const Vec3d dd = vd(dir);
+    const Vec3d cen = v + (rb / norm(dd)) * dd;
+    int members = 0;
+    bool tie = false;
+    double nearest = 1e300;
+    lattice_points_near(L, cen - Vec3d{2 * rb, 2 * rb, 2 * rb}, cen + Vec3d{2 * rb, 2 * rb, 2 * rb}, [&](const Vec3d& p) {
+      if (norm(p - cen) > 1.001 * rb) return;  // far outside the ball: not a member (saves rationals)
+      if (member(p)) ++members, nearest = std::min(nearest, norm(p - cen));
+      const R x = R(p.x) - R(v.x), y = R(p.y) - R(v.y), z = R(p.z) - R(v.z);
+      const R d = x * dx + y * dy + z * dz, n = x * x + y * y + z * z;
+      if (p != v && d > 0 && n * n * d2 == 4 * r2 * d * d) tie = true;
+    });
+    ties += tie;
+    ASSERT_EQ(w.has_value(), members > 0) << it;
+    if (!w) {
+      ++none;
+      continue;
+    }
+    ++found;
+    EXPECT_TRUE(on_lattice(L, *w));
+    EXPECT_TRUE(member(*w)) << it;
+    EXPECT_EQ(norm(*w - cen), nearest) << it;
+  }
+  EXPECT_GT(found, 150);
+  EXPECT_GT(none, 0);
+  EXPECT_GT(ties, 0);  // lattice points exactly on the tangent sphere (members: a closed ball)
 }
 
 TEST(RefineLatticeChoice, InsideSpherePointIsStrict) {

@@ -2,7 +2,8 @@
 // arithmetic: Algorithm 2's level and nearest point for an empty ball, the point of the next
 // coarser lattice in the ball tangent at a vertex (Algorithms 1 and 4), a point strictly
 // inside a circumsphere (Lemma 12), and the forbidden regions R(w, k) of Definition 8.
-// Doubles only locate candidates; every membership test is exact (rationals, cmp_rad).
+// Doubles only locate candidates; every membership test is exact (rationals, cmp_rad; the
+// tangent-ball test in __int128 when its products fit, which is every lattice case).
 // Internal to meshers/refinement/.
 #pragma once
 #include <cmath>
