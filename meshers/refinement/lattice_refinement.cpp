@@ -3,9 +3,13 @@
 // the contract. The exact radicals (exact_radicals.*), the lattice-point choices
 // (lattice_choice.*) and the exact quality test (quality_test.*) live beside it.
 //
-// How the loop runs. A FIFO queue holds cells, named by their four vertex handles (vertices
-// are never removed, so handles stay valid; a popped cell that no longer exists is skipped
-// via Triangulation_3::is_cell). Popping a live cell:
+// How the loop runs. A FIFO queue holds cells, each as its handle and the serial number it
+// was given when created (CellInfo::serial; every cell new after an insertion is incident to
+// the new vertex and numbered then). A popped cell is live iff its slot holds a cell and that
+// cell has the queued serial: a destroyed cell's slot may be reused, never its serial. (A
+// Delaunay cell destroyed by an insertion never comes back — the new vertex stays in its
+// circumsphere — so this skips exactly the queued vertex quadruples that are no longer a cell.)
+// Popping a live cell:
 //   * infinite cell (a convex-hull facet): the empty-half-space rule of §4.4.1 — if the open
 //     half-space beyond the facet meets Ω's bounding box (decided by CGAL's exact orientation
 //     predicate on the box corners; Ω ⊂ bounds() is the CutFunction contract), the facet is
@@ -34,6 +38,7 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
@@ -62,7 +67,11 @@ struct VInfo {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<VInfo, K>;
-using Cb = CGAL::Delaunay_triangulation_cell_base_3<K>;
+// The serial number of a cell (-1 until the refiner numbers it).
+struct CellInfo {
+  int64_t serial = -1;
+};
+using Cb = CGAL::Triangulation_cell_base_with_info_3<CellInfo, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using DT = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Point = K::Point_3;
@@ -107,7 +116,18 @@ class Refiner {
   double diam_ = 1;
   Point corners_[8];
   std::vector<Vec3d> inputs_;
-  std::deque<std::array<VH, 4>> queue_;
+  struct Queued {
+    CH c;
+    int64_t serial;
+  };
+  std::deque<Queued> queue_;
+  int64_t next_serial_ = 0;
+  std::vector<CH> new_cells_;  // reused by insert()
+  void enqueue(CH c) {
+    if (c->info().serial < 0) c->info().serial = next_serial_++;
+    queue_.push_back({c, c->info().serial});
+  }
+  bool live(const Queued& q) const { return dt_.tds().is_cell(q.c) && q.c->info().serial == q.serial; }
   RefineStats stats_;
   bool with_inputs() const { return !inputs_.empty(); }
 
@@ -157,9 +177,9 @@ class Refiner {
     stats_.finest_level = std::min(stats_.finest_level, level);
     stats_.coarsest_level = std::max(stats_.coarsest_level, level);
     if (dt_.dimension() == 3) {
-      std::vector<CH> cells;
-      dt_.incident_cells(v, std::back_inserter(cells));
-      for (CH c : cells) queue_.push_back({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)});
+      new_cells_.clear();
+      dt_.incident_cells(v, std::back_inserter(new_cells_));
+      for (CH c : new_cells_) enqueue(c);
     }
     return v;
   }
@@ -551,22 +571,18 @@ RefineResult Refiner::run() {
     stats_.finest_level = 1000, stats_.coarsest_level = -1000;
   }
   bootstrap();
-  for (auto c = dt_.all_cells_begin(); c != dt_.all_cells_end(); ++c) queue_.push_back({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)});
+  for (auto c = dt_.all_cells_begin(); c != dt_.all_cells_end(); ++c) enqueue(c);
   while (!queue_.empty()) {
     if (int64_t(dt_.number_of_vertices()) >= o_.max_vertices) {
       stats_.hit_vertex_limit = true;
       stats_.notes.push_back("stopped at the vertex limit; the quality guarantees do not hold");
       break;
     }
-    const auto q = queue_.front();
+    const Queued q = queue_.front();
     queue_.pop_front();
-    CH c;
-    if (!dt_.is_cell(q[0], q[1], q[2], q[3], c)) continue;
-    if (process_cell(c)) {
-      // The cell may survive (e.g. a hull insertion elsewhere): check it again later.
-      CH c2;
-      if (dt_.is_cell(q[0], q[1], q[2], q[3], c2)) queue_.push_back(q);
-    }
+    if (!live(q)) continue;
+    // The cell may survive its own refinement (e.g. a hull insertion elsewhere): check it again later.
+    if (process_cell(q.c) && live(q)) queue_.push_back(q);
   }
   const auto t1 = std::chrono::steady_clock::now();
   RefineResult out;
