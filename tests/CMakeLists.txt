@@ -34,6 +34,7 @@ add_executable(certimesh-tests
   test_lattice_theorem14.cpp
   test_mesh_quality.cpp
   test_refine_cli.cpp
+  test_refine_dyadic_grid.cpp
   test_refine_exact_radicals.cpp
   test_refine_lattice_choice.cpp
   test_refine_lattice_refinement.cpp

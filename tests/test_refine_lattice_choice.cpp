@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "geometry/exact_orientation.hpp"
 #include "geometry/lattices.hpp"
 #include "meshers/refinement/lattice_choice.hpp"
 
@@ -27,6 +28,14 @@ bool on_lattice(const lat::Lattice& L, const Vec3d& w) {
     p[a] = int64_t(g);
   }
   return lat::contains(L, p, u);
+}
+
+// The independent exact arithmetic of these tests (boost, not GMP), and a GMP rational in it.
+using R = boost::multiprecision::cpp_rational;
+R rq(const Q& q) {
+  std::ostringstream os;
+  os << q;
+  return R(os.str());
 }
 
 TEST(RefineLatticeChoice, CoveringRadii) {
@@ -73,6 +82,33 @@ TEST(RefineLatticeChoice, Algorithm2PointIsOnItsLatticeWithinTheCoveringRadius) 
   }
 }
 
+// The double-input Algorithm 2 makes the rational one's choice: random centres and radii,
+// centres on lattice points and half-way between the two BCC cosets (equidistant: the tie
+// keeps the SC coset's point), radii a relative 1e-15 from a level boundary, and values the
+// fast path must hand to the rationals (a tiny nonzero coordinate).
+TEST(RefineLatticeChoice, Algorithm2FromDoublesMatchesRationals) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> pos(-3, 3), rad(0.02, 5);
+  std::uniform_int_distribution<int> grid(-24, 24), kind(0, 4);
+  const double A[2] = {std::sqrt(3.0) / 2, std::sqrt(3.0) + 0.75 * std::sqrt(2.0)};
+  for (int i = 0; i < 3000; ++i) {
+    Vec3d c{pos(rng), pos(rng), pos(rng)};
+    double r = rad(rng);
+    const bool safety = i % 2 == 1;
+    switch (kind(rng)) {
+      case 0: c = {grid(rng) * 0x1p-3, grid(rng) * 0x1p-3, grid(rng) * 0x1p-3}; break;            // lattice points
+      case 1: c = {grid(rng) * 0x1p-4 + 0x1p-5, grid(rng) * 0x1p-4, grid(rng) * 0x1p-3}; break;   // coset ties
+      case 2: r = std::ldexp(A[safety], int(rng() % 7) - 4) * (1 + (i % 3 - 1) * 1e-15); break;  // level boundary
+      case 3: c.y = 1e-300; break;                                                                // no common grid
+      default: break;
+    }
+    const Choice a = algorithm2(c, r, safety), b = algorithm2(vq(c), Q(r) * Q(r), safety);
+    ASSERT_EQ(a.L, b.L) << i;
+    ASSERT_EQ(a.w, b.w) << i;
+  }
+  EXPECT_THROW(algorithm2(Vec3d{0, 0, 0}, 0.0, false), std::logic_error);
+}
+
 TEST(RefineLatticeChoice, TangentBallPoint) {
   // Ball of squared radius r(BCC_1)² = 5/4 tangent at the origin, towards +x.
   const QV dir{Q(1), Q(0), Q(0)};
@@ -94,12 +130,6 @@ TEST(RefineLatticeChoice, TangentBallPoint) {
 // integers, some with lattice points exactly on the sphere (the __int128 test), and with
 // denominators 3^45 (numerators beyond int64: the rational test).
 TEST(RefineLatticeChoice, TangentBallPointIsTheNearestMember) {
-  using R = boost::multiprecision::cpp_rational;
-  const auto rq = [](const Q& q) {
-    std::ostringstream os;
-    os << q;
-    return R(os.str());
-  };
   std::mt19937_64 rng(3);
   std::uniform_int_distribution<int> small(-4, 4), coin(0, 1);
   int found = 0, none = 0, ties = 0;
@@ -166,6 +196,65 @@ TEST(RefineLatticeChoice, InsideSpherePointIsStrict) {
   const QSphere s = circumsphere_q(t);
   for (int a = 0; a < 3; ++a) EXPECT_EQ(s.c[a], cube.c[a]);
   EXPECT_EQ(s.r2, cube.r2);
+  // The same sphere from integers (GridSphere), also scaled to SC_-3: still no point inside.
+  EXPECT_TRUE(s.grid.valid);
+  EXPECT_FALSE(inside_sphere_point(lat::SC(0), s).has_value());
+  Vec3d t3[4];
+  for (int i = 0; i < 4; ++i) t3[i] = 0.125 * t[i] + Vec3d{0.375, -1, 2};
+  const QSphere s3 = circumsphere_q(t3);
+  EXPECT_TRUE(s3.grid.valid);
+  EXPECT_FALSE(inside_sphere_point(lat::SC(-3), s3).has_value());
+  ASSERT_TRUE(inside_sphere_point(lat::BCC(-3), s3).has_value());  // the cube's centre
+  EXPECT_EQ(*inside_sphere_point(lat::BCC(-3), s3), (Vec3d{0.4375, -0.9375, 2.0625}));
+}
+
+// circumsphere_q through four vertices (exact cpp_rational), from integers for lattice
+// tetrahedra (GridSphere valid) and from rationals otherwise; inside_sphere_point is the
+// nearest point strictly inside, lattice points on the sphere excluded.
+TEST(RefineLatticeChoice, CircumsphereAndInsidePointAgainstTheDefinition) {
+  std::mt19937_64 rng(23);
+  std::uniform_int_distribution<int> small(-3, 3);
+  int grid = 0, found = 0, none = 0, on_sphere = 0;
+  for (int it = 0; it < 400; ++it) {
+    const bool dyadic = it % 8 != 0;
+    const double h = dyadic ? 0x1p-3 : 0.1;
+    Vec3d p[4];
+    for (auto& v : p) v = {small(rng) * h, small(rng) * h, small(rng) * h};
+    if (orient3d_sign(p[0], p[1], p[2], p[3]) == 0) continue;
+    const QSphere s = circumsphere_q(p);
+    EXPECT_EQ(s.grid.valid, dyadic);
+    grid += s.grid.valid;
+    const R cx = rq(s.c.x), cy = rq(s.c.y), cz = rq(s.c.z), r2 = rq(s.r2);
+    const auto dist2 = [&](const Vec3d& w) -> R {  // R, not an expression template of locals
+      const R x = R(w.x) - cx, y = R(w.y) - cy, z = R(w.z) - cz;
+      return x * x + y * y + z * z;
+    };
+    for (const auto& v : p) ASSERT_EQ(dist2(v), r2) << it;
+    const Vec3d c = vd(s.c);
+    const double r = std::sqrt(qd(s.r2));
+    if (r > 0.75) continue;  // a flat tetrahedron's huge sphere: too many lattice points to check
+    const lat::Lattice L = it % 3 == 0 ? lat::SC(-1) : it % 2 ? lat::SC(-3 + int(rng() % 2)) : lat::BCC(-2 + int(rng() % 2));
+    const auto w = inside_sphere_point(L, s);
+    int inside = 0;
+    double nearest = 1e300;
+    lattice_points_near(L, c - Vec3d{r, r, r}, c + Vec3d{r, r, r}, [&](const Vec3d& q) {
+      const R d = dist2(q);
+      on_sphere += d == r2;
+      if (d < r2) ++inside, nearest = std::min(nearest, norm(q - c));
+    });
+    ASSERT_EQ(w.has_value(), inside > 0) << it;
+    if (!w) {
+      ++none;
+      continue;
+    }
+    ++found;
+    EXPECT_LT(dist2(*w), r2);
+    EXPECT_EQ(norm(*w - c), nearest);
+  }
+  EXPECT_GT(grid, 250);
+  EXPECT_GT(found, 50);
+  EXPECT_GT(none, 0);
+  EXPECT_GT(on_sphere, 100);
 }
 
 TEST(RefineLatticeChoice, ForbiddenRegionBoundaryIsExact) {

@@ -12,9 +12,9 @@ namespace certimesh::refinement {
 using i128 = __int128;
 
 // The coarsest grid 2^unit holding every x[0..n) as an integer m[i], provided every
-// |m[i]| < 2^max_bits (max_bits ≤ 62). False, leaving m and unit unspecified, when some
-// x[i] is not finite or the spread of exponents needs more than max_bits bits. All zeros:
-// unit 0.
+// |m[i]| < 2^max_bits (max_bits ≤ 62, n ≤ 16). False, leaving m and unit unspecified, when
+// some x[i] is not finite or the spread of exponents needs more than max_bits bits. All
+// zeros: unit 0.
 bool to_common_grid(const double* x, int n, int max_bits, int64_t* m, int* unit);
 
 // The number of bits of |v|: the least b ≥ 0 with |v| < 2^b.

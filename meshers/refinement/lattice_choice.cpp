@@ -86,6 +86,58 @@ class IntegerTangentTest {
   i128 di2_ = 0;
   int bd_ = 0, bdi2_ = 0, bp_ = 0, bq_ = 0;
 };
+
+// The strict insphere test of inside_sphere_point in __int128: on the grid 2^g (g ≤ the
+// sphere's unit and L's), |D·x − N|² < R2N with x = w − origin in grid units. Candidates
+// whose terms could pass 2^62 are left to the rational test (test returns -1).
+class IntegerInsideTest {
+ public:
+  IntegerInsideTest(const lat::Lattice& L, const GridSphere& s) {
+    if (!s.valid) return;
+    g_ = std::min(s.unit, lat::finest_unit(L));
+    const int k = s.unit - g_;  // rescale the sphere to the finer grid: origin, N by 2^k, R2N by 4^k
+    for (int a = 0; a < 3; ++a) {
+      if (bit_length(s.origin[a]) + k > 61 || bit_length(s.N[a]) + k > 61) return;
+      origin_[a] = s.origin[a] * (int64_t(1) << k);
+      N_[a] = s.N[a] * (i128(1) << k);
+    }
+    if (bit_length(s.R2N) + 2 * k > 126) return;
+    R2N_ = s.R2N * (i128(1) << (2 * k));
+    D_ = s.D;
+    bD_ = bit_length(D_);
+    ok_ = true;
+  }
+  // 1: w strictly inside, 0: not, -1: undecided here.
+  int test(const Vec3d& w) const {
+    if (!ok_) return -1;
+    i128 d2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double sw = std::ldexp(w[a], -g_);  // an integer: w is on L's grid, g ≤ its unit
+      if (!(std::fabs(sw) < 0x1p61)) return -1;
+      const int64_t x = int64_t(sw) - origin_[a];
+      if (bD_ + bit_length(x) > 61) return -1;  // |D·x| < 2^61, |N| < 2^61: |e| < 2^62
+      const i128 e = D_ * x - N_[a];
+      d2 += e * e;  // < 3·2^124
+    }
+    return d2 < R2N_ ? 1 : 0;
+  }
+
+ private:
+  bool ok_ = false;
+  int g_ = 0, bD_ = 0;
+  int64_t origin_[3] = {};
+  i128 N_[3] = {}, D_ = 0, R2N_ = 0;
+};
+
+// v as a rational, exactly.
+Q q_of(i128 v) {
+  const unsigned __int128 a = v < 0 ? -(unsigned __int128)v : (unsigned __int128)v;
+  const uint64_t words[2] = {uint64_t(a), uint64_t(a >> 64)};
+  Q r;
+  mpz_import(mpq_numref(r.mpq()), 2, -1, sizeof(uint64_t), 0, 0, words);  // least significant word first
+  if (v < 0) mpq_neg(r.mpq(), r.mpq());
+  return r;
+}
 }  // namespace
 
 Q covering_radius2(const lat::Lattice& L) {
@@ -94,6 +146,30 @@ Q covering_radius2(const lat::Lattice& L) {
 }
 
 QSphere circumsphere_q(const Vec3d* pts) {
+  // On a common grid with differences below 2^14: N < 9·2^57, D < 3·2^44, R2N = |N|² < 2^122
+  // (lattice::circumcentre_from_origin), and the rationals follow from the integers.
+  double xs[12];
+  for (int i = 0; i < 4; ++i)
+    for (int a = 0; a < 3; ++a) xs[3 * i + a] = pts[i][a];
+  int64_t m[12];
+  int unit = 0;
+  if (to_common_grid(xs, 12, 61, m, &unit)) {
+    Vec3i q[4];
+    bool small = true;
+    for (int i = 0; i < 4; ++i) {
+      q[i] = {m[3 * i], m[3 * i + 1], m[3 * i + 2]};
+      for (int a = 0; a < 3 && i > 0; ++a) small = small && bit_length(q[i][a] - q[0][a]) <= 14;
+    }
+    const auto cc = small ? lat::circumcentre_from_origin(q[1] - q[0], q[2] - q[0], q[3] - q[0]) : lat::Circumcentre{};
+    if (cc.D != 0) {
+      QSphere s;
+      s.grid = {true, unit, q[0], cc.N, cc.D, cc.N[0] * cc.N[0] + cc.N[1] * cc.N[1] + cc.N[2] * cc.N[2]};
+      const Q scale = pow2(unit), D = q_of(cc.D);
+      for (int a = 0; a < 3; ++a) s.c[a] = (Q(q[0][a]) + q_of(cc.N[a]) / D) * scale;
+      s.r2 = q_of(s.grid.R2N) / q_of(cc.D * cc.D) * pow2(2 * unit);
+      return s;
+    }
+  }
   const QV a = vq(pts[0]), u = vq(pts[1]) - a, v = vq(pts[2]) - a, w = vq(pts[3]) - a;
   const QV vw = cross(v, w), wu = cross(w, u), uv = cross(u, v);
   const Q D = Q(2) * dot(u, vw);
@@ -131,6 +207,76 @@ Choice algorithm2(const QV& c, const Q& r2, bool safety) {
   return {vd(w), L};
 }
 
+namespace {
+// ⌊y + 1/2⌋ exactly (t + 1/2 is exact below 2^52; from 2^52 on every double is an integer).
+double floor_half_up(double y) {
+  if (!(std::fabs(y) < 0x1p52)) return y;
+  const double t = std::floor(y);
+  return y >= t + 0.5 ? t + 1 : t;
+}
+// sign(r² 4^-j − K²) when the double evaluation is certain (r² rounded once, K² to a few
+// ulps), 0 otherwise — never 0 for a decided sign.
+int filtered_level_sign(double r, int j, double K2) {
+  const double x = std::ldexp(r * r, -2 * j);
+  if (!std::isnormal(x)) return 0;
+  if (x > K2 * (1 + 1e-12)) return 1;
+  if (x < K2 * (1 - 1e-12)) return -1;
+  return 0;
+}
+}  // namespace
+
+Choice algorithm2(const Vec3d& c, double r, bool safety) {
+  const auto rational = [&] { return algorithm2(vq(c), Q(r) * Q(r), safety); };
+  if (!(r > 0) || !std::isfinite(r) || !std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) return rational();
+  const double s3 = std::sqrt(3.0), s2 = std::sqrt(2.0);
+  const double Ad = safety ? s3 + 0.75 * s2 : s3 / 2;
+  // K² of A and B (rad_A_rho, rad_B_rho, √3/2, √5/2); the radical ones within a few ulps.
+  const double A2 = safety ? Ad * Ad : 0.75;
+  const double Bd = 0.75 * s2 + 0.5 * s3 + 0.5 * std::sqrt(5.0);
+  const double B2 = safety ? Bd * Bd : 1.25;
+  // The level j with r ∈ (2^j A, 2^(j+1) A]: unique, so any exact search finds the rational one's.
+  int j = int(std::floor(std::log2(r / Ad)));
+  int gj = filtered_level_sign(r, j, A2), gj1 = filtered_level_sign(r, j + 1, A2);
+  for (int it = 0; it < 8 && gj < 0; ++it) gj1 = gj, gj = filtered_level_sign(r, --j, A2);
+  for (int it = 0; it < 8 && gj1 > 0; ++it) gj = gj1, gj1 = filtered_level_sign(r, ++j + 1, A2);
+  if (gj <= 0 || gj1 >= 0) return rational();  // undecided (or r on a level boundary)
+  const int gb = filtered_level_sign(r, j, B2);
+  if (gb == 0) return rational();
+  const bool case1 = gb < 0;
+  const lat::Lattice L = case1 ? lat::SC(j) : lat::BCC(j + 1);
+  // The nearest point of L to c: per axis ⌊(c − shift)/step + 1/2⌋·step + shift, with
+  // c/step exact (a power-of-two scaling, checked) and shift/step ∈ {0, 1/2}.
+  const int sj = case1 ? j : j + 1;
+  const auto round_coset = [&](bool shifted, Vec3d* w) {
+    for (int a = 0; a < 3; ++a) {
+      const double y = std::ldexp(c[a], -sj);
+      if (std::ldexp(y, sj) != c[a]) return false;
+      const double k = shifted ? std::floor(y) : floor_half_up(y);  // ⌊y − 1/2 + 1/2⌋ = ⌊y⌋
+      if (!(std::fabs(k) < 0x1p51)) return false;
+      (*w)[a] = std::ldexp(k, sj) + (shifted ? std::ldexp(1.0, j) : 0.0);  // exact: a multiple of 2^j below 2^(53+j)
+    }
+    return true;
+  };
+  Vec3d w;
+  if (!round_coset(false, &w)) return rational();
+  if (!case1) {
+    Vec3d w2;
+    if (!round_coset(true, &w2)) return rational();
+    // |w2 − c|² < |w − c|², exactly on the common dyadic grid.
+    const double xs[9] = {c.x, c.y, c.z, w.x, w.y, w.z, w2.x, w2.y, w2.z};
+    int64_t m[9];
+    int unit = 0;
+    if (!to_common_grid(xs, 9, 61, m, &unit)) return rational();
+    i128 d1 = 0, d2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      const i128 e1 = m[3 + a] - m[a], e2 = m[6 + a] - m[a];  // below 2^62 in magnitude
+      d1 += e1 * e1, d2 += e2 * e2;                          // below 3·2^124
+    }
+    if (d2 < d1) w = w2;
+  }
+  return {w, L};
+}
+
 std::optional<Vec3d> tangent_ball_point(const lat::Lattice& L, const Vec3d& v, const QV& dir, const Q& dir2, const Q& rB2) {
   const QV vqq = vq(v);
   const double rb = std::sqrt(qd(rB2));
@@ -160,11 +306,16 @@ std::optional<Vec3d> tangent_ball_point(const lat::Lattice& L, const Vec3d& v, c
 std::optional<Vec3d> inside_sphere_point(const lat::Lattice& L, const QSphere& s) {
   const Vec3d c = vd(s.c);
   const double r = std::sqrt(qd(s.r2));
+  const IntegerInsideTest fast(L, s.grid);
   std::optional<Vec3d> best;
   double best_d = 1e300;
   lattice_points_near(L, c - Vec3d{r, r, r}, c + Vec3d{r, r, r}, [&](const Vec3d& w) {
-    const QV x = vq(w) - s.c;
-    if (!(dot(x, x) < s.r2)) return;
+    if (const int in = fast.test(w); in == 0) {
+      return;
+    } else if (in < 0) {
+      const QV x = vq(w) - s.c;
+      if (!(dot(x, x) < s.r2)) return;
+    }
     const double dc = norm(w - c);
     if (!best || dc < best_d) best = w, best_d = dc;
   });

@@ -6,11 +6,13 @@
 // tangent-ball test in __int128 when its products fit, which is every lattice case).
 // Internal to meshers/refinement/.
 #pragma once
+#include <array>
 #include <cmath>
 #include <optional>
 
 #include "geometry/lattices.hpp"
 #include "geometry/vec3.hpp"
+#include "meshers/refinement/dyadic_grid.hpp"
 #include "meshers/refinement/exact_radicals.hpp"
 
 namespace certimesh::refinement {
@@ -36,10 +38,21 @@ void lattice_points_near(const lattice::Lattice& L, const Vec3d& lo, const Vec3d
   });
 }
 
-// Exact circumcentre and squared circumradius of a tetrahedron.
+// The same sphere in integers, when the tetrahedron's vertices lie on a common dyadic grid
+// 2^unit with small differences: centre = (origin + N/D)·2^unit, r² = R2N/D²·4^unit, D > 0.
+struct GridSphere {
+  bool valid = false;
+  int unit = 0;
+  Vec3i origin{};
+  std::array<i128, 3> N{};
+  i128 D = 0, R2N = 0;
+};
+// Exact circumcentre and squared circumradius of a tetrahedron (and its GridSphere when
+// valid; lets inside_sphere_point test candidates in __int128).
 struct QSphere {
   QV c;
   Q r2;
+  GridSphere grid{};
 };
 QSphere circumsphere_q(const Vec3d* pts);  // pts[0..3]
 
@@ -54,6 +67,11 @@ struct Choice {
 // exactly), then SC_j or BCC_{j+1} by comparing r with 2^j B, and the point of that lattice
 // nearest c (exact rounding). Throws std::logic_error if r2 is not positive.
 Choice algorithm2(const QV& c, const Q& r2, bool safety);
+// The same choice for a centre and radius given as doubles (exact rationals; r² = r·r
+// exactly), decided without rationals where that is certain — the level by a filtered
+// comparison, the nearest point by exact double rounding, the coset comparison in __int128
+// — and by the rational algorithm2 otherwise.
+Choice algorithm2(const Vec3d& c, double r, bool safety);
 
 // The point of lattice L in the closed ball of squared radius rB2 tangent at v in direction
 // dir (|dir|² = dir2), other than v; among those, nearest the ball's centre.

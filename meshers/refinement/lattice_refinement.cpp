@@ -371,7 +371,7 @@ class Refiner {
 
   // Size enforcement: refine the empty closed ball (c, s).
   bool enforce_size(const Vec3d& c, double s) {
-    const Choice ch = algorithm2(vq(c), Q(s) * Q(s), with_inputs());
+    const Choice ch = algorithm2(c, s, with_inputs());
     if (with_inputs()) {
       const int k = ch.L.kind == lat::LatticeKind::SC ? ch.L.level : ch.L.level - 1;
       if (forbidden_input(ch.w, k)) {
