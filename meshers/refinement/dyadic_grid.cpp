@@ -44,10 +44,4 @@ bool to_common_grid(const double* x, int n, int max_bits, int64_t* m, int* unit)
   return true;
 }
 
-int bit_length(i128 v) {
-  const unsigned __int128 a = v < 0 ? -(unsigned __int128)v : (unsigned __int128)v;
-  const auto h = uint64_t(a >> 64), l = uint64_t(a);
-  return h ? 128 - std::countl_zero(h) : 64 - std::countl_zero(l);
-}
-
 }  // namespace certimesh::refinement

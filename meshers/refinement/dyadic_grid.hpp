@@ -5,6 +5,7 @@
 // circumcentre) makes the caller fall back to rationals. Nothing here rounds.
 // Internal to meshers/refinement/.
 #pragma once
+#include <bit>
 #include <cstdint>
 
 namespace certimesh::refinement {
@@ -18,6 +19,10 @@ using i128 = __int128;
 bool to_common_grid(const double* x, int n, int max_bits, int64_t* m, int* unit);
 
 // The number of bits of |v|: the least b ≥ 0 with |v| < 2^b.
-int bit_length(i128 v);
+inline int bit_length(i128 v) {
+  const unsigned __int128 a = v < 0 ? -(unsigned __int128)v : (unsigned __int128)v;
+  const auto h = uint64_t(a >> 64), l = uint64_t(a);
+  return h ? 128 - std::countl_zero(h) : 64 - std::countl_zero(l);
+}
 
 }  // namespace certimesh::refinement

@@ -32,6 +32,8 @@ class IntegerTangentTest {
     const double vs[3] = {v.x, v.y, v.z};
     if (!to_common_grid(vs, 3, 61, mv, &uv)) return;
     g_ = std::min(uv, lat::finest_unit(L));
+    if (g_ < -1022 || g_ > 1022) return;
+    inv_unit_ = std::ldexp(1.0, -g_);
     for (int a = 0; a < 3; ++a) {
       if (bit_length(mv[a]) + (uv - g_) > 61) return;
       v_[a] = mv[a] * (int64_t(1) << (uv - g_));
@@ -66,7 +68,7 @@ class IntegerTangentTest {
     if (!ok_) return -1;
     int64_t x[3];
     for (int a = 0; a < 3; ++a) {
-      const double s = std::ldexp(w[a], -g_);  // an integer: w is on L's grid, g ≤ its unit
+      const double s = w[a] * inv_unit_;  // an integer, exactly: w is on L's grid, g ≤ its unit
       if (!(std::fabs(s) < 0x1p61)) return -1;
       x[a] = int64_t(s) - v_[a];
     }
@@ -82,6 +84,7 @@ class IntegerTangentTest {
  private:
   bool ok_ = false;
   int g_ = 0;
+  double inv_unit_ = 1;  // 2^-g
   int64_t v_[3] = {}, di_[3] = {}, p_ = 0, q_ = 1;
   i128 di2_ = 0;
   int bd_ = 0, bdi2_ = 0, bp_ = 0, bq_ = 0;
@@ -95,6 +98,8 @@ class IntegerInsideTest {
   IntegerInsideTest(const lat::Lattice& L, const GridSphere& s) {
     if (!s.valid) return;
     g_ = std::min(s.unit, lat::finest_unit(L));
+    if (g_ < -1022 || g_ > 1022) return;
+    inv_unit_ = std::ldexp(1.0, -g_);
     const int k = s.unit - g_;  // rescale the sphere to the finer grid: origin, N by 2^k, R2N by 4^k
     for (int a = 0; a < 3; ++a) {
       if (bit_length(s.origin[a]) + k > 61 || bit_length(s.N[a]) + k > 61) return;
@@ -112,7 +117,7 @@ class IntegerInsideTest {
     if (!ok_) return -1;
     i128 d2 = 0;
     for (int a = 0; a < 3; ++a) {
-      const double sw = std::ldexp(w[a], -g_);  // an integer: w is on L's grid, g ≤ its unit
+      const double sw = w[a] * inv_unit_;  // an integer, exactly: w is on L's grid, g ≤ its unit
       if (!(std::fabs(sw) < 0x1p61)) return -1;
       const int64_t x = int64_t(sw) - origin_[a];
       if (bD_ + bit_length(x) > 61) return -1;  // |D·x| < 2^61, |N| < 2^61: |e| < 2^62
@@ -125,6 +130,7 @@ class IntegerInsideTest {
  private:
   bool ok_ = false;
   int g_ = 0, bD_ = 0;
+  double inv_unit_ = 1;  // 2^-g
   int64_t origin_[3] = {};
   i128 N_[3] = {}, D_ = 0, R2N_ = 0;
 };

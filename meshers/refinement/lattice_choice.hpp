@@ -32,9 +32,14 @@ void lattice_points_near(const lattice::Lattice& L, const Vec3d& lo, const Vec3d
     a[i] = int64_t(std::floor(std::ldexp(lo[i], -u))) - 1;
     b[i] = int64_t(std::ceil(std::ldexp(hi[i], -u))) + 1;
   }
+  const double scale = std::ldexp(1.0, u);  // x·2^u rounds as ldexp(x, u) does (exact for grid points)
+  const bool normal = u >= -1022 && u <= 1023;
   lattice::for_each_point_in_box(L, u, a, b, [&](const Vec3i& p) {
-    const Vec3d w{std::ldexp(double(p.x), u), std::ldexp(double(p.y), u), std::ldexp(double(p.z), u)};
-    f(w);
+    if (normal) {
+      f(Vec3d{double(p.x) * scale, double(p.y) * scale, double(p.z) * scale});
+    } else {
+      f(Vec3d{std::ldexp(double(p.x), u), std::ldexp(double(p.y), u), std::ldexp(double(p.z), u)});
+    }
   });
 }
 

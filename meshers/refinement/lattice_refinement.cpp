@@ -4,12 +4,12 @@
 // (lattice_choice.*) and the exact quality test (quality_test.*) live beside it.
 //
 // How the loop runs. A FIFO queue holds cells, each as its handle and the serial number it
-// was given when created (CellInfo::serial; every cell new after an insertion is incident to
-// the new vertex and numbered then). A popped cell is live iff its slot holds a cell and that
-// cell has the queued serial: a destroyed cell's slot may be reused, never its serial. (A
-// Delaunay cell destroyed by an insertion never comes back — the new vertex stays in its
-// circumsphere — so this skips exactly the queued vertex quadruples that are no longer a cell.)
-// Popping a live cell:
+// was given when first queued (CellInfo; every cell new after an insertion is incident to
+// the new vertex and numbered then). A numbered cell clears its flag in the refiner's live
+// table when CGAL destroys it, so a popped entry is live iff its serial's flag is set; a
+// destroyed cell's slot may be reused, never its serial. (A Delaunay cell destroyed by an
+// insertion never comes back — the new vertex stays in its circumsphere — so this skips
+// exactly the queued vertex quadruples that are no longer a cell.) Popping a live cell:
 //   * infinite cell (a convex-hull facet): the empty-half-space rule of §4.4.1 — if the open
 //     half-space beyond the facet meets Ω's bounding box (decided by CGAL's exact orientation
 //     predicate on the box corners; Ω ⊂ bounds() is the CutFunction contract), the facet is
@@ -63,13 +63,23 @@ struct VInfo {
   LabelKind kind = LabelKind::SC;
   int level = 0;
   VertexType type = VertexType::Size;
+  double nearest = 1e300;  // distance to the nearest adjacent vertex (filled by finish)
 };
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<VInfo, K>;
-// The serial number of a cell (-1 until the refiner numbers it).
+// The serial number of a cell (-1 until the refiner numbers it) and the refiner's live
+// table, whose flag the cell clears when it is destroyed. A copy is another cell: unnumbered.
 struct CellInfo {
   int64_t serial = -1;
+  std::vector<uint8_t>* live = nullptr;
+  int8_t outside = -1;  // Refiner::cell_outside, once known (a cell's vertices never change)
+  CellInfo() = default;
+  CellInfo(const CellInfo&) {}
+  CellInfo& operator=(const CellInfo&) { return *this; }
+  ~CellInfo() {
+    if (live) (*live)[size_t(serial)] = 0;
+  }
 };
 using Cb = CGAL::Triangulation_cell_base_with_info_3<CellInfo, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
@@ -108,7 +118,9 @@ class Refiner {
  private:
   const CutFunction& f_;
   const RefineOptions& o_;
+  std::vector<uint8_t> live_;  // per serial number: the cell still exists (declared before dt_: outlives its cells)
   DT dt_;
+  CH hint_;  // the cell being refined (process_cell), where locate() starts its walk
   QualityCounts quality_counts_;
   QualityTester tester_;
   double beta_ = kBetaLattice;
@@ -121,13 +133,17 @@ class Refiner {
     int64_t serial;
   };
   std::deque<Queued> queue_;
-  int64_t next_serial_ = 0;
   std::vector<CH> new_cells_;  // reused by insert()
   void enqueue(CH c) {
-    if (c->info().serial < 0) c->info().serial = next_serial_++;
-    queue_.push_back({c, c->info().serial});
+    CellInfo& info = c->info();
+    if (info.serial < 0) {
+      info.serial = int64_t(live_.size());
+      info.live = &live_;
+      live_.push_back(1);
+    }
+    queue_.push_back({c, info.serial});
   }
-  bool live(const Queued& q) const { return dt_.tds().is_cell(q.c) && q.c->info().serial == q.serial; }
+  bool live(const Queued& q) const { return live_[size_t(q.serial)] != 0; }
   RefineStats stats_;
   bool with_inputs() const { return !inputs_.empty(); }
 
@@ -150,6 +166,11 @@ class Refiner {
     return v + o_.lipschitz * rad * (1 + 1e-9) + 1e-12 * diam_ < 0;
   }
   bool cell_outside(CH c) const {
+    int8_t& known = c->info().outside;
+    if (known < 0) known = cell_outside_uncached(c);
+    return known != 0;
+  }
+  bool cell_outside_uncached(CH c) const {
     Vec3d p[4];
     for (int i = 0; i < 4; ++i) p[i] = vd(c->vertex(i)->point());
     const Vec3d g = 0.25 * (p[0] + p[1] + p[2] + p[3]);
@@ -165,11 +186,33 @@ class Refiner {
   }
 
   // -- insertion --
-  VH insert(const Vec3d& w, LabelKind kind, int level, VertexType type, bool quality) {
-    const auto n0 = dt_.number_of_vertices();
-    VH v = dt_.insert(Point(w.x, w.y, w.z));
-    if (dt_.number_of_vertices() == n0) throw std::logic_error("lattice refinement: the chosen lattice point is already a vertex");
-    v->info() = VInfo{kind, level, type};
+  // Where a point is: the cell holding it, found by a walk from the cell being refined
+  // (hint_, which holds the new point in its circumsphere). Only a point strictly inside a
+  // cell has one answer; for a point on a facet, edge or vertex, or outside the hull, the
+  // cell a walk ends in — and with it the order of the cells the insertion creates, hence the
+  // queue order and the mesh — depends on where it starts, so those are located from
+  // CGAL's default start, exactly as an unhinted insert would.
+  struct Located {
+    Point p;
+    DT::Locate_type lt = DT::OUTSIDE_AFFINE_HULL;
+    int li = 0, lj = 0;
+    CH c;
+  };
+  Located locate(const Vec3d& w) const {
+    Located l;
+    l.p = Point(w.x, w.y, w.z);
+    if (hint_ != CH() && dt_.dimension() == 3) {
+      l.c = dt_.locate(l.p, l.lt, l.li, l.lj, hint_);
+      if (l.lt == DT::CELL) return l;
+    }
+    l.c = dt_.locate(l.p, l.lt, l.li, l.lj);
+    return l;
+  }
+  VH insert(const Vec3d& w, LabelKind kind, int level, VertexType type, bool quality) { return insert(locate(w), kind, level, type, quality); }
+  VH insert(const Located& l, LabelKind kind, int level, VertexType type, bool quality) {
+    if (l.lt == DT::VERTEX) throw std::logic_error("lattice refinement: the chosen lattice point is already a vertex");
+    VH v = dt_.insert(l.p, l.lt, l.c, l.li, l.lj);
+    v->info().kind = kind, v->info().level = level, v->info().type = type;
     ++stats_.lattice_vertices;
     if (quality) ++stats_.insertions_quality; else ++stats_.insertions_size;
     const int slot = type == VertexType::Size ? 0 : type == VertexType::Type1 ? 1 : type == VertexType::Type2 ? 2 : type == VertexType::Type3 ? 3 : type == VertexType::Type11 ? 4 : 5;
@@ -183,9 +226,8 @@ class Refiner {
     }
     return v;
   }
-  void insert_choice(const Choice& c, VertexType type, bool quality) {
-    insert(c.w, c.L.kind == lat::LatticeKind::SC ? LabelKind::SC : LabelKind::BCC, c.L.level, type, quality);
-  }
+  static LabelKind label_kind(const lat::Lattice& L) { return L.kind == lat::LatticeKind::SC ? LabelKind::SC : LabelKind::BCC; }
+  void insert_choice(const Choice& c, VertexType type, bool quality) { insert(c.w, label_kind(c.L), c.L.level, type, quality); }
 
   // -- forbidden regions (Definition 8) --
   std::optional<Vec3d> forbidden_input(const Vec3d& w, int k) const {
@@ -380,15 +422,13 @@ class Refiner {
         return false;
       }
     }
-    if (dt_.number_of_vertices() > 0) {
-      const VH nv = dt_.nearest_vertex(Point(ch.w.x, ch.w.y, ch.w.z));
-      if (vd(nv->point()) == ch.w) {
-        note_once("size enforcement: chosen point already a vertex (rounded centre); skipped");
-        ++stats_.skipped_choices;
-        return false;
-      }
+    const Located l = locate(ch.w);
+    if (l.lt == DT::VERTEX) {
+      note_once("size enforcement: chosen point already a vertex (rounded centre); skipped");
+      ++stats_.skipped_choices;
+      return false;
     }
-    insert_choice(ch, VertexType::Size, false);
+    insert(l, label_kind(ch.L), ch.L.level, VertexType::Size, false);
     return true;
   }
   void note_once(const std::string& s) {
@@ -560,7 +600,7 @@ RefineResult Refiner::run() {
     const auto n0 = dt_.number_of_vertices();
     VH v = dt_.insert(Point(p.x, p.y, p.z));
     if (dt_.number_of_vertices() == n0) throw InputError("input vertex " + std::to_string(i + 1) + " duplicates an earlier one");
-    v->info() = VInfo{LabelKind::Input, 0, VertexType::Input};
+    v->info().kind = LabelKind::Input, v->info().level = 0, v->info().type = VertexType::Input;
     inputs_.push_back(p);
   }
   stats_.input_vertices = int64_t(inputs_.size());
@@ -582,7 +622,10 @@ RefineResult Refiner::run() {
     queue_.pop_front();
     if (!live(q)) continue;
     // The cell may survive its own refinement (e.g. a hull insertion elsewhere): check it again later.
-    if (process_cell(q.c) && live(q)) queue_.push_back(q);
+    hint_ = q.c;
+    const bool refined = process_cell(q.c);
+    hint_ = CH();
+    if (refined && live(q)) queue_.push_back(q);
   }
   const auto t1 = std::chrono::steady_clock::now();
   RefineResult out;
@@ -633,13 +676,18 @@ void Refiner::finish(RefineResult& out) {
   // min over vertices v ∈ Ω of nn(v) / lfs(v); lfs = min(lfs_i, lfs_s), lfs_s(v) = s(v) on Ω
   // because s is 1-Lipschitz (rate ≤ 1); lfs_i(v) = distance to the second-closest input
   // vertex (brute force over the input vertices).
+  // nn(v): one pass over the finite edges (the adjacent vertices of v are its finite edges'
+  // other ends; |a − b| and |b − a| round alike).
+  for (auto e = dt_.finite_edges_begin(); e != dt_.finite_edges_end(); ++e) {
+    const VH a = e->first->vertex(e->second), b = e->first->vertex(e->third);
+    const double d = norm(vd(b->point()) - vd(a->point()));
+    a->info().nearest = std::min(a->info().nearest, d);
+    b->info().nearest = std::min(b->info().nearest, d);
+  }
   for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
     const Vec3d p = vd(v->point());
     if (fval(p) < 0) continue;
-    std::vector<VH> adj;
-    dt_.finite_adjacent_vertices(v, std::back_inserter(adj));
-    double nn = 1e300;
-    for (VH w : adj) nn = std::min(nn, norm(vd(w->point()) - p));
+    const double nn = v->info().nearest;
     double lfs = sizing(p);
     if (inputs_.size() >= 2) {
       double d1 = 1e300, d2 = 1e300;

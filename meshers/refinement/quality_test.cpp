@@ -1,5 +1,6 @@
 #include "meshers/refinement/quality_test.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -23,30 +24,32 @@ inline Mag operator+(Mag a, Mag b) { Mag r; r.v = a.v + b.v; return r; }
 inline Mag operator-(Mag a, Mag b) { Mag r; r.v = a.v + b.v; return r; }
 inline Mag operator*(Mag a, Mag b) { Mag r; r.v = a.v * b.v; return r; }
 
-template <class T>
+// The polynomials of degree ≤ 4 in the coordinates are evaluated in T, their products (the
+// sign tests, degree 8) in W: the integer evaluation uses T = int64_t, W = __int128.
+template <class W>
 struct TetPolys {
-  T dotn[6], n1[6], n2[6], e2[6];  // per edge: n1·n2, |n1|², |n2|², edge length²
-  T D2, N2;                         // R² = N2 / D2
+  W dotn[6], n1[6], n2[6], e2[6];  // per edge: n1·n2, |n1|², |n2|², edge length²
+  W D2, N2;                         // R² = N2 / D2
 };
 constexpr int kEdge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
 
-template <class T>
-TetPolys<T> tet_polys(const Vec3<T>* p) {
-  TetPolys<T> r;
+template <class T, class W = T>
+TetPolys<W> tet_polys(const Vec3<T>* p) {
+  TetPolys<W> r;
   for (int e = 0; e < 6; ++e) {
     const Vec3<T> a = p[kEdge[e][0]], ab = p[kEdge[e][1]] - a, ac = p[kEdge[e][2]] - a, ad = p[kEdge[e][3]] - a;
     const Vec3<T> m1 = cross(ab, ac), m2 = cross(ab, ad);
-    r.dotn[e] = dot(m1, m2);
-    r.n1[e] = dot(m1, m1);
-    r.n2[e] = dot(m2, m2);
-    r.e2[e] = dot(ab, ab);
+    r.dotn[e] = W(dot(m1, m2));
+    r.n1[e] = W(dot(m1, m1));
+    r.n2[e] = W(dot(m2, m2));
+    r.e2[e] = W(dot(ab, ab));
   }
   const Vec3<T> u = p[1] - p[0], v = p[2] - p[0], w = p[3] - p[0];
   const Vec3<T> vw = cross(v, w), wu = cross(w, u), uv = cross(u, v);
-  const T D = T(2) * dot(u, vw);
+  const W D = W(T(2) * dot(u, vw));
   const Vec3<T> N = dot(u, u) * vw + dot(v, v) * wu + dot(w, w) * uv;
   r.D2 = D * D;
-  r.N2 = dot(N, N);
+  r.N2 = W(N.x) * W(N.x) + W(N.y) * W(N.y) + W(N.z) * W(N.z);
   return r;
 }
 
@@ -85,13 +88,14 @@ int sign_of(const T& v) {
 // so 4(n1·n2)² + 3|n1|²|n2|² < 63·2^(8B+4) < 2^(8B+10). |u|² < 2^(2B+2), N < 9·2^(4B+1)
 // per component, N2 < 243·2^(8B+2) < 2^(8B+10); D < 3·2^(3B+2), e²·D2 < 2^(8B+10); so
 // den·N2 + num·e²·D2 < 2^(8B+11+b). Every intermediate is bounded by its term's sum of
-// magnitudes, so all of them stay below 2^127 when 8B + 11 + b ≤ 127.
+// magnitudes, so all of them stay below 2^127 when 8B + 11 + b ≤ 127 — and those of degree
+// ≤ 4 (below 9·2^(4B+1) ≤ 2^61 for B ≤ 14) below 2^63.
 QualityTester::QualityTester(int64_t beta2_num, int64_t beta2_den, QualityCounts* counts)
     : num_(beta2_num), den_(beta2_den), counts_(counts) {
   if (!(num_ > 0 && den_ > 0 && num_ < (int64_t(1) << 20) && den_ < (int64_t(1) << 20)))
     throw std::invalid_argument("QualityTester: beta² must be a ratio of positive integers below 2^20");
   const int b = std::max(bit_length(num_), bit_length(den_));
-  max_diff_bits_ = (127 - 11 - b) / 8;
+  max_diff_bits_ = std::min(14, (127 - 11 - b) / 8);
 }
 
 bool QualityTester::bad_integer(const Vec3d* pts, bool* decided) const {
@@ -109,9 +113,9 @@ bool QualityTester::bad_integer(const Vec3d* pts, bool* decided) const {
         const int64_t d = m[3 * i + a] - m[3 * j + a];  // |m| < 2^61: no overflow
         if (d >= lim || d <= -lim) return false;
       }
-  Vec3<i128> p[4];
+  Vec3i p[4];
   for (int i = 0; i < 4; ++i) p[i] = {m[3 * i], m[3 * i + 1], m[3 * i + 2]};
-  const auto s = bad_terms(tet_polys(p), i128(num_), i128(den_));
+  const auto s = bad_terms(tet_polys<int64_t, i128>(p), i128(num_), i128(den_));
   *decided = true;
   return bad_from_signs([&](int i) { return sign_of(s[i]); });
 }
