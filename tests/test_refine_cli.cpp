@@ -38,6 +38,12 @@ TEST(RefineCli, JsonFieldsAndMesh) {
   EXPECT_GE(j["min_nn_over_lfs"].get<double>(), 1 / 6.701);
   EXPECT_EQ(j["input_vertices"].get<int>(), 0);
   EXPECT_TRUE(j["mesh_within_bounds"].get<bool>());
+  // The boundary is reported (the facets next to dropped or infinite cells) and agrees with
+  // the one-owner faces; the exact quality tests of a lattice mesh all ran in integers.
+  EXPECT_GT(j["boundary_triangles"].get<int>(), 0);
+  EXPECT_EQ(j["boundary_mismatch"].get<int>(), 0);
+  EXPECT_GT(j["quality_tests"]["integer"].get<int>(), 0);
+  EXPECT_EQ(j["quality_tests"]["rational"].get<int>(), 0);
   EXPECT_TRUE(std::filesystem::exists(mesh));
   std::filesystem::remove(json);
   std::filesystem::remove(mesh);

@@ -68,6 +68,9 @@ Checked check_guarantees(const CutFunction& f, const RefineOptions& o, const Ref
   const MeshQuality q = measure_quality(m);
   EXPECT_EQ(q.inverted_tetrahedra, 0);
   EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+  // The boundary the mesher reads off the triangulation is the tet list's one-owner faces.
+  EXPECT_GT(m.boundary.size(), 0u);
+  EXPECT_EQ(q.boundary_mismatch, 0);
   int bad_exact = 0;
   for (const auto& t : m.tets) {
     const std::array<Vec3d, 4> p{m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]], m.vertices[t[3]]};

@@ -50,6 +50,7 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/lattices.hpp"
+#include "geometry/tet_measures.hpp"
 #include "meshers/refinement/exact_radicals.hpp"
 #include "meshers/refinement/lattice_choice.hpp"
 #include "meshers/refinement/quality_test.hpp"
@@ -667,7 +668,17 @@ void Refiner::finish(RefineResult& out) {
     stats_.max_radius_edge = std::max(stats_.max_radius_edge, R / e);
     if (fval(vd(cc)) >= 0) stats_.max_circumradius_over_sizing = std::max(stats_.max_circumradius_over_sizing, R / sizing(vd(cc)));
     // CGAL cells are positively oriented.
-    m.tets.push_back({idx(c->vertex(0)), idx(c->vertex(1)), idx(c->vertex(2)), idx(c->vertex(3))});
+    const std::array<int32_t, 4> t{idx(c->vertex(0)), idx(c->vertex(1)), idx(c->vertex(2)), idx(c->vertex(3))};
+    m.tets.push_back(t);
+    // The boundary, read off the triangulation: the facets between a kept cell and a dropped
+    // or infinite one (neighbor(k) is across the facet opposite vertex k), outward like the
+    // stuffers' boundary. The quality check compares it with the tet list's one-owner faces
+    // (boundary_mismatch), so the two derivations check each other.
+    for (int k = 0; k < 4; ++k)
+      if (const CH nb = c->neighbor(k); dt_.is_infinite(nb) || cell_outside(nb)) {
+        const auto& F = kTetFaces[size_t(k)];
+        m.boundary.push_back({t[size_t(F[0])], t[size_t(F[1])], t[size_t(F[2])]});
+      }
   }
   stats_.max_radius_edge_all_kept = stats_.max_radius_edge;
   // Input vertices not in any kept tetrahedron (outside Ω's proven-out part) still count.

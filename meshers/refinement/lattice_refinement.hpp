@@ -97,7 +97,8 @@ struct RefineStats {
 };
 
 struct RefineResult {
-  TetMesh mesh;                      // kept tetrahedra (positively oriented), all their vertices
+  TetMesh mesh;                      // kept tetrahedra (positively oriented), all their vertices, and the
+                                     // boundary: facets between a kept and a dropped or infinite cell
   std::vector<VertexLabel> labels;   // per mesh vertex
   RefineStats stats;
 };
