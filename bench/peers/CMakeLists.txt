@@ -1,4 +1,4 @@
-# certimesh-refine-vs-peers (issue 5): one run, one domain (unit sphere), one target size:
+# certimesh-refine-vs-peers (issues 5, 14): rounds of one domain (unit sphere), one target size:
 # certimesh refine vs CGAL Mesh_3 (perturb + exude) vs TetGen -q (the Debian `tetgen`
 # binary, called through std::system; skipped with a message when absent). Writes the
 # Markdown report reports/refinement-vs-peers.md (or argv[1]).

@@ -1,4 +1,4 @@
-// certimesh-refine-vs-peers (issue 5): one run, same domain (the unit sphere of
+// certimesh-refine-vs-peers (issues 5, 14): same domain (the unit sphere of
 // make_shape("sphere")), same target size S: certimesh refine (uniform sizing S) vs CGAL
 // Mesh_3 on the implicit sphere (cell_size = facet_size = S, facet_distance = S/10,
 // cell_radius_edge_ratio = 2, facet_angle = 25°, then perturb_mesh_3 and exude_mesh_3 with
@@ -6,12 +6,15 @@
 // std::system, fed CGAL's boundary surface; skipped with a message when the binary is absent).
 //
 // For each mesh: tetrahedra, vertices, mean edge length, volume, min/max dihedral over all
-// tetrahedra and over the interior ones (no vertex on the mesh boundary), wall time
-// (std::chrono, measured in this run). The peers conform to ∂Ω; ours is a superset mesh, so
-// the like-for-like angle comparison is the peers' interior tetrahedra beside all of ours.
+// tetrahedra and over the interior ones (no vertex on the mesh boundary), and per round wall
+// and CPU time, with each peer's ratio to ours in that round (the rounds run the three
+// meshers one after the other, so a ratio compares runs under the same machine load). The
+// peers conform to ∂Ω; ours is a superset mesh, so the like-for-like angle comparison is the
+// peers' interior tetrahedra beside all of ours.
 //
-// Usage: certimesh-refine-vs-peers [REPORT.md [S [TETGEN_EDGE]]]
-//   defaults reports/refinement-vs-peers.md, S = 0.1, TETGEN_EDGE = 2: TetGen's volume bound
+// Usage: certimesh-refine-vs-peers [REPORT.md [S [TETGEN_EDGE [ROUNDS]]]]
+//   defaults reports/refinement-vs-peers.md, S = 0.1, TETGEN_EDGE = 2, ROUNDS = 1 (1..100;
+//   the report gives every round and the medians). TetGen's volume bound
 //   is that of a regular tetrahedron of edge TETGEN_EDGE·S (2S = the diameter of the empty
 //   balls our sizing S allows). A volume bound is a maximum, so a = S³/(6√2) gives a far
 //   finer mesh than the others (3.8× our tetrahedra, mean edge 0.065 at S = 0.1); TetGen's
@@ -26,6 +29,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -40,6 +44,8 @@
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/version.h>
+#include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "mesh/mesh_quality.hpp"
@@ -62,7 +68,7 @@ struct Row {
   std::string skipped;
   int64_t tets = 0, vertices = 0, interior_tets = 0, boundary_vertices = 0, inverted = 0;
   double dmin = NAN, dmax = NAN, imin = NAN, imax = NAN;
-  double mean_edge = NAN, volume = NAN, seconds = NAN;
+  double mean_edge = NAN, volume = NAN, seconds = NAN, cpu_seconds = NAN;  // median wall and CPU over the rounds
   std::string time_detail;
   std::string extra;
 };
@@ -217,169 +223,247 @@ std::string shell_quote(const std::string& s) {
 
 }  // namespace
 
+// The line from which an existing report is hand-written and kept when the report is regenerated.
+constexpr const char* kHandWritten = "<!-- hand-written below: kept by certimesh-refine-vs-peers -->";
+
+// Process CPU time (user + system, every thread) and that of finished child processes.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+double children_cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_CHILDREN, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+// Median of the finite values (a skipped peer's NaN times are left out; NaN if none).
+double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One timed run of each mesher (wall and CPU seconds); the first round also measures the meshes.
+struct Timing {
+  double wall = NAN, cpu = NAN;
+};
+struct Round {
+  double load1 = NAN;  // 1-minute load average before the round
+  Timing t[3];         // ours, CGAL, TetGen
+};
+
+Timing run_ours(const CutFunction& shape, double S, Row* r) {
+  refinement::RefineOptions o;
+  o.sizing.size = S;
+  const double c0 = cpu_seconds();
+  const auto t0 = Clock::now();
+  const auto res = refinement::refine(shape, o);
+  const Timing t{seconds_since(t0), cpu_seconds() - c0};
+  if (r) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "uniform sizing S = %g (Algorithm 1, lattice vertices only)", S);
+    r->settings = buf;
+    fill_stats(*r, res.mesh);
+    int64_t all_in = 0, centroid_in = 0;
+    for (const auto& tet : res.mesh.tets) {
+      int in = 0;
+      Vec3d c{0, 0, 0};
+      for (int32_t v : tet) {
+        in += shape.value(res.mesh.vertices[v]) >= 0;
+        c = c + res.mesh.vertices[v];
+      }
+      all_in += in == 4;
+      centroid_in += shape.value(0.25 * c) >= 0;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "Of our %lld tetrahedra, %lld have all four vertices in Ω and %lld have their centroid in Ω; the rest "
+                  "cover the part of Ω near ∂Ω and stick out of it (the superset).",
+                  (long long)r->tets, (long long)all_in, (long long)centroid_in);
+    r->extra = buf;
+    std::snprintf(buf, sizeof buf, "refine() (first round: wall %.3f s, its own seconds_refine %.3f s)", t.wall, res.stats.seconds_refine);
+    r->time_detail = buf;
+  }
+  return t;
+}
+
+// CGAL Mesh_3 on the same implicit sphere (CGAL wants negative inside: −f); its mesh goes to *mesh.
+Timing run_cgal(const CutFunction& shape, double S, Row* r, TetMesh* mesh) {
+  std::function<K::FT(const Point&)> fun = [&shape](const Point& p) { return -shape.value({p.x(), p.y(), p.z()}); };
+  const double c0 = cpu_seconds();
+  const auto t0 = Clock::now();
+  Mesh_domain domain = Mesh_domain::create_implicit_mesh_domain(fun, K::Sphere_3(CGAL::ORIGIN, K::FT(4)),
+                                                                params::relative_error_bound = 1e-6);
+  Mesh_criteria criteria(params::facet_angle = 25, params::facet_size = S, params::facet_distance = S / 10,
+                         params::cell_radius_edge_ratio = 2, params::cell_size = S);
+  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
+  const double t_refine = seconds_since(t0);
+  const auto t1 = Clock::now();
+  CGAL::perturb_mesh_3(c3t3, domain);
+  const double t_perturb = seconds_since(t1);
+  const auto t2 = Clock::now();
+  CGAL::exude_mesh_3(c3t3);
+  const double t_exude = seconds_since(t2);
+  const Timing t{seconds_since(t0), cpu_seconds() - c0};
+  *mesh = c3t3_to_mesh(c3t3);
+  orient_positive(*mesh);  // CGAL cells are already positive; a no-op kept for symmetry
+  if (r) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "cell_size = facet_size = %g, facet_distance = %g, cell_radius_edge_ratio = 2, facet_angle = 25; "
+                  "perturb_mesh_3 + exude_mesh_3 (defaults: no time limit, default sliver bounds); sequential",
+                  S, S / 10);
+    r->settings = buf;
+    fill_stats(*r, *mesh);
+    std::snprintf(buf, sizeof buf, "first round: make_mesh_3 %.3f s + perturb %.3f s + exude %.3f s", t_refine, t_perturb, t_exude);
+    r->time_detail = buf;
+  }
+  return t;
+}
+
+// TetGen -q on CGAL's boundary surface (an external process: wall and the child's CPU time).
+Timing run_tetgen(const TetMesh& cgal_mesh, double S, double tetgen_edge, Row* r) {
+  const double edge = tetgen_edge * S;
+  const double vol = edge * edge * edge / (6 * std::sqrt(2.0));  // a regular tetrahedron of edge `edge`
+  char a_opt[64];
+  std::snprintf(a_opt, sizeof a_opt, "%.6g", vol);
+  const std::string switches = std::string("-pq1.414a") + a_opt;
+  char edge_note[160];
+  std::snprintf(edge_note, sizeof edge_note, "a = e³/(6√2), the volume of a regular tetrahedron of edge e = %g·S = %g", tetgen_edge, edge);
+  Row dummy;
+  Row& row = r ? *r : dummy;
+  row.settings = "`tetgen " + switches + "` (" + edge_note + ") on CGAL's boundary surface above";
+  if (!tetgen_available()) {
+    row.skipped = "the `tetgen` binary is not on PATH (Debian: apt-get install tetgen); TetGen skipped";
+    return {};
+  }
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("certimesh-peers-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string in = (dir / "sphere.smesh").string();
+  write_smesh(cgal_mesh, in);
+  const std::string log = (dir / "tetgen.log").string();
+  const std::string cmd = "tetgen " + switches + " " + shell_quote(in) + " > " + shell_quote(log) + " 2>&1";
+  const double c0 = children_cpu_seconds();
+  const auto t0 = Clock::now();
+  const int rc = std::system(cmd.c_str());
+  Timing t{seconds_since(t0), children_cpu_seconds() - c0};
+  if (rc != 0) {
+    row.skipped = "tetgen exited with status " + std::to_string(rc) + ": " + slurp(log).substr(0, 400);
+    t = {};
+  } else if (r) {
+    TetMesh m = read_mesh((dir / "sphere.1.ele").string());
+    m.boundary.clear();
+    orient_positive(m);
+    fill_stats(row, m);
+    std::string own;
+    const std::string text = slurp(log);
+    const auto pos = text.find("Total running seconds:");
+    if (pos != std::string::npos) own = text.substr(pos + 22, text.find('\n', pos) - pos - 22);
+    while (!own.empty() && own.front() == ' ') own.erase(own.begin());
+    row.time_detail = "std::system wall incl. process start and .node/.ele output, CPU of the child (shell + tetgen); first round: TetGen's own total " +
+                      (own.empty() ? "?" : own + " s") + "; excludes the CGAL surface meshing that produced its input";
+  }
+  fs::remove_all(dir);
+  return t;
+}
+
 int main(int argc, char** argv) {
   const std::string report = argc > 1 ? argv[1] : "reports/refinement-vs-peers.md";
   const double S = argc > 2 ? std::atof(argv[2]) : 0.1;
   // TetGen's volume bound is that of a regular tetrahedron of edge TETGEN_EDGE·S.
   const double tetgen_edge = argc > 3 ? std::atof(argv[3]) : kTetgenEdgeDefault;
-  if (!(S > 0) || !std::isfinite(S) || !(tetgen_edge > 0) || !std::isfinite(tetgen_edge)) {
-    std::fprintf(stderr, "usage: certimesh-refine-vs-peers [REPORT.md [S [TETGEN_EDGE]]]  (S, TETGEN_EDGE > 0)\n");
+  const int rounds = argc > 4 ? std::atoi(argv[4]) : 1;
+  if (!(S > 0) || !std::isfinite(S) || !(tetgen_edge > 0) || !std::isfinite(tetgen_edge) || rounds < 1 || rounds > 100) {
+    std::fprintf(stderr, "usage: certimesh-refine-vs-peers [REPORT.md [S [TETGEN_EDGE [ROUNDS]]]]  (S, TETGEN_EDGE > 0; ROUNDS in 1..100)\n");
     return 2;
   }
   std::string command = "build/bench/peers/certimesh-refine-vs-peers";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
 
   const auto shape = make_shape("sphere");
-  std::vector<Row> rows;
-
-  // (1) certimesh refine, uniform sizing S.
-  {
-    Row r;
-    r.name = "certimesh refine";
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "uniform sizing S = %g (Algorithm 1, lattice vertices only)", S);
-    r.settings = buf;
-    refinement::RefineOptions o;
-    o.sizing.size = S;
-    const auto t0 = Clock::now();
-    const auto res = refinement::refine(*shape, o);
-    r.seconds = seconds_since(t0);
-    fill_stats(r, res.mesh);
-    int64_t all_in = 0, centroid_in = 0;
-    for (const auto& t : res.mesh.tets) {
-      int in = 0;
-      Vec3d c{0, 0, 0};
-      for (int32_t v : t) {
-        in += shape->value(res.mesh.vertices[v]) >= 0;
-        c = c + res.mesh.vertices[v];
-      }
-      all_in += in == 4;
-      centroid_in += shape->value(0.25 * c) >= 0;
-    }
-    std::snprintf(buf, sizeof buf,
-                  "Of our %lld tetrahedra, %lld have all four vertices in Ω and %lld have their centroid in Ω; the rest "
-                  "cover the part of Ω near ∂Ω and stick out of it (the superset).",
-                  (long long)r.tets, (long long)all_in, (long long)centroid_in);
-    r.extra = buf;
-    std::snprintf(buf, sizeof buf, "refine() wall %.3f s (its own seconds_refine %.3f s)", r.seconds, res.stats.seconds_refine);
-    r.time_detail = buf;
-    rows.push_back(r);
-    std::printf("certimesh refine: %lld tets, %.3f s\n", (long long)r.tets, r.seconds);
+  std::vector<Row> rows(3);
+  rows[0].name = "certimesh refine";
+  rows[1].name = "CGAL Mesh_3 " CGAL_VERSION_STR;
+  rows[2].name = "TetGen 1.5 -q";
+  // Rounds: the three meshers one after the other, so each round's ratios compare runs made
+  // under the same load; the meshes are deterministic and measured in the first round.
+  std::vector<Round> log;
+  for (int k = 0; k < rounds; ++k) {
+    Round rd;
+    double la[1] = {NAN};
+    if (getloadavg(la, 1) == 1) rd.load1 = la[0];
+    const bool first = k == 0;
+    TetMesh cgal_mesh;
+    rd.t[0] = run_ours(*shape, S, first ? &rows[0] : nullptr);
+    rd.t[1] = run_cgal(*shape, S, first ? &rows[1] : nullptr, &cgal_mesh);
+    rd.t[2] = run_tetgen(cgal_mesh, S, tetgen_edge, first ? &rows[2] : nullptr);
+    std::printf("round %d (load %.2f): ours %.3f s (CPU %.3f), CGAL %.3f s (CPU %.3f), TetGen %.3f s (CPU %.3f)\n", k + 1, rd.load1, rd.t[0].wall,
+                rd.t[0].cpu, rd.t[1].wall, rd.t[1].cpu, rd.t[2].wall, rd.t[2].cpu);
+    log.push_back(rd);
   }
-
-  // (2) CGAL Mesh_3 on the same implicit sphere (CGAL wants negative inside: −f).
-  TetMesh cgal_mesh;
-  {
-    Row r;
-    r.name = "CGAL Mesh_3 " CGAL_VERSION_STR;
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "cell_size = facet_size = %g, facet_distance = %g, cell_radius_edge_ratio = 2, facet_angle = 25; "
-                  "perturb_mesh_3 + exude_mesh_3 (defaults: no time limit, default sliver bounds); sequential",
-                  S, S / 10);
-    r.settings = buf;
-    std::function<K::FT(const Point&)> fun = [&shape](const Point& p) { return -shape->value({p.x(), p.y(), p.z()}); };
-    const auto t0 = Clock::now();
-    Mesh_domain domain = Mesh_domain::create_implicit_mesh_domain(fun, K::Sphere_3(CGAL::ORIGIN, K::FT(4)),
-                                                                  params::relative_error_bound = 1e-6);
-    Mesh_criteria criteria(params::facet_angle = 25, params::facet_size = S, params::facet_distance = S / 10,
-                           params::cell_radius_edge_ratio = 2, params::cell_size = S);
-    C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
-    const double t_refine = seconds_since(t0);
-    const auto t1 = Clock::now();
-    CGAL::perturb_mesh_3(c3t3, domain);
-    const double t_perturb = seconds_since(t1);
-    const auto t2 = Clock::now();
-    CGAL::exude_mesh_3(c3t3);
-    const double t_exude = seconds_since(t2);
-    r.seconds = seconds_since(t0);
-    cgal_mesh = c3t3_to_mesh(c3t3);
-    orient_positive(cgal_mesh);  // CGAL cells are already positive; a no-op kept for symmetry
-    fill_stats(r, cgal_mesh);
-    std::snprintf(buf, sizeof buf, "make_mesh_3 %.3f s + perturb %.3f s + exude %.3f s", t_refine, t_perturb, t_exude);
-    r.time_detail = buf;
-    rows.push_back(r);
-    std::printf("CGAL Mesh_3: %lld tets, %.3f s (%s)\n", (long long)r.tets, r.seconds, r.time_detail.c_str());
-  }
-
-  // (3) TetGen -q on CGAL's boundary surface.
-  {
-    Row r;
-    r.name = "TetGen 1.5 -q";
-    const double edge = tetgen_edge * S;
-    const double vol = edge * edge * edge / (6 * std::sqrt(2.0));  // a regular tetrahedron of edge `edge`
-    char a_opt[64];
-    std::snprintf(a_opt, sizeof a_opt, "%.6g", vol);
-    const std::string switches = std::string("-pq1.414a") + a_opt;
-    char edge_note[160];
-    std::snprintf(edge_note, sizeof edge_note, "a = e³/(6√2), the volume of a regular tetrahedron of edge e = %g·S = %g", tetgen_edge, edge);
-    r.settings = "`tetgen " + switches + "` (" + edge_note + ") on CGAL's boundary surface above";
-    if (!tetgen_available()) {
-      r.skipped = "the `tetgen` binary is not on PATH (Debian: apt-get install tetgen); TetGen skipped";
-      std::printf("TetGen: skipped: %s\n", r.skipped.c_str());
-    } else {
-      namespace fs = std::filesystem;
-      const fs::path dir = fs::temp_directory_path() / ("certimesh-peers-" + std::to_string(::getpid()));
-      fs::create_directories(dir);
-      const std::string in = (dir / "sphere.smesh").string();
-      write_smesh(cgal_mesh, in);
-      const std::string log = (dir / "tetgen.log").string();
-      const std::string cmd = "tetgen " + switches + " " + shell_quote(in) + " > " + shell_quote(log) + " 2>&1";
-      const auto t0 = Clock::now();
-      const int rc = std::system(cmd.c_str());
-      r.seconds = seconds_since(t0);
-      if (rc != 0) {
-        r.skipped = "tetgen exited with status " + std::to_string(rc) + ": " + slurp(log).substr(0, 400);
-        r.seconds = NAN;
-      } else {
-        TetMesh m = read_mesh((dir / "sphere.1.ele").string());
-        m.boundary.clear();
-        orient_positive(m);
-        fill_stats(r, m);
-        std::string own;
-        const std::string text = slurp(log);
-        const auto pos = text.find("Total running seconds:");
-        if (pos != std::string::npos) own = text.substr(pos + 22, text.find('\n', pos) - pos - 22);
-        while (!own.empty() && own.front() == ' ') own.erase(own.begin());
-        r.time_detail = "std::system wall incl. process start and .node/.ele output; TetGen's own total " + (own.empty() ? "?" : own + " s") +
-                        "; excludes the CGAL surface meshing that produced its input";
-      }
-      fs::remove_all(dir);
-      if (r.ran) std::printf("TetGen: %lld tets, %.3f s\n", (long long)r.tets, r.seconds);
-      else std::printf("TetGen: failed: %s\n", r.skipped.c_str());
+  // Per mesher: median wall and CPU over the rounds, and the median of the per-round ratios to ours.
+  std::vector<double> ratio_wall[3], ratio_cpu[3];
+  for (int i = 0; i < 3; ++i) {
+    std::vector<double> w, c;
+    for (const Round& rd : log) {
+      w.push_back(rd.t[i].wall), c.push_back(rd.t[i].cpu);
+      ratio_wall[i].push_back(rd.t[i].wall / rd.t[0].wall);
+      ratio_cpu[i].push_back(rd.t[i].cpu / rd.t[0].cpu);
     }
-    rows.push_back(r);
+    rows[size_t(i)].seconds = median(w);
+    rows[size_t(i)].cpu_seconds = median(c);
   }
 
   // ---- report ----
   const Row& ours = rows[0];
   std::ostringstream md;
-  md << "# Lattice refinement vs peers (issue 5)\n\n";
-  md << "Unit sphere (`make_shape(\"sphere\")`, f = 1 − |p|), target size S = " << S << ", one run of\n\n";
+  md << "# Lattice refinement vs peers (issues 5, 14)\n\n";
+  md << "Unit sphere (`make_shape(\"sphere\")`, f = 1 − |p|), target size S = " << S << ", " << rounds << (rounds == 1 ? " round" : " rounds")
+     << " of\n\n";
   md << "    " << command << "    # from the repository root, after building target certimesh-refine-vs-peers\n\n";
   md << "(built from `bench/peers/`, Release, g++ " << __GNUC__ << "." << __GNUC_MINOR__ << ", CGAL " << CGAL_VERSION_STR
      << "). Machine: a shared 2-core VM (" << std::thread::hardware_concurrency()
-     << " hardware threads reported); all three meshers ran sequentially in the same process run, "
-        "timed with `std::chrono::steady_clock`, quality measured afterwards (not timed). One run each; the VM is shared, "
-        "and wall times vary between runs by up to a factor of 2 on it (measured: 2.96 s and 1.69 s for the same refine run); "
-        "tetrahedron counts and angles are deterministic, so read the time ratios as rough.\n\n";
+     << " hardware threads reported). In each round the three meshers ran one after the other in this process, timed by "
+        "`std::chrono::steady_clock` (wall) and by CPU time (`CLOCK_PROCESS_CPUTIME_ID`; TetGen: `RUSAGE_CHILDREN`); the meshes are "
+        "deterministic and were measured once, after the first round's runs (not timed). The VM is shared with other jobs: wall "
+        "times grow with its load (the 1-minute load average before each round is listed below), CPU times much less; each "
+        "ratio compares runs of the same round, and the tables give the medians.\n\n";
   md << "## Settings\n\n";
   for (const auto& r : rows) md << "- **" << r.name << "**: " << r.settings << "\n";
   md << "\n## Results\n\n";
-  md << "| mesher | tetrahedra | vertices | mean edge | volume | dihedral min / max, all tets (°) | interior tets | dihedral min / max, interior (°) | time (s) | time / ours | tets / ours | interior tets / ours |\n";
-  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& r : rows) {
+  md << "| mesher | tetrahedra | vertices | mean edge | volume | dihedral min / max, all tets (°) | interior tets | dihedral min / max, interior (°) | wall (s) | wall / ours | CPU (s) | CPU / ours | tets / ours | interior tets / ours |\n";
+  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
     if (!r.ran) {
-      md << "| " << r.name << " | skipped: " << r.skipped << " | | | | | | | | | | |\n";
+      md << "| " << r.name << " | skipped: " << r.skipped << " | | | | | | | | | | | | |\n";
       continue;
     }
-    const bool is_ours = &r == &rows[0];
+    const bool is_ours = i == 0;
     md << "| " << r.name << " | " << r.tets << " | " << r.vertices << " | " << fmt(r.mean_edge, 4) << " | " << fmt(r.volume, 4) << " | "
        << (is_ours ? "**" : "") << fmt(r.dmin) << " / " << fmt(r.dmax) << (is_ours ? "**" : "") << " | " << r.interior_tets << " | "
        << (is_ours ? "" : "**") << fmt(r.imin) << " / " << fmt(r.imax) << (is_ours ? "" : "**") << " | " << fmt(r.seconds, 3) << " | "
-       << fmt(r.seconds / ours.seconds, 2) << "× | " << fmt(double(r.tets) / double(ours.tets), 2) << "× | "
-       << fmt(double(r.interior_tets) / double(ours.tets), 2) << "× |\n";
+       << fmt(median(ratio_wall[i]), 2) << "× | " << fmt(r.cpu_seconds, 3) << " | " << fmt(median(ratio_cpu[i]), 2) << "× | "
+       << fmt(double(r.tets) / double(ours.tets), 2) << "× | " << fmt(double(r.interior_tets) / double(ours.tets), 2) << "× |\n";
   }
+  md << "\nWall and CPU: medians over the rounds; wall / ours and CPU / ours: medians of the per-round ratios.\n\n";
+  md << "Rounds (wall s / CPU s; ratio = peer ÷ ours in the same round):\n\n";
+  md << "| round | load (1 min) | ours | " << rows[1].name << " | " << rows[2].name << " | CGAL / ours, wall | CGAL / ours, CPU | TetGen / ours, wall | TetGen / ours, CPU |\n";
+  md << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (size_t k = 0; k < log.size(); ++k) {
+    const Round& rd = log[k];
+    md << "| " << k + 1 << " | " << fmt(rd.load1, 2);
+    for (const Timing& t : rd.t) md << " | " << fmt(t.wall, 3) << " / " << fmt(t.cpu, 3);
+    md << " | " << fmt(ratio_wall[1][k], 2) << "× | " << fmt(ratio_cpu[1][k], 2) << "× | " << fmt(ratio_wall[2][k], 2) << "× | " << fmt(ratio_cpu[2][k], 2)
+       << "× |\n";
+  }
+  md << "| median | | " << fmt(rows[0].seconds, 3) << " / " << fmt(rows[0].cpu_seconds, 3) << " | " << fmt(rows[1].seconds, 3) << " / "
+     << fmt(rows[1].cpu_seconds, 3) << " | " << fmt(rows[2].seconds, 3) << " / " << fmt(rows[2].cpu_seconds, 3) << " | "
+     << fmt(median(ratio_wall[1]), 2) << "× | " << fmt(median(ratio_cpu[1]), 2) << "× | " << fmt(median(ratio_wall[2]), 2) << "× | "
+     << fmt(median(ratio_cpu[2]), 2) << "× |\n";
   md << "\nBold: the like-for-like angle comparison — all of our tetrahedra beside the peers' interior tetrahedra. "
         "\"Interior\" = no vertex on the mesh boundary (the faces with one owning tetrahedron); "
         "ratios are peer ÷ certimesh (tets / ours and interior tets / ours both divide by *all* of our tetrahedra). "
@@ -414,12 +498,19 @@ int main(int argc, char** argv) {
   md << "- **TetGen's input** is CGAL's boundary surface from row 2 (its time excludes that surface meshing), TetGen -q may add "
         "Steiner points on that polyhedral surface (which lie on the facets, not on the sphere). TetGen is a benchmark-only "
         "dependency (Debian `tetgen`, called as an external process); certimesh does not link it.\n";
-  md << "\nTime per 1000 tetrahedra: ";
+  md << "\nMedian wall time per 1000 tetrahedra: ";
   for (size_t i = 0; i < rows.size(); ++i)
     if (rows[i].ran) md << (i ? ", " : "") << rows[i].name << " " << fmt(1000 * rows[i].seconds / double(rows[i].tets), 4) << " s";
   md << ".\n";
 
-  const std::string text = md.str();
+  // A hand-written part of an existing report (from kHandWritten on: profiles, notes) is kept.
+  std::string text = md.str();
+  {
+    std::ifstream prev(report);
+    const std::string old((std::istreambuf_iterator<char>(prev)), std::istreambuf_iterator<char>());
+    const auto pos = old.find(kHandWritten);
+    if (pos != std::string::npos) text += "\n" + old.substr(pos);
+  }
   std::printf("\n%s", text.c_str());
   std::filesystem::path rp(report);
   if (rp.has_parent_path()) std::filesystem::create_directories(rp.parent_path());
