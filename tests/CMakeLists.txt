@@ -8,9 +8,11 @@ add_executable(certimesh-tests
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
   test_cli_image.cpp
+  test_cli_prove.cpp
   test_cli_real_models.cpp
   test_cli_stuff.cpp
   test_exact_orientation.cpp
+  test_fnv1a.cpp
   test_graded_background.cpp
   test_graded_octree.cpp
   test_graded_proof.cpp
