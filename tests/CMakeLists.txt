@@ -4,6 +4,10 @@ include(GoogleTest)
 # support code (support_*), in one binary; CTest sees each test through gtest_discover_tests.
 add_executable(certimesh-tests
   support_cube_grid_mesh.cpp
+  test_alpha_box.cpp
+  test_alpha_column_prover.cpp
+  test_alpha_setting.cpp
+  test_alpha_witness.cpp
   test_angle_bnb.cpp
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp

@@ -189,3 +189,46 @@ TEST(AngleBnb, DoubleAndMpfrBackendsAgree) {
   }
   EXPECT_EQ(d.safety.safe, m.safety.safe);
 }
+
+TEST(AngleBnb, OverAnAlphaBoxLeavesTileTheBoxAndBoundsHoldAtEveryAlpha) {
+  // α as two more parameters: the leaves tile [0, 1]^n × {0}^(3−n) × the α box, and the
+  // bound holds (MPFR, 128 bits) at random λ and random α of the box.
+  struct Record : AlphaAngleLeafObserver {
+    test::LeafRecorder<5> rec;
+    void closed(const bnb::Leaf<5>& leaf) override { rec.closed(leaf); }
+  };
+  const auto row = spec(2);
+  const alpha::AlphaBox box{{row.alpha_long - 1e-3, row.alpha_short - 2e-3}, {row.alpha_long + 1e-3, row.alpha_short}};
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0, 1);
+  int checked = 0;
+  for (const auto* list : {&problems().dihedral, &problems().plane})
+    for (size_t i = 0; i < list->size(); i += list->size() / 25 + 1) {
+      const AngleProblem& p = (*list)[i];
+      for (bool minimize : {true, false}) {
+        BnbSettings st;
+        st.tolerance_deg = 1e-3;
+        Record obs;
+        const BnbResult r = solve_angle_over_alpha(p, box, minimize, minimize ? 1e9 : -1e9, st, Backend::Double, &obs);
+        ASSERT_FALSE(r.degenerate);
+        std::vector<bnb::Box<5>> regions;
+        for (const auto& l : obs.rec.leaves) regions.push_back(l.region);
+        bnb::Box<5> root;
+        const bnb::Box<3> pb = parameter_box(p);
+        for (int d = 0; d < 3; ++d) root.lo[d] = pb.lo[d], root.hi[d] = pb.hi[d];
+        for (int a = 0; a < 2; ++a) root.lo[3 + a] = box.lo[a], root.hi[3 + a] = box.hi[a];
+        EXPECT_TRUE(test::tiles(root, regions));
+        EXPECT_TRUE(box.contains(r.best_alpha[0], r.best_alpha[1]));
+        for (int k = 0; k < 40; ++k) {
+          std::array<double, 3> lam;
+          for (auto& l : lam) l = u(rng);
+          const AlphaValues<double> at{box.lo[0] + u(rng) * box.width(0), box.lo[1] + u(rng) * box.width(1)};
+          const auto a = angle_at(p, at, lam, 128);
+          if (minimize) EXPECT_GE(a[1], r.bound);
+          else EXPECT_LE(a[0], r.bound);
+          ++checked;
+        }
+      }
+    }
+  EXPECT_GT(checked, 3000);
+}

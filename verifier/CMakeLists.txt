@@ -4,6 +4,10 @@
 # mode (-frounding-math) and never contracts a*b+c into an FMA. -frounding-math is PUBLIC so
 # that everything compiled against the interval headers (tests included) gets it too.
 add_library(certimesh_verifier STATIC
+  alpha/alpha_box.cpp
+  alpha/column_prover.cpp
+  alpha/setting.cpp
+  alpha/witness.cpp
   angle_bnb.cpp
   angle_problem.cpp
   graded_prover.cpp

@@ -198,33 +198,46 @@ struct Chunk {
   int64_t dihedral_raw = 0, plane_raw = 0;
 };
 
-void build_chunk(const cases::Enumeration& en, const cases::RowSpec& row, const std::vector<int>& reps, int begin, int end, Chunk& out) {
+// Can the case's four vertices become coplanar for some α of `alpha`? The triple product
+// is multilinear in the four parameters: check the 16 combinations of segment ends, each
+// enclosed in outward-rounded arithmetic (inside a RoundingScope). *bad: a combination
+// where it is not proven positive.
+bool may_flatten(const cases::TetCase& c, const AlphaValues<IntervalFast>& alpha, std::array<int, 4>* bad) {
+  std::array<std::array<Vec3<IntervalFast>, 2>, 4> ends_at;
+  for (int k = 0; k < 4; ++k)
+    for (int e = 0; e < 2; ++e) ends_at[k][e] = segment_end<IntervalFast>(c.v[k].seg, e, alpha);
+  for (int code = 0; code < 16; ++code) {
+    std::array<int, 4> ends;
+    bool skip = false;
+    for (int k = 0; k < 4; ++k) {
+      ends[k] = code >> k & 1;
+      skip |= ends[k] == 1 && c.v[k].seg.is_point();
+    }
+    if (skip) continue;
+    const IntervalFast t = orient6(ends_at[0][ends[0]], ends_at[1][ends[1]], ends_at[2][ends[2]], ends_at[3][ends[3]]);
+    if (!(t.lower() > 0)) {
+      *bad = ends;
+      return true;
+    }
+  }
+  return false;
+}
+
+AlphaValues<IntervalFast> alpha_interval(const alpha::AlphaBox& box) {
+  return {IntervalFast(box.lo[0], box.hi[0]), IntervalFast(box.lo[1], box.hi[1])};
+}
+
+void build_chunk(const cases::Enumeration& en, const alpha::AlphaBox& box, bool check_degenerate, const std::vector<int>& reps, int begin,
+                 int end, Chunk& out) {
   std::unordered_map<Key, int, KeyHash> seen_d, seen_p;
   RoundingScope up;
+  const AlphaValues<IntervalFast> alpha = alpha_interval(box);
   for (int ri = begin; ri < end; ++ri) {
     const int ci = reps[ri];
     const cases::TetCase& c = en.cases[ci];
-    // Never coplanar? The triple product is multilinear in the four parameters: check the
-    // 16 combinations of segment ends, each enclosed in outward-rounded arithmetic.
-    std::array<std::array<Vec3<IntervalFast>, 2>, 4> ends_at;
-    for (int k = 0; k < 4; ++k)
-      for (int e = 0; e < 2; ++e) ends_at[k][e] = segment_end<IntervalFast>(c.v[k].seg, e, row);
-    bool degenerate = false;
+    // Never coplanar? (Not asked when the caller decides degeneracy per α itself.)
     std::array<int, 4> bad{};
-    for (int code = 0; code < 16 && !degenerate; ++code) {
-      std::array<int, 4> ends;
-      bool skip = false;
-      for (int k = 0; k < 4; ++k) {
-        ends[k] = code >> k & 1;
-        skip |= ends[k] == 1 && c.v[k].seg.is_point();
-      }
-      if (skip) continue;
-      const IntervalFast t = orient6(ends_at[0][ends[0]], ends_at[1][ends[1]], ends_at[2][ends[2]], ends_at[3][ends[3]]);
-      if (!(t.lower() > 0)) {
-        degenerate = true;
-        bad = ends;
-      }
-    }
+    const bool degenerate = check_degenerate && may_flatten(c, alpha, &bad);
     if (degenerate) {
       out.degenerate.push_back({ci, bad});
     } else {
@@ -268,6 +281,21 @@ void build_chunk(const cases::Enumeration& en, const cases::RowSpec& row, const 
 }  // namespace
 
 ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row) {
+  return build_problems(en, alpha::AlphaBox::point(row.alpha_long, row.alpha_short), true);
+}
+
+std::vector<DegenerateCase> degenerate_cases(const cases::Enumeration& en, const std::vector<int>& reps, const alpha::AlphaBox& box) {
+  std::vector<DegenerateCase> out;
+  RoundingScope up;
+  const AlphaValues<IntervalFast> alpha = alpha_interval(box);
+  for (int ci : reps) {
+    std::array<int, 4> bad{};
+    if (may_flatten(en.cases[ci], alpha, &bad)) out.push_back({ci, bad});
+  }
+  return out;
+}
+
+ProblemSet build_problems(const cases::Enumeration& en, const alpha::AlphaBox& box, bool check_degenerate) {
   ProblemSet out;
   // Merge congruent cases first (each class keeps its first case in enumeration order).
   std::vector<CaseKey> ckeys(en.cases.size());
@@ -279,10 +307,11 @@ ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& ro
       if (seen.emplace(ckeys[i], i).second) reps.push_back(i);
   }
   out.case_classes = int64_t(reps.size());
+  out.case_representatives = reps;
   const int n = int(reps.size());
   const int chunks = std::max(1, std::min(64, n / 200));
   std::vector<Chunk> parts(static_cast<size_t>(chunks));
-  parallel_for(chunks, 0, [&](int64_t c) { build_chunk(en, row, reps, int(int64_t(n) * c / chunks), int(int64_t(n) * (c + 1) / chunks), parts[c]); });
+  parallel_for(chunks, 0, [&](int64_t c) { build_chunk(en, box, check_degenerate, reps, int(int64_t(n) * c / chunks), int(int64_t(n) * (c + 1) / chunks), parts[c]); });
   for (auto& c : parts) {
     out.dihedral.insert(out.dihedral.end(), c.dihedral.begin(), c.dihedral.end());
     out.plane.insert(out.plane.end(), c.plane.begin(), c.plane.end());

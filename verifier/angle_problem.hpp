@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cases/enumerator.hpp"
+#include "verifier/alpha/alpha_box.hpp"
 
 namespace certimesh::verifier {
 
@@ -46,9 +47,21 @@ struct ProblemSet {
   std::vector<AngleProblem> dihedral, plane, exposed;
   std::vector<DegenerateCase> degenerate;
   int64_t case_classes = 0;  // cases left after merging congruent ones
+  std::vector<int> case_representatives;  // the first case of each class (enumeration order)
   int64_t dihedral_before_merge = 0, plane_before_merge = 0;
 };
 
 ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row);
+
+// The same for every α of a box (of the enumeration's regime): a case is degenerate when
+// its triple product is not proven positive for every α in the box. check_degenerate =
+// false keeps every case's dihedral subproblems and lists no degenerate case: the
+// structural set, for callers that decide degeneracy per α with degenerate_cases(). Where
+// that finds none at α, the structural set is exactly build_problems(en, α)'s.
+ProblemSet build_problems(const cases::Enumeration& en, const alpha::AlphaBox& box, bool check_degenerate = true);
+
+// The case classes (by representative) whose four vertices are not proven never coplanar
+// for every α in the box.
+std::vector<DegenerateCase> degenerate_cases(const cases::Enumeration& en, const std::vector<int>& case_representatives, const alpha::AlphaBox& box);
 
 }  // namespace certimesh::verifier
