@@ -6,6 +6,7 @@ add_executable(certimesh
   cmd_prove_stuffing.cpp
   cmd_quality.cpp
   cmd_refine.cpp
+  cmd_search_alpha.cpp
   cmd_stuff.cpp
   main.cpp
   prove_common.cpp)

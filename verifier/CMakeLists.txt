@@ -7,6 +7,7 @@ add_library(certimesh_verifier STATIC
   alpha/alpha_box.cpp
   alpha/column_prover.cpp
   alpha/setting.cpp
+  alpha/search.cpp
   alpha/witness.cpp
   angle_bnb.cpp
   angle_problem.cpp

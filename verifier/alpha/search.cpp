@@ -1,0 +1,345 @@
+#include "verifier/alpha/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <queue>
+#include <set>
+
+#include "geometry/errors.hpp"
+#include "geometry/tet_measures.hpp"
+#include "meshers/stuffing/stencil_table.hpp"
+#include "verifier/alpha/column_prover.hpp"
+#include "verifier/alpha/witness.hpp"
+#include "verifier/graded_prover.hpp"
+#include "verifier/interval/rounding.hpp"
+#include "verifier/parallel_for.hpp"
+#include "verifier/segment_eval.hpp"
+
+namespace certimesh::verifier::alpha {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Screens per batch: fixed (not the thread count), so the search is the same on any number
+// of threads.
+constexpr int kBatch = 8;
+// Witnesses evaluated per box: the most promising at the box's centre (any subset of W
+// gives a valid bound).
+constexpr size_t kWitnessesPerBox = 24;
+
+// The witnesses of one regime and column, deduplicated by (part, subproblem, λ).
+struct WitnessSet {
+  std::vector<AngleWitness> list;
+  std::set<std::tuple<int, int, int, uint32_t, std::array<double, 3>>> seen;
+  void add(const AngleWitness& w) {
+    uint32_t where = 0;  // the subproblem within its case: its vertices and dihedral ends
+    for (int k = 0; k < 4; ++k) where = where << 8 | uint32_t(uint8_t(w.problem.at[k]) << 4 | uint8_t(w.problem.endpoint[k] + 1));
+    const auto key = std::make_tuple(w.part, w.problem.case_index, int(w.problem.kind), where, w.lambda);
+    if (seen.insert(key).second) list.push_back(w);
+  }
+};
+
+// The score bound U(B) of `column` (sign s) over B from W's best witnesses at B's centre:
+// min over them of sup_B s·θ_w. +∞ when none applies.
+double score_bound(const WitnessSet& ws, Column column, const AlphaBox& box) {
+  const double s = score_sign(column);
+  const auto c = box.centre();
+  std::vector<std::pair<double, size_t>> est;
+  est.reserve(ws.list.size());
+  for (size_t i = 0; i < ws.list.size(); ++i) {
+    if (!witness_bounds(ws.list[i], column)) continue;
+    const double e = s * angle_estimate(ws.list[i], c[0], c[1]);
+    if (std::isfinite(e)) est.emplace_back(e, i);
+  }
+  const size_t k = std::min(kWitnessesPerBox, est.size());
+  std::partial_sort(est.begin(), est.begin() + ptrdiff_t(k), est.end());
+  double u = kInf;
+  for (size_t j = 0; j < k; ++j) {
+    const AngleRange r = angle_range(ws.list[est[j].second], box);
+    if (!r.ok) continue;
+    u = std::min(u, s > 0 ? r.hi : -r.lo);
+  }
+  return u;
+}
+
+// Is every α of the box unsafe? A lone BCC tetrahedron's placement with its vertices at
+// segment ends whose triple product is < 0 over the whole box inverts at every α of it
+// (at an open end: the limit is < 0, so nearby attained placements invert too).
+bool all_unsafe(const std::vector<std::vector<std::array<cases::Placement, 4>>>& placements, const AlphaBox& box) {
+  RoundingScope up;
+  const AlphaValues<IntervalFast> a{IntervalFast(box.lo[0], box.hi[0]), IntervalFast(box.lo[1], box.hi[1])};
+  for (const auto& per_orientation : placements)
+    for (const auto& pl : per_orientation)
+      for (int code = 0; code < 16; ++code) {
+        std::array<Vec3<IntervalFast>, 4> p;
+        bool skip = false;
+        for (int k = 0; k < 4; ++k) {
+          const int end = code >> k & 1;
+          skip |= end == 1 && pl[k].seg.is_point();
+          p[k] = segment_end<IntervalFast>(pl[k].seg, end, a);
+        }
+        if (!skip && orient6(p[0], p[1], p[2], p[3]).upper() < 0) return true;
+      }
+  return false;
+}
+
+struct BoxNode {
+  AlphaBox box;
+  double u = kInf;  // score bound
+  int64_t order = 0;
+  bool operator<(const BoxNode& o) const { return u != o.u ? u < o.u : order > o.order; }  // max-heap on u, FIFO on ties
+};
+
+struct Screen {
+  ColumnProof objective;
+  std::vector<ColumnProof> constraint;
+  bool safe = true;
+  bool feasible = false;
+  double score = -kInf;  // proven (coarse) score at the centre when feasible
+};
+
+std::vector<AlphaBox> regime_boxes(const AlphaBox& r) {
+  std::vector<AlphaBox> out;
+  if (r.lo[1] < 0.5) out.push_back({r.lo, {r.hi[0], std::min(r.hi[1], 0.5)}});
+  if (r.hi[1] == 0.5) out.push_back({{r.lo[0], 0.5}, {r.hi[0], 0.5}});
+  return out;
+}
+
+void validate(const SearchOptions& o) {
+  const AlphaBox& r = o.region;
+  for (int i = 0; i < 2; ++i) {
+    if (!(r.lo[i] <= r.hi[i])) throw InputError("empty α region " + r.str());
+    if (!(r.lo[i] >= 0 && r.hi[i] <= 0.5)) throw InputError("α region " + r.str() + " is outside (0, 1/2]^2");
+    if (r.hi[i] <= 0) throw InputError("α region " + r.str() + " is outside (0, 1/2]^2 (α must be > 0)");
+  }
+  for (int c = 0; c < kColumns; ++c) {
+    double lo = -kInf, hi = kInf;
+    for (const Constraint& k : o.constraints)
+      if (int(k.column) == c) (k.at_most ? hi : lo) = k.at_most ? std::min(hi, k.value) : std::max(lo, k.value);
+    if (lo > hi) throw InputError(std::string("contradictory constraints on ") + column_name(Column(c)));
+  }
+  if (!(o.gap_deg > 0) || !(o.tolerance_deg > 0)) throw InputError("the gap and the tolerance must be > 0");
+}
+
+}  // namespace
+
+std::string Constraint::str() const { return std::string(column_name(column)) + (at_most ? "<=" : ">=") + shortest(value); }
+
+RowResult prove_point(const Setting& s, double alpha_long, double alpha_short, double tolerance_deg, int threads) {
+  ProveOptions po;
+  po.tolerance_deg = tolerance_deg;
+  po.threads = threads;
+  po.count_rules = false;
+  const cases::RowSpec spec = spec_at(s, alpha_long, alpha_short);
+  const auto& table = stuffing::StencilTable::standard();
+  if (!s.graded) return prove_row(0, spec, table, po);
+  const GradedRowResult g = prove_graded_row(0, spec, table, po);
+  RowResult r = g.uniform;
+  r.column = g.variant("diagonal").combined;
+  return r;
+}
+
+SearchResult search_alpha(const SearchOptions& o) {
+  validate(o);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const double sign = score_sign(o.objective);
+  const double screen_tol = o.screen_tolerance_deg > 0 ? o.screen_tolerance_deg : o.gap_deg / 4;
+  SearchResult out;
+
+  // Per regime: the case model, the witness sets (objective, then each constraint), and the
+  // safety placements.
+  struct RegimeState {
+    RegimeModel model;
+    std::vector<WitnessSet> witnesses;  // [0] objective, [1 + k] constraint k
+    std::vector<std::vector<std::array<cases::Placement, 4>>> placements;
+    std::priority_queue<BoxNode> open;
+  };
+  std::vector<RegimeState> regimes;
+  int64_t order = 0;
+  for (const AlphaBox& b : regime_boxes(o.region)) {
+    RegimeState st;
+    st.model = build_regime_model(o.setting, b.regime());
+    st.witnesses.resize(1 + o.constraints.size());
+    if (o.setting.safe)
+      for (int k = 0; k < 12; ++k) st.placements.push_back(cases::warped_bcc_placements(k, st.model.reference));
+    st.open.push({b, kInf, order++});
+    regimes.push_back(std::move(st));
+  }
+
+  ColumnProofOptions co;
+  co.tolerance_deg = screen_tol;
+  co.near_witnesses = 6;
+  double incumbent = -kInf;  // best screened feasible score
+  std::vector<std::pair<double, std::array<double, 2>>> candidates;  // (screened score, α), feasible centres
+  double closed_max = -kInf;  // max U over closed boxes
+  double stuck_max = -kInf;  // max U over boxes left open at the resolution limit
+  bool stopped = false;
+
+  const auto budget_left = [&] {
+    if (o.max_seconds > 0 && elapsed() >= o.max_seconds) return false;
+    if (o.max_proofs > 0 && out.screens + out.point_proofs >= o.max_proofs) return false;
+    return true;
+  };
+  const auto report = [&] {
+    if (!o.progress) return;
+    SearchProgress p;
+    p.screens = out.screens;
+    p.point_proofs = out.point_proofs;
+    double x = std::max({incumbent, closed_max, stuck_max});
+    for (const auto& st : regimes) {
+      p.open_boxes += int64_t(st.open.size());
+      p.witnesses += int64_t(st.witnesses[0].list.size());
+      if (!st.open.empty()) x = std::max(x, st.open.top().u);
+    }
+    p.found = incumbent > -kInf;
+    p.best = sign * incumbent;
+    p.bound = sign * x;
+    p.seconds = elapsed();
+    o.progress(p);
+  };
+
+  while (true) {
+    // The batch: the best open boxes of all regimes (by U, then age).
+    std::vector<std::pair<int, BoxNode>> batch;
+    while (int(batch.size()) < kBatch) {
+      int pick = -1;
+      for (int r = 0; r < int(regimes.size()); ++r)
+        if (!regimes[r].open.empty() && (pick < 0 || regimes[pick].open.top() < regimes[r].open.top())) pick = r;
+      if (pick < 0) break;
+      BoxNode n = regimes[pick].open.top();
+      regimes[pick].open.pop();
+      // Re-bound with the witnesses found since it was queued; close if it cannot beat.
+      n.u = std::min(n.u, score_bound(regimes[pick].witnesses[0], o.objective, n.box));
+      if (n.u <= incumbent + o.gap_deg / 2) {
+        closed_max = std::max(closed_max, n.u);
+        ++out.closed_boxes;
+        continue;
+      }
+      batch.emplace_back(pick, n);
+    }
+    if (batch.empty()) break;
+    if (!budget_left()) {
+      for (auto& [r, n] : batch) regimes[r].open.push(n);
+      stopped = true;
+      break;
+    }
+    // Screen the centres (one parallel map, results by index).
+    std::vector<Screen> screens(batch.size());
+    parallel_for(int64_t(batch.size()), o.threads, [&](int64_t i) {
+      const auto& [r, n] = batch[size_t(i)];
+      const RegimeModel& m = regimes[r].model;
+      const auto c = n.box.centre();
+      const AlphaBox at = AlphaBox::point(c[0], c[1]);
+      Screen& sc = screens[size_t(i)];
+      sc.objective = prove_column_over(m, at, o.objective, co);
+      for (const Constraint& k : o.constraints) sc.constraint.push_back(prove_column_over(m, at, k.column, co));
+      if (o.setting.safe) sc.safe = decide_safety(spec_at(o.setting, c[0], c[1])).safe;
+      sc.feasible = sc.safe && sc.objective.bounded && c[0] > 0 && c[1] > 0;
+      for (size_t k = 0; k < o.constraints.size(); ++k)
+        sc.feasible &= sc.constraint[k].bounded && o.constraints[k].holds(sc.constraint[k].bound);
+      if (sc.feasible) sc.score = sign * sc.objective.bound;
+    });
+    out.screens += int64_t(batch.size());
+    for (size_t i = 0; i < batch.size(); ++i) {
+      auto& [r, n] = batch[i];
+      RegimeState& st = regimes[r];
+      const Screen& sc = screens[i];
+      const auto add = [&](WitnessSet& ws, const ColumnProof& p) {
+        if (!p.bounded) return;
+        ws.add(p.witness);
+        for (const auto& w : p.near) ws.add(w);
+      };
+      add(st.witnesses[0], sc.objective);
+      for (size_t k = 0; k < o.constraints.size(); ++k) add(st.witnesses[1 + k], sc.constraint[k]);
+      if (sc.feasible) {
+        candidates.push_back({sc.score, n.box.centre()});
+        incumbent = std::max(incumbent, sc.score);
+      }
+      // Split in four (two on the midpoint line) and bound the children.
+      std::array<bool, 2> cut{};
+      for (int d = 0; d < 2; ++d) cut[d] = n.box.width(d) > o.min_width;
+      if (!cut[0] && !cut[1]) {
+        stuck_max = std::max(stuck_max, n.u);  // at the resolution limit: it stays open
+        ++out.open_boxes;
+        continue;
+      }
+      std::vector<AlphaBox> kids{n.box};
+      for (int d = 0; d < 2; ++d) {
+        if (!cut[d]) continue;
+        std::vector<AlphaBox> next;
+        for (const AlphaBox& b : kids) {
+          const double mid = 0.5 * (b.lo[d] + b.hi[d]);
+          AlphaBox lo = b, hi = b;
+          lo.hi[d] = mid;
+          hi.lo[d] = mid;
+          next.push_back(lo);
+          next.push_back(hi);
+        }
+        kids = next;
+      }
+      for (const AlphaBox& kb : kids) {
+        if (o.setting.safe && all_unsafe(st.placements, kb)) {
+          ++out.unsafe_boxes;
+          continue;
+        }
+        bool infeasible = false;
+        for (size_t k = 0; k < o.constraints.size() && !infeasible; ++k) {
+          const Constraint& c = o.constraints[k];
+          if (is_min_column(c.column) == c.at_most) continue;  // only F ≥ X (min) and G ≤ X (max) can be refuted by witnesses
+          const double u = score_bound(st.witnesses[1 + k], c.column, kb);  // sup s·F over kb
+          infeasible = score_sign(c.column) > 0 ? u < c.value : -u > c.value;
+        }
+        if (infeasible) {
+          ++out.infeasible_boxes;
+          continue;
+        }
+        const double u = std::min(n.u, score_bound(st.witnesses[0], o.objective, kb));
+        if (u <= incumbent + o.gap_deg / 2) {
+          closed_max = std::max(closed_max, u);
+          ++out.closed_boxes;
+        } else {
+          st.open.push({kb, u, order++});
+        }
+      }
+    }
+    report();
+  }
+
+  double x = std::max(closed_max, stuck_max);
+  const bool stuck = out.open_boxes > 0;
+  for (auto& st : regimes) {
+    out.open_boxes += int64_t(st.open.size());
+    for (; !st.open.empty(); st.open.pop()) x = std::max(x, st.open.top().u);
+    out.witnesses += int64_t(st.witnesses[0].list.size());
+  }
+  out.complete = !stopped && !stuck && out.open_boxes == 0;
+
+  // The best screened centres, proven as prove table-3.2 proves a row.
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (size_t i = 0; i < candidates.size() && int(i) < o.final_candidates; ++i) {
+    PointProof p;
+    p.alpha = candidates[i].second;
+    p.result = prove_point(o.setting, p.alpha[0], p.alpha[1], o.tolerance_deg, o.threads);
+    ++out.point_proofs;
+    const ColumnResult& obj = p.result.column[int(o.objective)];
+    p.feasible = obj.bounded && (!o.setting.safe || p.result.safety.safe);
+    for (const Constraint& k : o.constraints) p.feasible &= p.result.column[int(k.column)].bounded && k.holds(p.result.column[int(k.column)].bound);
+    if (p.feasible && (!out.found || sign * obj.bound > sign * out.best_value)) {
+      out.found = true;
+      out.best = p;
+      out.best_value = obj.bound;
+    }
+    out.proven.push_back(std::move(p));
+  }
+  if (out.found) x = std::max(x, sign * out.best_value);
+  out.no_alpha_beats = sign * x;
+  out.gap = out.found ? std::fabs(out.no_alpha_beats - out.best_value) : kInf;
+  out.seconds = elapsed();
+  return out;
+}
+
+}  // namespace certimesh::verifier::alpha

@@ -1,0 +1,121 @@
+// The α search with a certificate of optimality (issue 13's global mode).
+//
+// Notation. A setting (setting.hpp) and an objective column c. Write F(α) for the column's
+// exact extreme over the case space at α (inf of the angle for a min column, sup for a max
+// column) and s = +1 when the objective is maximized (min columns), −1 when minimized (max
+// columns); the score of a value v is s·v, higher is better. A proven bound b(α) of the
+// column satisfies s·b(α) ≤ s·F(α) (min column: b ≤ F; max column: b ≥ F).
+//
+// Upper bound of the score over an α box B, without a proof over B. A witness w (a
+// subproblem of a case with its parameters λ fixed, witness.hpp) lies in the case space of
+// every α of its regime (the enumeration is one list per regime, alpha_box.hpp), so
+//   min column: F(α) = inf ≤ θ_w(α),   max column: F(α) = sup ≥ θ_w(α),   for every α in B,
+// whether θ_w(α) is attained or — λ at an open segment end — a limit of attained angles (a
+// valid bound of an infimum or supremum either way). Hence with any finite witness set W,
+//   U(B) = min over w ∈ W of sup over α ∈ B of s·θ_w(α)
+// bounds s·F(α), and so the score of every bound any proof can give, for every α in B. The
+// sup is enclosed rigorously (angle_range: interval and mean-value forms over B); any subset
+// of W still gives a valid U(B), so only the witnesses most promising at B's centre are
+// evaluated. U(B) tightens as B is split (a child's enclosure is narrower) and as W grows.
+//
+// Branch and bound over α boxes: the region is split into its regimes (α_short < ½ as closed
+// boxes, and the line α_short = ½ with the midpoint convention, when the region reaches it);
+// best-first by U, each box's centre is screened with a cheap proof (column_prover.hpp at a
+// coarse tolerance: a valid bracket, proven bound ≤ F ≤ witness), its limiting and near-
+// limiting witnesses join W (every witness that ever limited is kept), and the box is split
+// in four. A box is closed when U(B) ≤ incumbent + gap/2 (the incumbent: the best score
+// proven at a feasible screened centre); discarded when proven infeasible for every α in it:
+//   --safe:        a BCC tetrahedron's placement with its vertices at segment ends whose
+//                  triple product is < 0 for every α in B (it inverts: every α is unsafe);
+//   COLUMN >= X:   (min column) a witness with sup θ_w < X over B: F < X for every α;
+//   COLUMN <= X:   (max column) a witness with inf θ_w > X over B: F > X for every α.
+// (Other constraint forms never discard a box; points are still checked.) Discarded boxes
+// contain no feasible α, so they bound nothing. At the end
+//   X = max(best proven score, max over the closed and open boxes of U(B))
+// and "no α of the region gives a bound better than X": every feasible α lies in a closed or
+// open box B, and its F — hence any bound proven at it — has score ≤ U(B) ≤ X.
+//
+// The best point. The few best feasible screened centres are proven again by
+// verifier::prove_row (or prove_graded_row) at the final tolerance (1e-5°), exactly as
+// `prove table-3.2` does, and the best feasible one is reported with its witness; with
+// --safe, its safety is prove_row's exact decision. The reported gap is X − score(best).
+//
+// The supremum may be approached, not attained: on the boundary of the safe region (a safe
+// row's α_long = 0.24999 sits just inside α_long < ¼, where a BCC tetrahedron would become
+// flat), U of the boxes straddling the boundary covers the limit, and the best proven point
+// lies inside, within the boxes' width of it.
+#pragma once
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "verifier/alpha/alpha_box.hpp"
+#include "verifier/alpha/setting.hpp"
+#include "verifier/table32_prover.hpp"
+
+namespace certimesh::verifier::alpha {
+
+// COLUMN <= value (at_most) or COLUMN >= value, on the proven bound of the column.
+struct Constraint {
+  Column column{};
+  bool at_most = false;
+  double value = 0;
+  std::string str() const;
+  bool holds(double bound) const { return at_most ? bound <= value : bound >= value; }
+};
+
+struct SearchProgress {
+  int64_t screens = 0, point_proofs = 0, open_boxes = 0, witnesses = 0;
+  double best = 0, bound = 0;  // the best proven value so far (screened) and the certificate X
+  bool found = false;
+  double seconds = 0;
+};
+
+struct SearchOptions {
+  Setting setting;
+  Column objective = Column::MinDihedral;
+  std::vector<Constraint> constraints;
+  AlphaBox region{{0, 0}, {0.5, 0.5}};  // closed; α = 0 lies outside the mesher's domain and is only a closure
+  double tolerance_deg = 1e-5;          // the reported points' proofs (prove table-3.2's)
+  double gap_deg = 0.01;                // target gap X − best
+  double screen_tolerance_deg = 0;      // 0: gap/4
+  int64_t max_proofs = 0;               // budget in proofs (screens and point proofs); 0: none
+  double max_seconds = 0;               // budget in seconds; 0: none
+  double min_width = 1e-6;              // an α box narrower than this in every dimension stays open
+  int final_candidates = 3;             // best screened centres re-proven at tolerance_deg
+  int threads = 0;                      // 0: hardware concurrency
+  std::function<void(const SearchProgress&)> progress;  // called after each batch of screens
+};
+
+// A point of α proven as `prove table-3.2` proves a row.
+struct PointProof {
+  std::array<double, 2> alpha{};
+  RowResult result;
+  bool feasible = false;  // bounded objective, constraints met, and safe if asked
+};
+
+struct SearchResult {
+  bool found = false;  // a feasible α was proven
+  PointProof best;
+  double best_value = 0;  // best.result.column[objective].bound
+  double no_alpha_beats = 0;  // X (degrees): no α of the region gives a better bound
+  double gap = 0;             // |X − best_value|
+  bool complete = false;      // every box closed or discarded (no budget stop, no box at min_width)
+  int64_t screens = 0, point_proofs = 0, witnesses = 0;
+  int64_t closed_boxes = 0, open_boxes = 0, unsafe_boxes = 0, infeasible_boxes = 0;
+  double seconds = 0;
+  std::vector<PointProof> proven;  // every point proven at tolerance_deg, in proof order
+};
+
+// Throws InputError on an empty region, one outside [0, ½]², or contradictory constraints.
+SearchResult search_alpha(const SearchOptions& o);
+
+// Proves one α under a setting exactly as `prove table-3.2` does (graded: the diagonal
+// variant's combined bounds, as `prove table-3.2-graded`), with `threads` threads.
+RowResult prove_point(const Setting& s, double alpha_long, double alpha_short, double tolerance_deg, int threads);
+
+// Score helpers: maximize min columns, minimize max columns.
+inline double score_sign(Column c) { return is_min_column(c) ? 1.0 : -1.0; }
+
+}  // namespace certimesh::verifier::alpha
