@@ -92,7 +92,7 @@ nlohmann::json column_json(const verifier::ColumnResult& c) {
 }
 
 nlohmann::json point_json(const verifier::alpha::PointProof& p) {
-  nlohmann::json j{{"alpha", {p.alpha[0], p.alpha[1]}}, {"safe", p.result.safety.safe}, {"feasible", p.feasible}};
+  nlohmann::json j{{"alpha", {p.alpha[0], p.alpha[1]}}, {"safe", p.result.safety.safe}, {"approaches_degenerate", p.result.safety.approaches_degenerate}, {"feasible", p.feasible}};
   for (int c = 0; c < verifier::kColumns; ++c) j[verifier::column_name(Column(c))] = column_json(p.result.column[c]);
   return j;
 }

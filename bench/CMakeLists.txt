@@ -2,6 +2,7 @@ find_package(benchmark REQUIRED)
 # certimesh-bench: the Google Benchmark drivers (throughput of stuffing, refinement, the
 # readers and the proofs); not run as tests. `make bench` runs it.
 add_executable(certimesh-bench
+  bench_alpha_search.cpp
   bench_inputs.cpp
   bench_lattice.cpp
   bench_refine.cpp

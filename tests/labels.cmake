@@ -13,6 +13,8 @@ set(certimesh_slow_tests
   "^Rows/GradedMatrix\\."
   "^Table32Mutations\\."
   "^AngleBnb\\."
+  "^AlphaColumnProver\\."
+  "^AlphaSearch\\.ACertificate"
   "^IntervalEnclosure\\.MillionBoxesTetMeasures$"
   "^IntervalAtan2\\.CornersMatchDenseSampling$"
   "^GradedCases\\.MesherWarpsStayInsideTheCaseModel$"
@@ -27,7 +29,7 @@ set(certimesh_slow_tests
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
   "^GradedStuffer\\.Cli")
 set(certimesh_proof_tests
-  "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^CaseEnumerator\\."
+  "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^Alpha(Box|ColumnProver|Search|Setting|Witness)\\." "^CaseEnumerator\\."
   "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\.")
 set(certimesh_cli_tests "^Cli" "^RefineCli\\." "\\.Cli")
 

@@ -173,6 +173,9 @@ SearchResult search_alpha(const SearchOptions& o) {
   ColumnProofOptions co;
   co.tolerance_deg = screen_tol;
   co.near_witnesses = 6;
+  // A screen is a bracket whatever its box budget (boxes left are bounded as they are): keep
+  // it cheap at the poor α of a large region, where subproblems are slow to close.
+  co.max_boxes = 20'000;
   double incumbent = -kInf;  // best screened feasible score
   std::vector<std::pair<double, std::array<double, 2>>> candidates;  // (screened score, α), feasible centres
   double closed_max = -kInf;  // max U over closed boxes

@@ -40,10 +40,13 @@
 // `prove table-3.2` does, and the best feasible one is reported with its witness; with
 // --safe, its safety is prove_row's exact decision. The reported gap is X − score(best).
 //
-// The supremum may be approached, not attained: on the boundary of the safe region (a safe
-// row's α_long = 0.24999 sits just inside α_long < ¼, where a BCC tetrahedron would become
-// flat), U of the boxes straddling the boundary covers the limit, and the best proven point
-// lies inside, within the boxes' width of it.
+// The safe optimum sits on the boundary of the safe region. At α_long = ¼ a lone BCC
+// tetrahedron's triple product reaches 0 only in the limit at an open segment end
+// (decide_safety: safe, approaches_degenerate); for α_long > ¼ it inverts. So ¼ is still safe
+// and the supremum is attained there (Table 3.1's safe rows use 0.24999, a margin of 1e-5).
+// Boxes straddling ¼ are never proven all-unsafe (the product is 0, not < 0, at ¼), so their
+// U covers the unsafe side's limit at ¼ and shrinks to it only as they are split; the best
+// proven point is a screened centre, inside, within a box width of the boundary.
 #pragma once
 #include <array>
 #include <functional>
