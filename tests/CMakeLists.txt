@@ -14,6 +14,7 @@ add_executable(certimesh-tests
   test_case_enumerator.cpp
   test_cli_image.cpp
   test_cli_real_models.cpp
+  test_cli_search_alpha.cpp
   test_cli_stuff.cpp
   test_exact_orientation.cpp
   test_graded_background.cpp

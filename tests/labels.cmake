@@ -25,6 +25,7 @@ set(certimesh_slow_tests
   "^LatticeReports\\.Theorem14MatchesCommitted$"
   "^CliRealModels\\."
   "^CliProve\\."
+  "^CliSearchAlpha\\.APoint"
   "^RefineCli\\."
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
   "^GradedStuffer\\.Cli")

@@ -208,6 +208,7 @@ TEST(AngleBnb, OverAnAlphaBoxLeavesTileTheBoxAndBoundsHoldAtEveryAlpha) {
       for (bool minimize : {true, false}) {
         BnbSettings st;
         st.tolerance_deg = 1e-3;
+        st.max_boxes = 100'000;  // the bound holds whatever the budget (boxes left are bounded as they are)
         Record obs;
         const BnbResult r = solve_angle_over_alpha(p, box, minimize, minimize ? 1e9 : -1e9, st, Backend::Double, &obs);
         ASSERT_FALSE(r.degenerate);
