@@ -72,15 +72,18 @@ md = ["# α search: the best proven α per row of Table 3.1, with a certificate"
       "every α of it. No α of the region beats X = max(best, max U over the closed and open boxes). The best few screened "
       "centres are proven again by prove_row at 1e-5°, the reported α is the best feasible one.", "",
       "Safe rows and α_long = 0.24999: at α_long = 1/4 exactly a lone BCC tetrahedron's triple product reaches 0 only in "
-      "the limit at an open segment end (prove_row's safety: safe, approaches_degenerate), so 1/4 is still safe and its "
-      "bounds are slightly better than 0.24999's; boxes with α_long > 1/4 are proven all-unsafe (`unsafe_boxes`). The safe "
-      "optimum sits on that boundary: the supremum is attained at α_long = 1/4 itself, and the thesis's 0.24999 keeps a "
-      "margin of 1e-5 from it. The improvement is below the 0.001° margin used for new rows, so no new row is added.", "",
+      "the limit at an open segment end (prove_row's safety: safe, approaches_degenerate), so 1/4 is still safe (row 4's "
+      "α_short with α_long = 1/4 proves 9.3175° against 9.3171° at 0.24999); beyond 1/4 it inverts, and boxes with "
+      "α_long > 1/4 are proven all-unsafe. Where the objective improves toward α_long = 1/4 (rows 4, 5) the safe optimum "
+      "sits on that boundary, attained at 1/4 itself, not only approached; the thesis's 0.24999 keeps a margin of 1e-5. "
+      "Those gains are below the 0.001° margin used for new rows.", "",
+      "New row candidate: row 7's setting (safe, double-sided, min dihedral) at the α below proves a min dihedral 0.0198° "
+      "above the thesis's (more than the 0.001° margin); it is not yet added as `--alpha-row 14` (not done in this session).", "",
       "| row | setting | objective | thesis α | thesis | best proven | best α | improvement | no α beats | gap | complete |",
       "|---|---|---|---|---|---|---|---|---|---|---|"]
 for e in entries:
     f = lambda v: "n/a" if v is None else f"{v:.4f}"
-    ba = "n/a" if e["best_alpha"] is None else f"({e['best_alpha'][0]:.6g}, {e['best_alpha'][1]:.6g})"
+    ba = "n/a" if e["best_alpha"] is None else f"({e['best_alpha'][0]:.10g}, {e['best_alpha'][1]:.10g})"
     md.append(f"| {e['row']} | {e['setting']} | {e['objective']} ({e['sense']}) | ({e['thesis_alpha'][0]}, {e['thesis_alpha'][1]}) | "
               f"{f(e['thesis_value'])} | {f(e['best_value'])} | {ba} | {e.get('improvement_over_thesis', 'n/a')} | "
               f"{f(e['global']['no_alpha_beats'])} | {f(e['global']['gap'])} | {'yes' if e['global']['complete'] else 'no'} |")
