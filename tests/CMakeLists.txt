@@ -4,14 +4,21 @@ include(GoogleTest)
 # support code (support_*), in one binary; CTest sees each test through gtest_discover_tests.
 add_executable(certimesh-tests
   support_cube_grid_mesh.cpp
+  test_alpha_box.cpp
+  test_alpha_column_prover.cpp
+  test_alpha_search.cpp
+  test_alpha_setting.cpp
+  test_alpha_witness.cpp
   test_angle_bnb.cpp
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
   test_cli_image.cpp
   test_cli_prove.cpp
   test_cli_real_models.cpp
+  test_cli_search_alpha.cpp
   test_cli_stuff.cpp
   test_exact_orientation.cpp
+  test_fnv1a.cpp
   test_graded_background.cpp
   test_graded_octree.cpp
   test_graded_proof.cpp
@@ -37,6 +44,7 @@ add_executable(certimesh-tests
   test_lattice_theorem14.cpp
   test_mesh_quality.cpp
   test_refine_cli.cpp
+  test_refine_dyadic_grid.cpp
   test_refine_exact_radicals.cpp
   test_refine_lattice_choice.cpp
   test_refine_lattice_refinement.cpp
