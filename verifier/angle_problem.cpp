@@ -124,12 +124,52 @@ const char* column_name(Column c) {
   return names[int(c)];
 }
 
-namespace {
+std::vector<AngleProblem> dihedral_subproblems(const cases::TetCase& c, int case_index) {
+  std::vector<AngleProblem> out;
+  for (const auto& e : kTetEdges) {
+    const auto& sc = c.v[e[2]].seg;
+    const auto& sd = c.v[e[3]].seg;
+    for (int ec = 0; ec < (sc.is_point() ? 1 : 2); ++ec)
+      for (int ed = 0; ed < (sd.is_point() ? 1 : 2); ++ed) {
+        AngleProblem pr;
+        pr.kind = AngleKind::Dihedral;
+        pr.seg = {c.v[e[0]].seg, c.v[e[1]].seg, end_point(sc, ec), end_point(sd, ed)};
+        pr.case_index = case_index;
+        for (int k = 0; k < 4; ++k) pr.at[k] = int8_t(e[k]);
+        pr.endpoint[2] = int8_t(ec);
+        pr.endpoint[3] = int8_t(ed);
+        out.push_back(pr);
+      }
+  }
+  return out;
+}
+
+std::vector<AngleProblem> plane_subproblems(const cases::TetCase& c, int case_index) {
+  std::vector<AngleProblem> out;
+  for (int f = 0; f < 4; ++f) {
+    const auto& fv = kTetFaces[f];
+    for (int corner = 0; corner < 3; ++corner) {
+      AngleProblem pr;
+      pr.kind = AngleKind::Plane;
+      const int ia = fv[corner], ib = fv[(corner + 1) % 3], ic = fv[(corner + 2) % 3];
+      pr.seg = {c.v[ia].seg, c.v[ib].seg, c.v[ic].seg, cases::Segment{}};
+      pr.at[0] = int8_t(ia), pr.at[1] = int8_t(ib), pr.at[2] = int8_t(ic), pr.at[3] = -1;
+      pr.case_index = case_index;
+      pr.exposed = (c.surface_faces >> f & 1) != 0;
+      out.push_back(pr);
+    }
+  }
+  return out;
+}
+
+SubproblemKey subproblem_congruence_key(const AngleProblem& p) {
+  if (p.kind == AngleKind::Dihedral) return congruence_key(p.kind, {p.seg, {p.seg[1], p.seg[0], p.seg[3], p.seg[2]}}, 4);
+  return congruence_key(p.kind, {p.seg, {p.seg[0], p.seg[2], p.seg[1], p.seg[3]}}, 3);
+}
 
 // Canonical key of a case up to congruence: its four placements (kind and segment) in some
 // vertex order, moved by a signed permutation so the first vertex's base point is the
 // origin, plus which faces can be exposed. Congruent cases have congruent angle sets.
-using CaseKey = std::array<int8_t, 4 * 12 + 1>;
 CaseKey case_congruence_key(const cases::TetCase& c) {
   static const std::array<std::array<int, 4>, 24> perms = [] {
     std::array<std::array<int, 4>, 24> out{};
@@ -183,6 +223,8 @@ CaseKey case_congruence_key(const cases::TetCase& c) {
   return best;
 }
 
+namespace {
+
 struct CaseKeyHash {
   size_t operator()(const CaseKey& k) const {
     uint64_t h = 1469598103934665603ull;
@@ -228,39 +270,16 @@ void build_chunk(const cases::Enumeration& en, const cases::RowSpec& row, const 
     if (degenerate) {
       out.degenerate.push_back({ci, bad});
     } else {
-      for (const auto& e : kTetEdges) {
-        const auto& sc = c.v[e[2]].seg;
-        const auto& sd = c.v[e[3]].seg;
-        for (int ec = 0; ec < (sc.is_point() ? 1 : 2); ++ec)
-          for (int ed = 0; ed < (sd.is_point() ? 1 : 2); ++ed) {
-            AngleProblem pr;
-            pr.kind = AngleKind::Dihedral;
-            pr.seg = {c.v[e[0]].seg, c.v[e[1]].seg, end_point(sc, ec), end_point(sd, ed)};
-            pr.case_index = ci;
-            for (int k = 0; k < 4; ++k) pr.at[k] = int8_t(e[k]);
-            pr.endpoint[2] = int8_t(ec);
-            pr.endpoint[3] = int8_t(ed);
-            ++out.dihedral_raw;
-            if (seen_d.emplace(key_of(pr.kind, pr.seg.data(), 4), int(out.dihedral.size())).second) out.dihedral.push_back(pr);
-          }
+      for (const AngleProblem& pr : dihedral_subproblems(c, ci)) {
+        ++out.dihedral_raw;
+        if (seen_d.emplace(key_of(pr.kind, pr.seg.data(), 4), int(out.dihedral.size())).second) out.dihedral.push_back(pr);
       }
     }
-    for (int f = 0; f < 4; ++f) {
-      const auto& fv = kTetFaces[f];
-      const bool exposed = (c.surface_faces >> f & 1) != 0;
-      for (int corner = 0; corner < 3; ++corner) {
-        AngleProblem pr;
-        pr.kind = AngleKind::Plane;
-        const int ia = fv[corner], ib = fv[(corner + 1) % 3], ic = fv[(corner + 2) % 3];
-        pr.seg = {c.v[ia].seg, c.v[ib].seg, c.v[ic].seg, cases::Segment{}};
-        pr.at[0] = int8_t(ia), pr.at[1] = int8_t(ib), pr.at[2] = int8_t(ic), pr.at[3] = -1;
-        pr.case_index = ci;
-        pr.exposed = exposed;
-        ++out.plane_raw;
-        Key k = key_of(pr.kind, pr.seg.data(), 3);
-        k[55] = int8_t(exposed);  // exposed and interior uses are kept apart
-        if (seen_p.emplace(k, int(out.plane.size())).second) out.plane.push_back(pr);
-      }
+    for (const AngleProblem& pr : plane_subproblems(c, ci)) {
+      ++out.plane_raw;
+      Key k = key_of(pr.kind, pr.seg.data(), 3);
+      k[55] = int8_t(pr.exposed);  // exposed and interior uses are kept apart
+      if (seen_p.emplace(k, int(out.plane.size())).second) out.plane.push_back(pr);
     }
   }
 }
@@ -293,14 +312,7 @@ ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& ro
   // Merge congruent subproblems (each class keeps its first member, in enumeration order).
   const auto merge = [](std::vector<AngleProblem>& list, bool split_exposed, std::vector<AngleProblem>* exposed_out) {
     std::vector<Key> keys(list.size());
-    parallel_for(int64_t(list.size()), 0, [&](int64_t i) {
-      const AngleProblem& p = list[i];
-      if (p.kind == AngleKind::Dihedral) {
-        keys[i] = congruence_key(p.kind, {p.seg, {p.seg[1], p.seg[0], p.seg[3], p.seg[2]}}, 4);
-      } else {
-        keys[i] = congruence_key(p.kind, {p.seg, {p.seg[0], p.seg[2], p.seg[1], p.seg[3]}}, 3);
-      }
-    });
+    parallel_for(int64_t(list.size()), 0, [&](int64_t i) { keys[i] = subproblem_congruence_key(list[i]); });
     std::unordered_map<Key, int, KeyHash> cls, cls_exposed;
     std::vector<AngleProblem> kept;
     for (size_t i = 0; i < list.size(); ++i) {

@@ -51,4 +51,18 @@ struct ProblemSet {
 
 ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row);
 
+// The subproblems of one case, in the order build_problems makes them (before any merge):
+// dihedral: for each edge of kTetEdges, c and d at each end of their segments; plane: for
+// each face of kTetFaces, each corner as the apex (exposed: the face can be exposed).
+std::vector<AngleProblem> dihedral_subproblems(const cases::TetCase& c, int case_index);
+std::vector<AngleProblem> plane_subproblems(const cases::TetCase& c, int case_index);
+
+// The congruence-class keys build_problems merges by: equal keys, congruent cases
+// (subproblems) with the same angle ranges. Exposed for the certificate writer, which
+// records each member's class and the transform onto the class's representative.
+using CaseKey = std::array<int8_t, 4 * 12 + 1>;
+using SubproblemKey = std::array<int8_t, 56>;
+CaseKey case_congruence_key(const cases::TetCase& c);
+SubproblemKey subproblem_congruence_key(const AngleProblem& p);
+
 }  // namespace certimesh::verifier
