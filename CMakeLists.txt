@@ -32,6 +32,11 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+# Proof certificates: zstd compression, SHA-256 (nettle); the checker's ball arithmetic (Arb).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+find_package(ZLIB REQUIRED)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" CMAKE_BUILD_TYPE_UPPER)
 
 include_directories(${PROJECT_SOURCE_DIR})
 
@@ -42,6 +47,7 @@ add_subdirectory(cases)
 add_subdirectory(verifier)
 add_subdirectory(reports)
 add_subdirectory(app)
+add_subdirectory(checker)
 
 enable_testing()
 add_subdirectory(tests)

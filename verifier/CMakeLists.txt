@@ -6,6 +6,10 @@
 add_library(certimesh_verifier STATIC
   angle_bnb.cpp
   angle_problem.cpp
+  certificate/angle_certificate.cpp
+  certificate/certificate_file.cpp
+  certificate/container.cpp
+  certificate/table32_certificate.cpp
   graded_prover.cpp
   realizer.cpp
   table32_prover.cpp
@@ -31,3 +35,8 @@ add_library(certimesh_verifier STATIC
   lattice/theorem14_objective.cpp)
 target_compile_options(certimesh_verifier PUBLIC -frounding-math)
 target_link_libraries(certimesh_verifier PUBLIC certimesh_cases certimesh_meshers certimesh_mesh PkgConfig::MPFR PkgConfig::GMP)
+# The certificate writer (certificate/): zstd or zlib compression, SHA-256 from nettle; it
+# records the flags the proof was compiled with.
+target_link_libraries(certimesh_verifier PRIVATE PkgConfig::ZSTD PkgConfig::NETTLE ZLIB::ZLIB)
+set_source_files_properties(certificate/certificate_file.cpp PROPERTIES COMPILE_DEFINITIONS
+  "CERTIMESH_BUILD_FLAGS=\"${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE_UPPER}} -frounding-math -ffp-contract=off -fno-fast-math\"")

@@ -52,7 +52,7 @@ GradedRowResult prove_graded_row(int row_number, const cases::RowSpec& spec, con
     GradedVariant v;
     v.name = name;
     v.rules = rules;
-    v.extension = prove_enumeration(row_number, spec, cases::enumerate_graded_cases(spec, rules), o);
+    v.extension = prove_enumeration(row_number, spec, cases::enumerate_graded_cases(spec, rules), o, &v.rules);
     for (int c = 0; c < kColumns; ++c) v.combined[c] = worse_column(g.uniform.column[c], v.extension.column[c], c % 2 == 0, &v.from_extension[c]);
     g.variants.push_back(std::move(v));
   }

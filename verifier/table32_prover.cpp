@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "geometry/tet_measures.hpp"
+#include "verifier/certificate/angle_proof_recorder.hpp"
 #include "verifier/interval/mpfr_interval.hpp"
 #include "verifier/interval/rounding.hpp"
 #include "verifier/parallel_for.hpp"
@@ -29,7 +30,8 @@ std::string describe(const AngleProblem& p) {
 }
 
 ColumnResult prove_column(const std::vector<const AngleProblem*>& probs, const cases::Enumeration& en, const cases::RowSpec& spec,
-                          bool minimize, const ProveOptions& o, const std::string& label) {
+                          Column column, const ProveOptions& o, const std::string& label) {
+  const bool minimize = int(column) % 2 == 0;
   ColumnResult col;
   col.problems = int64_t(probs.size());
   const int64_t n = int64_t(probs.size());
@@ -55,7 +57,7 @@ ColumnResult prove_column(const std::vector<const AngleProblem*>& probs, const c
       n, o.threads,
       [&](int64_t i) {
         MpfrInterval::PrecisionScope prec(o.mpfr_precision);
-        res[i] = solve_angle(*probs[i], spec, minimize, seed, st, o.backend);
+        res[i] = solve_angle(*probs[i], spec, minimize, seed, st, o.backend, o.recorder ? o.recorder->leaf_observer(column, i) : nullptr);
       },
       tty ? std::function<void(int64_t)>([&](int64_t done) { std::fprintf(stderr, "\r  %-28s %9lld / %lld subproblems", label.c_str(), (long long)done, (long long)n); })
           : std::function<void(int64_t)>());
@@ -143,7 +145,8 @@ SafetyResult decide_safety(const cases::RowSpec& spec) {
   return out;
 }
 
-RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o) {
+RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o,
+                            const cases::GradedSpec* graded) {
   const auto t0 = std::chrono::steady_clock::now();
   RowResult r;
   r.row = row_number;
@@ -156,14 +159,15 @@ RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const ca
   r.dihedral_problems = int64_t(ps.dihedral.size());
   r.plane_problems = int64_t(ps.plane.size());
   r.degenerate_cases = int64_t(ps.degenerate.size());
+  if (o.recorder) o.recorder->begin(row_number, spec, en, ps, graded, o.tolerance_deg);
   std::vector<const AngleProblem*> dih, pla, exp;
   for (const auto& p : ps.dihedral) dih.push_back(&p);
   for (const auto& p : ps.plane) pla.push_back(&p);
   for (const auto& p : ps.exposed) exp.push_back(&p);
   const std::string prefix = "row " + std::to_string(row_number) + " ";
   if (ps.degenerate.empty()) {
-    r.column[0] = prove_column(dih, en, spec, true, o, prefix + "min dihedral");
-    r.column[1] = prove_column(dih, en, spec, false, o, prefix + "max dihedral");
+    r.column[0] = prove_column(dih, en, spec, Column::MinDihedral, o, prefix + "min dihedral");
+    r.column[1] = prove_column(dih, en, spec, Column::MaxDihedral, o, prefix + "max dihedral");
   } else {
     const auto& d = ps.degenerate.front();
     std::string w = en.cases[d.case_index].id() + " at segment ends (";
@@ -177,11 +181,12 @@ RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const ca
       r.column[c].problems = int64_t(ps.degenerate.size());
     }
   }
-  r.column[2] = prove_column(pla, en, spec, true, o, prefix + "min plane");
-  r.column[3] = prove_column(pla, en, spec, false, o, prefix + "max plane");
-  r.column[4] = prove_column(exp, en, spec, true, o, prefix + "min exposed plane");
-  r.column[5] = prove_column(exp, en, spec, false, o, prefix + "max exposed plane");
+  r.column[2] = prove_column(pla, en, spec, Column::MinPlane, o, prefix + "min plane");
+  r.column[3] = prove_column(pla, en, spec, Column::MaxPlane, o, prefix + "max plane");
+  r.column[4] = prove_column(exp, en, spec, Column::MinExposedPlane, o, prefix + "min exposed plane");
+  r.column[5] = prove_column(exp, en, spec, Column::MaxExposedPlane, o, prefix + "max exposed plane");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (o.recorder) o.recorder->end(r);
   return r;
 }
 

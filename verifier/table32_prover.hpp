@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cases/enumerator.hpp"
+#include "cases/graded_cases.hpp"
 #include "verifier/angle_bnb.hpp"
 
 namespace certimesh::verifier {
@@ -46,6 +47,8 @@ struct RowResult {
   double seconds = 0;
 };
 
+class AngleProofRecorder;  // verifier/certificate/angle_proof_recorder.hpp
+
 struct ProveOptions {
   double tolerance_deg = 1e-4;
   Backend backend = Backend::Double;
@@ -54,13 +57,16 @@ struct ProveOptions {
   bool progress = false;         // progress line on stderr
   bool count_rules = true;
   int64_t max_boxes_per_subproblem = 4'000'000;  // beyond, boxes are bounded as they are (tolerance_met = false)
+  AngleProofRecorder* recorder = nullptr;        // receives the proof for a certificate (null: nothing recorded)
 };
 
 // Proves one row of Table 3.1 (its α, ordering and sidedness) against `table`.
 RowResult prove_row(int row_number, const cases::RowSpec& spec, const stuffing::StencilTable& table, const ProveOptions& o);
 
-// The six columns over an arbitrary enumeration (no safety decision).
-RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o);
+// The six columns over an arbitrary enumeration (no safety decision). graded: the rules of a
+// graded extension's enumeration, for the recorder only (null: the uniform enumeration).
+RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o,
+                            const cases::GradedSpec* graded = nullptr);
 
 // Is any BCC tetrahedron invertible for these α (any signs, any vertices warped)? Decided
 // exactly: the triple product is multilinear, its extremes are at segment ends, and each
