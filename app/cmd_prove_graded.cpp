@@ -3,17 +3,21 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
 #include "reports/table32_graded_report.hpp"
+#include "verifier/certificate/table32_certificate.hpp"
 #include "verifier/graded_prover.hpp"
 
 namespace certimesh::app {
 namespace {
 
-using GradedArgs = ProveCommonArgs;
+struct GradedArgs : ProveCommonArgs {
+  std::string certificate;
+};
 
 // Bounds and fingerprints that differ from a reference graded JSON; empty when identical.
 std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json& ref) {
@@ -39,12 +43,18 @@ std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json
 
 void run(const GradedArgs& a, Context& ctx) {
   if (!interval_self_test_passes(ctx)) return;
-  const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
+  verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
   const auto rows = parse_rows(a.rows);
+  std::optional<verifier::certificate::Table32Certificate> cert;
+  if (!a.certificate.empty()) o.recorder = cert.emplace(true, rows, o).recorder();
   const auto& table = stuffing::StencilTable::standard();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<verifier::GradedRowResult> results;
-  for (int row : rows) results.push_back(verifier::prove_graded_row(row, cases::row_spec(row), table, o));
+  for (int row : rows) {
+    results.push_back(verifier::prove_graded_row(row, cases::row_spec(row), table, o));
+    if (cert) cert->add_graded_row(results.back());
+  }
+  if (cert) certificate_written(a.certificate, cert->write(a.certificate), a.json == "-" || a.markdown == "-");
   const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const nlohmann::json j = reports::graded_table32_json(results, meta);
   if (!a.json.empty()) write_json_file(a.json, j.dump(1));
@@ -97,6 +107,7 @@ void add_graded_prove_command(CLI::App& prove, Context& ctx) {
   auto a = std::make_shared<GradedArgs>();
   CLI::App* c = prove.add_subcommand("table-3.2-graded", "Prove Table 3.2 for graded meshes (§3.5.3): leaf BCC stencils plus the graded background classes");
   add_prove_common_options(c, *a, "the thesis's graded bounds (§3.5.3)");
+  c->add_option("--certificate", a->certificate, "Write a proof certificate for certimesh-check to this file");
   c->callback([a, &ctx]() { run(*a, ctx); });
 }
 

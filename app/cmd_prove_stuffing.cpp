@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "reports/table32_report.hpp"
+#include "verifier/certificate/table32_certificate.hpp"
 #include "verifier/realizer.hpp"
 #include "verifier/table32_prover.hpp"
 
@@ -20,7 +22,7 @@ namespace certimesh::app {
 namespace {
 
 struct ProveArgs : ProveCommonArgs {
-  std::string witnesses, compare_mesh;
+  std::string witnesses, compare_mesh, certificate;
 };
 
 // Differences of bounds and fingerprints against a reference JSON; empty when identical.
@@ -48,8 +50,10 @@ std::vector<std::string> compare_with_reference(const nlohmann::json& now, const
 
 void run(const ProveArgs& a, Context& ctx) {
   if (!interval_self_test_passes(ctx)) return;
-  const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
+  verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
   const auto rows = parse_rows(a.rows);
+  std::optional<verifier::certificate::Table32Certificate> cert;
+  if (!a.certificate.empty()) o.recorder = cert.emplace(false, rows, o).recorder();
   if (!a.witnesses.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(a.witnesses, ec);
@@ -58,7 +62,11 @@ void run(const ProveArgs& a, Context& ctx) {
   const auto& table = stuffing::StencilTable::standard();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<verifier::RowResult> results;
-  for (int row : rows) results.push_back(verifier::prove_row(row, cases::row_spec(row), table, o));
+  for (int row : rows) {
+    results.push_back(verifier::prove_row(row, cases::row_spec(row), table, o));
+    if (cert) cert->add_row(results.back());
+  }
+  if (cert) certificate_written(a.certificate, cert->write(a.certificate), a.json == "-" || a.markdown == "-");
   const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   nlohmann::json j = reports::table32_json(results, meta);
 
@@ -144,6 +152,7 @@ void add_stuffing_prove_commands(CLI::App& prove, Context& ctx) {
   add_prove_common_options(c, *a, "the thesis's printed table");
   c->add_option("--witnesses", a->witnesses, "Write every witness as a lattice configuration into this directory");
   c->add_option("--compare-mesh", a->compare_mesh, "A `stuff --json` file: print its measured angles beside the bounds");
+  c->add_option("--certificate", a->certificate, "Write a proof certificate for certimesh-check to this file");
   c->callback([a, &ctx]() { run(*a, ctx); });
 }
 

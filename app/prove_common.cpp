@@ -70,6 +70,10 @@ bool witness_gap(const nlohmann::json& column, double tolerance) {
   return !column["bound"].is_null() && std::fabs(column["witness"].get<double>() - column["bound_full"].get<double>()) > tolerance * (1 + 1e-6);
 }
 
+void certificate_written(const std::string& path, size_t bytes, bool stdout_is_report) {
+  std::fprintf(stdout_is_report ? stderr : stdout, "certificate: %s (%zu bytes); check it with certimesh-check %s\n", path.c_str(), bytes, path.c_str());
+}
+
 const nlohmann::json* reference_row(const nlohmann::json& ref, const nlohmann::json& row) {
   for (const auto& x : ref["rows"])
     if (x["row"] == row["row"]) return &x;

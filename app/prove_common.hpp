@@ -32,6 +32,9 @@ bool witness_gap(const nlohmann::json& column, double tolerance);
 // The row of `ref["rows"]` with the same row number as `row`, or null.
 const nlohmann::json* reference_row(const nlohmann::json& ref, const nlohmann::json& row);
 
+// Says on stdout (stderr when stdout carries a report) where a certificate of `bytes` went.
+void certificate_written(const std::string& path, size_t bytes, bool stdout_is_report);
+
 // "all" or a list like "1,3,5-7" of Table 3.1 rows; throws InputError otherwise.
 std::vector<int> parse_rows(const std::string& s);
 // The whole file; throws InputError if it cannot be opened.
