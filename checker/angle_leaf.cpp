@@ -4,21 +4,10 @@
 
 #include <algorithm>
 
+#include "checker/vec.hpp"
+
 namespace certimesh::check {
 namespace {
-
-template <class T>
-struct V3 {
-  T x, y, z;
-};
-template <class T> V3<T> operator-(const V3<T>& a, const V3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class T> T dot(const V3<T>& a, const V3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class T> V3<T> cross(const V3<T>& a, const V3<T>& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-
-template <class T>
-struct Args {
-  T y, x;
-};
 
 // The box of a leaf in parameter space, dimension by dimension: its value (a ball, or an
 // exact point once pinned), its exact midpoint and half-width.
@@ -53,23 +42,10 @@ void pin_to(ParamBox& b, const AngleLeaf& l, int dim, bool high) {
   b.point[dim] = true;
 }
 
-// X(λ) = P + (lo + λ(hi − lo))·D, lo and hi = a + b·α.
-template <class T>
-V3<T> seg_point(const SolvedSegment& s, const T& lam, const Ball& alpha) {
-  const T lo = T(Ball(int(s.lo_a)) + Ball(int(s.lo_b)) * alpha), hi = T(Ball(int(s.hi_a)) + Ball(int(s.hi_b)) * alpha);
-  const T t = lo + lam * (hi - lo);
-  return {T(Ball(double(s.P[0]))) + t * T(Ball(double(s.D[0]))), T(Ball(double(s.P[1]))) + t * T(Ball(double(s.D[1]))),
-          T(Ball(double(s.P[2]))) + t * T(Ball(double(s.D[2])))};
-}
-
 template <class T>
 Args<T> angle_args(const Solved& q, const std::array<V3<T>, 4>& v) {
+  if (q.dihedral) return dihedral_args(v[0], v[1], v[2], v[3]);
   const V3<T> u = v[1] - v[0], w1 = v[2] - v[0];
-  if (q.dihedral) {
-    const V3<T> w2 = v[3] - v[0];
-    const T uu = dot(u, u);
-    return {sqrt_nonneg(uu) * dot(u, cross(w1, w2)), uu * dot(w1, w2) - dot(u, w1) * dot(u, w2)};
-  }
   const T cx = u.y * w1.z - u.z * w1.y, cy = u.z * w1.x - u.x * w1.z, cz = u.x * w1.y - u.y * w1.x;
   return {sqrt_nonneg(cx * cx + cy * cy + cz * cz), dot(u, w1)};
 }
@@ -82,35 +58,37 @@ Args<T> plane_square_args(const std::array<V3<T>, 4>& v) {
   return {cx * cx + cy * cy + cz * cz, dot(u, w1)};
 }
 
-// The vertices with λ (value per dimension) of number type T: Ball, or Dual<N> with the
-// identity gradient in the free (unpinned) dimensions.
-template <class T>
-std::array<V3<T>, 4> vertices(const Solved& q, const std::array<T, 3>& lam, const Ball& al, const Ball& as) {
-  std::array<V3<T>, 4> v;
-  const int n = q.dihedral ? 4 : 3;
-  int dim = 0;
-  const int movable = q.dihedral ? 2 : 3;
-  for (int k = 0; k < n; ++k) {
-    const SolvedSegment& s = q.seg[k];
-    const Ball& alpha = s.black ? al : as;
-    if (k < movable && !s.point()) v[k] = seg_point<T>(s, lam[dim++], alpha);
-    else v[k] = seg_point<T>(s, T(Ball(0)), alpha);
+// The vertices at λ (a ball per dimension): X = P + t·D with t = lo + λ·(hi − lo), the
+// thesis's parametrisation (§3.3.2).
+std::array<V3<Ball>, 4> vertices(const Solved& q, const std::array<Ball, 3>& lam) {
+  std::array<V3<Ball>, 4> v;
+  for (int k = 0; k < (q.dihedral ? 4 : 3); ++k) {
+    const SegmentBalls& b = q.ball[k];
+    const Ball t = q.dim_of_seg[k] >= 0 ? b.lo + lam[q.dim_of_seg[k]] * b.diff : b.lo;
+    v[k] = {b.P[0] + t * b.D[0], b.P[1] + t * b.D[1], b.P[2] + t * b.D[2]};
+  }
+  return v;
+}
+// The same with the identity gradient in the free (unpinned) dimensions: ∂X/∂λ = (hi − lo)·D.
+template <int N>
+std::array<V3<Dual<N>>, 4> vertices(const Solved& q, const ParamBox& box) {
+  const std::array<V3<Ball>, 4> p = vertices(q, box.value);
+  std::array<V3<Dual<N>>, 4> v;
+  for (int k = 0; k < (q.dihedral ? 4 : 3); ++k) {
+    v[k] = {Dual<N>(p[k].x), Dual<N>(p[k].y), Dual<N>(p[k].z)};
+    const int d = q.dim_of_seg[k];
+    if (d < 0 || box.point[d]) continue;
+    const SegmentBalls& b = q.ball[k];
+    v[k].x.d[d] = b.diff * b.D[0], v[k].y.d[d] = b.diff * b.D[1], v[k].z.d[d] = b.diff * b.D[2];
   }
   return v;
 }
 
-Args<Ball> eval_ball(const Solved& q, const std::array<Ball, 3>& lam, const Ball& al, const Ball& as) {
-  return angle_args<Ball>(q, vertices<Ball>(q, lam, al, as));
-}
+Args<Ball> eval_ball(const Solved& q, const std::array<Ball, 3>& lam) { return angle_args<Ball>(q, vertices(q, lam)); }
 
 template <int N>
-Args<Dual<N>> eval_dual(const Solved& q, const ParamBox& b, const Ball& al, const Ball& as) {
-  std::array<Dual<N>, 3> lam;
-  for (int i = 0; i < N; ++i) {
-    lam[i] = Dual<N>(b.value[i]);
-    if (!b.point[i]) lam[i].d[i] = Ball(1);
-  }
-  return angle_args<Dual<N>>(q, vertices<Dual<N>>(q, lam, al, as));
+Args<Dual<N>> eval_dual(const Solved& q, const ParamBox& b) {
+  return angle_args<Dual<N>>(q, vertices<N>(q, b));
 }
 
 bool nonzero(const Ball& y, const Ball& x) { return y.positive() || x.positive() || x.negative(); }
@@ -121,47 +99,42 @@ bool nonzero(const Ball& y, const Ball& x) { return y.positive() || x.positive()
 // and its derivatives vanish), so a strict sign of m over the box also proves y > 0 on it,
 // and θ' has the sign of m. No square root, no division: S is enclosed in [0, ∞).
 template <int N>
-int derivative_sign(const Solved& q, const ParamBox& b, int dim, const Ball& al, const Ball& as) {
+int derivative_sign(const Solved& q, const ParamBox& b, int dim) {
   Ball m;
   if (q.dihedral) {
-    const Args<Dual<N>> g = eval_dual<N>(q, b, al, as);
+    const Args<Dual<N>> g = eval_dual<N>(q, b);
     if (!nonzero(g.y.v, g.x.v)) return 0;
     m = g.x.v * g.y.d[dim] - g.y.v * g.x.d[dim];
   } else {
-    std::array<Dual<N>, 3> lam;
-    for (int i = 0; i < N; ++i) {
-      lam[i] = Dual<N>(b.value[i]);
-      if (!b.point[i]) lam[i].d[i] = Ball(1);
-    }
-    const Args<Dual<N>> g = plane_square_args<Dual<N>>(vertices<Dual<N>>(q, lam, al, as));
+    const Args<Dual<N>> g = plane_square_args<Dual<N>>(vertices<N>(q, b));
     const Ball S = nonnegative_part(g.y.v);
     m = g.x.v * g.y.d[dim] - Ball(2) * S * g.x.d[dim];
   }
   return m.positive() ? 1 : m.negative() ? -1 : 0;
 }
-int derivative_sign(const Solved& q, const ParamBox& b, int dim, const Ball& al, const Ball& as) {
+int derivative_sign(const Solved& q, const ParamBox& b, int dim) {
   switch (q.dims) {
-    case 1: return derivative_sign<1>(q, b, dim, al, as);
-    case 2: return derivative_sign<2>(q, b, dim, al, as);
-    default: return derivative_sign<3>(q, b, dim, al, as);
+    case 1: return derivative_sign<1>(q, b, dim);
+    case 2: return derivative_sign<2>(q, b, dim);
+    default: return derivative_sign<3>(q, b, dim);
   }
 }
 
 // sin t·x − cos t·y on the right side of 0 over the box (naive, then the mean-value form)?
 template <int N>
-bool mean_value_sign(const Solved& q, const ParamBox& b, const Ball& S, const Ball& C, bool minimize, const Ball& al, const Ball& as) {
-  const Args<Dual<N>> g = eval_dual<N>(q, b, al, as);
+bool mean_value_sign(const Solved& q, const ParamBox& b, const Ball& S, const Ball& C, bool minimize) {
+  const Args<Dual<N>> g = eval_dual<N>(q, b);
   if (!nonzero(g.y.v, g.x.v)) return false;
-  const Args<Ball> m = eval_ball(q, b.mid, al, as);
+  const Args<Ball> m = eval_ball(q, b.mid);
   Ball mv = S * m.x - C * m.y;
   for (int i = 0; i < N; ++i)
     if (!b.point[i]) mv = mv + (S * g.x.d[i] - C * g.y.d[i]) * b.half[i];
   return mv.finite() && (minimize ? mv.nonpositive() : mv.nonnegative());
 }
-bool threshold_holds(const Solved& q, const ParamBox& b, double t, bool minimize, const Ball& al, const Ball& as) {
+bool threshold_holds(const Solved& q, const ParamBox& b, double t, bool minimize) {
   Ball S, C;
   sin_cos_deg(t, S, C);
-  const Args<Ball> g = eval_ball(q, b.value, al, as);
+  const Args<Ball> g = eval_ball(q, b.value);
   const bool usable = nonzero(g.y, g.x);
   const Ball h = S * g.x - C * g.y;
   if (usable && (minimize ? h.nonpositive() : h.nonnegative())) return true;
@@ -169,16 +142,16 @@ bool threshold_holds(const Solved& q, const ParamBox& b, double t, bool minimize
   for (int i = 0; i < q.dims; ++i) any_free |= !b.point[i];
   if (!any_free) return false;
   switch (q.dims) {
-    case 1: return mean_value_sign<1>(q, b, S, C, minimize, al, as);
-    case 2: return mean_value_sign<2>(q, b, S, C, minimize, al, as);
-    default: return mean_value_sign<3>(q, b, S, C, minimize, al, as);
+    case 1: return mean_value_sign<1>(q, b, S, C, minimize);
+    case 2: return mean_value_sign<2>(q, b, S, C, minimize);
+    default: return mean_value_sign<3>(q, b, S, C, minimize);
   }
 }
 
 // The extreme of atan2 over the rectangle (y ∩ [0, ∞)) × x, from its corners, on the
 // right side of `bound`?
-bool enclosure_holds(const Solved& q, const ParamBox& b, double bound, bool minimize, const Ball& al, const Ball& as) {
-  const Args<Ball> g = eval_ball(q, b.value, al, as);
+bool enclosure_holds(const Solved& q, const ParamBox& b, double bound, bool minimize) {
+  const Args<Ball> g = eval_ball(q, b.value);
   if (!g.y.finite() || !g.x.finite()) return false;
   const double ylo = std::max(0.0, g.y.lower()), yhi = g.y.upper(), xlo = g.x.lower(), xhi = g.x.upper();
   if (!(ylo > 0) && xlo <= 0 && xhi >= 0) return false;  // the origin may be in it
@@ -202,19 +175,25 @@ const char* angle_test_name(uint8_t t) {
   return "?";
 }
 
-Solved make_solved(bool dihedral, const std::array<SolvedSegment, 4>& seg) {
+Solved make_solved(bool dihedral, const std::array<SolvedSegment, 4>& seg, double alpha_long, double alpha_short) {
   Solved q;
   q.dihedral = dihedral;
   q.seg = seg;
   const int movable = dihedral ? 2 : 3;
   for (int k = 0; k < movable; ++k)
-    if (!seg[k].point()) q.seg_of_dim[q.dims++] = k;
+    if (!seg[k].point()) q.dim_of_seg[k] = q.dims, q.seg_of_dim[q.dims++] = k;
+  for (int k = 0; k < 4; ++k) {
+    const SolvedSegment& s = seg[k];
+    const Ball alpha(s.black ? alpha_long : alpha_short);
+    SegmentBalls& b = q.ball[k];
+    b.lo = Ball(int(s.lo_a)) + Ball(int(s.lo_b)) * alpha;
+    b.diff = Ball(int(s.hi_a)) + Ball(int(s.hi_b)) * alpha - b.lo;
+    for (int i = 0; i < 3; ++i) b.P[i] = Ball(double(s.P[i])), b.D[i] = Ball(double(s.D[i]));
+  }
   return q;
 }
 
-AngleEvaluator::AngleEvaluator(double alpha_long, double alpha_short) : al_(alpha_long), as_(alpha_short) {}
-
-std::optional<std::string> AngleEvaluator::check(const Solved& q, bool minimize, const AngleLeaf& l) const {
+std::optional<std::string> check_angle_leaf(const Solved& q, bool minimize, const AngleLeaf& l) {
   if (l.test > 3) return "unknown test " + std::to_string(l.test);
   for (int i = 0; i < q.dims; ++i)
     if (l.depth[i] > 60 || (l.depth[i] < 64 && l.index[i] >> l.depth[i]) != 0) return "region index beyond its depth";
@@ -226,10 +205,10 @@ std::optional<std::string> AngleEvaluator::check(const Solved& q, bool minimize,
     const bool high = (l.pin[j] & 4) != 0;
     if (dim >= q.dims || pinned[dim]) return "pin " + std::to_string(j) + " of a dimension that is not free";
     if (high != ((sign > 0) != minimize)) return "pin " + std::to_string(j) + " collapses to the face where the extreme does not lie";
-    int s = derivative_sign(q, b, dim, al_, as_);
+    int s = derivative_sign(q, b, dim);
     if (s != sign) {
       TightScope tight;
-      s = derivative_sign(q, b, dim, al_, as_);
+      s = derivative_sign(q, b, dim);
     }
     if (s != sign) return "pin " + std::to_string(j) + ": the derivative sign in dimension " + std::to_string(dim) + " is not proven";
     pinned[dim] = true;
@@ -238,18 +217,18 @@ std::optional<std::string> AngleEvaluator::check(const Solved& q, bool minimize,
   switch (AngleTest(l.test)) {
     case AngleTest::ThresholdSign: {
       if (!(l.bound > 0 && l.bound < 180)) return "threshold outside (0°, 180°)";
-      if (threshold_holds(q, b, l.bound, minimize, al_, as_)) return std::nullopt;
+      if (threshold_holds(q, b, l.bound, minimize)) return std::nullopt;
       TightScope tight;
-      if (threshold_holds(q, b, l.bound, minimize, al_, as_)) return std::nullopt;
+      if (threshold_holds(q, b, l.bound, minimize)) return std::nullopt;
       return "the sign test fails";
     }
     case AngleTest::TrivialThreshold:
       if (minimize ? l.bound <= 0 : l.bound >= 180) return std::nullopt;
       return "the threshold is not trivially true";
     case AngleTest::BoundAsIs: {
-      if (enclosure_holds(q, b, l.bound, minimize, al_, as_)) return std::nullopt;
+      if (enclosure_holds(q, b, l.bound, minimize)) return std::nullopt;
       TightScope tight;
-      if (enclosure_holds(q, b, l.bound, minimize, al_, as_)) return std::nullopt;
+      if (enclosure_holds(q, b, l.bound, minimize)) return std::nullopt;
       return "the enclosure does not prove the bound";
     }
     case AngleTest::Degenerate:
@@ -259,9 +238,9 @@ std::optional<std::string> AngleEvaluator::check(const Solved& q, bool minimize,
   return "unknown test";
 }
 
-Ball AngleEvaluator::angle_at(const Solved& q, const std::array<double, 3>& lambda) const {
+Ball angle_at(const Solved& q, const std::array<double, 3>& lambda) {
   std::array<Ball, 3> lam{Ball(lambda[0]), Ball(lambda[1]), Ball(lambda[2])};
-  const Args<Ball> g = eval_ball(q, lam, al_, as_);
+  const Args<Ball> g = eval_ball(q, lam);
   return atan2_deg(g.y, g.x);
 }
 

@@ -35,13 +35,21 @@ struct SolvedSegment {
   bool point() const { return lo_a == hi_a && lo_b == hi_b; }
 };
 
+// A segment's constants as balls (exact): X(λ) = P + (lo + λ·(hi − lo))·D.
+struct SegmentBalls {
+  Ball lo, diff;
+  std::array<Ball, 3> P, D;
+};
+
 struct Solved {
   bool dihedral = true;
   std::array<SolvedSegment, 4> seg{};
   int dims = 0;                 // free parameters: the moving segments among a, b (dihedral) or a, b, c
   std::array<int, 3> seg_of_dim{};
+  std::array<int, 4> dim_of_seg{-1, -1, -1, -1};
+  std::array<SegmentBalls, 4> ball;
 };
-Solved make_solved(bool dihedral, const std::array<SolvedSegment, 4>& seg);
+Solved make_solved(bool dihedral, const std::array<SolvedSegment, 4>& seg, double alpha_long, double alpha_short);
 
 enum class AngleTest : uint8_t { ThresholdSign = 0, TrivialThreshold = 1, BoundAsIs = 2, Degenerate = 3 };
 const char* angle_test_name(uint8_t t);
@@ -54,16 +62,9 @@ struct AngleLeaf {
   double bound = 0;
 };
 
-class AngleEvaluator {
- public:
-  AngleEvaluator(double alpha_long, double alpha_short);
-  // nullopt: the leaf's test holds; else what failed.
-  std::optional<std::string> check(const Solved& q, bool minimize, const AngleLeaf& leaf) const;
-  // An enclosure of the angle (degrees) at the parameters λ (one per free dimension).
-  Ball angle_at(const Solved& q, const std::array<double, 3>& lambda) const;
-
- private:
-  Ball al_, as_;
-};
+// nullopt: the leaf's test holds; else what failed.
+std::optional<std::string> check_angle_leaf(const Solved& q, bool minimize, const AngleLeaf& leaf);
+// An enclosure of the angle (degrees) at the parameters λ (one per free dimension).
+Ball angle_at(const Solved& q, const std::array<double, 3>& lambda);
 
 }  // namespace certimesh::check

@@ -92,13 +92,14 @@ const char* column_name(int c) {
   return n[c];
 }
 
-AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int threads, Failures& fail) {
+AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int threads, Failures& fail, ProofLocator* loc) {
   ByteReader r(body, "angle proof section");
   AngleProofReport rep;
   const uint8_t scheme = r.u8();
   if (scheme > 1) r.fail("unknown scheme");
   rep.graded = scheme == 1;
   rep.row = r.u8();
+  if (loc) loc->alpha_long = r.offset();
   rep.alpha_long = r.f64();
   rep.alpha_short = r.f64();
   const uint8_t flags = r.u8();
@@ -121,11 +122,14 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
   }
 
   // 2. The cases, against the checker's own enumeration.
+  if (loc) loc->case_count = r.offset();
   const uint64_t ncases = r.count(r.left() / 5, "cases");
+  if (loc) loc->case_count_len = r.offset() - loc->case_count;
   rep.cases = int64_t(ncases);
   std::vector<uint64_t> keys(ncases);
   std::vector<CaseGeom> geom(ncases);
   for (uint64_t i = 0; i < ncases; ++i) {
+    if (loc) loc->last_case = r.offset();
     std::array<uint8_t, 4> code;
     if (rep.graded) {
       const uint8_t cls = r.u8();
@@ -136,6 +140,7 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
       for (auto& c : code) c = r.u8();
       keys[i] = uniform_key(o, p, t, code);
     }
+    if (loc) loc->case_record = r.offset() - loc->last_case;
   }
   {
     std::vector<uint64_t> mine = rep.graded ? enumerate_graded(classes, rules, rep.graded_rules) : enumerate_uniform(st, rules);
@@ -186,14 +191,17 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
   // 3. Representatives and the isometries onto them.
   std::vector<int64_t> rep_of(ncases);
   for (uint64_t i = 0; i < ncases; ++i) {
+    if (loc) loc->last_map = r.offset();
     const uint64_t delta = r.varint();
     if (delta > i) r.fail("a representative after its case");
     rep_of[i] = int64_t(i - delta);
     if (delta == 0) {
       ++rep.representatives;
+      if (loc) loc->last_map_len = r.offset() - loc->last_map;
       continue;
     }
     const uint8_t g = r.u8(), pi = r.u8();
+    if (loc) loc->last_map_len = r.offset() - loc->last_map;
     if (g >= 48 || pi >= 24) r.fail("isometry index out of range");
     const int64_t R = rep_of[i];
     if (rep_of[size_t(R)] != R) throw Rejection("case congruence", case_name(i) + ": its representative " + std::to_string(R) + " is not one");
@@ -285,7 +293,7 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
       std::array<XSeg, 4> x{};
       for (int j = 0; j < n; ++j) s[j] = read_segment(r), x[j] = xseg(sc, s[j]);
       if (l == 0 && (!s[2].point() || !s[3].point())) r.fail("a dihedral subproblem whose c, d are not points");
-      solved[l].push_back(make_solved(l == 0, s));
+      solved[l].push_back(make_solved(l == 0, s, rep.alpha_long, rep.alpha_short));
       solved_x[l].push_back(x);
     }
     rep.solved[l] = int64_t(count);
@@ -333,12 +341,12 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
   }
 
   // 7-8. The columns.
-  const AngleEvaluator eval(rep.alpha_long, rep.alpha_short);
   for (int c = 0; c < 6; ++c) {
     ColumnCheck& col = rep.column[c];
     const bool minimize = c % 2 == 0;
     if (r.u8() != c) r.fail("columns out of order");
     col.status = r.u8();
+    if (loc) loc->column_bound[size_t(c)] = r.offset(), loc->column_status[size_t(c)] = col.status;
     col.bound = r.f64();
     const int l = c / 2;
     const std::string cname = where + " " + column_name(c);
@@ -361,12 +369,16 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
     std::vector<std::vector<AngleLeaf>> blocks(solved[l].size());
     for (size_t q = 0; q < solved[l].size(); ++q) {
       const int n = solved[l][q].dims;
+      const size_t count_at = r.offset();
       const uint64_t count = r.count(r.left() / 2, "leaves");
+      const bool locate = loc && loc->block_column < 0 && count >= 3 && n > 0;
+      if (locate) loc->block_column = c, loc->block_count = count_at, loc->block_count_len = r.offset() - count_at, loc->block_dims = n;
       auto& b = blocks[q];
       b.resize(count);
       double last = 0;
       for (uint64_t i = 0; i < count; ++i) {
         AngleLeaf& lf = b[i];
+        const size_t leaf_at = r.offset();
         const uint8_t head = r.u8();
         lf.test = head & 15;
         lf.pins = head >> 5 & 3;
@@ -381,8 +393,14 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
         for (int j = 0; j < lf.pins; ++j) lf.pin[j] = r.u8();
         lf.bound = (head & 0x10) ? last : r.f64();
         last = lf.bound;
+        if (locate) {
+          loc->block_leaves.emplace_back(leaf_at, r.offset() - leaf_at);
+          loc->block_leaf_data.push_back(lf);
+          loc->block_heads.push_back(head);
+        }
       }
     }
+    if (loc && loc->structure_only) continue;  // nothing below is evaluated
     // Tiling and every leaf's test (in parallel, by subproblem; reported in order).
     std::vector<Failures> bf(blocks.size());
     std::vector<std::array<int64_t, 5>> tally(blocks.size());
@@ -394,43 +412,45 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
       std::vector<DyadicBox> boxes(b.size());
       for (size_t i = 0; i < b.size(); ++i) boxes[i] = {b[i].depth, b[i].index};
       if (s.dims == 0) {
-        if (b.size() != 1) bf[q].add(sub + ": tiling: a point subproblem needs exactly one leaf");
+        if (b.size() != 1) bf[q].add("tiling", sub + ": a point subproblem needs exactly one leaf");
       } else if (const auto d = tiling_defect(boxes, s.dims)) {
-        bf[q].add(sub + ": tiling: " + *d);
+        bf[q].add("tiling", sub + ": " + *d);
       }
       double w = minimize ? INFINITY : -INFINITY;
       for (size_t i = 0; i < b.size(); ++i) {
         ++tally[q][b[i].test & 3];
         tally[q][4] += b[i].pins;
-        if (const auto why = eval.check(s, minimize, b[i]))
-          bf[q].add(sub + ", leaf " + std::to_string(i) + " (" + angle_test_name(b[i].test) + "): " + *why);
+        if (const auto why = check_angle_leaf(s, minimize, b[i]))
+          bf[q].add("leaf test", sub + ", leaf " + std::to_string(i) + " (" + angle_test_name(b[i].test) + "): " + *why);
         w = minimize ? std::min(w, b[i].bound) : std::max(w, b[i].bound);
       }
       weakest[q] = w;
     });
     double w = minimize ? INFINITY : -INFINITY;
+    size_t wq = 0, beyond = 0;
     for (size_t q = 0; q < blocks.size(); ++q) {
       fail.merge(bf[q]);
       for (int t = 0; t < 4; ++t) rep.leaves[t] += tally[q][t];
       rep.pins += tally[q][4];
-      if (minimize ? weakest[q] < w : weakest[q] > w) w = weakest[q];
-      if (minimize ? col.bound > weakest[q] : col.bound < weakest[q])
-        fail.add(cname + ": bound: the claimed " + fmt(col.bound) + " is " + (minimize ? "above" : "below") + " the leaf bound " + fmt(weakest[q]) +
-                 " of solved subproblem " + std::to_string(q));
+      if (minimize ? weakest[q] < w : weakest[q] > w) w = weakest[q], wq = q;
+      beyond += minimize ? col.bound > weakest[q] : col.bound < weakest[q];
     }
     col.leaf_bound = w;
+    if (beyond)
+      fail.add("bound", cname + ": the claimed " + fmt(col.bound) + " is " + (minimize ? "above" : "below") + " the leaf bound " + fmt(w) + " of solved subproblem " +
+                            std::to_string(wq) + " (and " + std::to_string(beyond - 1) + " more): the leaves prove only " + fmt(w));
     // The witness: an attained angle within the tolerance of the bound.
     if (wp >= solved[l].size()) throw Rejection("witness", cname + ": the witness is in no solved subproblem");
     for (int j = solved[l][wp].dims; j < 3; ++j) lam[j] = 0;
     for (int j = 0; j < solved[l][wp].dims; ++j)
       if (!(lam[j] >= 0 && lam[j] <= 1)) throw Rejection("witness", cname + ": the witness parameters leave the box");
-    const Ball th = eval.angle_at(solved[l][wp], lam);
+    const Ball th = angle_at(solved[l][wp], lam);
     col.witness_lo = th.lower(), col.witness_hi = th.upper();
     const double slack = rep.tolerance * (1 + 1e-6);
     if (minimize ? !le(th, col.bound + slack) : !ge(th, col.bound - slack))
-      fail.add(cname + ": witness: its angle [" + fmt(col.witness_lo) + ", " + fmt(col.witness_hi) + "]° is not within the tolerance of the bound " + fmt(col.bound));
+      fail.add("witness", cname + ": its angle [" + fmt(col.witness_lo) + ", " + fmt(col.witness_hi) + "]° is not within the tolerance of the bound " + fmt(col.bound));
     if (minimize ? th.upper() < col.bound : th.lower() > col.bound)
-      fail.add(cname + ": witness: an attained angle " + fmt(minimize ? col.witness_hi : col.witness_lo) + "° lies beyond the claimed bound " + fmt(col.bound));
+      fail.add("witness", cname + ": an attained angle " + fmt(minimize ? col.witness_hi : col.witness_lo) + "° lies beyond the claimed bound " + fmt(col.bound));
   }
   if (!r.done()) r.fail("trailing bytes");
   return rep;

@@ -22,7 +22,10 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
+#include "checker/angle_leaf.hpp"
 #include "checker/failures.hpp"
 #include "checker/stencil.hpp"
 
@@ -48,9 +51,28 @@ struct AngleProofReport {
   std::array<ColumnCheck, 6> column{};
 };
 
+// Where the fields a mutation test edits lie (byte offsets in the section body), for the
+// mutation tool (tests/certificate_mutate.cpp). structure_only: parse, but evaluate no leaf.
+struct ProofLocator {
+  bool structure_only = false;
+  size_t alpha_long = 0;
+  size_t case_count = 0, case_count_len = 0;  // the case-count varint
+  size_t last_case = 0, case_record = 0;      // the last case's record and its length
+  size_t last_map = 0, last_map_len = 0;      // its representative entry
+  std::array<size_t, 6> column_bound{};       // each column's claimed bound (f64)
+  std::array<uint8_t, 6> column_status{};
+  // The first leaf block with at least three leaves (column, count varint, each leaf).
+  int block_column = -1;
+  size_t block_count = 0, block_count_len = 0;
+  std::vector<std::pair<size_t, size_t>> block_leaves;  // (offset, length)
+  std::vector<AngleLeaf> block_leaf_data;
+  std::vector<uint8_t> block_heads;
+  int block_dims = 0;
+};
+
 // Throws Rejection for structural defects (and the first failed exact check); leaf-test and
 // bound failures go to `fail` (every one counted).
-AngleProofReport check_angle_proof(std::string_view body, const Stencil& stencil, int threads, Failures& fail);
+AngleProofReport check_angle_proof(std::string_view body, const Stencil& stencil, int threads, Failures& fail, ProofLocator* where = nullptr);
 
 const char* column_name(int c);  // "min dihedral", ...
 

@@ -89,7 +89,27 @@ Ball operator*(const Ball& a, const Ball& b) {
 }
 Ball operator/(const Ball& a, const Ball& b) {
   Ball r;
-  arb_div(r.get(), a.get(), b.get(), kPrec);
+  if (!tight_mode || arb_is_exact(b.get()) || !arb_is_finite(a.get()) || !arb_is_finite(b.get()) || arb_contains_zero(b.get())) {
+    arb_div(r.get(), a.get(), b.get(), kPrec);
+    return r;
+  }
+  // The hull of the four endpoint quotients (the divisor keeps one sign).
+  arf_t al, ah, bl, bh;
+  arf_init(al), arf_init(ah), arf_init(bl), arf_init(bh);
+  ends(a, al, ah);
+  ends(b, bl, bh);
+  bool first = true;
+  for (arf_srcptr x : {al, ah})
+    for (arf_srcptr y : {bl, bh}) {
+      Ball q, X, Y;
+      arb_set_arf(X.get(), x);
+      arb_set_arf(Y.get(), y);
+      arb_div(q.get(), X.get(), Y.get(), kPrec);
+      if (first) r = q;
+      else arb_union(r.get(), r.get(), q.get(), kPrec);
+      first = false;
+    }
+  arf_clear(al), arf_clear(ah), arf_clear(bl), arf_clear(bh);
   return r;
 }
 Ball sqrt_nonneg(const Ball& a) {

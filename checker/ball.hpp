@@ -14,7 +14,7 @@
 
 namespace certimesh::check {
 
-inline constexpr slong kPrec = 128;
+inline constexpr slong kPrec = 64;
 
 class Ball {
  public:
@@ -117,6 +117,19 @@ template <int N> Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) {
   Dual<N> r;
   r.v = a.v * b.v;
   for (int i = 0; i < N; ++i) r.d[i] = a.d[i] * b.v + a.v * b.d[i];
+  return r;
+}
+template <int N> Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
+  Dual<N> r;
+  r.v = a.v / b.v;
+  const Ball bb = b.v * b.v;
+  for (int i = 0; i < N; ++i) r.d[i] = (a.d[i] * b.v - a.v * b.d[i]) / bb;
+  return r;
+}
+template <int N> Dual<N> operator-(const Dual<N>& a) {
+  Dual<N> r;
+  r.v = -a.v;
+  for (int i = 0; i < N; ++i) r.d[i] = -a.d[i];
   return r;
 }
 template <int N> Dual<N> sqrt_nonneg(const Dual<N>& a) {

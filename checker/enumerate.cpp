@@ -142,41 +142,37 @@ PlacementSet placement_set(const Stencil& st, const Scale& sc, const RowRules& r
 Safety decide_safety(const Stencil& st, const RowRules& r, int threads) {
   const Scale sc(r.alpha_long, r.alpha_short);
   // Every split of the four vertices into labelled 0 (on an asterisk; its centre is an
-  // exact zero) and labelled ± (fixed): all BCC tetrahedra with any signs and warps.
-  std::vector<std::pair<int, std::array<PlacementSet, 4>>> all;
-  for (int o = 0; o < 12; ++o)
-    for (int zmask = 0; zmask < 16; ++zmask) {
-      std::array<bool, 4> zero;
-      for (int v = 0; v < 4; ++v) zero[v] = (zmask >> v & 1) != 0;
-      std::array<std::vector<Placed>, 4> lists;
-      for (int v = 0; v < 4; ++v) lists[v] = zero[v] ? asterisk(st, o, v, zero, r) : std::vector<Placed>{{0, -1}};
-      product(lists, {0, 1, 2, 3}, [&](const std::array<uint8_t, 4>& codes) {
-        std::array<PlacementSet, 4> ps;
-        for (int v = 0; v < 4; ++v) ps[v] = placement_at(sc, r, st.offset[o][v], codes[v]);
-        all.emplace_back(o, ps);
-      });
-    }
-  std::vector<Safety> part(all.size());
-  parallel_for(int64_t(all.size()), threads, [&](int64_t i) {
-    const auto& ps = all[size_t(i)].second;
-    Safety& out = part[size_t(i)];
-    for (int code = 0; code < 16; ++code) {
-      bool skip = false;
-      for (int k = 0; k < 4; ++k) skip |= (code >> k & 1) && ps[k].point;
-      if (skip) continue;
-      ++out.checked;
-      std::array<XPt, 4> p;
-      bool closed = true;
-      for (int k = 0; k < 4; ++k) {
-        const bool hi = code >> k & 1;
-        p[k] = hi ? ps[k].seg.e1 : ps[k].seg.e0;
-        if (!ps[k].point) closed &= hi ? ps[k].e1_closed : ps[k].e0_closed;
+  // exact zero) and labelled ± (fixed): all BCC tetrahedra with any signs and warps. One
+  // task per (orientation, split).
+  std::vector<Safety> part(12 * 16);
+  parallel_for(12 * 16, threads, [&](int64_t task) {
+    const int o = int(task / 16), zmask = int(task % 16);
+    Safety& out = part[size_t(task)];
+    std::array<bool, 4> zero;
+    for (int v = 0; v < 4; ++v) zero[v] = (zmask >> v & 1) != 0;
+    std::array<std::vector<Placed>, 4> lists;
+    for (int v = 0; v < 4; ++v) lists[v] = zero[v] ? asterisk(st, o, v, zero, r) : std::vector<Placed>{{0, -1}};
+    product(lists, {0, 1, 2, 3}, [&](const std::array<uint8_t, 4>& codes) {
+      std::array<PlacementSet, 4> ps;
+      for (int v = 0; v < 4; ++v) ps[v] = placement_at(sc, r, st.offset[o][v], codes[v]);
+      for (int code = 0; code < 16; ++code) {
+        bool skip = false;
+        for (int k = 0; k < 4; ++k) skip |= (code >> k & 1) && ps[k].point;
+        if (skip) continue;
+        ++out.checked;
+        std::array<XPt, 4> p;
+        bool closed = true;
+        for (int k = 0; k < 4; ++k) {
+          const bool hi = code >> k & 1;
+          p[k] = hi ? ps[k].seg.e1 : ps[k].seg.e0;
+          if (!ps[k].point) closed &= hi ? ps[k].e1_closed : ps[k].e0_closed;
+        }
+        const int s = orientation_sign(p[0], p[1], p[2], p[3]);
+        if (s > 0) continue;
+        if (s < 0 || closed) out.safe = false;  // attained (a zero only with every end attained)
+        else out.approaches_degenerate = true;
       }
-      const int s = orientation_sign(p[0], p[1], p[2], p[3]);
-      if (s > 0) continue;
-      if (s < 0 || closed) out.safe = false;  // attained (a zero only with every end attained)
-      else out.approaches_degenerate = true;
-    }
+    });
   });
   Safety total;
   for (const auto& s : part) {

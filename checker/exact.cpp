@@ -68,7 +68,18 @@ mpz_class to_mpz(I128 v) {
 }
 
 int orientation_sign(const XPt& a, const XPt& b, const XPt& c, const XPt& d) {
-  // The differences fit in 128 bits; the products do not.
+  // A floating-point filter first: with the differences rounded to doubles (relative error
+  // ≤ 2^−53 each) the six products of the determinant and their sum err by less than
+  // 2^−49 of the sum of their magnitudes; beyond 10^−14 of it, the sign is certain.
+  {
+    std::array<double, 3> u, v, w;
+    for (int i = 0; i < 3; ++i) u[i] = double(b[i] - a[i]), v[i] = double(c[i] - a[i]), w[i] = double(d[i] - a[i]);
+    const double p[6] = {u[0] * v[1] * w[2], -u[0] * v[2] * w[1], u[1] * v[2] * w[0], -u[1] * v[0] * w[2], u[2] * v[0] * w[1], -u[2] * v[1] * w[0]};
+    double t = 0, m = 0;
+    for (double x : p) t += x, m += std::fabs(x);
+    if (std::fabs(t) > 1e-14 * m) return t > 0 ? 1 : -1;
+  }
+  // Exactly: the differences fit in 128 bits, the products do not.
   std::array<mpz_class, 3> u, v, w;
   for (int i = 0; i < 3; ++i) u[i] = to_mpz(b[i] - a[i]), v[i] = to_mpz(c[i] - a[i]), w[i] = to_mpz(d[i] - a[i]);
   const mpz_class t = u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) + u[2] * (v[0] * w[1] - v[1] * w[0]);

@@ -1,6 +1,8 @@
-// The failures a check found, the first ones kept verbatim (the checker names them on exit).
+// The failures a check found: every one counted, the first ones kept verbatim, and the
+// names of the checks that failed (the checker names them on exit).
 #pragma once
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -8,14 +10,19 @@ namespace certimesh::check {
 
 struct Failures {
   std::vector<std::string> first;
+  std::set<std::string> checks;
   int64_t count = 0;
-  void add(const std::string& s) {
+  // check: the name of the check that failed ("tiling", "leaf test", "bound", ...).
+  void add(const std::string& check, const std::string& what) {
     ++count;
-    if (first.size() < 20) first.push_back(s);
+    checks.insert(check);
+    if (first.size() < 20) first.push_back(check + ": " + what);
   }
   void merge(const Failures& o) {
-    for (const auto& s : o.first) add(s);
-    count += o.count - int64_t(o.first.size());
+    for (const auto& s : o.first)
+      if (first.size() < 20) first.push_back(s);
+    checks.insert(o.checks.begin(), o.checks.end());
+    count += o.count;
   }
   bool empty() const { return count == 0; }
 };

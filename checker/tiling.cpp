@@ -20,20 +20,22 @@ std::optional<std::string> tiling_defect(const std::vector<DyadicBox>& boxes, in
       defect = "a gap (no leaf covers a part of the box)";
       return;
     }
-    unsigned mask = 0;
+    // Split where every leaf here is finer: the children then partition the node, each leaf
+    // lies in exactly one (a bisection tree's node is always split so; several levels may
+    // merge into one step, which changes nothing).
+    unsigned mask = (1u << dims) - 1;
     for (size_t a = begin; a < end; ++a)
       for (int j = 0; j < dims; ++j)
-        if (boxes[ids[a]].depth[j] > node.depth[j]) mask |= 1u << j;
-    if (mask == 0) {  // every leaf here equals the node
-      if (end - begin > 1) defect = "leaves " + std::to_string(ids[begin]) + " and " + std::to_string(ids[begin + 1]) + " overlap (the same box)";
+        if (boxes[ids[a]].depth[j] <= node.depth[j]) mask &= ~(1u << j);
+    if (mask == 0) {
+      if (end - begin == 1) {
+        bool equal = true;
+        for (int j = 0; j < dims; ++j) equal &= boxes[ids[begin]].depth[j] == node.depth[j];
+        if (equal) return;
+      }
+      defect = "leaf " + std::to_string(ids[begin]) + " and the leaves beside it overlap (or are not a bisection tiling)";
       return;
     }
-    for (size_t a = begin; a < end; ++a)
-      for (int j = 0; j < dims; ++j)
-        if ((mask >> j & 1) && boxes[ids[a]].depth[j] <= node.depth[j]) {
-          defect = "leaf " + std::to_string(ids[a]) + " overlaps a finer leaf (not a bisection tiling)";
-          return;
-        }
     // The child of a leaf: the bits below the node's depth in the split dimensions.
     const auto child = [&](uint32_t id) {
       unsigned c = 0;

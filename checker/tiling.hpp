@@ -1,8 +1,9 @@
 // Do dyadic boxes tile the unit box exactly? A leaf region is, per dimension, the interval
 // [k·2^−d, (k+1)·2^−d] (0 ≤ k < 2^d); a dimension the problem does not use is absent.
-// Decided with exact integers by rebuilding the bisection tree: at a node, the dimensions
-// some leaf below is finer in are the split ones; every leaf must be finer in all of them,
-// the 2^s children must each hold a leaf, and a leaf equal to its node must be alone there.
+// Decided with exact integers by rebuilding the bisection tree: a node is split in the
+// dimensions every leaf below it is finer in, each of its 2^s children must hold a leaf, and
+// a leaf equal to its node must be alone there; no common finer dimension under a node with
+// several leaves is an overlap.
 // This accepts exactly the tilings a bisection tree produces (every branch and bound's).
 #pragma once
 #include <array>

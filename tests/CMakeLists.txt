@@ -54,3 +54,7 @@ target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_CLI="$<TARGET_FILE:certimesh>")
 add_dependencies(certimesh-tests certimesh)
 gtest_discover_tests(certimesh-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# certimesh-cert-mutate: edits a real certificate for the checker's mutation tests.
+add_executable(certimesh-cert-mutate certificate_mutate.cpp)
+target_link_libraries(certimesh-cert-mutate PRIVATE certimesh_check certimesh_verifier)
