@@ -5,11 +5,14 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "app/commands.hpp"
+#include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
 #include "reports/lattice_report.hpp"
 #include "reports/theorem14_report.hpp"
+#include "verifier/certificate/theorem14_certificate.hpp"
 #include "verifier/lattice/theorem14.hpp"
 
 namespace certimesh::app {
@@ -79,17 +82,22 @@ void add_lattice_prove_commands(CLI::App& prove, Context& ctx) {
 
   struct T14Args : Outputs {
     int max_depth = vl::Theorem14Options{}.max_depth;
+    std::string certificate;
   };
   auto t14 = std::make_shared<T14Args>();
   c = prove.add_subcommand("theorem-14", "Theorem 14 / Table 4.2: interval branch and bound over the input vertex p");
   add_outputs(c, *t14);
   c->add_option("--max-depth", t14->max_depth, "Maximum halvings of each coordinate of a box before a leaf is reported undecided")->capture_default_str();
+  c->add_option("--certificate", t14->certificate, "Write a proof certificate for certimesh-check to this file");
   c->callback([t14, &ctx]() {
     if (t14->max_depth < 0 || t14->max_depth > 40) throw InputError("--max-depth must be in [0, 40]");
     vl::Theorem14Options o;
     o.max_depth = t14->max_depth;
     o.progress = isatty(STDERR_FILENO) != 0;
+    std::optional<verifier::certificate::Theorem14Certificate> cert;
+    if (!t14->certificate.empty()) o.observer = &cert.emplace(o);
     const auto r = vl::prove_theorem14(o);
+    if (cert) certificate_written(t14->certificate, cert->write(t14->certificate, r), t14->json == "-" || t14->markdown == "-");
     if (!t14->json.empty()) write_json_file(t14->json, reports::theorem14_json(r).dump(2));
     if (!t14->markdown.empty()) write_text_file(t14->markdown, reports::theorem14_markdown(r));
     summary(*t14, "Theorem 14: " + vl::outcome_name(r.outcome()));

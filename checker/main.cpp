@@ -42,6 +42,7 @@ std::vector<int> parse_rows(const std::string& s) {
 
 struct Totals {
   int64_t cases = 0, representatives = 0, solved = 0, maps = 0, pins = 0;
+  int64_t t14_leaves = 0, t14_exact = 0, t14_split = 0;  // Theorem 14: leaves, exact Q(√6) checks, the checker's own sub-boxes
   std::array<int64_t, 4> leaves{};
 };
 
@@ -115,7 +116,7 @@ int run(const std::string& path, int threads) {
           const Table31Row& t = table31(row);
           const Safety mine = decide_safety(*stencil, RowRules{t.alpha_long, t.alpha_short, t.ordered, t.double_sided}, threads);
           if (mine.safe != safe)
-            fail.add("row " + std::to_string(row) + ": safety: the certificate claims " + (safe ? "safe" : "unsafe") + ", the exact decision is " + (mine.safe ? "safe" : "unsafe"));
+            fail.add("safety", "row " + std::to_string(row) + ": the certificate claims " + (safe ? "safe" : "unsafe") + ", the exact decision is " + (mine.safe ? "safe" : "unsafe"));
           safety_claims[row] = safe;
           std::printf("  row %d safety: %s (re-decided exactly over %lld triple products)\n", row, mine.safe ? "safe" : "unsafe", (long long)mine.checked);
           break;
@@ -137,7 +138,7 @@ int run(const std::string& path, int threads) {
             const bool ub = cu.status == 0, gb = cg.status == 0 || cg.status == 2;
             if (bounded) {
               const bool ok = ub && gb && (min ? b <= cu.bound : b >= cu.bound) && (cg.status == 2 || (min ? b <= cg.bound : b >= cg.bound));
-              if (!ok) fail.add("row " + std::to_string(row) + " graded (" + variant + ") " + column_name(col) + ": bound: not implied by the uniform and extension bounds");
+              if (!ok) fail.add("bound", "row " + std::to_string(row) + " graded (" + variant + ") " + column_name(col) + ": not implied by the uniform and extension bounds");
             }
             line += std::string(" ") + column_name(col) + " " + (bounded ? fixed4(b, min) : "n/a") + (col < 5 ? "," : "");
           }
@@ -148,7 +149,7 @@ int run(const std::string& path, int threads) {
         case 6: {
           const Theorem14Report t = check_theorem14_case(s.body, threads, fail);
           ++t14_cases;
-          tot.leaves[0] += t.leaves;
+          tot.t14_leaves += t.leaves, tot.t14_exact += t.exact_checks, tot.t14_split += t.split_boxes;
           std::printf("%s\n", t.summary.c_str());
           break;
         }
@@ -174,12 +175,18 @@ int run(const std::string& path, int threads) {
     return 1;
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (c.kind == CertKind::Theorem14)
+    std::printf("  checked: 4 boxes of p, %lld leaves (%lld exact Q(√6) checks; %lld sub-boxes of the checker's own splitting); %.1f s on %d threads\n",
+                (long long)tot.t14_leaves, (long long)tot.t14_exact, (long long)tot.t14_split, secs, thread_count(threads));
+  else
   std::printf("  checked: %lld cases, %lld representatives, %lld solved subproblems, %lld leaves (threshold-sign %lld, trivial-threshold %lld, bound-as-is %lld, degenerate %lld), %lld pins re-proved; %.1f s on %d threads\n",
               (long long)tot.cases, (long long)tot.representatives, (long long)tot.solved,
               (long long)(tot.leaves[0] + tot.leaves[1] + tot.leaves[2] + tot.leaves[3]), (long long)tot.leaves[0], (long long)tot.leaves[1],
               (long long)tot.leaves[2], (long long)tot.leaves[3], (long long)tot.pins, secs, thread_count(threads));
   if (!fail.empty()) {
-    std::printf("REJECTED: %lld failures; the first:\n", (long long)fail.count);
+    std::string names;
+    for (const auto& n : fail.checks) names += (names.empty() ? "" : ", ") + n;
+    std::printf("REJECTED by the %s check%s: %lld failures; the first:\n", names.c_str(), fail.checks.size() > 1 ? "s" : "", (long long)fail.count);
     for (const auto& s : fail.first) std::printf("  %s\n", s.c_str());
     return 1;
   }

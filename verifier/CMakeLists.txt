@@ -10,6 +10,7 @@ add_library(certimesh_verifier STATIC
   certificate/certificate_file.cpp
   certificate/container.cpp
   certificate/table32_certificate.cpp
+  certificate/theorem14_certificate.cpp
   graded_prover.cpp
   realizer.cpp
   table32_prover.cpp
