@@ -11,7 +11,10 @@ packages=(
   libboost-dev            # Boost.Interval
   libmpfr-dev libgmp-dev  # correctly rounded transcendentals, exact rationals
   libcli11-dev nlohmann-json3-dev libfmt-dev libcgal-dev
-  zlib1g-dev              # gzip/zlib-compressed NRRD and MetaImage image data
+  zlib1g-dev              # gzip/zlib-compressed NRRD and MetaImage image data; zlib certificates
+  libzstd-dev             # proof certificates: zstd compression (checker/FORMAT.md)
+  nettle-dev              # proof certificates: the SHA-256 content hash (prover and certimesh-check)
+  libflint-arb-dev        # certimesh-check: Arb ball arithmetic, independent of the prover's intervals
 )
 # The test set (make test): the test suite, benchmarks, fuzzers and test models.
 if [ "$mode" != "--demo" ]; then

@@ -7,6 +7,7 @@ add_executable(certimesh-tests
   test_angle_bnb.cpp
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
+  test_certificate_check.cpp
   test_cli_image.cpp
   test_cli_real_models.cpp
   test_cli_stuff.cpp
@@ -51,8 +52,11 @@ add_executable(certimesh-tests
 target_link_libraries(certimesh-tests PRIVATE certimesh_reports certimesh_verifier certimesh_meshers GTest::gtest GTest::gtest_main)
 target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CERTIMESH_CLI="$<TARGET_FILE:certimesh>")
-add_dependencies(certimesh-tests certimesh)
+  CERTIMESH_CLI="$<TARGET_FILE:certimesh>"
+  CERTIMESH_CHECK="$<TARGET_FILE:certimesh-check>"
+  CERTIMESH_CERT_MUTATE="$<TARGET_FILE:certimesh-cert-mutate>"
+  CERTIMESH_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache")
+add_dependencies(certimesh-tests certimesh certimesh-check certimesh-cert-mutate)
 gtest_discover_tests(certimesh-tests TEST_LIST certimesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # Labels fast / slow / proof / cli by test name (ctest -L fast: the edit-test loop).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)

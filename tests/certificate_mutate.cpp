@@ -11,6 +11,10 @@
 //   alpha          the proof's α_long moved by 0.01 (a certificate of another α)
 //   truncated      the file cut to three quarters
 //   bit-flip       one bit of the compressed payload flipped
+// Theorem 14 certificates (the first Theorem14Case section):
+//   t14-bound      the claimed infimum of the dihedral angles raised by 1e-6°
+//   t14-leaf-bound the first leaf of the min-dihedral search claims max cot θ ≤ −1 (θ ≥ 135°)
+//   t14-star       the last star tetrahedron's first two vertices exchanged (inside out)
 // Locates the fields with the checker's own parser (checker/angle_proof.hpp) on the first
 // AngleProof section. Exit 0 done, 2 bad usage or no such field.
 #include <cstdio>
@@ -116,6 +120,40 @@ std::string mutate_proof(const std::string& kind, std::string body, const check:
   die("unknown mutation " + kind);
 }
 
+// Edits one Theorem14Case section body (FORMAT.md).
+std::string mutate_theorem14(const std::string& kind, std::string body) {
+  check::ByteReader r(body, "Theorem 14 section");
+  r.u8();
+  for (int i = 0; i < 6; ++i) r.f64();
+  const uint64_t n = r.varint();
+  if (n == 0) die("no star tetrahedron");
+  const size_t star = r.offset();
+  if (kind == "t14-bound") {
+    // The claims end the body: 6 f64, 2 u8, two varints that are 0 (one byte each).
+    if (body.size() < 52 || body[body.size() - 1] != 0 || body[body.size() - 2] != 0) die("unexpected Theorem 14 claims");
+    const size_t at = body.size() - 52;
+    double b;
+    std::memcpy(&b, body.data() + at, 8);
+    put_f64(body, at, b + 1e-6);
+    std::printf("claimed infimum %.17g -> %.17g\n", b, b + 1e-6);
+    return body;
+  }
+  if (kind == "t14-star") {
+    const size_t last = star + 9 * (n - 1);
+    for (int c = 0; c < 3; ++c) std::swap(body[last + size_t(c)], body[last + 3 + size_t(c)]);
+    return body;
+  }
+  r.bytes(9 * n);
+  if (r.varint() == 0) die("no leaf in the min-dihedral search");
+  r.varint(), r.u8();
+  for (int i = 0; i < 6; ++i) r.varint();
+  const size_t at = r.offset();
+  const double b = r.f64();
+  put_f64(body, at, -1.0);
+  std::printf("leaf 0: bound %.17g -> -1\n", b);
+  return body;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -149,6 +187,9 @@ int main(int argc, char** argv) {
         }
       } else if (s.tag == 3 && !done && kind != "stencil") {
         body = mutate_proof(kind, body, *st);
+        done = true;
+      } else if (s.tag == 6 && !done && kind.rfind("t14-", 0) == 0) {
+        body = mutate_theorem14(kind, body);
         done = true;
       }
       out.section(s.tag, body);

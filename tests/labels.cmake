@@ -25,10 +25,13 @@ set(certimesh_slow_tests
   "^CliProve\\."
   "^RefineCli\\."
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
-  "^GradedStuffer\\.Cli")
+  "^GradedStuffer\\.Cli"
+  "^CertificateCheck\\.Accepts" "^CertificateCheckSlow\\."  # certimesh-check on real certificates
+  "^Row13/CertificateMutation\\.")
 set(certimesh_proof_tests
   "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^CaseEnumerator\\."
-  "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\.")
+  "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\."
+  "^CertificateCheck" "^Row13/CertificateMutation\\.")
 set(certimesh_cli_tests "^Cli" "^RefineCli\\." "\\.Cli")
 
 foreach(test IN LISTS certimesh_tests)

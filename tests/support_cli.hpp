@@ -1,4 +1,4 @@
-// Test support: run the certimesh binary (CERTIMESH_CLI) and capture exit code, stdout and
+// Test support: run the certimesh binary (CERTIMESH_CLI), or another program, and capture exit code, stdout and
 // stderr; temporary paths unique per test process.
 #pragma once
 #include <sys/wait.h>
@@ -22,9 +22,10 @@ inline std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("certimesh-test-" + std::to_string(::getpid()) + "-" + name)).string();
 }
 
-inline CliRun run_cli(const std::string& args) {
+// Runs `program args` (a shell command line) and captures what it writes.
+inline CliRun run_program(const std::string& program, const std::string& args) {
   const std::string err_path = temp_path("stderr");
-  const std::string cmd = std::string(CERTIMESH_CLI) + " " + args + " 2>" + err_path;
+  const std::string cmd = program + " " + args + " 2>" + err_path;
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -37,5 +38,7 @@ inline CliRun run_cli(const std::string& args) {
   std::filesystem::remove(err_path);
   return {WEXITSTATUS(status), out, ss.str()};
 }
+
+inline CliRun run_cli(const std::string& args) { return run_program(CERTIMESH_CLI, args); }
 
 }  // namespace certimesh::test_support

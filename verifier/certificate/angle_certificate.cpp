@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <span>
 #include <stdexcept>
 #include <unordered_map>
 
+#include "geometry/fnv1a.hpp"
 #include "geometry/tet_measures.hpp"
 #include "verifier/certificate/byte_writer.hpp"
 #include "verifier/certificate/format.hpp"
@@ -198,12 +200,7 @@ class LeafBlock final : public AngleLeafObserver {
 };
 
 struct KeyHash {
-  template <size_t N>
-  size_t operator()(const std::array<int8_t, N>& k) const {
-    uint64_t h = 1469598103934665603ull;
-    for (int8_t c : k) h = (h ^ uint8_t(c)) * 1099511628211ull;
-    return size_t(h);
-  }
+  size_t operator()(std::span<const int8_t> k) const { return size_t(Fnv1a().bytes(k).value()); }
 };
 
 }  // namespace
