@@ -13,6 +13,7 @@ add_executable(certimesh-tests
   test_graded_background.cpp
   test_graded_octree.cpp
   test_graded_proof.cpp
+  test_graded_reference_meshes.cpp
   test_graded_stuffer.cpp
   test_image_domain.cpp
   test_image_io.cpp
