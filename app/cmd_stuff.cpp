@@ -40,6 +40,7 @@ struct StuffArgs {
   std::string lattice_config;
   bool graded = false;             // --graded (§3.5)
   std::string extra_octants = "diagonal";
+  int max_level = -1;              // --max-level N (graded): coarsest octant level
   bool quiet = false;
   std::string image;              // --image FILE: a 3-D image (.nrrd .nhdr .mha .mhd)
   std::optional<double> iso;      // --iso V: scalar image, domain {I >= V}
@@ -94,6 +95,8 @@ stuffing::StuffingOptions to_options(const StuffArgs& a) {
   else if (a.extra_octants == "none") o.graded_extra_octants = ExtraOctants::None;
   else throw InputError("--extra-octants must be diagonal, thesis or none, got '" + a.extra_octants + "'");
   if (a.extra_octants != "diagonal" && !a.graded) throw InputError("--extra-octants needs --graded");
+  if (a.max_level != -1 && !a.graded) throw InputError("--max-level needs --graded");
+  o.graded_max_level = a.max_level;
   if (a.graded && a.check_bounds && a.extra_octants != "diagonal")
     throw InputError("--check-bounds: graded bounds are proven here for --extra-octants diagonal; see reports/table-3.2-graded.md for the others");
   if (!a.box.empty()) {
@@ -182,6 +185,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     j["graded"] = {{"octree_depth", g.octree_depth}, {"leaves", g.leaves}, {"octants", g.octants}, {"crossing_cubes", g.crossing_cubes},
                    {"continuation_added", g.continuation_added}, {"extra_octants", g.extra_octants},
                    {"extra_octants_rule", a.extra_octants}, {"balance_added", g.balance_added},
+                   {"max_level", a.max_level < 0 ? nlohmann::json(nullptr) : nlohmann::json(a.max_level)}, {"max_level_added", g.max_level_added},
                    {"background_vertices", g.background_vertices}, {"background_tetrahedra", bg}, {"output_tetrahedra", out},
                    {"seconds_octree", g.seconds_octree}};
   }
@@ -251,6 +255,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
+  c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--box", args->box, "X0,Y0,Z0,X1,Y1,Z1: lattice box (clip region)")->delimiter(',');
   c->add_option("--origin", args->origin, "X,Y,Z: world position of lattice point (0,0,0)")->delimiter(',');
   c->add_option("-o,--output", args->outputs, "Mesh file(s): .vtu .mesh .msh .node .ele, surface .obj .stl .off");

@@ -13,7 +13,9 @@ add_library(certimesh_meshers STATIC
   stuffing/cut_points.cpp
   stuffing/domain_search.cpp
   stuffing/graded_background.cpp
+  stuffing/graded_lattice.cpp
   stuffing/graded_octree.cpp
+  stuffing/graded_point_index.cpp
   stuffing/graded_stuffer.cpp
   stuffing/lattice_grid.cpp
   stuffing/quadruple_zero.cpp

@@ -166,6 +166,22 @@ TEST(GradedBackground, RandomOctreesTileTheirRootsConformingly) {
   for (int k = 0; k < 4; ++k) EXPECT_GT(seen[size_t(k)], 0) << "kind " << kind_name(BackgroundKind(k)) << " never occurred";
 }
 
+TEST(GradedBackground, MaxLevelOctreesTileTheirRootsConformingly) {
+  std::mt19937_64 rng(2014);
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<Vec3i> leaves;
+    for (int i = 0; i < 1 + int(rng() % 6); ++i) leaves.push_back({int64_t(rng() % 24), int64_t(rng() % 24) - 12, int64_t(rng() % 24)});
+    OctreeOptions o;
+    o.max_level = 1 + int(rng() % 3);
+    const GradedOctree t(leaves, o);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", max level " + std::to_string(o.max_level));
+    check_weak_balance(t);
+    const auto bg = background_grid(t);
+    check_tiling(t, bg);
+    for (const auto& tet : bg) EXPECT_LE(tet.level, o.max_level);
+  }
+}
+
 TEST(GradedBackground, WithoutWeakBalanceTheTilingBreaks) {
   // The condition is needed: leaves 0 and (8,0,0) without balance leave a level-3 octant
   // beside a leaf, and the grid has hanging vertices (faces with one tetrahedron inside).

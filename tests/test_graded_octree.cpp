@@ -169,3 +169,28 @@ TEST(GradedOctree, FromAFunctionFindsTheSurfaceAndStaysSparse) {
   EXPECT_EQ(s.sorted_level(0), t.sorted_level(0));
   EXPECT_EQ(s.stats().domain_search, "scan");
 }
+
+TEST(GradedOctree, MaxLevelSplitsEveryCoarserOctantAndKeepsTheLeaves) {
+  // Two leaves far apart: roots at level 4. With max_level 2 every octant above level 2 has
+  // all eight children; the leaves are the same, and Weak Balance still adds what it needs.
+  const std::vector<Vec3i> leaves{{0, 0, 0}, {17, 3, 9}};
+  OctreeOptions capped;
+  capped.max_level = 2;
+  const GradedOctree free(leaves), t(leaves, capped);
+  ASSERT_EQ(t.top_level(), free.top_level());
+  ASSERT_GE(t.top_level(), 4);
+  EXPECT_EQ(t.sorted_level(0), free.sorted_level(0));
+  for (int L = 3; L <= t.top_level(); ++L)
+    for (const Vec3i& k : t.level(L))
+      for (int c = 0; c < 8; ++c) EXPECT_TRUE(t.has(L - 1, 2 * k + Vec3i{c & 1, (c >> 1) & 1, c >> 2})) << "level " << L;
+  EXPECT_GT(t.stats().max_level_added, 0);
+  EXPECT_EQ(free.stats().max_level_added, 0);
+  // Every level-L octant of the free tree is one of the capped tree's.
+  for (int L = 0; L <= t.top_level(); ++L)
+    for (const Vec3i& k : free.level(L)) EXPECT_TRUE(t.has(L, k));
+  // The memory guard: a deep tree split to level 1 would not fit a small limit.
+  OctreeOptions tight = capped;
+  tight.max_level = 1;
+  tight.memory_limit_bytes = 1e4;
+  EXPECT_THROW(GradedOctree(std::vector<Vec3i>{{0, 0, 0}, {1000, 0, 0}}, tight), InputError);
+}

@@ -210,12 +210,8 @@ TEST(GradedStuffer, BadInputIsAClearInputError) {
     }
   };
   StuffingOptions o;
-  o.double_sided = true;
   o.box = std::make_pair(Vec3d{-2, -2, -2}, Vec3d{2, 2, 2});
-  expect_error(*sphere, o, "double-sided");
-  o = StuffingOptions{};
-  o.box = std::make_pair(Vec3d{-2, -2, -2}, Vec3d{2, 2, 2});
-  expect_error(*sphere, o, "--box");
+  expect_error(*sphere, o, "--double-sided");
   o = StuffingOptions{};
   o.spacing = 0;
   expect_error(*sphere, o, "spacing");
@@ -241,7 +237,7 @@ TEST(GradedStuffer, BadInputIsAClearInputError) {
   EXPECT_EQ(q.inverted_tetrahedra, 0);
 }
 
-TEST(GradedStuffer, CliGradedWritesPerKindCountsAndRejectsDoubleSided) {
+TEST(GradedStuffer, CliGradedWritesPerKindCounts) {
   using test_support::run_cli;
   const std::string json = test_support::temp_path("graded.json");
   const auto r = run_cli("stuff --graded --shape sphere --spacing 0.1 --alpha-row 2 --check-bounds -q --json " + json);
@@ -256,9 +252,9 @@ TEST(GradedStuffer, CliGradedWritesPerKindCountsAndRejectsDoubleSided) {
   for (const auto& [k, v] : j["graded"]["output_tetrahedra"].items()) sum += v.get<int64_t>();
   EXPECT_EQ(sum, j["tetrahedra"].get<int64_t>());
   EXPECT_EQ(j["table_3_2_published"]["mesh_within"], true);
-  const auto bad = run_cli("stuff --graded --double-sided --box -2,-2,-2,2,2,2 --shape sphere --spacing 0.2");
+  const auto bad = run_cli("stuff --graded --box -2,-2,-2,2,2,2 --shape sphere --spacing 0.2");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("double-sided"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--double-sided"), std::string::npos) << bad.err;
   const auto off = run_cli("stuff --graded --extra-octants none --shape gyroid --spacing 0.08 -q --json -");
   ASSERT_EQ(off.code, 0) << off.err;
   EXPECT_EQ(nlohmann::json::parse(off.out)["graded"]["extra_octants"], 0);
@@ -268,4 +264,42 @@ TEST(GradedStuffer, CliGradedWritesPerKindCountsAndRejectsDoubleSided) {
       << "the diagonal rule adds at least the thesis's leaves";
   EXPECT_EQ(run_cli("stuff --graded --extra-octants thesis --check-bounds --shape sphere --spacing 0.2").code, 2);
   EXPECT_EQ(run_cli("stuff --graded --extra-octants sometimes --shape sphere --spacing 0.2").code, 2);
+}
+
+TEST(GradedStuffer, MaxLevelTradesCountForSmallerInteriorTetrahedra) {
+  // The sphere at N = 40: roots at level 5. Capping the octants at level 2 (width 4H) keeps
+  // the boundary and the proven bounds, and makes every tetrahedron at most that size.
+  const auto f = make_shape("sphere");
+  StuffingOptions o = row_options(2, 0.05, false);
+  const auto free = stuff_graded(*f, o);
+  ASSERT_GE(free.stats.graded->octree_depth, 4);
+  o.graded_max_level = 2;
+  const auto capped = stuff_graded(*f, o);
+  const auto uniform = stuff_uniform(*f, o);
+  EXPECT_GT(capped.mesh.tets.size(), free.mesh.tets.size());
+  EXPECT_LT(capped.mesh.tets.size(), uniform.mesh.tets.size());
+  EXPECT_GT(capped.stats.graded->max_level_added, 0);
+  EXPECT_TRUE(world_boundary(capped.mesh) == world_boundary(uniform.mesh));
+  const MeshQuality q = measure_quality(capped.mesh);
+  expect_angles_within(q, graded_guaranteed_bounds(2), true);
+  EXPECT_EQ(q.inverted_tetrahedra, 0);
+  EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+  EXPECT_NEAR(q.volume, measure_quality(free.mesh).volume, 1e-9 * q.volume);
+  double longest = 0;
+  for (const auto& t : capped.mesh.tets)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const Vec3d d = capped.mesh.vertices[size_t(t[j])] - capped.mesh.vertices[size_t(t[i])];
+        longest = std::max(longest, std::sqrt(dot(d, d)));
+      }
+  // A half-pyramid's blue diagonal, √2 times its octant's width, is the longest background
+  // edge; warping moves an end by less than H/2.
+  EXPECT_LE(longest, std::sqrt(2.0) * 4 * o.spacing + o.spacing) << "a tetrahedron wider than a level-2 octant";
+  EXPECT_GT(longest, std::sqrt(2.0) * 2 * o.spacing) << "no level-2 octant left";
+  o.graded_max_level = 0;
+  EXPECT_THROW(stuff_graded(*f, o), InputError);
+  using test_support::run_cli;
+  EXPECT_EQ(run_cli("stuff --graded --max-level 2 --shape sphere --spacing 0.1 --alpha-row 2 --check-bounds -q").code, 0);
+  EXPECT_EQ(run_cli("stuff --max-level 2 --shape sphere --spacing 0.1").code, 2);
+  EXPECT_EQ(run_cli("stuff --graded --max-level 0 --shape sphere --spacing 0.1").code, 2);
 }

@@ -33,7 +33,7 @@ double bisect(const CutFunction& f, const Vec3d& a, const Vec3d& b, double fa, d
 struct PendingCut {
   int64_t i, j, e;
   double limit;     // bisection width limit
-  double* slot;     // cache entry to fill, or null
+  int32_t slot;     // cache entry to fill, or −1
   double t;
   bool known;       // t came from the cache
 };
@@ -54,11 +54,16 @@ void cut_points_on(PointState& s, const G& g, Evaluator& f, bool linear, double 
       if (!owner) continue;
       const int64_t j = g.neighbor_at(i, k);
       if (!s.in_p(j) || !s.has_cut(i, j)) continue;
-      PendingCut c{i, j, e, tolerance * g.h() / g.length_at(i, k), nullptr, 0, false};
+      PendingCut c{i, j, e, tolerance * g.h() / g.length_at(i, k), -1, 0, false};
       if constexpr (kCache) {
-        const auto [it, fresh] = cache->t.try_emplace({g.coords(i), g.coords(j)}, 0.0);
-        if (fresh) c.slot = &it->second;
-        else c.t = it->second, c.known = true;
+        const auto [id, fresh] = cache->edges.insert(g.coords(i) + g.coords(j));
+        if (fresh) {
+          c.slot = id;
+          cache->t.push_back(0);
+        } else {
+          c.t = cache->t[size_t(id)];
+          c.known = true;
+        }
       }
       pending.push_back(c);
     }
@@ -81,7 +86,7 @@ void cut_points_on(PointState& s, const G& g, Evaluator& f, bool linear, double 
   });
   f.add_count(evaluations);
   for (const PendingCut& c : pending) {
-    if (c.slot) *c.slot = c.t;
+    if (c.slot >= 0) cache->t[size_t(c.slot)] = c.t;
     s.edge_cut[c.e] = int32_t(s.cuts.size());
     s.cuts.push_back({c.e, c.t, lerp(g.world(c.i), g.world(c.j), c.t)});
   }

@@ -3,11 +3,127 @@
 #include <stdexcept>
 
 #include "geometry/tet_measures.hpp"
+#include "meshers/domains/evaluation_threads.hpp"
 
 namespace certimesh::stuffing {
 namespace {
 
 Vec3i midpoint(const Vec3i& a, const Vec3i& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2}; }
+
+// Octants per slab of the parallel pass.
+constexpr int64_t kSlab = 256;
+
+// One slab's tetrahedra. A vertex reference is a vertex id, or −(k + 1) for the slab's k-th
+// new vertex (a fan centre on the roots' boundary, see below).
+struct Slab {
+  std::vector<std::array<int32_t, 4>> tets;
+  std::vector<BackgroundKind> kinds;
+  std::vector<Vec3i> new_vertices;
+};
+
+// A vertex: its reference and coordinates.
+struct V {
+  int32_t id;
+  Vec3i p;
+};
+
+struct Emitter {
+  const GradedOctree& tree;
+  const PointIndex& vertices;                                       // every octant corner and centre
+  const std::vector<std::vector<std::array<int32_t, 9>>>& octant;  // per level and octant id: vertex ids (GradedOctree::vertex order)
+
+  void emit(Slab& out, V a, V b, V c, V d, BackgroundKind kind) const {
+    const int64_t o = orient6(a.p, b.p, c.p, d.p);
+    if (o == 0) throw std::logic_error("graded background: a flat tetrahedron");
+    if (o < 0) std::swap(c, d);
+    out.tets.push_back({a.id, b.id, c.id, d.id});
+    out.kinds.push_back(kind);
+  }
+
+  // Fig. 3.23 for the level-L octant with id `id`.
+  void octant_tets(int L, int32_t id, Slab& out) const {
+    constexpr int bc[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // a square's corners in cyclic order
+    const Vec3i& K = tree.level(L)[size_t(id)];
+    const auto& ids = octant[size_t(L)][size_t(id)];
+    const int64_t W = GradedOctree::width(L), half = W / 2;
+    const Vec3i P = GradedOctree::min_corner(L, K);
+    const V c{ids[8], GradedOctree::centre(L, K)};
+    // o's parent (a virtual one above the roots): its corners and centre.
+    const Vec3i PP = GradedOctree::min_corner(L + 1, {K.x >> 1, K.y >> 1, K.z >> 1});
+    const auto parent_vertex = [&](const Vec3i& q) {
+      if (q == PP + Vec3i{W, W, W}) return true;
+      for (int a = 0; a < 3; ++a)
+        if (q[a] != PP[a] && q[a] != PP[a] + 2 * W) return false;
+      return true;
+    };
+    // At level 0 no edge midpoint or face centre is a vertex (neither is a lattice point).
+    const auto find = [&](const Vec3i& p) { return L == 0 ? -1 : vertices.find(p); };
+    for (int a = 0; a < 3; ++a) {
+      const int b = (a + 1) % 3, e = (a + 2) % 3;
+      for (int t = 0; t < 2; ++t) {
+        V q[4], m[4];
+        for (int i = 0; i < 4; ++i) {
+          const int k = (t << a) | (bc[i][0] << b) | (bc[i][1] << e);
+          q[i] = {ids[size_t(k)], GradedOctree::vertex(L, K, k)};
+        }
+        for (int i = 0; i < 4; ++i) {
+          m[i].p = midpoint(q[i].p, q[(i + 1) % 4].p);
+          m[i].id = find(m[i].p);
+        }
+        V d{-1, P + axis_vector(a, t * W) + axis_vector(b, half) + axis_vector(e, half)};
+        d.id = find(d.p);
+        const int32_t id2 = tree.level(L).find(K + axis_vector(a, t ? 1 : -1));
+        bool centred = d.id >= 0;
+        if (!centred && id2 < 0) {
+          // s lies on a larger octant or on the boundary. With the Weak Balance Condition an
+          // edge of s can then have a midpoint vertex only on the boundary of the roots'
+          // region; half-pyramids would leave it hanging, so s is fanned from its centre
+          // (a new vertex on that boundary) as if the centre were a vertex.
+          for (const V& mi : m) centred |= mi.id >= 0;
+          if (centred) {
+            out.new_vertices.push_back(d.p);
+            d.id = -int32_t(out.new_vertices.size());
+          }
+        }
+        if (!centred) {
+          if (id2 >= 0) {
+            if (t == 0) continue;  // created by the octant on the lower side
+            const V c2{octant[size_t(L)][size_t(id2)][8], c.p + axis_vector(a, W)};
+            for (int i = 0; i < 4; ++i) {
+              const V &p0 = q[i], &p1 = q[(i + 1) % 4];
+              if (m[i].id < 0) {
+                emit(out, p0, p1, c, c2, BackgroundKind::BCC);
+              } else {
+                emit(out, p0, m[i], c, c2, BackgroundKind::Bisected);
+                emit(out, p1, m[i], c, c2, BackgroundKind::Bisected);
+              }
+            }
+          } else {
+            int i0 = -1;
+            for (int i = 0; i < 4 && i0 < 0; ++i)
+              if (parent_vertex(q[i].p)) i0 = i;
+            if (i0 < 0) throw std::logic_error("graded background: no face diagonal adjoins the parent");
+            const V &q0 = q[i0], &q1 = q[(i0 + 1) % 4], &q2 = q[(i0 + 2) % 4], &q3 = q[(i0 + 3) % 4];
+            emit(out, c, q0, q1, q2, BackgroundKind::HalfPyramid);
+            emit(out, c, q0, q2, q3, BackgroundKind::HalfPyramid);
+          }
+        } else {
+          for (int i = 0; i < 4; ++i) {
+            const V &p0 = q[i], &p1 = q[(i + 1) % 4];
+            if (m[i].id < 0) {
+              emit(out, p0, p1, d, c, BackgroundKind::Bisected);
+              continue;
+            }
+            for (const V* p : {&p0, &p1}) {
+              const Vec3i child = 2 * K + Vec3i{(p->p.x - P.x) / W, (p->p.y - P.y) / W, (p->p.z - P.z) / W};
+              if (!tree.has(L - 1, child)) emit(out, *p, m[i], d, c, BackgroundKind::Quadrisected);
+            }
+          }
+        }
+      }
+    }
+  }
+};
 
 }  // namespace
 
@@ -21,97 +137,65 @@ std::string_view kind_name(BackgroundKind k) {
   return "?";
 }
 
-std::vector<BackgroundTet> background_grid(const GradedOctree& tree) {
-  // The vertices: every corner and centre of every octant.
-  PointSet V;
-  V.reserve(size_t(tree.octant_count()) * 3);
-  for (int L = 0; L <= tree.top_level(); ++L)
-    for (const Vec3i& K : tree.level(L)) {
-      const Vec3i P = GradedOctree::min_corner(L, K);
-      const int64_t W = GradedOctree::width(L);
-      for (int k = 0; k < 8; ++k) V.insert({P.x + W * (k & 1), P.y + W * ((k >> 1) & 1), P.z + W * ((k >> 2) & 1)});
-      V.insert(GradedOctree::centre(L, K));
-    }
-  std::vector<BackgroundTet> out;
-  out.reserve(size_t(tree.octant_count()) * 12);
-  const auto emit = [&](Vec3i a, Vec3i b, Vec3i c, Vec3i d, BackgroundKind kind, int L) {
-    const int64_t o = orient6(a, b, c, d);
-    if (o == 0) throw std::logic_error("graded background: a flat tetrahedron");
-    if (o < 0) std::swap(c, d);
-    out.push_back({{a, b, c, d}, kind, int8_t(L)});
-  };
-  constexpr int bc[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // a square's corners in cyclic order
+BackgroundGrid graded_background(const GradedOctree& tree) {
+  // The vertices: every corner and centre of every octant (ids in insertion order).
+  PointIndex vertices;
+  vertices.reserve(size_t(tree.octant_count()) * 3);
+  std::vector<std::vector<std::array<int32_t, 9>>> octant(size_t(tree.top_level()) + 1);
   for (int L = 0; L <= tree.top_level(); ++L) {
-    const int64_t W = GradedOctree::width(L), half = W / 2;
-    for (const Vec3i& K : tree.sorted_level(L)) {
-      const Vec3i P = GradedOctree::min_corner(L, K), c = GradedOctree::centre(L, K);
-      // o's parent (a virtual one above the roots): its corners and centre.
-      const Vec3i PK{K.x >> 1, K.y >> 1, K.z >> 1};
-      const Vec3i PP = GradedOctree::min_corner(L + 1, PK);
-      const auto parent_vertex = [&](const Vec3i& q) {
-        if (q == PP + Vec3i{W, W, W}) return true;
-        for (int a = 0; a < 3; ++a)
-          if (q[a] != PP[a] && q[a] != PP[a] + 2 * W) return false;
-        return true;
-      };
-      for (int a = 0; a < 3; ++a) {
-        const int b = (a + 1) % 3, e = (a + 2) % 3;
-        for (int t = 0; t < 2; ++t) {
-          Vec3i q[4];
-          for (int i = 0; i < 4; ++i) q[i] = P + axis_vector(a, t * W) + axis_vector(b, bc[i][0] * W) + axis_vector(e, bc[i][1] * W);
-          const Vec3i d = P + axis_vector(a, t * W) + axis_vector(b, half) + axis_vector(e, half);
-          const Vec3i K2 = K + axis_vector(a, t ? 1 : -1);
-          // fn(p0, p1, m, m is a vertex) for each edge p0p1 of s, m its midpoint.
-          const auto each_edge = [&](auto&& fn) {
-            for (int i = 0; i < 4; ++i) {
-              const Vec3i m = midpoint(q[i], q[(i + 1) % 4]);
-              fn(q[i], q[(i + 1) % 4], m, V.count(m) > 0);
-            }
-          };
-          bool centred = V.count(d) > 0;
-          if (!centred && !tree.has(L, K2)) {
-            // s lies on a larger octant or on the boundary. With the Weak Balance Condition an
-            // edge of s can then have a midpoint vertex only on the boundary of the roots'
-            // region; half-pyramids would leave it hanging, so s is fanned from its centre
-            // (a new vertex on that boundary) as if the centre were a vertex.
-            each_edge([&](const Vec3i&, const Vec3i&, const Vec3i&, bool has_midpoint) { centred |= has_midpoint; });
-          }
-          if (!centred) {
-            if (tree.has(L, K2)) {
-              if (t == 0) continue;  // created by the octant on the lower side
-              const Vec3i c2 = c + axis_vector(a, W);
-              each_edge([&](const Vec3i& p0, const Vec3i& p1, const Vec3i& m, bool has_midpoint) {
-                if (!has_midpoint) {
-                  emit(p0, p1, c, c2, BackgroundKind::BCC, L);
-                } else {
-                  emit(p0, m, c, c2, BackgroundKind::Bisected, L);
-                  emit(p1, m, c, c2, BackgroundKind::Bisected, L);
-                }
-              });
-            } else {
-              int i0 = -1;
-              for (int i = 0; i < 4 && i0 < 0; ++i)
-                if (parent_vertex(q[i])) i0 = i;
-              if (i0 < 0) throw std::logic_error("graded background: no face diagonal adjoins the parent");
-              const Vec3i &q0 = q[i0], &q1 = q[(i0 + 1) % 4], &q2 = q[(i0 + 2) % 4], &q3 = q[(i0 + 3) % 4];
-              emit(c, q0, q1, q2, BackgroundKind::HalfPyramid, L);
-              emit(c, q0, q2, q3, BackgroundKind::HalfPyramid, L);
-            }
-          } else {
-            each_edge([&](const Vec3i& p0, const Vec3i& p1, const Vec3i& m, bool has_midpoint) {
-              if (!has_midpoint) {
-                emit(p0, p1, d, c, BackgroundKind::Bisected, L);
-                return;
-              }
-              for (const Vec3i* p : {&p0, &p1}) {
-                const Vec3i child = 2 * K + Vec3i{((*p).x - P.x) / W, ((*p).y - P.y) / W, ((*p).z - P.z) / W};
-                if (!tree.has(L - 1, child)) emit(*p, m, d, c, BackgroundKind::Quadrisected, L);
-              }
-            });
-          }
-        }
+    const CubeSet& keys = tree.level(L);
+    octant[size_t(L)].resize(keys.size());
+    for (size_t id = 0; id < keys.size(); ++id)
+      for (int k = 0; k < 9; ++k) octant[size_t(L)][id][size_t(k)] = vertices.insert(GradedOctree::vertex(L, keys[id], k)).first;
+  }
+  const Emitter emitter{tree, vertices, octant};
+  BackgroundGrid out;
+  out.tets.reserve(size_t(tree.octant_count()) * 14);
+  out.kinds.reserve(out.tets.capacity());
+  out.levels.reserve(out.tets.capacity());
+  PointIndex fan_centres;
+  for (int L = 0; L <= tree.top_level(); ++L) {
+    const std::vector<int32_t> order = tree.sorted_ids(L);
+    const int64_t n = int64_t(order.size());
+    std::vector<Slab> slabs(size_t((n + kSlab - 1) / kSlab));
+    parallel_chunks(n, evaluation_threads(), kSlab, [&](int64_t b, int64_t e) {
+      Slab& s = slabs[size_t(b / kSlab)];
+      for (int64_t i = b; i < e; ++i) emitter.octant_tets(L, order[size_t(i)], s);
+    });
+    for (const Slab& s : slabs) {
+      // The slab's new vertices get ids after every octant vertex.
+      std::vector<int32_t> new_id(s.new_vertices.size());
+      for (size_t k = 0; k < s.new_vertices.size(); ++k) new_id[k] = int32_t(vertices.size()) + fan_centres.insert(s.new_vertices[k]).first;
+      for (auto t : s.tets) {
+        for (int32_t& v : t)
+          if (v < 0) v = new_id[size_t(-v - 1)];
+        out.tets.push_back(t);
       }
+      out.kinds.insert(out.kinds.end(), s.kinds.begin(), s.kinds.end());
+      out.levels.insert(out.levels.end(), s.kinds.size(), int8_t(L));
     }
+  }
+  // Vertex ids in (z, y, x) order.
+  std::vector<Vec3i> all = vertices.keys();
+  all.insert(all.end(), fan_centres.begin(), fan_centres.end());
+  const std::vector<int32_t> rank = zyx_ranks(all);
+  out.vertices.resize(all.size());
+  for (size_t i = 0; i < all.size(); ++i) out.vertices[size_t(rank[i])] = all[i];
+  for (auto& t : out.tets)
+    for (int32_t& v : t) v = rank[size_t(v)];
+  out.leaf_points.resize(tree.level(0).size());
+  for (size_t i = 0; i < out.leaf_points.size(); ++i)
+    for (int k = 0; k < kCubeProbes; ++k) out.leaf_points[i][size_t(k)] = rank[size_t(octant[0][i][size_t(k)])];
+  return out;
+}
+
+std::vector<BackgroundTet> background_grid(const GradedOctree& tree) {
+  const BackgroundGrid g = graded_background(tree);
+  std::vector<BackgroundTet> out(g.tets.size());
+  for (size_t t = 0; t < g.tets.size(); ++t) {
+    for (int k = 0; k < 4; ++k) out[t].v[size_t(k)] = g.vertices[size_t(g.tets[t][size_t(k)])];
+    out[t].kind = g.kinds[t];
+    out[t].level = g.levels[t];
   }
   return out;
 }

@@ -29,13 +29,26 @@ enum class BackgroundKind : uint8_t { BCC, Bisected, Quadrisected, HalfPyramid }
 std::string_view kind_name(BackgroundKind k);
 inline constexpr int kBackgroundKinds = 4;
 
+// The grid with vertex ids, in a deterministic order: octants by level, then (z, y, x), each
+// octant's tetrahedra as Fig. 3.23 lists them. The octants are processed in parallel
+// (evaluation_threads()), in slabs of that order, which are joined in order: the grid is the
+// same for every thread count.
+struct BackgroundGrid {
+  std::vector<Vec3i> vertices;               // leaf-lattice doubled coordinates, (z, y, x) order
+  std::vector<std::array<int32_t, 4>> tets;  // vertex ids, positively oriented
+  std::vector<BackgroundKind> kinds;         // per tetrahedron
+  std::vector<int8_t> levels;                // log2(width / w) of the octant that created it
+  LeafPoints leaf_points;                    // per leaf: its corners' and centre's vertex ids
+};
+BackgroundGrid graded_background(const GradedOctree& tree);
+
+// One background tetrahedron by its coordinates (tests, the proof's case model).
 struct BackgroundTet {
   std::array<Vec3i, 4> v;  // leaf-lattice doubled coordinates, positively oriented
   BackgroundKind kind;
   int8_t level;            // log2(width / w) of the octant that created it
 };
-
-// Every background tetrahedron, in a deterministic order (octants by level, then (z, y, x)).
+// graded_background's tetrahedra, in its order.
 std::vector<BackgroundTet> background_grid(const GradedOctree& tree);
 
 }  // namespace certimesh::stuffing

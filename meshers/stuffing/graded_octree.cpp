@@ -1,51 +1,21 @@
 #include "meshers/stuffing/graded_octree.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
+#include <stdexcept>
 #include <unistd.h>
 
 #include "geometry/errors.hpp"
+#include "meshers/domains/evaluation_threads.hpp"
+#include "meshers/stuffing/graded_lattice.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
 
 namespace certimesh::stuffing {
 namespace {
 
-int64_t floor_div(int64_t v, int64_t w) {
-  const int64_t q = v / w;
-  return (v % w != 0 && ((v < 0) != (w < 0))) ? q - 1 : q;
-}
-
 std::string cube_where(const Vec3i& c) {
   return "leaf cube (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
-}
-
-// The level-L cube keys whose closed cube contains point m (doubled coordinates): 1, 2, 4
-// or 8 keys.
-struct CubeList {
-  std::array<Vec3i, 8> key;
-  int n = 0;
-  const Vec3i* begin() const { return key.data(); }
-  const Vec3i* end() const { return key.data() + n; }
-};
-CubeList cubes_containing(int L, const Vec3i& m) {
-  const int64_t W = GradedOctree::width(L);
-  std::array<std::array<int64_t, 2>, 3> opt{};
-  std::array<int, 3> n{};
-  for (int a = 0; a < 3; ++a) {
-    const int64_t fl = floor_div(m[a], W);
-    if (fl * W == m[a]) {
-      opt[a] = {fl - 1, fl};
-      n[a] = 2;
-    } else {
-      opt[a] = {fl, fl};
-      n[a] = 1;
-    }
-  }
-  CubeList out;
-  for (int i = 0; i < n[0]; ++i)
-    for (int j = 0; j < n[1]; ++j)
-      for (int k = 0; k < n[2]; ++k) out.key[size_t(out.n++)] = {opt[0][i], opt[1][j], opt[2][k]};
-  return out;
 }
 
 double physical_memory() {
@@ -53,82 +23,36 @@ double physical_memory() {
   return pages > 0 && page > 0 ? double(pages) * double(page) : 8e9;
 }
 
-}  // namespace
-
-double ProbeValues::at(const Vec3i& p) {
-  const auto it = map_.find(p);
-  if (it != map_.end()) return it->second;
-  const double v = eval_(p);
-  map_.emplace(p, v);
-  return v;
+// The nine probes of each cube, appended to `out`.
+void append_probes(const std::vector<Vec3i>& cubes, std::vector<Vec3i>& out) {
+  out.reserve(out.size() + kCubeProbes * cubes.size());
+  for (const Vec3i& c : cubes)
+    for (int k = 0; k < kCubeProbes; ++k) out.push_back(cube_probe(c, k));
 }
 
-bool crossing_cube(const Vec3i& cube, ProbeValues& f) {
-  bool nonneg = false, nonpos = false;
-  const double c = f.at(cube_centre(cube));
-  nonneg |= c >= 0;
-  nonpos |= c <= 0;
-  for (int k = 0; k < 8; ++k) {
-    const double v = f.at(cube_corner(cube, k));
-    nonneg |= v >= 0;
-    nonpos |= v <= 0;
-  }
-  return nonneg && nonpos;
-}
+// Batches below this size are evaluated on the calling thread.
+constexpr size_t kMinParallelBatch = 256;
 
-int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range) {
-  std::vector<Vec3i> work(leaves.begin(), leaves.end());
-  int64_t added = 0;
-  const auto add = [&](const Vec3i& n) {
-    if (!leaves.insert(n).second) return;
-    if (!range.contains(n))
-      throw InputError("the isosurface reaches the border of the box the cut function declares as its bounds (" + cube_where(n) + ")");
-    work.push_back(n);
-    ++added;
-  };
-  while (!work.empty()) {
-    const Vec3i o = work.back();
-    work.pop_back();
-    const double c = f.at(cube_centre(o));
-    double v[8];
-    for (int k = 0; k < 8; ++k) v[k] = f.at(cube_corner(o, k));
-    // A face with a nonpositive and a nonnegative vertex: the same-size leaf across it.
-    for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) {
-        bool nonpos = false, nonneg = false;
-        for (int k = 0; k < 8; ++k)
-          if (((k >> a) & 1) == t) {
-            nonpos |= v[k] <= 0;
-            nonneg |= v[k] >= 0;
-          }
-        if (nonpos && nonneg) add(o + axis_vector(a, t ? 1 : -1));
-      }
-    // A corner whose sign is opposite the centre's, or either zero: the three leaves incident
-    // on that corner that share a face with o.
-    for (int k = 0; k < 8; ++k) {
-      if (!((v[k] > 0 && c < 0) || (v[k] < 0 && c > 0) || v[k] == 0 || c == 0)) continue;
-      for (int a = 0; a < 3; ++a) add(o + axis_vector(a, ((k >> a) & 1) ? 1 : -1));
-    }
-  }
-  return added;
-}
-
-std::vector<Vec3i> extra_octants_for(const CubeSet& leaves, const PointSet& violated, bool need_violated_centre) {
-  CubeSet add;
-  for (const Vec3i& o : leaves) {
-    if (need_violated_centre && !violated.count(cube_centre(o))) continue;
+// (c) for the leaves, with violated(i, k) telling whether probe k (cube_probe) of leaf i
+// (its CubeSet id) is violated.
+template <class Violated>
+std::vector<Vec3i> extra_octants_where(const CubeSet& leaves, Violated&& violated, bool need_violated_centre) {
+  PointIndex add;
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    if (need_violated_centre && !violated(i, 8)) continue;
+    const Vec3i& o = leaves[i];
     for (int a = 0; a < 3; ++a) {
       const int b = (a + 1) % 3, c = (a + 2) % 3;
       for (int t = 0; t < 2; ++t) {
         // The face's corners in cyclic order: (0,0), (1,0), (1,1), (0,1) on axes (b, c).
-        Vec3i q[4];
+        int q[4];
         const int bc[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-        for (int i = 0; i < 4; ++i) q[i] = cube_corner(o, (t << a) | (bc[i][0] << b) | (bc[i][1] << c));
-        const bool diag0 = violated.count(q[0]) && violated.count(q[2]);
-        const bool diag1 = violated.count(q[1]) && violated.count(q[3]);
+        for (int j = 0; j < 4; ++j) q[j] = (t << a) | (bc[j][0] << b) | (bc[j][1] << c);
+        const bool diag0 = violated(i, q[0]) && violated(i, q[2]);
+        const bool diag1 = violated(i, q[1]) && violated(i, q[3]);
         if (!diag0 && !diag1) continue;
         const Vec3i n = o + axis_vector(a, t ? 1 : -1);
-        if (!leaves.count(n)) add.insert(n);
+        if (!leaves.contains(n)) add.insert(n);
       }
     }
   }
@@ -137,11 +61,98 @@ std::vector<Vec3i> extra_octants_for(const CubeSet& leaves, const PointSet& viol
   return out;
 }
 
-GradedOctree::GradedOctree(const std::vector<Vec3i>& leaves, const OctreeOptions& o) {
-  build(CubeSet(leaves.begin(), leaves.end()), o);
+}  // namespace
+
+double ProbeValues::at(const Vec3i& p) {
+  const int32_t id = index_.find(p);
+  if (id >= 0) return values_[size_t(id)];
+  const double v = eval_(p);
+  index_.insert(p);
+  values_.push_back(v);
+  return v;
 }
 
-void GradedOctree::build(const CubeSet& leaves, const OctreeOptions& o) {
+void ProbeValues::evaluate(const std::vector<Vec3i>& points) {
+  const size_t first = index_.size();
+  for (const Vec3i& p : points) index_.insert(p);
+  const size_t n = index_.size() - first;
+  values_.resize(index_.size());
+  const int threads = n < kMinParallelBatch ? 1 : evaluation_threads();
+  parallel_chunks(int64_t(n), threads, 64, [&](int64_t b, int64_t e) {
+    for (int64_t k = b; k < e; ++k) values_[first + size_t(k)] = eval_(index_[first + size_t(k)]);
+  });
+  if (threads > 1) add_batch_evaluations(int64_t(n));
+}
+
+double ProbeValues::known(const Vec3i& p) const {
+  const int32_t id = index_.find(p);
+  if (id < 0) throw std::logic_error("ProbeValues: a point that was never evaluated");
+  return values_[size_t(id)];
+}
+
+bool crossing_cube(const Vec3i& cube, ProbeValues& f) {
+  bool nonneg = false, nonpos = false;
+  for (int k = 0; k < kCubeProbes; ++k) {
+    const double v = f.at(cube_probe(cube, k));
+    nonneg |= v >= 0;
+    nonpos |= v <= 0;
+  }
+  return nonneg && nonpos;
+}
+
+int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range, bool clip) {
+  // In rounds: the probes of a round's leaves are evaluated as one batch, then the rules
+  // add the next round's leaves. The result is the closure, whatever the order.
+  std::vector<Vec3i> work(leaves.begin(), leaves.end()), next, probes;
+  int64_t added = 0;
+  const auto add = [&](const Vec3i& n) {
+    if (clip && !range.contains(n)) return;
+    if (!leaves.insert(n).second) return;
+    if (!range.contains(n))
+      throw InputError("the isosurface reaches the border of the box the cut function declares as its bounds (" + cube_where(n) + ")");
+    next.push_back(n);
+    ++added;
+  };
+  while (!work.empty()) {
+    probes.clear();
+    append_probes(work, probes);
+    f.evaluate(probes);
+    next.clear();
+    for (const Vec3i& o : work) {
+      const double c = f.known(cube_centre(o));
+      double v[8];
+      for (int k = 0; k < 8; ++k) v[k] = f.known(cube_corner(o, k));
+      // A face with a nonpositive and a nonnegative vertex: the same-size leaf across it.
+      for (int a = 0; a < 3; ++a)
+        for (int t = 0; t < 2; ++t) {
+          bool nonpos = false, nonneg = false;
+          for (int k = 0; k < 8; ++k)
+            if (((k >> a) & 1) == t) {
+              nonpos |= v[k] <= 0;
+              nonneg |= v[k] >= 0;
+            }
+          if (nonpos && nonneg) add(o + axis_vector(a, t ? 1 : -1));
+        }
+      // A corner whose sign is opposite the centre's, or either zero: the three leaves
+      // incident on that corner that share a face with o.
+      for (int k = 0; k < 8; ++k) {
+        if (!((v[k] > 0 && c < 0) || (v[k] < 0 && c > 0) || v[k] == 0 || c == 0)) continue;
+        for (int a = 0; a < 3; ++a) add(o + axis_vector(a, ((k >> a) & 1) ? 1 : -1));
+      }
+    }
+    work.swap(next);
+  }
+  return added;
+}
+
+std::vector<Vec3i> extra_octants_for(const CubeSet& leaves, const PointSet& violated, bool need_violated_centre) {
+  return extra_octants_where(
+      leaves, [&](size_t i, int k) { return violated.contains(cube_probe(leaves[i], k)); }, need_violated_centre);
+}
+
+GradedOctree::GradedOctree(const std::vector<Vec3i>& leaves, const OctreeOptions& o) { build(CubeSet(leaves.begin(), leaves.end()), o); }
+
+void GradedOctree::build(CubeSet leaves, const OctreeOptions& o) {
   int top = o.top_level;
   if (top < 0) {
     top = 0;
@@ -162,39 +173,73 @@ void GradedOctree::build(const CubeSet& leaves, const OctreeOptions& o) {
   }
   if (top > 40) throw InputError("graded octree: top level " + std::to_string(top) + " is too deep");
   levels_.assign(size_t(top) + 1, {});
-  levels_[0] = leaves;
-  for (int L = 1; L <= top; ++L)
+  levels_[0] = std::move(leaves);
+  for (int L = 1; L <= top; ++L) {
+    levels_[size_t(L)].reserve(levels_[size_t(L) - 1].size() / 2);
     for (const Vec3i& k : levels_[size_t(L) - 1]) levels_[size_t(L)].insert({k.x >> 1, k.y >> 1, k.z >> 1});
-  if (!o.weak_balance) return;
-  // Weak Balance Condition (§3.5.4): an octant o that intersects an edge e of the octree
-  // shorter than half o's width gets every child that intersects e's interior. e's open
-  // segment lies in the open cell, face or edge of a coarser grid that contains its
-  // midpoint, so "intersects e's interior" = "contains e's midpoint" (closed cubes).
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (int l = 0; l + 2 <= top; ++l) {
-      const std::vector<Vec3i> keys = sorted_level(l);
-      for (const Vec3i& q : keys) {
-        const Vec3i P = min_corner(l, q);
-        const int64_t W = width(l);
-        for (int a = 0; a < 3; ++a) {
-          const int b = (a + 1) % 3, c = (a + 2) % 3;
-          for (int sb = 0; sb < 2; ++sb)
-            for (int sc = 0; sc < 2; ++sc) {
-              const Vec3i m = P + axis_vector(a, W / 2) + axis_vector(b, sb * W) + axis_vector(c, sc * W);
-              for (int L = top; L >= l + 2; --L)
-                for (const Vec3i& K : cubes_containing(L, m)) {
-                  if (!levels_[size_t(L)].count(K)) continue;
-                  for (const Vec3i& C : cubes_containing(L - 1, m)) {
-                    if ((C.x >> 1) != K.x || (C.y >> 1) != K.y || (C.z >> 1) != K.z) continue;
-                    if (levels_[size_t(L) - 1].insert(C).second) {
-                      changed = true;
-                      ++stats_.balance_added;
-                    }
-                  }
-                }
+  }
+  if (o.max_level >= 1 && o.max_level < top) {
+    // Octants per level once every one above max_level is split, each costing some bytes
+    // (kBytesPerOctant) in the octree and the background grid.
+    constexpr double kBytesPerOctant = 1000;
+    double octants = double(levels_[size_t(top)].size()), total = octants;
+    for (int L = top - 1; L >= o.max_level; --L) total += (octants *= 8);
+    if (o.memory_limit_bytes > 0 && total * kBytesPerOctant > o.memory_limit_bytes)
+      throw InputError("graded octree: --max-level " + std::to_string(o.max_level) + " would split the " + std::to_string(levels_[size_t(top)].size()) +
+                       " level-" + std::to_string(top) + " roots into about " + std::to_string(int64_t(total)) + " octants, more than the " +
+                       std::to_string(int64_t(o.memory_limit_bytes / 1e6)) + " MB this machine allows");
+    for (int L = top; L > o.max_level; --L) {
+      const CubeSet& keys = levels_[size_t(L)];
+      for (size_t i = 0; i < keys.size(); ++i)
+        for (int c = 0; c < 8; ++c)
+          if (levels_[size_t(L) - 1].insert(2 * keys[i] + Vec3i{c & 1, (c >> 1) & 1, c >> 2}).second) ++stats_.max_level_added;
+    }
+  }
+  if (o.weak_balance) weak_balance();
+}
+
+// Weak Balance Condition (§3.5.4): an octant o that intersects an edge e of the octree
+// shorter than half o's width gets every child that intersects e's interior. e's open
+// segment lies in the open cell, face or edge of a coarser grid that contains its midpoint
+// m, so "intersects e's interior" = "contains m" (closed cubes).
+//
+// Top-down from the roots, every child containing m of an octant containing m at a level
+// ≥ l + 2 (l: e's level) must exist: e forces every cube containing m at the levels
+// l + 1 .. top − 1 below an existing root. At a level j the cubes containing m are the
+// ancestor A_j of e's octant q and, where m lies on A_j's boundary, the neighbours of A_j
+// across the faces and edges of A_j that m lies on (never across a corner: m is interior
+// along e). Over q's twelve edges: the neighbours A_j + δ, δ ≠ 0 with one or two nonzero
+// components, each on an axis where q touches A_j's boundary, on that side. Once q touches
+// no face of A_j, it touches none of any coarser ancestor. The forced set depends on the
+// octree only through its roots, and its cubes are coarser than q; so one pass over the
+// levels from the finest up, each level complete when it is read, reaches the closure.
+void GradedOctree::weak_balance() {
+  const int top = top_level();
+  const CubeSet& roots = levels_[size_t(top)];
+  for (int l = 0; l + 2 <= top; ++l) {
+    const CubeSet& keys = levels_[size_t(l)];
+    for (size_t qi = 0; qi < keys.size(); ++qi) {
+      const Vec3i q = keys[qi];
+      const Vec3i root{q.x >> (top - l), q.y >> (top - l), q.z >> (top - l)};
+      for (int j = l + 1; j <= top - 1; ++j) {
+        const int64_t mask = (int64_t(1) << (j - l)) - 1;
+        const Vec3i A{q.x >> (j - l), q.y >> (j - l), q.z >> (j - l)};
+        int side[3];  // −1, +1: q touches A's face on that side; 0: neither
+        for (int a = 0; a < 3; ++a) side[a] = (q[a] & mask) == 0 ? -1 : ((q[a] & mask) == mask ? 1 : 0);
+        if (side[0] == 0 && side[1] == 0 && side[2] == 0) break;
+        for (int d = 1; d < 8; ++d) {
+          if (d == 7) continue;  // a corner neighbour: no edge midpoint is on three planes
+          Vec3i C = A;
+          bool ok = true;
+          for (int a = 0; a < 3 && ok; ++a)
+            if ((d >> a) & 1) {
+              ok = side[a] != 0;
+              C[a] += side[a];
             }
+          if (!ok) continue;
+          const Vec3i r{C.x >> (top - j), C.y >> (top - j), C.z >> (top - j)};
+          if (!(r == root) && !roots.contains(r)) continue;
+          if (levels_[size_t(j)].insert(C).second) ++stats_.balance_added;
         }
       }
     }
@@ -213,21 +258,77 @@ std::vector<Vec3i> GradedOctree::sorted_level(int L) const {
   return out;
 }
 
-GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOptions& o, ProbeValues& probes, Evaluator& eval, CutCache* cut_cache) {
+std::vector<int32_t> GradedOctree::sorted_ids(int L) const {
+  const std::vector<int32_t> rank = zyx_ranks(levels_[size_t(L)].keys());
+  std::vector<int32_t> out(rank.size());
+  for (size_t i = 0; i < rank.size(); ++i) out[size_t(rank[i])] = int32_t(i);
+  return out;
+}
+
+std::vector<int32_t> zyx_ranks(const std::vector<Vec3i>& points) {
+  std::vector<int32_t> rank(points.size());
+  if (points.empty()) return rank;
+  Vec3i lo = points[0], hi = lo;
+  for (const Vec3i& p : points)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  constexpr int64_t kSpan = int64_t(1) << 21;
+  if (hi.x - lo.x < kSpan && hi.y - lo.y < kSpan && hi.z - lo.z < kSpan) {
+    // One 63-bit key per point, (z, y, x) from the most significant end.
+    std::vector<std::pair<uint64_t, int32_t>> k(points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+      const Vec3i& p = points[i];
+      k[i] = {uint64_t(p.z - lo.z) << 42 | uint64_t(p.y - lo.y) << 21 | uint64_t(p.x - lo.x), int32_t(i)};
+    }
+    std::sort(k.begin(), k.end());
+    for (size_t r = 0; r < k.size(); ++r) rank[size_t(k[r].second)] = int32_t(r);
+    return rank;
+  }
+  std::vector<int32_t> order(points.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = int32_t(i);
+  std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return zyx_less(points[size_t(a)], points[size_t(b)]); });
+  for (size_t r = 0; r < order.size(); ++r) rank[size_t(order[r])] = int32_t(r);
+  return rank;
+}
+
+GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOptions& o, ProbeValues& probes, Evaluator& eval, CutCache* cut_cache,
+                                         LeafLattice* lattice_out) {
   GradedOctreeStats st;
   const double h = o.spacing;
-  const Box3 b = f.bounds();
+  const bool two_sides = o.double_sided;
+  // The cubes a search may visit. One-sided: the function's bounds, padded (a leaf beyond is
+  // an error). Double-sided: the box's cubes (the box snapped outward to the lattice, as the
+  // uniform mesher snaps it) and one layer around them; leaves beyond are left out, and the
+  // cubes of both layers along the box's faces are leaves (graded_stuffer.hpp says why).
   CubeRange range;
-  for (int a = 0; a < 3; ++a) {
-    const double l = (b.lo[a] - o.origin[a]) / h, u = (b.hi[a] - o.origin[a]) / h;
-    if (!std::isfinite(l) || !std::isfinite(u) || std::fabs(l) > 1e9 || std::fabs(u) > 1e9)
-      throw InputError("the domain's box does not fit a lattice at spacing " + std::to_string(h));
-    range.lo[a] = int64_t(std::floor(l)) - 2;
-    range.hi[a] = int64_t(std::floor(u)) + 2;
+  Vec3i box_lo, box_hi;  // double-sided: the box, doubled coordinates
+  if (two_sides) {
+    std::tie(box_lo, box_hi) = snapped_box(o.box->first, o.box->second, o.origin, h);
+    for (int a = 0; a < 3; ++a) {
+      range.lo[a] = box_lo[a] / 2 - 1;
+      range.hi[a] = box_hi[a] / 2;
+    }
+  } else {
+    const Box3 b = f.bounds();
+    for (int a = 0; a < 3; ++a) {
+      const double l = (b.lo[a] - o.origin[a]) / h, u = (b.hi[a] - o.origin[a]) / h;
+      if (!std::isfinite(l) || !std::isfinite(u) || std::fabs(l) > 1e9 || std::fabs(u) > 1e9)
+        throw InputError("the domain's box does not fit a lattice at spacing " + std::to_string(h));
+      range.lo[a] = int64_t(std::floor(l)) - 2;
+      range.hi[a] = int64_t(std::floor(u)) + 2;
+    }
   }
+  const auto in_box = [&](const Vec3i& p) {
+    for (int a = 0; a < 3; ++a)
+      if (p[a] < box_lo[a] || p[a] > box_hi[a]) return false;
+    return true;
+  };
   const double limit = o.memory_limit_bytes > 0 ? o.memory_limit_bytes : 0.8 * physical_memory();
-  // Every cube and probe costs some hash-table bytes; a search that would exceed the limit
-  // stops with an error instead of exhausting memory.
+  // Every cube and probe costs some bytes here and later (the lattice, the background
+  // grid); a search that would exceed the limit stops with an error instead of exhausting
+  // memory.
   constexpr double kBytesPerEntry = 160;
   const auto check_memory = [&](size_t entries, const char* what) {
     if (double(entries) * kBytesPerEntry > limit)
@@ -242,17 +343,19 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     return false;
   };
   const auto crossing_inside = [&](const Vec3i& c) {
-    if (outside(c)) {
-      bool positive = probes.at(cube_centre(c)) > 0;
-      for (int k = 0; k < 8; ++k) positive |= probes.at(cube_corner(c, k)) > 0;
+    if (!two_sides && outside(c)) {
+      bool positive = false;
+      for (int k = 0; k < kCubeProbes; ++k) positive |= probes.at(cube_probe(c, k)) > 0;
       if (positive) throw InputError("cut function is positive at " + cube_where(c) + ", outside the box it declares as its bounds");
     }
     return crossing_cube(c, probes);
   };
 
-  // (a) Continuation over cubes.
+  // (a) Continuation over cubes, breadth first: each round's new neighbours of the
+  // previous round's crossing cubes are evaluated as one batch. The cubes visited are the
+  // crossing cubes reachable from the seeds and their neighbours, whatever the order.
   CubeSet leaves, visited;
-  bool scan = o.search == DomainSearch::Scan;
+  bool scan = o.search == DomainSearch::Scan || two_sides;  // double-sided: as the uniform mesher
   st.domain_search = scan ? "scan" : "continuation";
   if (!scan) {
     const auto seeds = f.seeds();
@@ -260,7 +363,7 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       scan = true;
       st.domain_search = "scan (the cut function gives no seed points)";
     }
-    std::vector<Vec3i> stack;
+    std::vector<Vec3i> frontier;
     for (const Vec3d& seed : seeds) {
       Vec3i c;
       for (int a = 0; a < 3; ++a) c[a] = int64_t(std::floor((seed[a] - o.origin[a]) / h));
@@ -279,23 +382,30 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       }
       if (visited.insert(c).second) {
         leaves.insert(c);
-        stack.push_back(c);
+        frontier.push_back(c);
       }
     }
-    while (!scan && !stack.empty()) {
-      const Vec3i c = stack.back();
-      stack.pop_back();
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const Vec3i n{c.x + dx, c.y + dy, c.z + dz};
-            if (!range.contains(n) || !visited.insert(n).second) continue;
-            if (crossing_inside(n)) {
-              leaves.insert(n);
-              stack.push_back(n);
+    std::vector<Vec3i> batch, next, batch_probes;
+    while (!scan && !frontier.empty()) {
+      batch.clear();
+      for (const Vec3i& c : frontier)
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const Vec3i n{c.x + dx, c.y + dy, c.z + dz};
+              if (range.contains(n) && visited.insert(n).second) batch.push_back(n);
             }
-          }
-      if (visited.size() % 4096 == 0) check_memory(visited.size() + probes.size(), "continuation");
+      check_memory(visited.size() + probes.size() + 9 * batch.size(), "continuation");
+      batch_probes.clear();
+      append_probes(batch, batch_probes);
+      probes.evaluate(batch_probes);
+      next.clear();
+      for (const Vec3i& n : batch)
+        if (crossing_inside(n)) {
+          leaves.insert(n);
+          next.push_back(n);
+        }
+      frontier.swap(next);
     }
   }
   if (scan) {
@@ -303,12 +413,40 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     double cubes = 1;
     for (int a = 0; a < 3; ++a) cubes *= double(range.hi[a] - range.lo[a] - 1);
     check_memory(size_t(3 * cubes), "scan of the bounds box");
+    // In batches of whole rows of about kScanBatch cubes.
+    constexpr size_t kScanBatch = 16384;
+    std::vector<Vec3i> rows, row_probes;
+    const auto flush = [&] {
+      row_probes.clear();
+      append_probes(rows, row_probes);
+      probes.evaluate(row_probes);
+      for (const Vec3i& c : rows)
+        if (crossing_inside(c)) leaves.insert(c);
+      rows.clear();
+    };
     for (int64_t z = range.lo.z + 1; z < range.hi.z; ++z)
-      for (int64_t y = range.lo.y + 1; y < range.hi.y; ++y)
-        for (int64_t x = range.lo.x + 1; x < range.hi.x; ++x)
-          if (crossing_inside({x, y, z})) leaves.insert({x, y, z});
+      for (int64_t y = range.lo.y + 1; y < range.hi.y; ++y) {
+        for (int64_t x = range.lo.x + 1; x < range.hi.x; ++x) rows.push_back({x, y, z});
+        if (rows.size() >= kScanBatch) flush();
+      }
+    flush();
   }
   st.crossing_cubes = int64_t(leaves.size());
+  if (two_sides) {
+    // The two layers of cubes along the box's faces, inside and outside.
+    for (int a = 0; a < 3; ++a) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      for (const int64_t at : {range.lo[a], range.lo[a] + 1, range.hi[a] - 1, range.hi[a]})
+        for (int64_t u = range.lo[b]; u <= range.hi[b]; ++u)
+          for (int64_t v = range.lo[c]; v <= range.hi[c]; ++v) {
+            Vec3i k;
+            k[a] = at;
+            k[b] = u;
+            k[c] = v;
+            leaves.insert(k);
+          }
+    }
+  }
   if (leaves.empty()) throw InputError("the cut function " + f.describe() + " has no zero-surface at spacing " + std::to_string(h) + " (no cube has a probe >= 0 and a probe <= 0)");
 
   // (b), (c): Continuation Condition, and the extra leaves that protect half-pyramids, until
@@ -316,62 +454,58 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
   CutCache local_cuts;
   CutCache& cuts = cut_cache ? *cut_cache : local_cuts;
   while (true) {
-    st.continuation_added += enforce_continuation_condition(leaves, probes, range);
+    st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides);
     check_memory(leaves.size() + probes.size(), "octree");
     if (o.graded_extra_octants == ExtraOctants::None) break;
-    // The leaf lattice: corners and centres of the leaves, with the leaf edges (cube edges,
-    // centre–corner, centre–centre across faces between leaves).
-    std::vector<Vec3i> pts;
-    std::vector<std::array<Vec3i, 2>> raw_segs;
-    for (const Vec3i& c : leaves) {
-      const Vec3i m = cube_centre(c);
-      for (int k = 0; k < 8; ++k) {
-        raw_segs.push_back({m, cube_corner(c, k)});
-        for (int a = 0; a < 3; ++a)
-          if (!((k >> a) & 1)) raw_segs.push_back({cube_corner(c, k), cube_corner(c, k | (1 << a))});
-      }
-      for (int a = 0; a < 3; ++a)
-        if (leaves.count(c + axis_vector(a, 1))) raw_segs.push_back({m, m + axis_vector(a, 2)});
-    }
-    std::vector<int32_t> index;
-    {
-      std::vector<Vec3i> ends;
-      ends.reserve(2 * raw_segs.size());
-      for (const auto& sg : raw_segs) {
-        ends.push_back(sg[0]);
-        ends.push_back(sg[1]);
-      }
-      pts = sorted_unique_points(ends, index);
-    }
-    std::vector<std::pair<int32_t, int32_t>> edges(raw_segs.size());
-    for (size_t k = 0; k < raw_segs.size(); ++k) edges[k] = {index[2 * k], index[2 * k + 1]};
-    const SparseLattice lat(pts, std::move(edges), o.origin, h);
+    // The leaf lattice (graded_lattice.hpp), its cut points and violated points.
+    LeafLattice ll = leaf_lattice(leaves, o.origin, h);
     PointState ps;
-    ps.value.resize(pts.size());
-    ps.digit.resize(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i) {
-      ps.value[i] = probes.at(pts[i]);
+    ps.value.resize(size_t(ll.lattice.size()));
+    ps.digit.resize(ps.value.size());
+    for (size_t i = 0; i < ps.value.size(); ++i) {
+      const Vec3i& p = ll.lattice.coords(int64_t(i));
+      if (two_sides && !in_box(p)) {  // not in P: no cut, never violated
+        ps.value[i] = std::nan("");
+        ps.digit[i] = kNotInP;
+        continue;
+      }
+      ps.value[i] = probes.known(p);
       ps.digit[i] = digit_of(ps.value[i]);
     }
-    ps.edge_cut.assign(size_t(lat.edge_count()), -1);
-    ps.warped_to.assign(pts.size(), -1);
-    compute_cut_points(ps, lat, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, &cuts);
-    const std::vector<uint8_t> vio = violated_points(ps, lat, warping_rule(o));
-    PointSet violated;
-    for (size_t i = 0; i < pts.size(); ++i)
-      if (vio[i]) violated.insert(pts[i]);
-    const std::vector<Vec3i> add = extra_octants_for(leaves, violated, o.graded_extra_octants == ExtraOctants::Thesis);
-    if (add.empty()) break;
-    for (const Vec3i& c : add) {
-      if (!range.contains(c)) throw InputError("the isosurface reaches the border of the box the cut function declares as its bounds (" + cube_where(c) + ")");
-      leaves.insert(c);
+    ps.edge_cut.assign(size_t(ll.lattice.edge_count()), -1);
+    ps.warped_to.assign(ps.value.size(), -1);
+    compute_cut_points(ps, ll.lattice, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, &cuts);
+    const std::vector<uint8_t> vio = violated_points(ps, ll.lattice, warping_rule(o));
+    const std::vector<Vec3i> add = extra_octants_where(
+        leaves, [&](size_t i, int k) { return vio[size_t(ll.leaf_points[i][size_t(k)])] != 0; },
+        o.graded_extra_octants == ExtraOctants::Thesis);
+    if (add.empty()) {
+      if (lattice_out) *lattice_out = std::move(ll);
+      break;
     }
-    st.extra_octants += int64_t(add.size());
+    int64_t added = 0;
+    for (const Vec3i& c : add) {
+      if (!range.contains(c)) {
+        if (two_sides) continue;  // beyond the box's outer layer
+        throw InputError("the isosurface reaches the border of the box the cut function declares as its bounds (" + cube_where(c) + ")");
+      }
+      leaves.insert(c);
+      ++added;
+    }
+    if (added == 0) {
+      if (lattice_out) *lattice_out = std::move(ll);
+      break;
+    }
+    st.extra_octants += added;
   }
 
   GradedOctree t;
-  t.build(leaves, {});
+  OctreeOptions oo;
+  oo.max_level = o.graded_max_level;
+  oo.memory_limit_bytes = limit;
+  t.build(std::move(leaves), oo);
   st.balance_added = t.stats_.balance_added;
+  st.max_level_added = t.stats_.max_level_added;
   st.probe_evaluations = int64_t(probes.size());
   t.stats_ = st;
   return t;

@@ -18,17 +18,22 @@
 //   (d) octree = leaves + their ancestors up to the top level (the roots: the smallest level
 //       at which the leaves' keys span at most two octants per axis, so up to 8 roots);
 //   (e) the Weak Balance Condition, to closure.
+// Optionally, before (e), octants above a coarsest level are split (OctreeOptions::max_level).
+//
+// Sets of cubes and points are PointIndex (graded_point_index.hpp: open addressing, dense
+// ids, insertion order); f is evaluated in batches on evaluation_threads() threads. Every
+// step computes a closure or a set that does not depend on the order of its work, so the
+// octree — and the mesh — is the same for every thread count.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "geometry/vec3.hpp"
 #include "meshers/domains/cut_function.hpp"
+#include "meshers/stuffing/graded_point_index.hpp"
 #include "meshers/stuffing/lattice_grid.hpp"
 #include "meshers/stuffing/stuffing_options.hpp"
 
@@ -36,21 +41,30 @@ namespace certimesh::stuffing {
 
 class Evaluator;
 struct CutCache;
+struct LeafLattice;
 
-using CubeSet = std::unordered_set<Vec3i, Vec3iHash>;
-using PointSet = std::unordered_set<Vec3i, Vec3iHash>;
+using CubeSet = PointIndex;
+using PointSet = PointIndex;
 
-// f at lattice points (doubled coordinates), memoised. `eval` is called once per point.
+// f at lattice points (doubled coordinates), memoised: each point is evaluated once.
+// `eval` must be pure and safe to call from several threads at once: evaluate() runs a
+// batch on evaluation_threads() threads. After an exception from `eval` (bad input) the
+// object is not to be used again.
 class ProbeValues {
  public:
   explicit ProbeValues(std::function<double(const Vec3i&)> eval) : eval_(std::move(eval)) {}
   double at(const Vec3i& p);
-  const std::unordered_map<Vec3i, double, Vec3iHash>& known() const { return map_; }
-  size_t size() const { return map_.size(); }
+  // Evaluates every point of `points` not known yet (duplicates allowed), in parallel.
+  void evaluate(const std::vector<Vec3i>& points);
+  // f at p, evaluated before (at() or evaluate()); std::logic_error otherwise.
+  double known(const Vec3i& p) const;
+  // Points evaluated so far: the number of evaluations.
+  size_t size() const { return index_.size(); }
 
  private:
   std::function<double(const Vec3i&)> eval_;
-  std::unordered_map<Vec3i, double, Vec3iHash> map_;
+  PointIndex index_;
+  std::vector<double> values_;  // by index_ id
 };
 
 // s along axis a.
@@ -63,6 +77,11 @@ inline Vec3i axis_vector(int a, int64_t s) {
 // Doubled coordinates of a leaf cube's probes: corner k (bit a of k: +2 on axis a) and centre.
 inline Vec3i cube_corner(const Vec3i& c, int k) { return {2 * c.x + 2 * (k & 1), 2 * c.y + (k & 2), 2 * c.z + ((k & 4) >> 1)}; }
 inline Vec3i cube_centre(const Vec3i& c) { return {2 * c.x + 1, 2 * c.y + 1, 2 * c.z + 1}; }
+// Probe k of a cube: corners 0..7, centre 8.
+inline constexpr int kCubeProbes = 9;
+inline Vec3i cube_probe(const Vec3i& c, int k) { return k == 8 ? cube_centre(c) : cube_corner(c, k); }
+// Per leaf (CubeSet id), the ids of its probes (cube_probe order) among some point set's.
+using LeafPoints = std::vector<std::array<int32_t, kCubeProbes>>;
 // A cube with a probe ≥ 0 and a probe ≤ 0.
 bool crossing_cube(const Vec3i& cube, ProbeValues& f);
 
@@ -83,18 +102,25 @@ struct CubeRange {
 // other side of s. Moreover, if a leaf octant o has a corner vertex v whose sign is opposite
 // the sign of o's center point, or if either sign is zero, then we must create the three
 // leaf octants incident on v that share a square face with o." Adds leaves until it holds;
-// returns how many it added.
-int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range = {});
+// returns how many it added. A leaf outside `range` is an InputError, or with `clip` left
+// out (the double-sided mesh's box: the condition then holds inside the range's border).
+int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range = {}, bool clip = false);
 
 // (c) One round of the extra-octant rule for the given violated points (doubled
-// coordinates): returns the leaves to add (not yet leaves). need_violated_centre: the
-// thesis's rule (a leaf with a violated centre and a face with two violated opposite
-// corners); false: certimesh's diagonal rule (the face's corners alone decide).
+// coordinates): returns the leaves to add (not yet leaves), sorted (z, y, x).
+// need_violated_centre: the thesis's rule (a leaf with a violated centre and a face with two
+// violated opposite corners); false: certimesh's diagonal rule (the face's corners alone
+// decide).
 std::vector<Vec3i> extra_octants_for(const CubeSet& leaves, const PointSet& violated, bool need_violated_centre = true);
 
 struct OctreeOptions {
   bool weak_balance = true;  // (e); off only to show what it adds
   int top_level = -1;        // −1: the smallest level whose keys span ≤ 2 octants per axis
+  // The coarsest octant level wanted (≥ 1; −1: no limit): every octant above it gets all
+  // eight children, before (e). No leaf is added, so the extra leaves of (c) still protect
+  // every leaf half-pyramid.
+  int max_level = -1;
+  double memory_limit_bytes = 0;  // max_level: the octants it would add must fit (0: no check)
 };
 
 struct GradedOctreeStats {
@@ -103,6 +129,7 @@ struct GradedOctreeStats {
   int64_t continuation_added = 0;   // (b)
   int64_t extra_octants = 0;        // (c)
   int64_t balance_added = 0;        // (e): octants created by the Weak Balance Condition
+  int64_t max_level_added = 0;      // octants created to respect OctreeOptions::max_level
   int64_t probe_evaluations = 0;
 };
 
@@ -112,28 +139,41 @@ class GradedOctree {
   explicit GradedOctree(const std::vector<Vec3i>& leaves, const OctreeOptions& o = {});
   // From a cut function, steps (a)–(e). `probes` memoises f on the lattice of spacing
   // options.spacing and origin options.origin (the caller reuses it for the mesh); `cuts`
-  // (optional) receives the leaf cut points that step (c) computed.
+  // (optional) receives the leaf cut points that step (c) computed, and `lattice` (optional)
+  // the leaf lattice (graded_lattice.hpp) of the final leaves that step (c) built, or an
+  // empty one when (c) is off.
   static GradedOctree from_function(const CutFunction& f, const StuffingOptions& options, ProbeValues& probes, Evaluator& eval,
-                                    CutCache* cuts = nullptr);
+                                    CutCache* cuts = nullptr, LeafLattice* lattice = nullptr);
 
   int top_level() const { return int(levels_.size()) - 1; }
+  // Level L's keys; their ids (PointIndex) index per-octant arrays.
   const CubeSet& level(int L) const { return levels_[size_t(L)]; }
-  bool has(int L, const Vec3i& key) const { return L >= 0 && L <= top_level() && levels_[size_t(L)].count(key) > 0; }
+  bool has(int L, const Vec3i& key) const { return L >= 0 && L <= top_level() && levels_[size_t(L)].contains(key); }
   int64_t leaf_count() const { return int64_t(levels_[0].size()); }
   int64_t octant_count() const;
-  // Per level, the keys in ascending (z, y, x) order (deterministic iteration).
+  // Per level, the keys in ascending (z, y, x) order (deterministic iteration), or their ids.
   std::vector<Vec3i> sorted_level(int L) const;
+  std::vector<int32_t> sorted_ids(int L) const;
   const GradedOctreeStats& stats() const { return stats_; }
 
   static int64_t width(int L) { return int64_t(2) << L; }  // doubled units
   static Vec3i min_corner(int L, const Vec3i& key) { return width(L) * key; }
   static Vec3i centre(int L, const Vec3i& key) { return width(L) * key + Vec3i{width(L) / 2, width(L) / 2, width(L) / 2}; }
+  // Corner k of the octant (bit a of k: the far side on axis a); k = 8: its centre.
+  static Vec3i vertex(int L, const Vec3i& key, int k) {
+    const int64_t W = width(L);
+    return k == 8 ? centre(L, key) : min_corner(L, key) + Vec3i{W * (k & 1), W * ((k >> 1) & 1), W * ((k >> 2) & 1)};
+  }
 
  private:
   GradedOctree() = default;
-  void build(const CubeSet& leaves, const OctreeOptions& o);
+  void build(CubeSet leaves, const OctreeOptions& o);
+  void weak_balance();
   std::vector<CubeSet> levels_;
   GradedOctreeStats stats_;
 };
+
+// The positions of distinct `points` in ascending (z, y, x) order: rank[i] is point i's.
+std::vector<int32_t> zyx_ranks(const std::vector<Vec3i>& points);
 
 }  // namespace certimesh::stuffing

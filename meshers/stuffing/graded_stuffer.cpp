@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <string>
+#include <tuple>
 
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/graded_background.hpp"
+#include "meshers/stuffing/graded_lattice.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
 #include "meshers/stuffing/quadruple_zero.hpp"
+#include "meshers/stuffing/stencil_output.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -65,8 +68,8 @@ int bcc_orientation(const std::array<Vec3i, 4>& t, std::array<int, 4>& order) {
 
 StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, const StencilTable& table) {
   validate(o);
-  if (o.double_sided) throw InputError("the graded mesher meshes one side only: --graded cannot be combined with --double-sided");
-  if (o.box) throw InputError("the graded mesher does not clip to a box: --graded cannot be combined with --box");
+  if (o.box && !o.double_sided) throw InputError("the graded mesher clips to a box only double-sided: --graded --box needs --double-sided");
+  const bool two_sides = o.double_sided;
   const auto t_start = std::chrono::steady_clock::now();
   StuffingResult result;
   StuffingStats& st = result.stats;
@@ -74,13 +77,14 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   TetMesh& mesh = result.mesh;
   st.stencil_fingerprint = table.fingerprint_hex();
 
-  Evaluator eval(f);
+  Evaluator eval(f);  // counts the cut points' evaluations; probes counts its own
   const double half = 0.5 * o.spacing;
   ProbeValues probes([&](const Vec3i& p) {
-    return eval(Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)});
+    return Evaluator::checked(f, Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)});
   });
   CutCache cut_cache;
-  const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &cut_cache);
+  LeafLattice leaves;
+  const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &cut_cache, &leaves);
   const GradedOctreeStats& ts = tree.stats();
   st.domain_search = ts.domain_search;
   gs.octree_depth = tree.top_level();
@@ -90,53 +94,72 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   gs.continuation_added = ts.continuation_added;
   gs.extra_octants = ts.extra_octants;
   gs.balance_added = ts.balance_added;
+  gs.max_level_added = ts.max_level_added;
   gs.seconds_octree = seconds_since(t_start);
 
-  // The background grid as a sparse lattice: vertices in (z, y, x) order, the tetrahedra's
-  // edges.
+  // The background grid; cut points and warping on its vertices with the leaf BCC edges
+  // (graded_lattice.hpp).
   const auto t_bg = std::chrono::steady_clock::now();
-  const std::vector<BackgroundTet> bg = background_grid(tree);
-  std::vector<Vec3i> corners;
-  corners.reserve(bg.size() * 4);
-  for (const auto& t : bg)
-    for (const Vec3i& v : t.v) corners.push_back(v);
-  std::vector<int32_t> index;
-  std::vector<Vec3i> pts = sorted_unique_points(corners, index);
-  corners = {};
-  std::vector<std::array<int32_t, 4>> tv(bg.size());
-  std::vector<std::pair<int32_t, int32_t>> edges;
-  edges.reserve(bg.size() * 6);
-  for (size_t t = 0; t < bg.size(); ++t) {
-    for (int k = 0; k < 4; ++k) tv[t][k] = index[4 * t + size_t(k)];
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) edges.push_back({tv[t][i], tv[t][j]});
-    ++gs.background_tets[size_t(bg[t].kind)];
-  }
-  index = {};
-  const SparseLattice lat(pts, std::move(edges), o.origin, o.spacing);
+  const BackgroundGrid bg = graded_background(tree);
+  for (BackgroundKind k : bg.kinds) ++gs.background_tets[size_t(k)];
+  // The extra-octant rule's leaf lattice has these edges already.
+  const SparseLattice lat = leaves.lattice.size() > 0 ? SparseLattice(leaves.lattice, bg.vertices)
+                                                      : SparseLattice(bg.vertices, leaf_edges(tree.level(0), bg.leaf_points), o.origin, o.spacing);
+  leaves = {};
   gs.background_vertices = lat.size();
   const double seconds_background = seconds_since(t_bg);
 
-  // f at every background vertex (most are known from the octree's probes).
+  // P: every background vertex, or double-sided those in the box (the uniform mesher's
+  // region); a tetrahedron with a vertex outside P is not meshed.
+  Vec3i box_lo{}, box_hi{};
+  if (two_sides) std::tie(box_lo, box_hi) = snapped_box(o.box->first, o.box->second, o.origin, o.spacing);
+  const auto in_p = [&](const Vec3i& p) {
+    if (!two_sides) return true;
+    for (int a = 0; a < 3; ++a)
+      if (p[a] < box_lo[a] || p[a] > box_hi[a]) return false;
+    return true;
+  };
+  // Double-sided: a tetrahedron with a vertex near the box's border may have a face on the
+  // hull of the meshed box, where region 1's boundary runs too (as in the uniform mesher).
+  const auto near_border = [&](const Vec3i& p) {
+    for (int a = 0; a < 3; ++a)
+      if (p[a] - 2 < box_lo[a] || p[a] + 2 > box_hi[a]) return true;
+    return false;
+  };
+  // f at every vertex in P (most are known from the octree's probes).
+  std::vector<Vec3i> in_region;
+  in_region.reserve(bg.vertices.size());
+  for (const Vec3i& p : bg.vertices)
+    if (in_p(p)) in_region.push_back(p);
+  probes.evaluate(in_region);
+  in_region = {};
   PointState s;
   const size_t N = size_t(lat.size());
-  s.value.resize(N);
-  s.digit.resize(N);
+  s.value.assign(N, std::nan(""));
+  s.digit.assign(N, kNotInP);
   for (size_t i = 0; i < N; ++i) {
-    s.value[i] = probes.at(pts[i]);
+    if (!in_p(bg.vertices[i])) continue;
+    s.value[i] = probes.known(bg.vertices[i]);
     s.digit[i] = digit_of(s.value[i]);
+    ++st.lattice_points;
   }
   s.edge_cut.assign(size_t(lat.edge_count()), -1);
   s.warped_to.assign(N, -1);
-  st.lattice_points = int64_t(N);
+  const auto meshed = [&](const std::array<int32_t, 4>& T) {
+    for (int32_t v : T)
+      if (s.digit[size_t(v)] == kNotInP) return false;
+    return true;
+  };
   // Only leaf BCC tetrahedra may meet the isosurface (§3.5.3; what the proof of the graded
   // bounds assumes): any other tetrahedron with a + and a − vertex means the surface has a
   // part the leaves do not resolve (too coarse a leaf width, or a component the
   // continuation did not reach); blue edges are never cut.
-  for (size_t t = 0; t < bg.size(); ++t) {
-    if (bg[t].kind == BackgroundKind::BCC && bg[t].level == 0) continue;
+  for (size_t t = 0; t < bg.tets.size(); ++t) {
+    if (bg.kinds[t] == BackgroundKind::BCC && bg.levels[t] == 0) continue;
+    const auto& T = bg.tets[t];
+    if (!meshed(T)) continue;
     bool pos = false, neg = false;
-    for (int32_t v : tv[t]) {
+    for (int32_t v : T) {
       pos |= s.digit[size_t(v)] == 2;
       neg |= s.digit[size_t(v)] == 0;
     }
@@ -144,11 +167,12 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
     std::string blue;
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) {
-        const auto* e = lat.find_edge(tv[t][i], tv[t][j]);
-        if (e && e->color == 2 && s.has_cut(tv[t][i], tv[t][j])) blue = " (a blue edge is cut)";
+        const Vec3i e = bg.vertices[size_t(T[j])] - bg.vertices[size_t(T[i])];
+        const int axes = (e.x != 0) + (e.y != 0) + (e.z != 0);
+        if (axes == 2 && s.has_cut(T[i], T[j])) blue = " (a blue edge is cut)";
       }
-    throw InputError("graded stuffing: the isosurface of " + f.describe() + " crosses a level-" + std::to_string(bg[t].level) + " " +
-                     std::string(kind_name(bg[t].kind)) + " background tetrahedron" + blue + " at " + where(lat, tv[t][0]) +
+    throw InputError("graded stuffing: the isosurface of " + f.describe() + " crosses a level-" + std::to_string(bg.levels[t]) + " " +
+                     std::string(kind_name(bg.kinds[t])) + " background tetrahedron" + blue + " at " + where(lat, T[0]) +
                      "; the leaves (spacing " + std::to_string(o.spacing) +
                      ") do not resolve the surface there: try a smaller spacing, or --search scan if the continuation from the seeds missed a part of it");
   }
@@ -161,59 +185,71 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   st.warped_positive = ws.warped_positive;
   st.warped_negative = ws.warped_negative;
 
-  // Stencils for the BCC tetrahedra; every other kind whole iff it has a + vertex.
+  // Stencils for the BCC tetrahedra (double-sided: the sign-swapped ones too, region 2);
+  // every other kind whole in region 1 iff it has a + vertex, in region 2 iff it has a −
+  // vertex; double-sided, one with four 0 vertices is a quadruple-zero tetrahedron, kept on
+  // one side (resolve_quadruple_zero).
   OutputVertices<SparseLattice> vmap(s, lat, mesh.vertices);
   std::vector<QuadrupleZeroCandidate> qz;
   std::vector<SurfaceFace> faces;
-  for (size_t t = 0; t < bg.size(); ++t) {
-    const auto& T = tv[t];
-    if (bg[t].kind == BackgroundKind::BCC) {
+  const auto emit = [&](const std::array<int32_t, 4>& ids, BackgroundKind kind, int8_t region, uint8_t face_mask) {
+    const int32_t tid = int32_t(mesh.tets.size());
+    mesh.tets.push_back(ids);
+    if (two_sides) mesh.tet_region.push_back(region);
+    ++gs.output_tets[size_t(kind)];
+    for (int fc = 0; fc < 4; ++fc)
+      if (face_mask >> fc & 1) faces.push_back(make_surface_face(ids, fc, tid, region));
+  };
+  for (size_t t = 0; t < bg.tets.size(); ++t) {
+    const auto& T = bg.tets[t];
+    if (!meshed(T)) continue;
+    bool at_hull = false;
+    if (two_sides)
+      for (int k = 0; k < 4 && !at_hull; ++k) at_hull = near_border(bg.vertices[size_t(T[k])]);
+    if (bg.kinds[t] == BackgroundKind::BCC) {
+      // One-sided, no + or 0 vertex: no stencil tetrahedron, whatever the orientation.
+      if (!two_sides && s.digit[size_t(T[0])] + s.digit[size_t(T[1])] + s.digit[size_t(T[2])] + s.digit[size_t(T[3])] == 0) continue;
       std::array<int, 4> ord;
-      const int o_id = bcc_orientation(bg[t].v, ord);
+      const int o_id = bcc_orientation({bg.vertices[size_t(T[0])], bg.vertices[size_t(T[1])], bg.vertices[size_t(T[2])], bg.vertices[size_t(T[3])]}, ord);
       int64_t v[4];
       for (int k = 0; k < 4; ++k) v[k] = T[size_t(ord[k])];
       const int pattern = s.digit[v[0]] + 3 * s.digit[v[1]] + 9 * s.digit[v[2]] + 27 * s.digit[v[3]];
-      const StencilEntry& e = table.entry(o_id, pattern);
-      if (e.count == 0) continue;
-      if (e.quadruple_zero) {
-        qz.push_back({{vmap.point(v[0]), vmap.point(v[1]), vmap.point(v[2]), vmap.point(v[3])}});
-        continue;
-      }
-      for (int k = 0; k < e.count; ++k) {
-        const std::array<int32_t, 4> ids = vmap.stencil_tet(e.tets[k], v, [&](int ed) {
-          const SparseLattice::Edge* edge = lat.find_edge(v[bcc::kTetEdgeVertices[ed][0]], v[bcc::kTetEdgeVertices[ed][1]]);
-          if (!edge) throw std::logic_error("graded stuffing: a BCC tetrahedron's edge is missing");
-          return int64_t(edge->id);
-        });
-        const int32_t tid = int32_t(mesh.tets.size());
-        mesh.tets.push_back(ids);
-        ++gs.output_tets[size_t(BackgroundKind::BCC)];
-        for (int fc = 0; fc < 4; ++fc)
-          if (e.tets[k].surface_faces >> fc & 1) faces.push_back(make_surface_face(ids, fc, tid, 1));
-      }
+      stencil_tets(
+          table, o_id, pattern, two_sides, vmap, v,
+          [&](int ed) {
+            const SparseLattice::Edge* edge = lat.find_edge(v[bcc::kTetEdgeVertices[ed][0]], v[bcc::kTetEdgeVertices[ed][1]]);
+            if (!edge) throw std::logic_error("graded stuffing: a BCC tetrahedron's edge is missing");
+            return int64_t(edge->id);
+          },
+          qz, [&](const std::array<int32_t, 4>& ids, int8_t side, uint8_t surface_faces) { emit(ids, BackgroundKind::BCC, side, at_hull ? uint8_t(0xF) : surface_faces); });
     } else {
-      bool positive = false;
-      for (int32_t v : T) positive |= s.digit[size_t(v)] == 2;
-      if (!positive) continue;
+      bool positive = false, negative = false;
+      for (int32_t v : T) {
+        positive |= s.digit[size_t(v)] == 2;
+        negative |= s.digit[size_t(v)] == 0;
+      }
+      if (!two_sides && !positive) continue;
       std::array<int32_t, 4> ids;
       for (int k = 0; k < 4; ++k) ids[k] = vmap.point(T[k]);
-      const int32_t tid = int32_t(mesh.tets.size());
-      mesh.tets.push_back(ids);
-      ++gs.output_tets[size_t(bg[t].kind)];
+      if (!positive && !negative) {  // double-sided: four 0 vertices
+        qz.push_back({ids});
+        continue;
+      }
       // A face whose three vertices lie on the zero-surface (all warped or zero) may be on
       // the boundary, exactly as a stencil's surface face.
+      uint8_t mask = 0;
       for (int fc = 0; fc < 4; ++fc) {
         const auto& fv = kTetFaces[fc];
-        if (s.digit[size_t(T[fv[0]])] == 1 && s.digit[size_t(T[fv[1]])] == 1 && s.digit[size_t(T[fv[2]])] == 1)
-          faces.push_back(make_surface_face(ids, fc, tid, 1));
+        if (s.digit[size_t(T[fv[0]])] == 1 && s.digit[size_t(T[fv[1]])] == 1 && s.digit[size_t(T[fv[2]])] == 1) mask |= uint8_t(1 << fc);
       }
+      emit(ids, bg.kinds[t], positive ? 1 : 2, at_hull ? uint8_t(0xF) : mask);
     }
   }
   st.quadruple_zero_total = int64_t(qz.size());
   resolve_quadruple_zero(f, o, qz, faces, mesh, st);
-  extract_boundary(faces, false, mesh, st);
+  extract_boundary(faces, two_sides, mesh, st);
   st.seconds_meshing = seconds_since(t_mesh) + seconds_background;
-  st.cut_function_evaluations = eval.count();
+  st.cut_function_evaluations = eval.count() + int64_t(probes.size());
   st.seconds_total = seconds_since(t_start);
   return result;
 }

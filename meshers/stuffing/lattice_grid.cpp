@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <unordered_map>
+#include <string>
+
+#include "geometry/errors.hpp"
 
 namespace certimesh::stuffing {
 
@@ -27,6 +29,19 @@ LatticeGrid::LatticeGrid(const Vec3i& lo_even, const Vec3i& n, const Vec3d& orig
       t.edge_slot[e] = uint8_t((first_owns ? d : (d ^ 1)) / 2);
     }
   }
+}
+
+std::pair<Vec3i, Vec3i> snapped_box(const Vec3d& lo_world, const Vec3d& hi_world, const Vec3d& origin, double h) {
+  const double half = 0.5 * h;
+  Vec3i lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    const double l = (lo_world[a] - origin[a]) / half, u = (hi_world[a] - origin[a]) / half;
+    if (!std::isfinite(l) || !std::isfinite(u) || std::fabs(l) > 4e9 || std::fabs(u) > 4e9)
+      throw InputError("the domain's box does not fit a lattice at spacing " + std::to_string(h));
+    lo[a] = 2 * int64_t(std::floor(std::floor(l) / 2.0));
+    hi[a] = 2 * int64_t(std::ceil(std::ceil(u) / 2.0));
+  }
+  return {lo, hi};
 }
 
 bool LatticeGrid::contains(const Vec3i& p) const {
@@ -75,6 +90,24 @@ bool LatticeGrid::anchor_ok(int64_t even_idx) const {
 }  // namespace certimesh::stuffing
 
 namespace certimesh::stuffing {
+namespace {
+
+// The bcc::kDirections index of the direction whose components have these signs (digit 0
+// negative, 1 zero, 2 positive; x most significant): a black direction for one nonzero
+// component, a red one for three, −1 otherwise.
+constexpr std::array<int8_t, 27> kDirectionOfSigns = [] {
+  std::array<int8_t, 27> t{};
+  for (auto& d : t) d = -1;
+  for (int d = 0; d < 14; ++d) {
+    const Vec3i& v = bcc::kDirections[size_t(d)];
+    int signs = 0;
+    for (int a = 0; a < 3; ++a) signs = 3 * signs + (v[a] > 0 ? 2 : (v[a] < 0 ? 0 : 1));
+    t[size_t(signs)] = int8_t(d);
+  }
+  return t;
+}();
+
+}  // namespace
 
 SparseLattice::SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<int32_t, int32_t>> edges, const Vec3d& origin, double h)
     : points_(std::move(points)), origin_(origin), h_(h) {
@@ -98,91 +131,89 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<in
   }
   edges.clear();
   edges.shrink_to_fit();
+  // Each point's neighbours, sorted and without repeats, compacted to the front of raw.
   first_.assign(n + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     const auto b = raw.begin() + count[i], e = raw.begin() + count[i + 1];
     std::sort(b, e);
-    first_[i + 1] = first_[i] + (std::unique(b, e) - b);
+    const auto u = std::unique(b, e);
+    std::copy(b, u, raw.begin() + first_[i]);
+    first_[i + 1] = first_[i] + (u - b);
   }
-  adj_.resize(size_t(first_.back()));
-  const double red_len = h_ * std::sqrt(3.0) / 2;
-  const auto make = [&](int32_t i, int32_t j, int32_t id) {
+  raw.resize(size_t(first_.back()));
+  // Edge ids in (smaller endpoint, larger endpoint) order. The smaller neighbours of j come
+  // first in j's list, in the order this loop meets them: cursor[j] is the next one's slot.
+  std::vector<int32_t> id(raw.size()), cursor(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    for (int64_t k = first_[i]; k < first_[i + 1]; ++k) {
+      const int32_t j = raw[size_t(k)];
+      if (j < int32_t(i)) continue;
+      id[size_t(k)] = int32_t(edge_count_++);
+      id[size_t(first_[size_t(j)] + cursor[size_t(j)]++)] = id[size_t(k)];
+    }
+  adj_.resize(raw.size());
+  const double red_len = h_ * std::sqrt(3.0) / 2, blue_len = 0.5 * h_ * std::sqrt(2.0);
+  const auto make = [&](int32_t i, int32_t j, int32_t eid) {
     const Vec3i v = points_[size_t(j)] - points_[size_t(i)];
-    int nonzero = 0;
+    int nonzero = 0, signs = 0;
     int64_t m = 0;
-    for (int a = 0; a < 3; ++a)
-      if (v[a] != 0) {
-        ++nonzero;
-        m = std::max<int64_t>(m, v[a] < 0 ? -v[a] : v[a]);
-      }
-    Edge e{j, id, 0, false, false, -1, 0};
-    Vec3i unit{0, 0, 0};
-    for (int a = 0; a < 3; ++a) unit[a] = v[a] == 0 ? 0 : (v[a] > 0 ? 1 : -1);
-    bool equal = true;
-    for (int a = 0; a < 3; ++a) equal &= v[a] == 0 || (v[a] < 0 ? -v[a] : v[a]) == m;
-    if (!equal) throw std::logic_error("SparseLattice: an edge that is no black, red or blue edge");
+    for (int a = 0; a < 3; ++a) {
+      const int64_t av = v[a] < 0 ? -v[a] : v[a];
+      if (av != 0 && m != 0 && av != m) throw std::logic_error("SparseLattice: an edge that is no black, red or blue edge");
+      if (av != 0) ++nonzero, m = av;
+      signs = 3 * signs + (v[a] > 0 ? 2 : (v[a] < 0 ? 0 : 1));
+    }
+    Edge e{j, eid, 0, false, false, kDirectionOfSigns[size_t(signs)], 0};
     if (nonzero == 1) {
       e.color = 0;
-      e.dir = int8_t(bcc::direction_index(2 * unit));
       e.length = h_ * double(m / 2) + (m % 2 ? h_ * 0.5 : 0.0);
     } else if (nonzero == 3) {
       e.color = 1;
-      e.dir = int8_t(bcc::direction_index(unit));
       e.length = red_len * double(m);
       const Vec3i& p = points_[size_t(i)];
       e.odd_end = ((p.x % (2 * m)) + 2 * m) % (2 * m) == m;
     } else {
       e.color = 2;
-      e.length = 0.5 * h_ * std::sqrt(2.0) * double(m);
+      e.dir = -1;
+      e.length = blue_len * double(m);
     }
     e.owner = e.dir >= 0 ? (e.dir & 1) == 0 : i < j;
     return e;
   };
-  // Edge ids in (smaller endpoint, larger endpoint) order.
-  std::vector<int32_t> id_of(size_t(first_.back()), -1);  // per (i, k) before the tie sort
   for (size_t i = 0; i < n; ++i)
-    for (int64_t k = 0; k < first_[i + 1] - first_[i]; ++k) {
-      const int32_t j = raw[size_t(count[i] + k)];
-      if (j > int32_t(i)) id_of[size_t(first_[i] + k)] = int32_t(edge_count_++);
+    for (int64_t k = first_[i]; k < first_[i + 1]; ++k) adj_[size_t(k)] = make(int32_t(i), raw[size_t(k)], id[size_t(k)]);
+  sort_edges();
+}
+
+SparseLattice::SparseLattice(const SparseLattice& base, std::vector<Vec3i> points)
+    : points_(std::move(points)), edge_count_(base.edge_count_), origin_(base.origin_), h_(base.h_) {
+  // base's points keep their order among the new ones: one merge walk maps them.
+  std::vector<int32_t> to_new(size_t(base.size()));
+  size_t at = 0;
+  for (size_t i = 0; i < base.points_.size(); ++i) {
+    while (at < points_.size() && zyx_less(points_[at], base.points_[i])) ++at;
+    if (at == points_.size() || !(points_[at] == base.points_[i])) throw std::logic_error("SparseLattice: the new points miss one of the base's");
+    to_new[i] = int32_t(at++);
+  }
+  first_.assign(points_.size() + 1, 0);
+  for (size_t i = 0; i < base.points_.size(); ++i) first_[size_t(to_new[i]) + 1] = base.first_[i + 1] - base.first_[i];
+  for (size_t i = 0; i < points_.size(); ++i) first_[i + 1] += first_[i];
+  adj_.resize(base.adj_.size());
+  for (size_t i = 0; i < base.points_.size(); ++i) {
+    Edge* out = adj_.data() + first_[size_t(to_new[i])];
+    for (const Edge* e = base.edges_begin(int64_t(i)); e != base.edges_end(int64_t(i)); ++e, ++out) {
+      *out = *e;
+      out->to = to_new[size_t(e->to)];
     }
-  for (size_t i = 0; i < n; ++i)
-    for (int64_t k = 0; k < first_[i + 1] - first_[i]; ++k) {
-      const int32_t j = raw[size_t(count[i] + k)];
-      int32_t id = id_of[size_t(first_[i] + k)];
-      if (j < int32_t(i)) {  // the smaller endpoint j assigned it: find i in j's list
-        const auto b = raw.begin() + count[size_t(j)], e = b + (first_[size_t(j) + 1] - first_[size_t(j)]);
-        id = id_of[size_t(first_[size_t(j)] + (std::lower_bound(b, e, int32_t(i)) - b))];
-      }
-      adj_[size_t(first_[i] + k)] = make(int32_t(i), j, id);
-    }
+  }
+}
+
+void SparseLattice::sort_edges() {
   for (size_t i = 0; i < points_.size(); ++i)
     std::sort(adj_.begin() + first_[i], adj_.begin() + first_[i + 1], [](const Edge& a, const Edge& b) {
       const int da = a.dir < 0 ? 14 : a.dir, db = b.dir < 0 ? 14 : b.dir;
       return da != db ? da < db : a.length < b.length;
     });
-}
-
-std::vector<Vec3i> sorted_unique_points(const std::vector<Vec3i>& v, std::vector<int32_t>& index) {
-  std::unordered_map<Vec3i, int32_t, Vec3iHash> first;
-  first.reserve(v.size() / 4 + 16);
-  std::vector<Vec3i> pts;
-  index.resize(v.size());
-  for (size_t k = 0; k < v.size(); ++k) {
-    const auto [it, fresh] = first.try_emplace(v[k], int32_t(pts.size()));
-    if (fresh) pts.push_back(v[k]);
-    index[k] = it->second;
-  }
-  std::vector<int32_t> order(pts.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = int32_t(i);
-  std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return zyx_less(pts[size_t(a)], pts[size_t(b)]); });
-  std::vector<int32_t> rank(pts.size());
-  std::vector<Vec3i> out(pts.size());
-  for (size_t r = 0; r < order.size(); ++r) {
-    rank[size_t(order[r])] = int32_t(r);
-    out[r] = pts[size_t(order[r])];
-  }
-  for (auto& i : index) i = rank[size_t(i)];
-  return out;
 }
 
 int64_t SparseLattice::lookup(const Vec3i& p) const {

@@ -119,6 +119,9 @@ class SparseLattice {
   SparseLattice() = default;
   // `points`: unique, sorted by (z, y, x). `edges`: index pairs, duplicates allowed.
   SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<int32_t, int32_t>> edges, const Vec3d& origin, double h);
+  // base with more points, none of them on an edge: `points` (unique, sorted by (z, y, x))
+  // holds every point of base; the edges and their ids are base's.
+  SparseLattice(const SparseLattice& base, std::vector<Vec3i> points);
 
   int64_t size() const { return int64_t(points_.size()); }
   int64_t edge_count() const { return edge_count_; }
@@ -151,6 +154,7 @@ class SparseLattice {
   }
 
  private:
+  void sort_edges();  // each point's edges in tie-break order
   std::vector<Vec3i> points_;
   std::vector<int64_t> first_{0};
   std::vector<Edge> adj_;
@@ -159,14 +163,10 @@ class SparseLattice {
   double h_ = 1;
 };
 
-struct Vec3iHash {
-  size_t operator()(const Vec3i& p) const {
-    uint64_t h = uint64_t(p.x) * 0x9E3779B97F4A7C15ull;
-    h ^= uint64_t(p.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-    h ^= uint64_t(p.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-    return size_t(h ^ (h >> 29));
-  }
-};
+// The world box [lo, hi] snapped outward to the lattice's even points, in doubled
+// coordinates (lattice point (0,0,0) at `origin`, spacing h): the region a uniform grid
+// covers and a double-sided mesh fills. InputError if it does not fit a lattice.
+std::pair<Vec3i, Vec3i> snapped_box(const Vec3d& lo, const Vec3d& hi, const Vec3d& origin, double h);
 
 // Lexicographic (z, y, x): the default warping order.
 inline bool zyx_less(const Vec3i& a, const Vec3i& b) {
@@ -177,7 +177,5 @@ inline bool zyx_less(const Vec3i& a, const Vec3i& b) {
 struct ZyxLess {
   bool operator()(const Vec3i& a, const Vec3i& b) const { return zyx_less(a, b); }
 };
-// Distinct points of `v`, sorted by (z, y, x); `index[k]` receives the position of v[k].
-std::vector<Vec3i> sorted_unique_points(const std::vector<Vec3i>& v, std::vector<int32_t>& index);
 
 }  // namespace certimesh::stuffing

@@ -5,12 +5,12 @@
 #include <array>
 #include <cstdint>
 #include <stdexcept>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "geometry/errors.hpp"
 #include "meshers/domains/cut_function.hpp"
+#include "meshers/stuffing/graded_point_index.hpp"
 #include "meshers/stuffing/lattice_grid.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
 #include "meshers/stuffing/warping_rule.hpp"
@@ -131,13 +131,15 @@ std::string find_domain(LatticeState& s, Evaluator& f, bool scan);
 // Step 2 (§3.1.2): a cut point on every edge with a + and a − endpoint (both in P).
 // One implementation for both topologies (cut_points.cpp).
 void compute_cut_points(LatticeState& s, Evaluator& f, bool linear, double tolerance);
-// Cut fractions already computed, keyed by (owner, other endpoint) in doubled coordinates:
-// the graded mesher computes its leaf cuts once for the extra-octant rule and reuses them.
+// Cut fractions already computed, from the edge's owner: the graded mesher computes its
+// leaf cuts once for the extra-octant rule and reuses them. An edge is keyed by the sum of
+// its endpoints (doubled coordinates), which tells the black (one-axis, length H) and red
+// (body-diagonal) edges of the BCC lattice apart: a black edge's sum has even coordinates,
+// one of them off the others' residue mod 4 (its axis); a red edge's, odd ones whose residues
+// mod 4 give its direction. Only such edges may be cached.
 struct CutCache {
-  struct Hash {
-    size_t operator()(const std::pair<Vec3i, Vec3i>& k) const { return Vec3iHash{}(k.first) * 31 ^ Vec3iHash{}(k.second); }
-  };
-  std::unordered_map<std::pair<Vec3i, Vec3i>, double, Hash> t;
+  PointIndex edges;         // endpoint sums
+  std::vector<double> t;    // by edges id
 };
 void compute_cut_points(PointState& s, const SparseLattice& g, Evaluator& f, bool linear, double tolerance, CutCache* cache = nullptr);
 

@@ -15,6 +15,8 @@ void validate(const StuffingOptions& o) {
   if (!(o.bisection_tolerance > 0) || !(o.bisection_tolerance < 1)) throw InputError("bisection tolerance must lie in (0, 1)");
   for (int a = 0; a < 3; ++a)
     if (!std::isfinite(o.origin[a])) throw InputError("lattice origin must be finite");
+  if (o.graded_max_level != -1 && o.graded_max_level < 1)
+    throw InputError("--max-level must be at least 1 (level 0 is the leaves: the uniform mesher), got " + std::to_string(o.graded_max_level));
   if (o.double_sided && !o.box) throw InputError("--double-sided needs --box X0,Y0,Z0,X1,Y1,Z1");
   if (o.box) {
     for (int a = 0; a < 3; ++a)

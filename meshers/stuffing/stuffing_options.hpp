@@ -41,6 +41,10 @@ struct StuffingOptions {
   // (reports/table-3.2-graded.md), which the thesis's rule does not give. None: only to show
   // what they prevent.
   ExtraOctants graded_extra_octants = ExtraOctants::Diagonal;
+  // Graded mesher only: the coarsest octant level (≥ 1; −1: none), so no background
+  // tetrahedron is wider than 2^max_level · H: more tetrahedra, better shaped and finer inside.
+  // Weak Balance holds as always.
+  int graded_max_level = -1;
 };
 
 // The warping rule of these options (their α, ordering and conventions).

@@ -9,6 +9,7 @@
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
 #include "meshers/stuffing/quadruple_zero.hpp"
+#include "meshers/stuffing/stencil_output.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -22,21 +23,11 @@ double physical_memory() {
   return pages > 0 && page > 0 ? double(pages) * double(page) : 8e9;
 }
 
-int64_t floor_div(double v, double unit) { return int64_t(std::floor(v / unit)); }
-
 // The grid: the function's bounds (or the user's box), in doubled coordinates, padded so
 // that every point of the region is at least kMargin from the border.
 LatticeState make_state(const CutFunction& f, const StuffingOptions& o) {
-  const double half = 0.5 * o.spacing;
-  Box3 b = o.box ? Box3{o.box->first, o.box->second} : f.bounds();
-  Vec3i lo, hi;
-  for (int a = 0; a < 3; ++a) {
-    const double l = (b.lo[a] - o.origin[a]) / half, u = (b.hi[a] - o.origin[a]) / half;
-    if (!std::isfinite(l) || !std::isfinite(u) || std::fabs(l) > 4e9 || std::fabs(u) > 4e9)
-      throw InputError("the domain's box does not fit a lattice at spacing " + std::to_string(o.spacing));
-    lo[a] = 2 * floor_div(std::floor(l), 2.0);
-    hi[a] = 2 * int64_t(std::ceil(std::ceil(u) / 2.0));
-  }
+  const Box3 b = o.box ? Box3{o.box->first, o.box->second} : f.bounds();
+  const auto [lo, hi] = snapped_box(b.lo, b.hi, o.origin, o.spacing);
   LatticeState s;
   const int64_t pad = 2 * (LatticeGrid::kMargin + 1);
   Vec3i glo{lo.x - pad, lo.y - pad, lo.z - pad}, n;
@@ -127,26 +118,18 @@ StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& o, con
           bool at_hull = false;
           if (two_sides)
             for (int k = 0; k < 4 && !at_hull; ++k) at_hull = near_region_border(s, v[k]);
-          for (int side = 1; side <= (two_sides ? 2 : 1); ++side) {
-            const StencilEntry& e = table.entry(o_id, side == 1 ? pattern : swapped_pattern(pattern));
-            if (e.count == 0) continue;
-            if (e.quadruple_zero) {
-              if (side == 1) qz.push_back({{vmap.point(v[0]), vmap.point(v[1]), vmap.point(v[2]), vmap.point(v[3])}});
-              continue;
-            }
-            for (int t = 0; t < e.count; ++t) {
-              const std::array<int32_t, 4> ids =
-                  vmap.stencil_tet(e.tets[t], v, [&](int ed) { return v[L.edge_owner[ed]] * bcc::kOwnedDirections + L.edge_slot[ed]; });
-              const int32_t tid = int32_t(mesh.tets.size());
-              mesh.tets.push_back(ids);
-              if (two_sides) mesh.tet_region.push_back(int8_t(side));
-              // Double-sided: region 1's boundary also runs along the box, so tetrahedra
-              // at the box's hull contribute every face.
-              const uint8_t mask = at_hull ? uint8_t(0xF) : e.tets[t].surface_faces;
-              for (int fc = 0; fc < 4; ++fc)
-                if (mask >> fc & 1) faces.push_back(make_surface_face(ids, fc, tid, int8_t(side)));
-            }
-          }
+          stencil_tets(
+              table, o_id, pattern, two_sides, vmap, v, [&](int ed) { return v[L.edge_owner[ed]] * bcc::kOwnedDirections + L.edge_slot[ed]; }, qz,
+              [&](const std::array<int32_t, 4>& ids, int8_t side, uint8_t surface_faces) {
+                const int32_t tid = int32_t(mesh.tets.size());
+                mesh.tets.push_back(ids);
+                if (two_sides) mesh.tet_region.push_back(side);
+                // Double-sided: region 1's boundary also runs along the box, so tetrahedra
+                // at the box's hull contribute every face.
+                const uint8_t mask = at_hull ? uint8_t(0xF) : surface_faces;
+                for (int fc = 0; fc < 4; ++fc)
+                  if (mask >> fc & 1) faces.push_back(make_surface_face(ids, fc, tid, side));
+              });
         }
       }
   st.quadruple_zero_total = int64_t(qz.size());

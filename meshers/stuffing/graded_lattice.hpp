@@ -1,0 +1,35 @@
+// The leaf lattice of the graded mesher: the corners and centres of the leaf cubes and the
+// edges of the leaf BCC tetrahedra (each leaf's 12 cube edges and 8 centre–corner edges,
+// and the centre–centre edge to each face neighbour that is a leaf).
+//
+// Only these edges can carry cut points: the mesher rejects a surface that crosses any
+// other background tetrahedron (graded_stuffer.hpp), and every edge of a leaf BCC
+// tetrahedron is one of them. So cut points and warping (cut_points.cpp, warping.cpp) run
+// on a SparseLattice with these edges alone — the extra-octant rule's lattice, and the
+// mesh's, whose coarser background vertices are points without edges: a point without a
+// cut edge is never violated, and at every leaf point the order of its edges (by
+// bcc::kDirections, one edge per direction) is the order they have among all background
+// edges, so warping does exactly what it does on the whole background grid.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "meshers/stuffing/graded_octree.hpp"
+#include "meshers/stuffing/lattice_grid.hpp"
+
+namespace certimesh::stuffing {
+
+// The leaf BCC edges as point-id pairs (leaf_points: the leaves' probes' ids); edges shared
+// by leaves appear once per leaf.
+std::vector<std::pair<int32_t, int32_t>> leaf_edges(const CubeSet& leaves, const LeafPoints& leaf_points);
+
+struct LeafLattice {
+  SparseLattice lattice;   // the leaves' corners and centres in (z, y, x) order, leaf_edges
+  LeafPoints leaf_points;
+};
+// origin, h: the mesh lattice's (world positions and edge lengths).
+LeafLattice leaf_lattice(const CubeSet& leaves, const Vec3d& origin, double h);
+
+}  // namespace certimesh::stuffing
