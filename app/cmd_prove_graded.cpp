@@ -29,8 +29,9 @@ std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json
     if (r["case_fingerprint"] != (*it)["case_fingerprint"]) diff.push_back(row + ": case fingerprints changed");
     for (int c = 0; c < verifier::kColumns; ++c) {
       const char* name = verifier::column_name(verifier::Column(c));
-      for (const char* v : {"thesis", "none", "diagonal"})
-        if (r[name][v]["bound"] != (*it)[name][v]["bound"])
+      for (const char* v : {"thesis", "none", "diagonal", "double-sided"})
+        if (r[name].contains(v) != (*it)[name].contains(v)) diff.push_back(row + " " + name + " (" + v + "): in one of the two only");
+        else if (r[name].contains(v) && r[name][v]["bound"] != (*it)[name][v]["bound"])
           diff.push_back(row + " " + name + " (" + v + "): bound " + r[name][v]["bound"].dump() + " != reference " + (*it)[name][v]["bound"].dump());
     }
   }
@@ -51,9 +52,13 @@ void run(const GradedArgs& a, Context& ctx) {
   if (!a.markdown.empty()) write_text_file(a.markdown, reports::graded_table32_markdown(results, meta));
   if (a.json != "-" && a.markdown != "-") {
     std::printf("Table 3.2, graded meshes (%s backend, tolerance %g°): %.1f s\n", a.arith.c_str(), a.tolerance, meta.seconds);
-    for (const char* v : {"thesis", "diagonal", "none"}) {
-      std::printf("\nextra leaf octants: %s\n%4s %13s %13s %13s %13s %13s %13s\n", v, "row", "min dih", "max dih", "min plane", "max plane", "min exp", "max exp");
+    for (const char* v : {"thesis", "diagonal", "none", "double-sided"}) {
+      std::printf("\n%s%s\n%4s %13s %13s %13s %13s %13s %13s\n", std::string(v) == "double-sided" ? "" : "extra leaf octants: ", v, "row", "min dih", "max dih",
+                  "min plane", "max plane", "min exp", "max exp");
       for (const auto& r : results) {
+        bool has = false;
+        for (const auto& x : r.variants) has |= x.name == v;
+        if (!has) continue;
         std::printf("%4d", r.row);
         const auto& var = r.variant(v);
         for (int c = 0; c < verifier::kColumns; ++c) {
@@ -70,7 +75,8 @@ void run(const GradedArgs& a, Context& ctx) {
   int mismatches = 0, gaps = 0;
   for (const auto& r : j["rows"])
     for (int c = 0; c < verifier::kColumns; ++c) {
-      for (const char* v : {"thesis", "none", "diagonal"}) {
+      for (const char* v : {"thesis", "none", "diagonal", "double-sided"}) {
+        if (!r[verifier::column_name(verifier::Column(c))].contains(v)) continue;
         const auto& col = r[verifier::column_name(verifier::Column(c))][v];
         if (std::string(v) == "thesis") mismatches += !col["matches_published"].get<bool>();
         gaps += witness_gap(col, a.tolerance);

@@ -99,6 +99,7 @@ stuffing::StuffingOptions to_options(const StuffArgs& a) {
   o.graded_max_level = a.max_level;
   if (a.graded && a.check_bounds && a.extra_octants != "diagonal")
     throw InputError("--check-bounds: graded bounds are proven here for --extra-octants diagonal; see reports/table-3.2-graded.md for the others");
+  if (a.graded && a.double_sided && a.check_bounds && o.alpha_row) graded_double_sided_bounds(*o.alpha_row);  // InputError off rows 6-8
   if (!a.box.empty()) {
     if (a.box.size() != 6) throw InputError("--box takes six numbers X0,Y0,Z0,X1,Y1,Z1");
     o.box = std::make_pair(vec3_of(a.box, 0), vec3_of(a.box, 3));
@@ -191,11 +192,14 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   }
   bool inside_bounds = true;
   if (options.alpha_row) {
-    // Graded meshes: certimesh's proven graded bounds (diagonal octants); with the thesis's
-    // extra octants or none, the thesis's claims of §3.5.3 for reference (not guarantees).
-    const auto& b = !a.graded ? stuffing::published_bounds(*options.alpha_row)
-                    : a.extra_octants == "diagonal" ? stuffing::graded_guaranteed_bounds(*options.alpha_row)
-                                                    : stuffing::published_graded_bounds(*options.alpha_row);
+    // Graded meshes: certimesh's proven graded bounds (diagonal octants; double-sided: proven
+    // on the double-sided rows, which --check-bounds needs); with the thesis's extra octants
+    // or none, the thesis's claims of §3.5.3 for reference (not guarantees).
+    const bool alpha_row_is_double_sided = stuffing::alpha_row(*options.alpha_row).double_sided;
+    const auto& b = !a.graded                    ? stuffing::published_bounds(*options.alpha_row)
+                    : a.extra_octants != "diagonal" ? stuffing::published_graded_bounds(*options.alpha_row)
+                    : a.double_sided && alpha_row_is_double_sided ? stuffing::graded_double_sided_bounds(*options.alpha_row)
+                                                                  : stuffing::graded_guaranteed_bounds(*options.alpha_row);
     inside_bounds = within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral) && within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral) &&
                     within(q.plane_deg.min, b.min_plane, b.max_plane) && within(q.plane_deg.max, b.min_plane, b.max_plane) &&
                     (q.boundary_triangles == 0 || (within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane) &&

@@ -209,8 +209,10 @@ void enumerate_graded_into(const RowSpec& row, const GradedSpec& g, std::vector<
     if (gc.protected_face >= 0)
       for (int i = 0; i < 3; ++i) protected_mask |= 1 << kTetFaces[gc.protected_face][i];
     for (int w = 0; w < 16; ++w) {
-      if (std::popcount(unsigned(w)) == 4) continue;  // a kept tetrahedron has a positive vertex
-      if (g.extra_octants && protected_mask && w == protected_mask) continue;
+      // One-sided, a kept tetrahedron has a positive vertex; double-sided, one with four warped
+      // vertices is kept on one side.
+      if (std::popcount(unsigned(w)) == 4 && !g.double_sided) continue;
+      if (g.extra_octants && protected_mask && (w & protected_mask) == protected_mask) continue;
       if (g.diagonal_octants && gc.diagonal_mask && (w & gc.diagonal_mask) == gc.diagonal_mask) continue;
       std::array<std::vector<Placement>, 4> lists;
       for (int k = 0; k < 4; ++k) {

@@ -27,6 +27,24 @@
 //     leaf half-pyramid never has both ends of its blue diagonal warped.
 //   * Rule red-target-neighbours-warp (ordered warping, α_short = 1/2): see GradedSpec.
 // Leaf BCC tetrahedra are the uniform grid's, covered by enumerate_cases.
+//
+// Double-sided graded meshes (stuffing::stuff_graded with double_sided): region 2 is the
+// inside of −f, and every fact above holds for it with the signs swapped — a kept region-2
+// tetrahedron that is no leaf BCC tetrahedron has four negative vertices before warping,
+// each fixed or warped toward a positive neighbour along a cut leaf edge whose fan is in the
+// grid, landing where WarpingRule::landing says (the rule does not look at signs); the
+// Continuation Condition, the extra leaf octants and the fans do not look at signs either,
+// and the grid is the same on both sides (the octree is one, graded both ways from its
+// leaves). Ordered warping's red-target-neighbours-warp holds for region 2 too: a negative
+// vertex warps (first loop) only toward an unviolated positive point q, which never warps;
+// with α_short = 1/2 a cut red edge uq with u negative violates u (not q), so u is eligible
+// in the first loop for as long as it has not warped, and warps. Near the box every
+// background tetrahedron is a leaf BCC tetrahedron (the two layers of leaves along its
+// faces), no lattice point outside the box is cut or warped, and every fan of a cut edge in
+// the box lies within those layers, so the box adds no case. What double-sided adds: a
+// tetrahedron with four warped vertices is kept (on one side), as the double-sided rows keep
+// quadruple-zero BCC tetrahedra. So the region-2 cases are the region-1 cases, and
+// GradedSpec::double_sided adds the four-warped ones.
 #pragma once
 #include <array>
 #include <string>
@@ -68,6 +86,9 @@ struct GradedSpec {
   // face s with two opposite violated corners gets the leaf across s, whatever its centre;
   // so a leaf half-pyramid never has both ends of its blue diagonal warped.
   bool diagonal_octants = false;
+  // Double-sided meshes (the double-sided rows 6–8): tetrahedra with all four vertices
+  // warped are kept too (one-sided, a kept tetrahedron has a positive vertex).
+  bool double_sided = false;
 };
 
 // Every case of the five classes for the row. Each case has `graded_class` set; a face is a

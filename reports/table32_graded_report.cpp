@@ -72,7 +72,8 @@ nlohmann::json table33_json() {
 nlohmann::json graded_table32_json(const std::vector<verifier::GradedRowResult>& rows, const Table32Meta& meta) {
   nlohmann::json j = table32_meta_json(meta, "3.2 (graded meshes, §3.5.3)", "certimesh prove table-3.2-graded");
   j["variants"] = {{"thesis", "extra leaf octants as §3.5.3 states them"}, {"none", "no extra leaf octants"},
-                   {"diagonal", "certimesh's rule: a leaf face with two violated opposite corners gets the leaf across it"}};
+                   {"diagonal", "certimesh's rule: a leaf face with two violated opposite corners gets the leaf across it"},
+                   {"double-sided", "double-sided rows: both regions graded (diagonal rule), tetrahedra with four warped vertices kept"}};
   j["graded_classes"] = graded_classes_json();
   j["table_3_3"] = table33_json();
   j["rows"] = nlohmann::json::array();
@@ -110,10 +111,18 @@ nlohmann::json graded_table32_json(const std::vector<verifier::GradedRowResult>&
 
 namespace {
 
+bool has_variant(const verifier::GradedRowResult& r, const std::string& name) {
+  for (const auto& v : r.variants)
+    if (v.name == name) return true;
+  return false;
+}
+
+// The rows that have the variant.
 void variant_table(std::ostringstream& m, const std::vector<verifier::GradedRowResult>& rows, const std::string& name, bool against_graded) {
   m << "| row | min dihedral | max dihedral | min plane | max plane | min exposed plane | max exposed plane |\n";
   m << "|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : rows) {
+    if (!has_variant(r, name)) continue;
     const auto& pub = against_graded ? stuffing::published_graded_bounds(r.row) : stuffing::published_bounds(r.row);
     const auto& v = r.variant(name);
     m << "| " << r.row << " |";
@@ -149,6 +158,12 @@ std::string graded_table32_markdown(const std::vector<verifier::GradedRowResult>
   variant_table(m, rows, "diagonal", false);
   m << "\n## Without extra leaf octants\n\n✓: equals the thesis's graded value.\n\n";
   variant_table(m, rows, "none", true);
+  m << "\n## Double-sided graded meshes (`stuff --graded --double-sided`), the double-sided rows\n\nBoth regions graded, with "
+    << "certimesh's diagonal octants; region 2 is the inside of −f and its cases are region 1's, and a tetrahedron of any kind "
+    << "with four warped vertices is kept on one side, as the double-sided rows keep quadruple-zero BCC tetrahedra "
+    << "(cases/graded_cases.hpp). ✓: equals the uniform Table 3.2 (whose double-sided rows count quadruple-zero BCC "
+    << "tetrahedra).\n\n";
+  variant_table(m, rows, "double-sided", false);
   m << "\n## Witnesses (extra octants of §3.5.3)\n\n| row | column | bound | witness (MPFR) | case | angle |\n|---:|---|---:|---:|---|---|\n";
   for (const auto& r : rows)
     for (int c = 0; c < verifier::kColumns; ++c) {
@@ -196,10 +211,13 @@ std::string graded_table32_markdown(const std::vector<verifier::GradedRowResult>
     }
     m << " |\n";
   }
-  m << "\nCases per row (extra octants of §3.5.3 / none / diagonal):";
-  for (const auto& r : rows)
+  m << "\nCases per row (extra octants of §3.5.3 / none / diagonal; double-sided):";
+  for (const auto& r : rows) {
     m << " row " << r.row << ": " << r.variant("thesis").extension.cases << " / " << r.variant("none").extension.cases << " / "
-      << r.variant("diagonal").extension.cases << (&r == &rows.back() ? ".\n" : ";");
+      << r.variant("diagonal").extension.cases;
+    if (has_variant(r, "double-sided")) m << "; " << r.variant("double-sided").extension.cases;
+    m << (&r == &rows.back() ? ".\n" : ";");
+  }
   return m.str();
 }
 

@@ -248,6 +248,96 @@ TEST(GradedCases, EveryMesherBackgroundTetrahedronIsCovered) {
   for (const char* tag : {"hp0", "hp1", "bi1", "qu1", "bcc1"}) EXPECT_GT(seen[tag], 0) << tag;
 }
 
+namespace {
+
+struct WarpCheck {
+  int64_t whole = 0, warped = 0, four_warped = 0;
+};
+
+// Every output tetrahedron of `mesh` (the graded mesh of f with options o) that is a whole
+// background tetrahedron of another kind than leaf BCC: similar to a graded class, its
+// vertices moved only along the class's admissible directions, by at most α.
+WarpCheck check_warps(const CutFunction& f, const stuffing::StuffingOptions& o, const TetMesh& mesh, const std::string& what) {
+  WarpCheck n;
+  stuffing::Evaluator ev(f);
+  stuffing::ProbeValues probes([&](const Vec3i& p) { return f.value(Vec3d{0.5 * o.spacing * double(p.x), 0.5 * o.spacing * double(p.y), 0.5 * o.spacing * double(p.z)}); });
+  const auto tree = stuffing::GradedOctree::from_function(f, o, probes, ev);
+  std::map<std::array<int64_t, 12>, stuffing::BackgroundTet> by_vertices;
+  for (const auto& t : stuffing::background_grid(tree)) {
+    if (t.kind == stuffing::BackgroundKind::BCC && t.level == 0) continue;
+    std::array<Vec3i, 4> s = t.v;
+    std::sort(s.begin(), s.end(), [](const Vec3i& a, const Vec3i& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
+    by_vertices[{s[0].x, s[0].y, s[0].z, s[1].x, s[1].y, s[1].z, s[2].x, s[2].y, s[2].z, s[3].x, s[3].y, s[3].z}] = t;
+  }
+  const double unit = 0.5 * o.spacing;
+  for (const auto& tet : mesh.tets) {
+    // Each vertex's nearest lattice point (warps are shorter than half an edge here).
+    std::array<Vec3i, 4> lat;
+    std::array<Vec3d, 4> pos;
+    for (int k = 0; k < 4; ++k) {
+      pos[size_t(k)] = mesh.vertices[size_t(tet[k])];
+      const Vec3d q{pos[size_t(k)].x / unit, pos[size_t(k)].y / unit, pos[size_t(k)].z / unit};
+      Vec3i best{};
+      double bd = 1e18;
+      for (int par = 0; par < 2; ++par) {
+        Vec3i c;
+        for (int a = 0; a < 3; ++a) c[a] = 2 * int64_t(std::floor((q[a] - par) / 2 + 0.5)) + par;
+        const Vec3d d{q.x - double(c.x), q.y - double(c.y), q.z - double(c.z)};
+        if (dot(d, d) < bd) bd = dot(d, d), best = c;
+      }
+      lat[size_t(k)] = best;
+    }
+    std::array<Vec3i, 4> s = lat;
+    std::sort(s.begin(), s.end(), [](const Vec3i& a, const Vec3i& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
+    const auto it = by_vertices.find({s[0].x, s[0].y, s[0].z, s[1].x, s[1].y, s[1].z, s[2].x, s[2].y, s[2].z, s[3].x, s[3].y, s[3].z});
+    if (it == by_vertices.end()) continue;
+    const auto& bt = it->second;
+    const cases::GradedClass* gc = nullptr;
+    Match m;
+    for (const auto& g : cases::graded_classes())
+      if (g.kind == kind_of(bt.kind) && match(bt.v, bt.level, g, &m)) {
+        gc = &g;
+        break;
+      }
+    EXPECT_NE(gc, nullptr) << what << ": a " << stuffing::kind_name(bt.kind) << " is no class";
+    if (!gc) continue;
+    ++n.whole;
+    int moved = 0, moved_class_vertices = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3i& lp = bt.v[size_t(k)];
+      const int at = int(std::find(lat.begin(), lat.end(), lp) - lat.begin());
+      const Vec3d p = pos[size_t(at)];
+      const Vec3d disp{p.x / unit - double(lp.x), p.y / unit - double(lp.y), p.z / unit - double(lp.z)};
+      if (dot(disp, disp) < 1e-20) continue;
+      ++n.warped;
+      ++moved;
+      moved_class_vertices |= 1 << m.perm[size_t(k)];
+      // Along which leaf direction, by what fraction t of it?
+      bool ok = false;
+      for (int d : gc->warp_directions[size_t(m.perm[size_t(k)])]) {
+        // The class direction d corresponds to the mesh direction g⁻¹(d).
+        for (int dd = 0; dd < 14 && !ok; ++dd) {
+          if (apply(m.g, bcc::kDirections[size_t(dd)]) != bcc::kDirections[size_t(d)]) continue;
+          const Vec3d D{double(bcc::kDirections[size_t(dd)].x), double(bcc::kDirections[size_t(dd)].y), double(bcc::kDirections[size_t(dd)].z)};
+          const double t = dot(disp, D) / dot(D, D);
+          const Vec3d off{disp.x - t * D.x, disp.y - t * D.y, disp.z - t * D.z};
+          const double alpha = dd < 6 ? o.alpha_long : o.alpha_short;
+          ok = dot(off, off) < 1e-16 && t > 0 && t <= alpha + 1e-12;
+        }
+      }
+      EXPECT_TRUE(ok) << what << ": a " << gc->tag << " vertex moved by (" << disp.x << "," << disp.y << "," << disp.z << ")";
+    }
+    n.four_warped += moved == 4;
+    // Rule diagonal-octants: a leaf half-pyramid never has both ends of its diagonal warped.
+    if (gc->diagonal_mask && o.graded_extra_octants == stuffing::ExtraOctants::Diagonal) {
+      EXPECT_NE(moved_class_vertices & gc->diagonal_mask, gc->diagonal_mask) << what << ": a half-pyramid with both diagonal ends warped";
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
 // On real graded meshes: every output tetrahedron that is a whole non-BCC background
 // tetrahedron moved its vertices only along the directions the proof admits, by at most α.
 TEST(GradedCases, MesherWarpsStayInsideTheCaseModel) {
@@ -257,74 +347,55 @@ TEST(GradedCases, MesherWarpsStayInsideTheCaseModel) {
       const auto f = make_shape(shape);
       auto o = row_options(row, std::string(shape) == "gyroid" ? 0.08 : 0.11);
       const auto r = stuffing::stuff_graded(*f, o);
-      stuffing::Evaluator ev(*f);
-      stuffing::ProbeValues probes([&](const Vec3i& p) { return ev(Vec3d{0.5 * o.spacing * double(p.x), 0.5 * o.spacing * double(p.y), 0.5 * o.spacing * double(p.z)}); });
-      const auto tree = stuffing::GradedOctree::from_function(*f, o, probes, ev);
-      std::map<std::array<int64_t, 12>, stuffing::BackgroundTet> by_vertices;
-      for (const auto& t : stuffing::background_grid(tree)) {
-        if (t.kind == stuffing::BackgroundKind::BCC && t.level == 0) continue;
-        std::array<Vec3i, 4> s = t.v;
-        std::sort(s.begin(), s.end(), [](const Vec3i& a, const Vec3i& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
-        by_vertices[{s[0].x, s[0].y, s[0].z, s[1].x, s[1].y, s[1].z, s[2].x, s[2].y, s[2].z, s[3].x, s[3].y, s[3].z}] = t;
-      }
-      const double unit = 0.5 * o.spacing;
-      for (const auto& tet : r.mesh.tets) {
-        // Each vertex's nearest lattice point (warps are shorter than half an edge here).
-        std::array<Vec3i, 4> lat;
-        std::array<Vec3d, 4> pos;
-        for (int k = 0; k < 4; ++k) {
-          pos[size_t(k)] = r.mesh.vertices[size_t(tet[k])];
-          const Vec3d q{pos[size_t(k)].x / unit, pos[size_t(k)].y / unit, pos[size_t(k)].z / unit};
-          Vec3i best{};
-          double bd = 1e18;
-          for (int par = 0; par < 2; ++par) {
-            Vec3i c;
-            for (int a = 0; a < 3; ++a) c[a] = 2 * int64_t(std::floor((q[a] - par) / 2 + 0.5)) + par;
-            const Vec3d d{q.x - double(c.x), q.y - double(c.y), q.z - double(c.z)};
-            if (dot(d, d) < bd) bd = dot(d, d), best = c;
-          }
-          lat[size_t(k)] = best;
-        }
-        std::array<Vec3i, 4> s = lat;
-        std::sort(s.begin(), s.end(), [](const Vec3i& a, const Vec3i& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
-        const auto it = by_vertices.find({s[0].x, s[0].y, s[0].z, s[1].x, s[1].y, s[1].z, s[2].x, s[2].y, s[2].z, s[3].x, s[3].y, s[3].z});
-        if (it == by_vertices.end()) continue;
-        const auto& bt = it->second;
-        const cases::GradedClass* gc = nullptr;
-        Match m;
-        for (const auto& g : cases::graded_classes())
-          if (g.kind == kind_of(bt.kind) && match(bt.v, bt.level, g, &m)) {
-            gc = &g;
-            break;
-          }
-        ASSERT_NE(gc, nullptr);
-        ++whole;
-        for (int k = 0; k < 4; ++k) {
-          const Vec3i& lp = bt.v[size_t(k)];
-          const int at = int(std::find(lat.begin(), lat.end(), lp) - lat.begin());
-          const Vec3d p = pos[size_t(at)];
-          const Vec3d disp{p.x / unit - double(lp.x), p.y / unit - double(lp.y), p.z / unit - double(lp.z)};
-          if (dot(disp, disp) < 1e-20) continue;
-          ++warped;
-          // Along which leaf direction, by what fraction t of it?
-          bool ok = false;
-          for (int d : gc->warp_directions[size_t(m.perm[size_t(k)])]) {
-            // The class direction d corresponds to the mesh direction g⁻¹(d).
-            for (int dd = 0; dd < 14 && !ok; ++dd) {
-              if (apply(m.g, bcc::kDirections[size_t(dd)]) != bcc::kDirections[size_t(d)]) continue;
-              const Vec3d D{double(bcc::kDirections[size_t(dd)].x), double(bcc::kDirections[size_t(dd)].y), double(bcc::kDirections[size_t(dd)].z)};
-              const double t = dot(disp, D) / dot(D, D);
-              const Vec3d off{disp.x - t * D.x, disp.y - t * D.y, disp.z - t * D.z};
-              const double alpha = dd < 6 ? o.alpha_long : o.alpha_short;
-              ok = dot(off, off) < 1e-16 && t > 0 && t <= alpha + 1e-12;
-            }
-          }
-          EXPECT_TRUE(ok) << shape << " row " << row << ": a " << gc->tag << " vertex moved by (" << disp.x << "," << disp.y << "," << disp.z << ")";
-        }
-      }
+      const WarpCheck n = check_warps(*f, o, r.mesh, std::string(shape) + " row " + std::to_string(row));
+      whole += n.whole;
+      warped += n.warped;
+      EXPECT_EQ(n.four_warped, 0) << "one-sided, a kept tetrahedron has a positive vertex";
     }
   EXPECT_GT(whole, 1000);
   EXPECT_GT(warped, 50) << "the check must see warped vertices of graded tetrahedra";
+}
+
+// The same on double-sided graded meshes, both regions (region 2 is the inside of −f), with
+// the tetrahedra whose four vertices warped, which double-sided meshes keep; and every
+// background tetrahedron they mesh, near the box too, is a leaf BCC tetrahedron or a class.
+TEST(GradedCases, DoubleSidedMeshesStayInsideTheCaseModel) {
+  int64_t whole = 0, warped = 0, four = 0, classified = 0;
+  for (const char* shape : {"sphere", "torus", "gyroid", "difference(box(0.9,0.8,0.7),sphere(0.6))"})
+    for (int row : {6, 7, 8}) {
+      const auto f = make_shape(shape);
+      auto o = row_options(row, std::string(shape) == "gyroid" ? 0.08 : 0.11);
+      o.double_sided = true;
+      o.box = std::make_pair(Vec3d{-1.7, -1.45, -1.2}, Vec3d{1.3, 1.5, 1.65});
+      const auto r = stuffing::stuff_graded(*f, o);
+      const std::string what = std::string(shape) + " double-sided row " + std::to_string(row);
+      const WarpCheck n = check_warps(*f, o, r.mesh, what);
+      whole += n.whole;
+      warped += n.warped;
+      four += n.four_warped;
+      // Every background tetrahedron with its four vertices in the (snapped) box.
+      stuffing::Evaluator ev(*f);
+      stuffing::ProbeValues probes([&](const Vec3i& p) { return f->value(Vec3d{0.5 * o.spacing * double(p.x), 0.5 * o.spacing * double(p.y), 0.5 * o.spacing * double(p.z)}); });
+      const auto tree = stuffing::GradedOctree::from_function(*f, o, probes, ev);
+      const auto [lo, hi] = stuffing::snapped_box(o.box->first, o.box->second, o.origin, o.spacing);
+      for (const auto& t : stuffing::background_grid(tree)) {
+        bool in_box = true;
+        for (const Vec3i& v : t.v)
+          for (int a = 0; a < 3; ++a) in_box &= v[a] >= lo[a] && v[a] <= hi[a];
+        if (!in_box || (t.kind == stuffing::BackgroundKind::BCC && t.level == 0)) continue;
+        bool ok = false;
+        for (const auto& g : cases::graded_classes()) {
+          Match m;
+          ok |= g.kind == kind_of(t.kind) && match(t.v, t.level, g, &m);
+        }
+        EXPECT_TRUE(ok) << what << ": " << stuffing::kind_name(t.kind) << " at level " << int(t.level);
+        ++classified;
+      }
+    }
+  EXPECT_GT(whole, 1000);
+  EXPECT_GT(warped, 100);
+  EXPECT_GT(classified, 10000);
+  std::printf("double-sided: %lld whole graded tetrahedra, %lld warped vertices, %lld with four warped\n", (long long)whole, (long long)warped, (long long)four);
 }
 
 // Why the proven graded bounds differ from §3.5.3's: a leaf half-pyramid whose two diagonal

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "geometry/errors.hpp"
+#include "geometry/tet_measures.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/stuffing/graded_background.hpp"
@@ -302,4 +303,82 @@ TEST(GradedStuffer, MaxLevelTradesCountForSmallerInteriorTetrahedra) {
   EXPECT_EQ(run_cli("stuff --graded --max-level 2 --shape sphere --spacing 0.1 --alpha-row 2 --check-bounds -q").code, 0);
   EXPECT_EQ(run_cli("stuff --max-level 2 --shape sphere --spacing 0.1").code, 2);
   EXPECT_EQ(run_cli("stuff --graded --max-level 0 --shape sphere --spacing 0.1").code, 2);
+}
+
+namespace {
+
+// The faces of a mesh's tetrahedra that have one tetrahedron (the hull), in world
+// coordinates, sorted within each face.
+std::multiset<WorldTri> hull_faces(const TetMesh& m) {
+  std::map<std::array<int32_t, 3>, int> owners;
+  for (const auto& t : m.tets)
+    for (const auto& f : kTetFaces) {
+      std::array<int32_t, 3> k{t[f[0]], t[f[1]], t[f[2]]};
+      std::sort(k.begin(), k.end());
+      ++owners[k];
+    }
+  std::multiset<WorldTri> out;
+  for (const auto& [k, n] : owners) {
+    if (n != 1) continue;
+    WorldTri w;
+    for (int i = 0; i < 3; ++i) w[size_t(i)] = {m.vertices[size_t(k[i])].x, m.vertices[size_t(k[i])].y, m.vertices[size_t(k[i])].z};
+    std::sort(w.begin(), w.end());
+    out.insert(w);
+  }
+  return out;
+}
+
+double region_volume(const TetMesh& m, int8_t region) {
+  double v = 0;
+  for (size_t t = 0; t < m.tets.size(); ++t)
+    if (m.tet_region[t] == region) {
+      const auto& T = m.tets[t];
+      v += orient6(m.vertices[size_t(T[0])], m.vertices[size_t(T[1])], m.vertices[size_t(T[2])], m.vertices[size_t(T[3])]) / 6;
+    }
+  return v;
+}
+
+}  // namespace
+
+// Double-sided graded meshing (rows 6–8): the sphere inside a box, both regions graded; the
+// interface and the box's hull are the uniform double-sided mesher's, face for face; every
+// interior face has exactly two tetrahedra; the mesh is within the proven double-sided
+// graded bounds (reports/table-3.2-graded.md).
+TEST(GradedStuffer, DoubleSidedSphereInABox) {
+  const auto f = make_shape("sphere");
+  for (int row : {6, 7, 8}) {
+    SCOPED_TRACE("row " + std::to_string(row));
+    StuffingOptions o = row_options(row, 0.1);
+    o.double_sided = true;
+    o.box = std::make_pair(Vec3d{-1.63, -1.52, -1.71}, Vec3d{1.58, 1.66, 1.6});
+    const auto g = stuff_graded(*f, o);
+    const auto u = stuff_uniform(*f, o);
+    const MeshQuality q = measure_quality(g.mesh);
+    ASSERT_EQ(g.mesh.tet_region.size(), g.mesh.tets.size());
+    EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+    EXPECT_EQ(g.stats.nonconforming_faces, 0);
+    EXPECT_EQ(q.inverted_tetrahedra, 0);
+    expect_angles_within(q, graded_double_sided_bounds(row), true);
+    // Both regions, graded: fewer tetrahedra than the uniform mesh, coarse ones on both sides.
+    int64_t in[3] = {0, 0, 0};
+    for (int8_t r : g.mesh.tet_region) ++in[r];
+    EXPECT_GT(in[1], 0);
+    EXPECT_GT(in[2], in[1]);
+    EXPECT_LT(g.mesh.tets.size(), u.mesh.tets.size() / 2);
+    // The interface (region 1's boundary) and the hull of the meshed box are the uniform
+    // mesher's; so are the regions' volumes.
+    EXPECT_TRUE(world_boundary(g.mesh) == world_boundary(u.mesh));
+    EXPECT_TRUE(q.boundary_closed_manifold);
+    EXPECT_EQ(q.boundary_euler_characteristic, 2);
+    EXPECT_TRUE(hull_faces(g.mesh) == hull_faces(u.mesh)) << "every face with one tetrahedron lies on the box's hull, as in the uniform mesh";
+    EXPECT_NEAR(region_volume(g.mesh, 1), region_volume(u.mesh, 1), 1e-9);
+    EXPECT_NEAR(region_volume(g.mesh, 2), region_volume(u.mesh, 2), 1e-9);
+    const auto& gs = *g.stats.graded;
+    EXPECT_GT(gs.output_tets[size_t(BackgroundKind::Quadrisected)], 0);
+    EXPECT_GE(gs.octree_depth, 3);
+  }
+  // The CLI: --check-bounds holds; off the double-sided rows it is refused (not proven).
+  using test_support::run_cli;
+  EXPECT_EQ(run_cli("stuff --graded --double-sided --box -1.5,-1.5,-1.5,1.5,1.5,1.5 --shape sphere --spacing 0.15 --alpha-row 7 --check-bounds -q").code, 0);
+  EXPECT_EQ(run_cli("stuff --graded --double-sided --box -1.5,-1.5,-1.5,1.5,1.5,1.5 --shape sphere --spacing 0.15 --alpha-row 3 --check-bounds -q").code, 2);
 }

@@ -29,11 +29,17 @@ ColumnResult worse_column(const ColumnResult& a, const ColumnResult& b, bool min
   return r;
 }
 
-std::vector<std::pair<std::string, cases::GradedSpec>> graded_variants() {
+std::vector<std::pair<std::string, cases::GradedSpec>> graded_variants(const cases::RowSpec& spec) {
   cases::GradedSpec thesis, none, diagonal;
   none.extra_octants = false;
   diagonal.diagonal_octants = true;
-  return {{"thesis", thesis}, {"none", none}, {"diagonal", diagonal}};
+  std::vector<std::pair<std::string, cases::GradedSpec>> out{{"thesis", thesis}, {"none", none}, {"diagonal", diagonal}};
+  if (spec.double_sided) {
+    cases::GradedSpec two = diagonal;
+    two.double_sided = true;
+    out.push_back({"double-sided", two});
+  }
+  return out;
 }
 
 const GradedVariant& GradedRowResult::variant(const std::string& name) const {
@@ -48,7 +54,7 @@ GradedRowResult prove_graded_row(int row_number, const cases::RowSpec& spec, con
   g.row = row_number;
   g.spec = spec;
   g.uniform = prove_row(row_number, spec, table, o);
-  for (const auto& [name, rules] : graded_variants()) {
+  for (const auto& [name, rules] : graded_variants(spec)) {
     GradedVariant v;
     v.name = name;
     v.rules = rules;

@@ -6,6 +6,9 @@
 //             opposite corners of a face)
 //   none      no extra octants
 //   diagonal  certimesh's stronger rule (two violated opposite corners of a face suffice)
+// and, on the double-sided rows, for double-sided graded meshes (both regions graded):
+//   double-sided  diagonal, with tetrahedra whose four vertices are warped kept too
+//                 (cases/graded_cases.hpp: region 2's cases are region 1's)
 #pragma once
 #include <array>
 #include <string>
@@ -17,7 +20,7 @@
 namespace certimesh::verifier {
 
 struct GradedVariant {
-  std::string name;  // "thesis", "none", "diagonal"
+  std::string name;  // "thesis", "none", "diagonal", "double-sided"
   cases::GradedSpec rules;
   RowResult extension;
   std::array<ColumnResult, kColumns> combined;
@@ -28,13 +31,13 @@ struct GradedRowResult {
   int row = 0;
   cases::RowSpec spec;
   RowResult uniform;                    // leaf BCC tetrahedra: exactly the uniform proof
-  std::vector<GradedVariant> variants;  // thesis, none, diagonal
+  std::vector<GradedVariant> variants;  // thesis, none, diagonal (, double-sided)
   const GradedVariant& variant(const std::string& name) const;
   double seconds = 0;
 };
 
-// The three protections, in report order.
-std::vector<std::pair<std::string, cases::GradedSpec>> graded_variants();
+// The three protections, in report order, and double-sided meshes on a double-sided row.
+std::vector<std::pair<std::string, cases::GradedSpec>> graded_variants(const cases::RowSpec& spec);
 
 // The worse of two column results (lower for min columns, higher for max); an unbounded
 // side makes the result unbounded. *second tells whether b is the one kept.

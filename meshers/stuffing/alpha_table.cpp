@@ -77,6 +77,12 @@ const AngleBounds& graded_guaranteed_bounds(int row) {
   return table[size_t(row - 1)];
 }
 
+const AngleBounds& graded_double_sided_bounds(int row) {
+  if (!alpha_row(row).double_sided)
+    throw InputError("double-sided graded bounds are proven for the double-sided rows 6-8 of Table 3.1 only, not row " + std::to_string(row));
+  return graded_guaranteed_bounds(row);
+}
+
 const std::array<PublishedKind, 4>& published_table33() {
   static const std::array<PublishedKind, 4> t{{{"BCC", {60, 60, 60, 60, 90, 90}, 0.645},
                                                {"bisected", {45, 60, 60, 90, 90, 90}, 1.118},

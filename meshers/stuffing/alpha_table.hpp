@@ -44,6 +44,10 @@ const AngleBounds& published_graded_bounds(int row);
 // three exposed-plane entries (rows 5, 10, 13) where level-1 background tetrahedra may do
 // worse. tests/test_table32_graded.cpp gates them against reports/table-3.2-graded.json.
 const AngleBounds& graded_guaranteed_bounds(int row);
+// certimesh's proven bounds for double-sided graded meshes (`stuff --graded --double-sided`,
+// both regions graded, every quadruple-zero tetrahedron kept), on the double-sided rows
+// 6–8 only (InputError otherwise): they equal Table 3.2's, the same test gates them.
+const AngleBounds& graded_double_sided_bounds(int row);
 // Table 3.3: the four kinds of graded background tetrahedra (reference data).
 struct PublishedKind {
   const char* kind;                   // "BCC", "bisected", "quadrisected", "half-pyramid"
