@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "reports/table32_graded_report.hpp"
 #include "verifier/graded_prover.hpp"
@@ -85,6 +86,30 @@ TEST(GradedTable, TheMeshersThresholdsAreTheProvenDiagonalBounds) {
       else EXPECT_EQ(x.get<double>(), v) << "row " << r["row"] << " " << verifier::column_name(verifier::Column(c));
     }
   }
+}
+
+// `stuff --graded --double-sided --check-bounds` checks graded_double_sided_bounds: they must
+// be the proven double-sided variant, on exactly the double-sided rows.
+TEST(GradedTable, TheDoubleSidedThresholdsAreTheProvenDoubleSidedBounds) {
+  int rows = 0;
+  for (const auto& r : reference()["rows"]) {
+    const int row = r["row"].get<int>();
+    const bool two = r["min_dihedral"].contains("double-sided");
+    EXPECT_EQ(two, stuffing::alpha_row(row).double_sided) << "row " << row;
+    if (!two) {
+      EXPECT_THROW(stuffing::graded_double_sided_bounds(row), InputError);
+      continue;
+    }
+    ++rows;
+    const auto& b = stuffing::graded_double_sided_bounds(row);
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      const double v = stuffing::column_bound(b, c);
+      const auto& x = r[verifier::column_name(verifier::Column(c))]["double-sided"]["bound"];
+      if (x.is_null()) EXPECT_TRUE(std::isnan(v));
+      else EXPECT_EQ(x.get<double>(), v) << "row " << row << " " << verifier::column_name(verifier::Column(c));
+    }
+  }
+  EXPECT_EQ(rows, 3);
 }
 
 TEST(GradedTable, DiagonalOctantsKeepTheUniformDihedralAndPlaneBounds) {
