@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
+#include "geometry/tet_measures.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "mesh/tet_mesh.hpp"
 #include "meshers/domains/cut_function.hpp"
@@ -72,6 +75,28 @@ inline double worst_boundary_value(const TetMesh& m, const CutFunction& f) {
   for (const auto& t : m.boundary)
     for (int32_t v : t) worst = std::max(worst, std::fabs(f.value(m.vertices[size_t(v)])));
   return worst;
+}
+
+// The faces of a mesh's tetrahedra that have one tetrahedron (the hull), each as its three
+// vertices in world coordinates, sorted within the face.
+using WorldTriangle = std::array<std::array<double, 3>, 3>;
+inline std::multiset<WorldTriangle> hull_faces(const TetMesh& m) {
+  std::map<std::array<int32_t, 3>, int> owners;
+  for (const auto& t : m.tets)
+    for (const auto& f : kTetFaces) {
+      std::array<int32_t, 3> k{t[f[0]], t[f[1]], t[f[2]]};
+      std::sort(k.begin(), k.end());
+      ++owners[k];
+    }
+  std::multiset<WorldTriangle> out;
+  for (const auto& [k, n] : owners) {
+    if (n != 1) continue;
+    WorldTriangle w;
+    for (int i = 0; i < 3; ++i) w[size_t(i)] = {m.vertices[size_t(k[i])].x, m.vertices[size_t(k[i])].y, m.vertices[size_t(k[i])].z};
+    std::sort(w.begin(), w.end());
+    out.insert(w);
+  }
+  return out;
 }
 
 }  // namespace certimesh::test_support

@@ -30,6 +30,7 @@ using test_support::row_options;
 using test_support::expect_angles_within;
 using test_support::watertight;
 using test_support::worst_boundary_value;
+using test_support::hull_faces;
 
 // The boundary as a set of oriented triangles in world coordinates (rotated to start at
 // the smallest vertex).
@@ -306,27 +307,6 @@ TEST(GradedStuffer, MaxLevelTradesCountForSmallerInteriorTetrahedra) {
 }
 
 namespace {
-
-// The faces of a mesh's tetrahedra that have one tetrahedron (the hull), in world
-// coordinates, sorted within each face.
-std::multiset<WorldTri> hull_faces(const TetMesh& m) {
-  std::map<std::array<int32_t, 3>, int> owners;
-  for (const auto& t : m.tets)
-    for (const auto& f : kTetFaces) {
-      std::array<int32_t, 3> k{t[f[0]], t[f[1]], t[f[2]]};
-      std::sort(k.begin(), k.end());
-      ++owners[k];
-    }
-  std::multiset<WorldTri> out;
-  for (const auto& [k, n] : owners) {
-    if (n != 1) continue;
-    WorldTri w;
-    for (int i = 0; i < 3; ++i) w[size_t(i)] = {m.vertices[size_t(k[i])].x, m.vertices[size_t(k[i])].y, m.vertices[size_t(k[i])].z};
-    std::sort(w.begin(), w.end());
-    out.insert(w);
-  }
-  return out;
-}
 
 double region_volume(const TetMesh& m, int8_t region) {
   double v = 0;
