@@ -2,12 +2,13 @@
 // without the cut-function time, beside the thesis's 510 tetrahedra/ms (2.66 GHz Xeon,
 // 2007) and beside a baseline measured in the same run: one pass that reads the four signs
 // of every BCC tetrahedron the mesher visits (the least any stencil mesher must do); and
-// graded-interior stuffing of the same sphere beside the uniform mesher in the same run.
+// graded-interior stuffing of the unit sphere at H = 2/80 beside the uniform mesher in the same run.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <vector>
 
+#include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/stuffing/graded_stuffer.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
@@ -81,13 +82,17 @@ void BM_StuffSphere(benchmark::State& state) {
 }
 BENCHMARK(BM_StuffSphere)->Unit(benchmark::kMillisecond)->Iterations(5);
 
-// Graded-interior stuffing (§3.5) of the same sphere at the same leaf width, beside the
-// uniform mesher measured in the same run (untimed passes). "Meshing" is the background
-// grid, warping, stencils and boundary for graded; warping, stencils and boundary for
-// uniform; the octree (continuation, conditions, balance) counts as cut-function time.
+// Graded-interior stuffing (§3.5) of the unit sphere at H = 2/80 (row 2, issue 14's
+// configuration), on one thread, beside the uniform mesher at the same leaf width measured
+// in the same run (untimed passes). "Meshing" is the background grid, warping, stencils and
+// boundary for graded; warping, stencils and boundary for uniform; the octree (continuation,
+// conditions, balance) counts as cut-function time. The whole process (with the stencil
+// table and the quality pass of `certimesh stuff`) is measured by bench/graded-vs-uniform.sh.
 void BM_StuffSphereGraded(benchmark::State& state) {
   const auto f = make_shape("sphere");
-  const auto o = sphere_options();
+  auto o = sphere_options();
+  o.spacing = 2.0 / 80;
+  set_evaluation_threads(1);
   double tets = 0, meshing = 0, total = 0, octree = 0, u_tets = 0, u_meshing = 0, u_total = 0;
   for (auto _ : state) {
     const auto r = stuff_graded(*f, o);
@@ -114,6 +119,8 @@ void BM_StuffSphereGraded(benchmark::State& state) {
   state.counters["ms_octree"] = octree / n * 1000;
   state.counters["ms_total"] = total / n * 1000;
   state.counters["uniform_ms_total"] = u_total / n * 1000;
+  state.counters["x_total_vs_uniform"] = total / u_total;
+  set_evaluation_threads(hardware_threads());
 }
 BENCHMARK(BM_StuffSphereGraded)->Unit(benchmark::kMillisecond)->Iterations(3);
 
