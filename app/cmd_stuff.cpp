@@ -40,6 +40,7 @@ struct StuffArgs {
   std::string lattice_config;
   bool graded = false;             // --graded (§3.5)
   std::string extra_octants = "diagonal";
+  int max_level = -1;              // --max-level N (graded): coarsest octant level
   bool quiet = false;
   std::string image;              // --image FILE: a 3-D image (.nrrd .nhdr .mha .mhd)
   std::optional<double> iso;      // --iso V: scalar image, domain {I >= V}
@@ -94,8 +95,11 @@ stuffing::StuffingOptions to_options(const StuffArgs& a) {
   else if (a.extra_octants == "none") o.graded_extra_octants = ExtraOctants::None;
   else throw InputError("--extra-octants must be diagonal, thesis or none, got '" + a.extra_octants + "'");
   if (a.extra_octants != "diagonal" && !a.graded) throw InputError("--extra-octants needs --graded");
+  if (a.max_level != -1 && !a.graded) throw InputError("--max-level needs --graded");
+  o.graded_max_level = a.max_level;
   if (a.graded && a.check_bounds && a.extra_octants != "diagonal")
     throw InputError("--check-bounds: graded bounds are proven here for --extra-octants diagonal; see reports/table-3.2-graded.md for the others");
+  if (a.graded && a.double_sided && a.check_bounds && o.alpha_row) graded_double_sided_bounds(*o.alpha_row);  // InputError off rows 6-8
   if (!a.box.empty()) {
     if (a.box.size() != 6) throw InputError("--box takes six numbers X0,Y0,Z0,X1,Y1,Z1");
     o.box = std::make_pair(vec3_of(a.box, 0), vec3_of(a.box, 3));
@@ -182,16 +186,20 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     j["graded"] = {{"octree_depth", g.octree_depth}, {"leaves", g.leaves}, {"octants", g.octants}, {"crossing_cubes", g.crossing_cubes},
                    {"continuation_added", g.continuation_added}, {"extra_octants", g.extra_octants},
                    {"extra_octants_rule", a.extra_octants}, {"balance_added", g.balance_added},
+                   {"max_level", a.max_level < 0 ? nlohmann::json(nullptr) : nlohmann::json(a.max_level)}, {"max_level_added", g.max_level_added},
                    {"background_vertices", g.background_vertices}, {"background_tetrahedra", bg}, {"output_tetrahedra", out},
                    {"seconds_octree", g.seconds_octree}};
   }
   bool inside_bounds = true;
   if (options.alpha_row) {
-    // Graded meshes: certimesh's proven graded bounds (diagonal octants); with the thesis's
-    // extra octants or none, the thesis's claims of §3.5.3 for reference (not guarantees).
-    const auto& b = !a.graded ? stuffing::published_bounds(*options.alpha_row)
-                    : a.extra_octants == "diagonal" ? stuffing::graded_guaranteed_bounds(*options.alpha_row)
-                                                    : stuffing::published_graded_bounds(*options.alpha_row);
+    // Graded meshes: certimesh's proven graded bounds (diagonal octants; double-sided: proven
+    // on the double-sided rows, which --check-bounds needs); with the thesis's extra octants
+    // or none, the thesis's claims of §3.5.3 for reference (not guarantees).
+    const bool alpha_row_is_double_sided = stuffing::alpha_row(*options.alpha_row).double_sided;
+    const auto& b = !a.graded                    ? stuffing::published_bounds(*options.alpha_row)
+                    : a.extra_octants != "diagonal" ? stuffing::published_graded_bounds(*options.alpha_row)
+                    : a.double_sided && alpha_row_is_double_sided ? stuffing::graded_double_sided_bounds(*options.alpha_row)
+                                                                  : stuffing::graded_guaranteed_bounds(*options.alpha_row);
     inside_bounds = within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral) && within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral) &&
                     within(q.plane_deg.min, b.min_plane, b.max_plane) && within(q.plane_deg.max, b.min_plane, b.max_plane) &&
                     (q.boundary_triangles == 0 || (within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane) &&
@@ -251,6 +259,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
+  c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--box", args->box, "X0,Y0,Z0,X1,Y1,Z1: lattice box (clip region)")->delimiter(',');
   c->add_option("--origin", args->origin, "X,Y,Z: world position of lattice point (0,0,0)")->delimiter(',');
   c->add_option("-o,--output", args->outputs, "Mesh file(s): .vtu .mesh .msh .node .ele, surface .obj .stl .off");

@@ -13,6 +13,7 @@ add_executable(certimesh-tests
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
   test_certificate_check.cpp
+  test_cli_graded_inputs.cpp
   test_cli_image.cpp
   test_cli_prove.cpp
   test_cli_real_models.cpp
@@ -23,6 +24,7 @@ add_executable(certimesh-tests
   test_graded_background.cpp
   test_graded_octree.cpp
   test_graded_proof.cpp
+  test_graded_reference_meshes.cpp
   test_graded_stuffer.cpp
   test_image_domain.cpp
   test_image_io.cpp
