@@ -1,5 +1,6 @@
 # certimesh: the command-line program (stuff, refine, quality, prove ...).
 add_executable(certimesh
+  cmd_improve.cpp
   cmd_prove.cpp
   cmd_prove_graded.cpp
   cmd_prove_lattice.cpp
@@ -7,6 +8,7 @@ add_executable(certimesh
   cmd_quality.cpp
   cmd_refine.cpp
   cmd_stuff.cpp
+  improve_run.cpp
   main.cpp
   prove_common.cpp)
 target_link_libraries(certimesh PRIVATE certimesh_reports certimesh_verifier certimesh_meshers CLI11::CLI11)

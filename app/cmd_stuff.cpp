@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/improve_run.hpp"
 #include "geometry/errors.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "meshers/domains/image_domain.hpp"
@@ -49,6 +50,8 @@ struct StuffArgs {
   double cells_across = std::nan("");  // --cells-across N: H = bounding-box diagonal / N
   bool spacing_given = false;
   int threads = 0;              // --threads N (0: hardware concurrency)
+  bool improve = false;         // --improve: improvement after stuffing (meshers/improve/)
+  ImproveArgs improve_args;     // --improve-goal, --improve-seconds
 };
 
 Vec3d vec3_of(const std::vector<double>& v, size_t at) { return {v[at], v[at + 1], v[at + 2]}; }
@@ -113,8 +116,6 @@ std::string fmt_g(double v) {
   return buf;
 }
 
-bool within(double v, double lo, double hi) { return (std::isnan(lo) || v >= lo) && (std::isnan(hi) || v <= hi); }
-
 void run_stuff(const StuffArgs& a, Context& ctx) {
   auto options = to_options(a);
   CutFunctionPtr f;
@@ -145,11 +146,23 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   }
   if (a.threads < 0) throw InputError("--threads must be at least 1");
   set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
+  if (a.improve && (a.double_sided || !a.lattice_config.empty())) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
     if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");
   auto result = a.graded ? stuffing::stuff_graded(*f, options) : stuffing::stuff_uniform(*f, options);
-  const MeshQuality q = measure_quality(result.mesh);
+  MeshQuality q = measure_quality(result.mesh);
+  // Improvement keeps the bounds --check-bounds tests and the cut points' tolerance.
+  std::optional<ImproveRun> improved;
+  if (a.improve) {
+    const auto* bounds = !options.alpha_row ? nullptr
+                         : !a.graded        ? &stuffing::published_bounds(*options.alpha_row)
+                                            : &stuffing::graded_guaranteed_bounds(*options.alpha_row);
+    improved = run_improvement(result.mesh, q, f.get(), options.bisection_tolerance * options.spacing,
+                               bounds ? limits_of(*bounds) : improve::AngleLimits{}, a.improve_args, evaluation_threads());
+    result.mesh = std::move(improved->mesh);
+    q = improved->after;
+  }
 
   nlohmann::json j = quality_to_json(q);
   const auto& st = result.stats;
@@ -171,6 +184,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   j["stencil_fingerprint"] = st.stencil_fingerprint;
   j["notes"] = st.notes;
   j["mesher"] = a.graded ? "graded" : "uniform";
+  if (improved) j["improvement"] = improvement_json(*improved, a.improve_args);
   if (st.graded) {
     const auto& g = *st.graded;
     nlohmann::json bg, out;
@@ -192,10 +206,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     const auto& b = !a.graded ? stuffing::published_bounds(*options.alpha_row)
                     : a.extra_octants == "diagonal" ? stuffing::graded_guaranteed_bounds(*options.alpha_row)
                                                     : stuffing::published_graded_bounds(*options.alpha_row);
-    inside_bounds = within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral) && within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral) &&
-                    within(q.plane_deg.min, b.min_plane, b.max_plane) && within(q.plane_deg.max, b.min_plane, b.max_plane) &&
-                    (q.boundary_triangles == 0 || (within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane) &&
-                                                   within(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane)));
+    inside_bounds = within_bounds(q, b);
     const auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
     j["table_3_2_published"] = {{"min_dihedral", num(b.min_dihedral)}, {"max_dihedral", num(b.max_dihedral)},
                                 {"min_plane", num(b.min_plane)},       {"max_plane", num(b.max_plane)},
@@ -217,6 +228,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
                   st.graded->octree_depth, (long long)st.graded->leaves, (long long)st.graded->extra_octants, (long long)st.graded->output_tets[0],
                   (long long)st.graded->output_tets[1], (long long)st.graded->output_tets[2], (long long)st.graded->output_tets[3]);
     for (const auto& n : st.notes) std::printf("note: %s\n", n.c_str());
+    if (improved) std::printf("%s", improvement_line(*improved).c_str());
   }
   if (a.check_bounds && (!inside_bounds || q.inverted_tetrahedra > 0 || q.faces_with_more_than_two_owners > 0)) {
     std::fprintf(stderr, "certimesh: quality check failed: the mesh leaves the row's Table 3.2 bounds or is not valid\n");
@@ -258,6 +270,9 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--histogram", args->histogram, "Write a 2-degree dihedral histogram SVG");
   c->add_flag("--check-bounds", args->check_bounds, "Exit 1 if the mesh leaves the row's Table 3.2 bounds or is invalid");
   c->add_flag("-q,--quiet", args->quiet, "No table on stdout");
+  c->add_flag("--improve", args->improve, "Improve the mesh (smoothing, flips) without leaving the row's proven bounds");
+  c->add_option("--improve-goal", args->improve_args.goal, "Improvement goal (degrees): every dihedral angle in [goal, 180 - 1.4 goal]")->capture_default_str();
+  c->add_option("--improve-seconds", args->improve_args.seconds, "Stop improving after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
   c->callback([args, &ctx]() { run_stuff(*args, ctx); });
 }
 

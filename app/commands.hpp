@@ -13,6 +13,7 @@ void add_stuff_command(CLI::App& app, Context& ctx);
 void add_quality_command(CLI::App& app, Context& ctx);
 void add_prove_command(CLI::App& app, Context& ctx);
 void add_refine_command(CLI::App& app, Context& ctx);
+void add_improve_command(CLI::App& app, Context& ctx);
 
 // Writes text to path ("-" = stdout) as it is; throws InputError if unwritable.
 void write_text_file(const std::string& path, const std::string& text);

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   app::add_quality_command(app, ctx);
   app::add_prove_command(app, ctx);
   app::add_refine_command(app, ctx);
+  app::add_improve_command(app, ctx);
   std::string known;
   bool is_known = false;
   for (const auto* sub : app.get_subcommands({})) {

@@ -43,3 +43,4 @@ add_library(certimesh_meshers STATIC
 find_package(ZLIB REQUIRED)
 target_link_libraries(certimesh_meshers PUBLIC certimesh_mesh certimesh_geometry fmt::fmt nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
 add_subdirectory(refinement)
+add_subdirectory(improve)

@@ -1,0 +1,84 @@
+#include "app/improve_run.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "geometry/errors.hpp"
+
+namespace certimesh::app {
+
+improve::AngleLimits limits_of(const stuffing::AngleBounds& b) {
+  improve::AngleLimits l;
+  l.min_dihedral = b.min_dihedral;
+  l.max_dihedral = b.max_dihedral;
+  l.min_plane = b.min_plane;
+  l.max_plane = b.max_plane;
+  l.min_exposed_plane = b.min_exposed_plane;
+  l.max_exposed_plane = b.max_exposed_plane;
+  return l;
+}
+
+bool within_bounds(const MeshQuality& q, const stuffing::AngleBounds& b) {
+  const auto in = [](double v, double lo, double hi) { return (std::isnan(lo) || v >= lo) && (std::isnan(hi) || v <= hi); };
+  return in(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral) && in(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral) &&
+         in(q.plane_deg.min, b.min_plane, b.max_plane) && in(q.plane_deg.max, b.min_plane, b.max_plane) &&
+         (q.boundary_triangles == 0 || (in(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane) &&
+                                        in(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane)));
+}
+
+ImproveRun run_improvement(const TetMesh& mesh, const MeshQuality& before, const CutFunction* f, double tolerance,
+                           const improve::AngleLimits& limits, const ImproveArgs& a, int threads) {
+  if (!(a.goal > 0 && a.goal < 90)) throw InputError("--improve-goal must be between 0 and 90 degrees");
+  if (a.seconds < 0 || !std::isfinite(a.seconds)) throw InputError("--improve-seconds must be a non-negative number");
+  improve::ImproveOptions o;
+  o.goal_deg = a.goal;
+  o.max_seconds = a.seconds;
+  o.threads = threads;
+  o.limits = limits;
+  o.surface = f;
+  o.projection_tolerance = tolerance;
+  o.progress = isatty(STDERR_FILENO) != 0;
+  auto r = improve::improve_mesh(mesh, o);
+  ImproveRun out;
+  out.mesh = std::move(r.mesh);
+  out.stats = std::move(r.stats);
+  out.before = before;
+  out.after = measure_quality(out.mesh);
+  return out;
+}
+
+namespace {
+
+nlohmann::json angles(const MeshQuality& q) {
+  const nlohmann::json j = quality_to_json(q);
+  return {{"tetrahedra", j["tetrahedra"]}, {"dihedral_deg", j["dihedral_deg"]}, {"plane_deg", j["plane_deg"]},
+          {"exposed_plane_deg", j["exposed_plane_deg"]}, {"volume", j["volume"]},
+          {"dihedral_histogram_2deg", j["dihedral_histogram_2deg"]}};
+}
+
+}  // namespace
+
+nlohmann::json improvement_json(const ImproveRun& r, const ImproveArgs& a) {
+  improve::ImproveOptions o;
+  o.goal_deg = a.goal;
+  nlohmann::json j = improve::improvement_to_json(r.stats, o);
+  j["before"]["mesh"] = angles(r.before);
+  j["after"]["mesh"] = angles(r.after);
+  j["max_seconds"] = a.seconds;
+  return j;
+}
+
+std::string improvement_line(const ImproveRun& r) {
+  int64_t ops = 0;
+  for (size_t k = 1; k < r.stats.operations.size(); ++k) ops += r.stats.operations[k];
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "improvement: %d passes, %lld vertex moves, %lld topological operations, %.2f s (%s); dihedral %.4f..%.4f -> %.4f..%.4f deg\n",
+                r.stats.passes, (long long)r.stats.operations[0], (long long)ops, r.stats.seconds, r.stats.stopped.c_str(),
+                r.before.dihedral_deg.min, r.before.dihedral_deg.max, r.after.dihedral_deg.min, r.after.dihedral_deg.max);
+  return buf;
+}
+
+}  // namespace certimesh::app

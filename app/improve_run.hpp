@@ -1,0 +1,48 @@
+// The improvement step shared by `stuff --improve` and `improve MESH`: the bounds a row
+// proves, running the improver, and the JSON block that reports it.
+#pragma once
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "mesh/mesh_quality.hpp"
+#include "mesh/tet_mesh.hpp"
+#include "meshers/improve/improver.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
+
+namespace certimesh::app {
+
+// The angle bounds `--check-bounds` applies, as the improver's limits.
+improve::AngleLimits limits_of(const stuffing::AngleBounds& b);
+
+// The mesh's angle extremes within b (NaN bounds do not bind; exposed plane angles only
+// when it has a boundary): what --check-bounds tests.
+bool within_bounds(const MeshQuality& q, const stuffing::AngleBounds& b);
+
+// The --improve-goal / --improve-seconds values (CLI-level defaults live here).
+struct ImproveArgs {
+  double goal = 30;
+  double seconds = 0;
+};
+
+struct ImproveRun {
+  TetMesh mesh;
+  improve::ImproveStats stats;
+  MeshQuality before, after;
+};
+
+// Improves `mesh` (whose quality is `before`) against `limits`, boundary vertices kept on f's
+// zero-surface with bisection width `tolerance` (world units). Progress on a terminal only.
+ImproveRun run_improvement(const TetMesh& mesh, const MeshQuality& before, const CutFunction* f, double tolerance,
+                           const improve::AngleLimits& limits, const ImproveArgs& a, int threads);
+
+// improvement{passes, operations{...}, seconds, stopped, ..., before{angles, histogram},
+// after{...}}.
+nlohmann::json improvement_json(const ImproveRun& r, const ImproveArgs& a);
+
+// One line for the terminal table.
+std::string improvement_line(const ImproveRun& r);
+
+}  // namespace certimesh::app

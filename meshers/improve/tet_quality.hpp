@@ -1,0 +1,62 @@
+// What the improver optimizes and what it must never violate.
+//
+// Objective: the *biased dihedral quality* of a tetrahedron,
+//   q = min over its six dihedral angles θ of  min(θ, (π − θ) / bias),
+// so a small angle counts as itself and a large one by its distance from π scaled down by
+// `bias`. With the default bias 1.4, q ≥ 25° means every dihedral angle is in [25°, 145°]
+// (180 − 1.4·25 = 145): one number for both ends of the angle range, the worst-angle
+// objective of the smoothing and the test every operation's improvement is measured by.
+//
+// Constraints (AngleLimits): the bounds a tetrahedron the improver creates must stay within
+// — exact positive orientation, and the dihedral, plane and exposed plane angles (of its
+// boundary faces) of `stuff --check-bounds`, measured by the same formulas as
+// measure_quality (geometry/tet_measures.hpp), so a mesh that passed the check passes it
+// again after improvement.
+#pragma once
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "geometry/vec3.hpp"
+
+namespace certimesh::improve {
+
+inline constexpr double kDefaultBias = 1.4;
+
+// Extreme dihedral angles of a tetrahedron, radians.
+struct DihedralRange {
+  double min, max;
+};
+
+// By the face normals; {0, π} for a tetrahedron that is flat or negatively oriented in
+// floating point (its quality is then 0 or less: never better than a real one).
+DihedralRange dihedral_range(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d);
+
+inline double biased_quality(const DihedralRange& r, double bias) { return std::fmin(r.min, (3.14159265358979323846 - r.max) / bias); }
+
+// The biased quality of abcd in radians; −1 if abcd is not positively oriented in floating
+// point (a cheap screen: acceptance uses the exact predicate).
+double tet_quality(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, double bias);
+inline double tet_quality(const std::array<Vec3d, 4>& p, double bias) { return tet_quality(p[0], p[1], p[2], p[3], bias); }
+
+// The six dihedral angles (radians, in kTetEdges order) and their gradients with respect
+// to corner `moving` (0..3). Requires a tetrahedron of positive volume.
+void dihedral_gradients(const std::array<Vec3d, 4>& p, int moving, std::array<double, 6>& angle, std::array<Vec3d, 6>& grad);
+
+// Limits in degrees; NaN means unconstrained.
+struct AngleLimits {
+  static constexpr double kNoLimit = std::numeric_limits<double>::quiet_NaN();
+  double min_dihedral = kNoLimit, max_dihedral = kNoLimit;
+  double min_plane = kNoLimit, max_plane = kNoLimit;
+  double min_exposed_plane = kNoLimit, max_exposed_plane = kNoLimit;
+};
+
+// True if abcd is positively oriented by the exact predicate and its angles are within
+// `limits`; the faces i with bit i of `boundary_faces` set (face i is opposite corner i)
+// are boundary faces, whose plane angles must also be within the exposed limits.
+bool admissible(const std::array<Vec3d, 4>& p, unsigned boundary_faces, const AngleLimits& limits);
+
+// The plane angles of triangle abc within the exposed limits (a boundary face).
+bool exposed_face_admissible(const Vec3d& a, const Vec3d& b, const Vec3d& c, const AngleLimits& limits);
+
+}  // namespace certimesh::improve
