@@ -16,6 +16,13 @@ add_executable(certimesh-tests
   test_graded_stuffer.cpp
   test_image_domain.cpp
   test_image_io.cpp
+  test_improve_edge_removal.cpp
+  test_improve_face_removal.cpp
+  test_improve_improver.cpp
+  test_improve_smoothing.cpp
+  test_improve_tet_complex.cpp
+  test_improve_tet_quality.cpp
+  test_improve_vertex_coloring.cpp
   test_interval_atan2.cpp
   test_interval_enclosure.cpp
   test_interval_mpfr.cpp

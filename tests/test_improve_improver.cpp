@@ -1,0 +1,153 @@
+// The improvement schedule: monotone over passes on random meshes (a perturbed lattice
+// mesh, stuffed shapes), an optimal mesh left unchanged, the same output for every thread
+// count, the boundary on the zero-surface with its topology, the row's bounds kept.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/errors.hpp"
+#include "mesh/mesh_quality.hpp"
+#include "meshers/domains/shapes.hpp"
+#include "meshers/improve/improver.hpp"
+#include "meshers/stuffing/uniform_stuffer.hpp"
+#include "support_improve.hpp"
+#include "support_stuffing.hpp"
+
+using namespace certimesh;
+using namespace certimesh::improve;
+
+namespace {
+
+// Worst quality and the dihedral extremes never get worse from one pass to the next.
+void expect_monotone(const ImproveStats& s) {
+  PassRecord prev = s.before;
+  for (const PassRecord& r : s.history) {
+    EXPECT_GE(r.worst_quality_deg, prev.worst_quality_deg);
+    EXPECT_GE(r.min_dihedral_deg, prev.min_dihedral_deg);
+    EXPECT_LE(r.max_dihedral_deg, prev.max_dihedral_deg);
+    prev = r;
+  }
+}
+
+struct Stuffed {
+  CutFunctionPtr f;
+  stuffing::StuffingOptions o;
+  TetMesh mesh;
+};
+
+Stuffed stuffed(const std::string& shape, int row, double h) {
+  Stuffed s{make_shape(shape), test_support::row_options(row, h), {}};
+  s.mesh = stuffing::stuff_uniform(*s.f, s.o).mesh;
+  return s;
+}
+
+ImproveOptions options_for(const Stuffed& s, double goal) {
+  ImproveOptions o;
+  o.goal_deg = goal;
+  const auto& b = stuffing::published_bounds(*s.o.alpha_row);
+  o.limits = {b.min_dihedral, b.max_dihedral, b.min_plane, b.max_plane, b.min_exposed_plane, b.max_exposed_plane};
+  o.surface = s.f.get();
+  o.projection_tolerance = s.o.bisection_tolerance * s.o.spacing;
+  o.check_each_operation = true;
+  return o;
+}
+
+}  // namespace
+
+TEST(ImproveImprover, MonotoneOnAPerturbedLatticeMesh) {
+  for (unsigned seed : {1u, 2u}) {
+    const TetMesh m = test_support::perturbed_grid(6, 0.3, seed);
+    const MeshQuality before = measure_quality(m);
+    ImproveOptions o;
+    o.goal_deg = 40;
+    o.check_each_operation = true;
+    const ImproveResult r = improve_mesh(m, o);  // no surface: boundary vertices stay
+    expect_monotone(r.stats);
+    EXPECT_GE(r.stats.history.size(), 2u);
+    const MeshQuality after = measure_quality(r.mesh);
+    EXPECT_GT(after.dihedral_deg.min, before.dihedral_deg.min + 5) << seed;
+    EXPECT_LE(after.dihedral_deg.max, before.dihedral_deg.max);
+    EXPECT_NEAR(after.dihedral_deg.min, r.stats.after.min_dihedral_deg, 1e-9);
+    EXPECT_EQ(after.inverted_tetrahedra, 0);
+    EXPECT_EQ(after.boundary_mismatch, 0);
+    EXPECT_TRUE(after.boundary_closed_manifold);
+    EXPECT_EQ(after.boundary_euler_characteristic, 2);
+    EXPECT_NEAR(after.volume, 216.0, 1e-9);  // fixed boundary on flat faces: no volume change
+  }
+}
+
+TEST(ImproveImprover, MonotoneOnAStuffedShapeWithinTheRowsBoundsAndOnTheSurface) {
+  const Stuffed s = stuffed("torus(1,0.4)", 2, 0.12);
+  const MeshQuality before = measure_quality(s.mesh);
+  ASSERT_GT(before.tetrahedra, 5000);
+  const ImproveOptions o = options_for(s, 30);
+  const ImproveResult r = improve_mesh(s.mesh, o);
+  expect_monotone(r.stats);
+  const MeshQuality after = measure_quality(r.mesh);
+  EXPECT_EQ(r.stats.stopped, "goal");
+  EXPECT_GE(after.dihedral_deg.min, 30);
+  EXPECT_LE(after.dihedral_deg.max, 180 - 1.4 * 30);
+  test_support::expect_angles_within(after, stuffing::published_bounds(2), true);
+  EXPECT_EQ(after.inverted_tetrahedra, 0);
+  EXPECT_EQ(after.faces_with_more_than_two_owners, 0);
+  EXPECT_EQ(after.boundary_mismatch, 0);
+  EXPECT_TRUE(after.boundary_closed_manifold);
+  EXPECT_EQ(after.boundary_euler_characteristic, before.boundary_euler_characteristic);
+  EXPECT_EQ(after.nonmanifold_boundary_vertices, 0);
+  EXPECT_LT(std::fabs(after.volume - before.volume), 1e-3 * before.volume);
+  EXPECT_NEAR(after.volume - before.volume, r.stats.volume_change, 1e-9);
+  EXPECT_LT(std::fabs(double(after.tetrahedra - before.tetrahedra)), 0.25 * double(before.tetrahedra));
+  // Every boundary vertex is on the zero-surface as tightly as a stuffed one.
+  EXPECT_LE(test_support::worst_boundary_value(r.mesh, *s.f), std::max(1e-12, 2 * test_support::worst_boundary_value(s.mesh, *s.f)));
+  EXPECT_GT(r.stats.operations[size_t(OpKind::Smoothing)], 0);
+  EXPECT_GT(r.stats.cut_function_evaluations, 0);
+}
+
+TEST(ImproveImprover, AnOptimalMeshIsLeftUnchanged) {
+  // Every BCC tet has quality 60°; with the goal above that, every tet is tried and no
+  // operation can beat it.
+  const TetMesh m = test_support::bcc_block(4);
+  ImproveOptions o;
+  o.goal_deg = 80;
+  const ImproveResult r = improve_mesh(m, o);
+  EXPECT_EQ(r.stats.stopped, "no progress");
+  EXPECT_EQ(r.stats.passes, 1);
+  for (int64_t n : r.stats.operations) EXPECT_EQ(n, 0);
+  EXPECT_EQ(r.mesh.tets, m.tets);
+  EXPECT_EQ(r.mesh.vertices, m.vertices);
+  EXPECT_EQ(r.mesh.boundary, m.boundary);
+  // And a mesh already at the goal is not touched at all.
+  o.goal_deg = 30;
+  const ImproveResult g = improve_mesh(m, o);
+  EXPECT_EQ(g.stats.stopped, "goal");
+  EXPECT_EQ(g.stats.passes, 0);
+  EXPECT_EQ(g.mesh.vertices, m.vertices);
+}
+
+TEST(ImproveImprover, SameOutputForEveryThreadCount) {
+  const Stuffed s = stuffed("sphere(1)", 3, 0.2);
+  ImproveOptions o = options_for(s, 33);
+  o.check_each_operation = false;
+  o.threads = 1;
+  const ImproveResult one = improve_mesh(s.mesh, o);
+  for (int t : {2, 3}) {
+    o.threads = t;
+    const ImproveResult many = improve_mesh(s.mesh, o);
+    EXPECT_EQ(many.mesh.tets, one.mesh.tets) << t;
+    EXPECT_EQ(many.mesh.vertices, one.mesh.vertices) << t;
+    EXPECT_EQ(many.stats.operations, one.stats.operations) << t;
+  }
+}
+
+TEST(ImproveImprover, RejectsBadInput) {
+  TetMesh two = test_support::bcc_block(2);
+  two.tet_region.assign(two.tets.size(), 1);
+  two.tet_region[0] = 2;
+  EXPECT_THROW(improve_mesh(two, ImproveOptions{}), InputError);
+  ImproveOptions bad;
+  bad.goal_deg = 95;
+  EXPECT_THROW(improve_mesh(test_support::bcc_block(2), bad), InputError);
+  TetMesh inverted = test_support::bcc_block(2);
+  std::swap(inverted.tets[0][0], inverted.tets[0][1]);
+  EXPECT_THROW(improve_mesh(inverted, ImproveOptions{}), InputError);
+}
