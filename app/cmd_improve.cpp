@@ -100,7 +100,7 @@ void run(const Args& a, Context& ctx) {
   if (!a.histogram.empty()) write_dihedral_histogram_svg(q, a.histogram, a.file + ", improved");
   if (!a.histogram_before.empty()) write_dihedral_histogram_svg(before, a.histogram_before, a.file);
   if (!a.json.empty()) write_json_file(a.json, j.dump(2));
-  if (!a.quiet) {
+  if (!a.quiet && a.json != "-") {
     std::printf("%s: improved\n%s", a.file.c_str(), quality_table(q).c_str());
     std::printf("%s", improvement_line(r).c_str());
   }

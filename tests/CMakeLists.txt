@@ -7,6 +7,7 @@ add_executable(certimesh-tests
   test_angle_bnb.cpp
   test_case_enumerator.cpp
   test_cli_image.cpp
+  test_cli_improve.cpp
   test_cli_real_models.cpp
   test_cli_stuff.cpp
   test_exact_orientation.cpp
