@@ -17,9 +17,11 @@ add_executable(certimesh-tests
   test_graded_stuffer.cpp
   test_image_domain.cpp
   test_image_io.cpp
+  test_improve_contraction.cpp
   test_improve_edge_removal.cpp
   test_improve_face_removal.cpp
   test_improve_improver.cpp
+  test_improve_insertion.cpp
   test_improve_smoothing.cpp
   test_improve_tet_complex.cpp
   test_improve_tet_quality.cpp

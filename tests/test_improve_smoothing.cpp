@@ -53,13 +53,16 @@ TEST(ImproveSmoothing, AnInteriorVertexReturnsToTheBestPointOfItsStar) {
   ASSERT_NE(v, kNone);
   const Vec3d home = c.position(v);
   c.set_position(v, home + Vec3d{0.11, -0.07, 0.05});
-  const double before = star_worst(c, v, kDefaultBias);
+  // Bias 1.4: the star's optimum is the BCC position, limited by its 60° angles.
+  SmoothSettings s;
+  s.bias = 1.4;
+  const double before = star_worst(c, v, s.bias);
   SmoothScratch scratch;
-  const SmoothOutcome r = smooth_vertex(c, v, SmoothSettings{}, scratch);
+  const SmoothOutcome r = smooth_vertex(c, v, s, scratch);
   ASSERT_TRUE(r.moved);
   EXPECT_NEAR(r.old_worst, before, 1e-12);
   EXPECT_GT(r.new_worst, before + 0.1);
-  EXPECT_NEAR(r.new_worst, star_worst(c, v, kDefaultBias), 1e-12);
+  EXPECT_NEAR(r.new_worst, star_worst(c, v, s.bias), 1e-12);
   EXPECT_GT(r.new_worst * 180 / kPi, 59);  // the BCC star's optimum: 60°
   const Vec3d d = c.position(v) - home;
   EXPECT_LT(std::sqrt(dot(d, d)), 0.02);
@@ -71,7 +74,10 @@ TEST(ImproveSmoothing, AVertexAtItsOptimumStays) {
   const int32_t v = central_vertex(c, {1.5, 1.5, 1.5});
   const Vec3d home = c.position(v);
   SmoothScratch scratch;
-  EXPECT_FALSE(smooth_vertex(c, v, SmoothSettings{}, scratch).moved);
+  SmoothSettings s;
+  EXPECT_FALSE(smooth_vertex(c, v, s, scratch).moved);
+  s.bias = 1.4;
+  EXPECT_FALSE(smooth_vertex(c, v, s, scratch).moved);
   EXPECT_EQ(c.position(v), home);
 }
 

@@ -2,9 +2,11 @@
 # edge removal, ...) on its own mutable tet complex. Uses mesh/ and the cut functions of
 # domains/ (to keep boundary vertices on the zero-surface); never cases/ or verifier/.
 add_library(certimesh_improve STATIC
+  contraction.cpp
   edge_removal.cpp
   face_removal.cpp
   improver.cpp
+  insertion.cpp
   operation.cpp
   smoothing.cpp
   surface_projection.cpp

@@ -1,5 +1,7 @@
 #include "meshers/improve/operation.hpp"
 
+#include <algorithm>
+
 namespace certimesh::improve {
 
 std::string_view op_name(OpKind k) {
@@ -16,6 +18,41 @@ std::string_view op_name(OpKind k) {
     case OpKind::Contraction: return "contraction";
   }
   return "?";
+}
+
+std::vector<unsigned> new_boundary_masks(const TetComplex& c, const std::vector<int32_t>& old_tets, const std::vector<Tet>& new_tets) {
+  using Key = std::array<int32_t, 3>;
+  const auto key = [](const Tet& t, int i) {
+    Key k{};
+    int n = 0;
+    for (int j = 0; j < 4; ++j)
+      if (j != i) k[size_t(n++)] = t[size_t(j)];
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::vector<int32_t> cavity = old_tets;
+  std::sort(cavity.begin(), cavity.end());
+  // Interior outer faces: a tet outside the cavity lies behind them.
+  std::vector<Key> covered;
+  for (int32_t t : old_tets)
+    for (int i = 0; i < 4; ++i) {
+      const int32_t n = c.neighbor(t, i);
+      if (n != kNone && !std::binary_search(cavity.begin(), cavity.end(), n)) covered.push_back(key(c.tet(t), i));
+    }
+  std::sort(covered.begin(), covered.end());
+  std::vector<Key> faces, sorted;
+  for (const Tet& t : new_tets)
+    for (int i = 0; i < 4; ++i) faces.push_back(key(t, i));
+  sorted = faces;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<unsigned> masks(new_tets.size(), 0);
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const auto range = std::equal_range(sorted.begin(), sorted.end(), faces[f]);
+    const bool shared = range.second - range.first > 1;
+    const bool behind = std::binary_search(covered.begin(), covered.end(), faces[f]);
+    if (!shared && !behind) masks[f / 4] |= 1u << (f % 4);
+  }
+  return masks;
 }
 
 void stamp(const TetComplex& c, Operation& op) {

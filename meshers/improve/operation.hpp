@@ -57,6 +57,11 @@ struct OpSettings {
   bool change_boundary = true;  // false: boundary triangles stay (no boundary flips)
 };
 
+// Which faces of each new tet (bit i: the face opposite corner i) will be boundary faces
+// when new_tets replace old_tets: those no other new tet shares and that are not an outer
+// face of the cavity with a tet behind it.
+std::vector<unsigned> new_boundary_masks(const TetComplex& c, const std::vector<int32_t>& old_tets, const std::vector<Tet>& new_tets);
+
 // Records the current generations of op.old_tets.
 void stamp(const TetComplex& c, Operation& op);
 // Every old tet still alive with the generation it had when the op was proposed.

@@ -64,6 +64,71 @@ bool umbrella_over_plane(const TetComplex& c, const SmoothScratch& s, const Vec3
   return true;
 }
 
+// The active-set climb shared by smooth_vertex and optimize_point. With `normal`, steps
+// are in the plane normal to it and `place` moves each trial point (onto the surface) or
+// refuses it. Returns the quality at the final x.
+template <class Place>
+double climb(const std::vector<std::array<Vec3d, 4>>& corners, const std::vector<int>& local, Vec3d& x, double f0, double bias,
+             int max_iterations, double max_step, const Vec3d* normal, Place&& place) {
+  const double split = kPi / (1 + bias);  // where θ and (π − θ)/bias meet
+  const size_t nt = corners.size();
+  double fx = f0;
+  std::array<double, 6> ang;
+  std::array<Vec3d, 6> grad;
+  std::vector<double> f;
+  std::vector<Vec3d> g;
+  std::vector<size_t> order;
+  std::vector<Vec3d> active;
+  for (int it = 0; it < max_iterations; ++it) {
+    f.clear();
+    g.clear();
+    for (size_t i = 0; i < nt; ++i) {
+      auto p = corners[i];
+      p[size_t(local[i])] = x;
+      dihedral_gradients(p, local[i], ang, grad);
+      for (size_t k = 0; k < 6; ++k) {
+        Vec3d gk = ang[k] <= split ? grad[k] : (-1.0 / bias) * grad[k];
+        if (normal) gk = gk - dot(gk, *normal) * *normal;
+        f.push_back(ang[k] <= split ? ang[k] : (kPi - ang[k]) / bias);
+        g.push_back(gk);
+      }
+    }
+    const double fmin = *std::min_element(f.begin(), f.end());
+    order.resize(f.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return f[a] != f[b] ? f[a] < f[b] : a < b; });
+    active.clear();
+    size_t n_active = 0;
+    while (n_active < order.size() && f[order[n_active]] <= fmin + kActiveMargin) ++n_active;
+    for (size_t j = 0; j < std::min(n_active, kMaxActive); ++j) active.push_back(g[order[j]]);
+    const Vec3d d = min_norm_in_hull(active);
+    const double dd = dot(d, d);
+    if (!(dd > 1e-24)) break;
+    // Predicted step: where the linear model of a function outside the set reaches the
+    // rising minimum.
+    double alpha = max_step / std::sqrt(dd);
+    for (size_t j = std::min(n_active, kMaxActive); j < order.size(); ++j) {
+      const size_t q = order[j];
+      const double slope = dot(g[q], d);
+      if (slope < dd) alpha = std::min(alpha, (f[q] - fmin) / (dd - slope));
+    }
+    bool improved = false;
+    for (int halving = 0; halving < 8 && !improved; ++halving, alpha *= 0.5) {
+      Vec3d y = x + alpha * d;
+      if (!place(y)) continue;
+      double fy = INFINITY;
+      for (size_t i = 0; i < nt && fy > fx; ++i) {
+        auto p = corners[i];
+        p[size_t(local[i])] = y;
+        fy = std::min(fy, tet_quality(p, bias));
+      }
+      if (fy > fx + kMinGain) x = y, fx = fy, improved = true;
+    }
+    if (!improved) break;
+  }
+  return fx;
+}
+
 }  // namespace
 
 Vec3d min_norm_in_hull(const std::vector<Vec3d>& g) {
@@ -137,61 +202,15 @@ SmoothOutcome smooth_vertex(TetComplex& c, int32_t v, const SmoothSettings& set,
   out.old_worst = out.new_worst = f0;
   if (!(f0 > 0)) return out;
 
-  const double split = kPi / (1 + set.bias);  // where θ and (π − θ)/bias meet
-  const double max_step = 0.25 * shortest;
   Vec3d x = x0;
-  double fx = f0;
-  std::array<double, 6> ang;
-  std::array<Vec3d, 6> grad;
-  std::vector<size_t> order;
-  std::vector<Vec3d> active;
-  for (int it = 0; it < set.max_iterations; ++it) {
-    s.f.clear();
-    s.g.clear();
-    for (size_t i = 0; i < nt; ++i) {
-      auto p = s.corners[i];
-      p[size_t(s.local[i])] = x;
-      dihedral_gradients(p, s.local[i], ang, grad);
-      for (size_t k = 0; k < 6; ++k) {
-        Vec3d g = ang[k] <= split ? grad[k] : (-1.0 / set.bias) * grad[k];
-        if (boundary) g = g - dot(g, n) * n;
-        s.f.push_back(ang[k] <= split ? ang[k] : (kPi - ang[k]) / set.bias);
-        s.g.push_back(g);
-      }
-    }
-    const double fmin = *std::min_element(s.f.begin(), s.f.end());
-    order.resize(s.f.size());
-    std::iota(order.begin(), order.end(), size_t(0));
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return s.f[a] != s.f[b] ? s.f[a] < s.f[b] : a < b; });
-    active.clear();
-    size_t n_active = 0;
-    while (n_active < order.size() && s.f[order[n_active]] <= fmin + kActiveMargin) ++n_active;
-    for (size_t j = 0; j < std::min(n_active, kMaxActive); ++j) active.push_back(s.g[order[j]]);
-    const Vec3d d = min_norm_in_hull(active);
-    const double dd = dot(d, d);
-    if (!(dd > 1e-24)) break;
-    // Predicted step: where the linear model of a function outside the set reaches the
-    // rising minimum.
-    double alpha = max_step / std::sqrt(dd);
-    for (size_t j = std::min(n_active, kMaxActive); j < order.size(); ++j) {
-      const size_t q = order[j];
-      const double slope = dot(s.g[q], d);
-      if (slope < dd) alpha = std::min(alpha, (s.f[q] - fmin) / (dd - slope));
-    }
-    bool improved = false;
-    for (int halving = 0; halving < 8 && !improved; ++halving, alpha *= 0.5) {
-      Vec3d y = x + alpha * d;
-      if (boundary) {
-        const auto p = set.surface->project(y, n, 0.5 * shortest, &out.evaluations);
-        if (!p) continue;
-        y = *p;
-        if (!umbrella_over_plane(c, s, y, n)) continue;
-      }
-      const double fy = star_quality(s, y, set.bias);
-      if (fy > fx + kMinGain) x = y, fx = fy, improved = true;
-    }
-    if (!improved) break;
-  }
+  const double fx = climb(s.corners, s.local, x, f0, set.bias, set.max_iterations, 0.25 * shortest, boundary ? &n : nullptr,
+                          [&](Vec3d& y) {
+                            if (!boundary) return true;
+                            const auto p = set.surface->project(y, n, 0.5 * shortest, &out.evaluations);
+                            if (!p) return false;
+                            y = *p;
+                            return umbrella_over_plane(c, s, y, n);
+                          });
   if (!(fx > f0 + kMinGain)) return out;
   // Acceptance: the exact orientation and the limits for every tet of the star.
   for (size_t i = 0; i < nt; ++i) {
@@ -210,6 +229,24 @@ SmoothOutcome smooth_vertex(TetComplex& c, int32_t v, const SmoothSettings& set,
   out.moved = true;
   out.new_worst = fx;
   return out;
+}
+
+}  // namespace certimesh::improve
+
+namespace certimesh::improve {
+
+double optimize_point(const std::vector<std::array<Vec3d, 4>>& corners, const std::vector<int>& local, Vec3d& x, double bias,
+                      int max_iterations) {
+  double shortest = INFINITY, f0 = INFINITY;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    auto p = corners[i];
+    p[size_t(local[i])] = x;
+    f0 = std::min(f0, tet_quality(p, bias));
+    for (int k = 0; k < 4; ++k)
+      if (k != local[i]) shortest = std::min(shortest, std::sqrt(dot(p[size_t(k)] - x, p[size_t(k)] - x)));
+  }
+  if (corners.empty() || !(f0 > 0)) return f0;
+  return climb(corners, local, x, f0, bias, max_iterations, 0.25 * shortest, nullptr, [](Vec3d&) { return true; });
 }
 
 }  // namespace certimesh::improve

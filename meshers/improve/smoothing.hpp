@@ -45,14 +45,20 @@ struct SmoothScratch {
   std::vector<std::array<Vec3d, 4>> corners;
   std::vector<int> local;
   std::vector<unsigned> bfaces;
-  std::vector<double> f;
-  std::vector<Vec3d> g;
   std::vector<std::array<int32_t, 2>> umbrella;
 };
 
 // Smooths v in place (only v's position changes). Safe to run concurrently for vertices
 // that share no tetrahedron.
 SmoothOutcome smooth_vertex(TetComplex& c, int32_t v, const SmoothSettings& s, SmoothScratch& scratch);
+
+// The same climb for a point that is not (yet) a vertex — a vertex to be inserted: `corners`
+// are the tets of its star with the point at index `local`. Moves x (an interior point, no
+// surface) to where the star's worst quality is larger and returns that quality; x stays
+// where it was (and the quality at x is returned) if nothing is better. Orientation and
+// limits are the caller's to check.
+double optimize_point(const std::vector<std::array<Vec3d, 4>>& corners, const std::vector<int>& local, Vec3d& x, double bias,
+                      int max_iterations);
 
 // The point of least norm in the convex hull of g (at most 10 points are used: the caller
 // passes the most active first); zero when the origin is in the hull.
