@@ -32,8 +32,10 @@ ImproveRun run_improvement(const TetMesh& mesh, const MeshQuality& before, const
                            const improve::AngleLimits& limits, const ImproveArgs& a, int threads) {
   if (!(a.goal > 0 && a.goal < 90)) throw InputError("--improve-goal must be between 0 and 90 degrees");
   if (a.seconds < 0 || !std::isfinite(a.seconds)) throw InputError("--improve-seconds must be a non-negative number");
+  if (!std::isnan(a.max) && !(a.max > 90 && a.max < 180)) throw InputError("--improve-max must be between 90 and 180 degrees");
   improve::ImproveOptions o;
   o.goal_deg = a.goal;
+  if (!std::isnan(a.max)) o.bias = (180 - a.max) / a.goal;
   o.max_seconds = a.seconds;
   o.threads = threads;
   o.limits = limits;
@@ -63,7 +65,9 @@ nlohmann::json angles(const MeshQuality& q) {
 nlohmann::json improvement_json(const ImproveRun& r, const ImproveArgs& a) {
   improve::ImproveOptions o;
   o.goal_deg = a.goal;
+  if (!std::isnan(a.max)) o.bias = (180 - a.max) / a.goal;
   nlohmann::json j = improve::improvement_to_json(r.stats, o);
+  j["goal_max_deg"] = 180 - o.bias * a.goal;
   j["before"]["mesh"] = angles(r.before);
   j["after"]["mesh"] = angles(r.after);
   j["max_seconds"] = a.seconds;

@@ -1,6 +1,7 @@
 // The improvement step shared by `stuff --improve` and `improve MESH`: the bounds a row
 // proves, running the improver, and the JSON block that reports it.
 #pragma once
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -21,9 +22,12 @@ improve::AngleLimits limits_of(const stuffing::AngleBounds& b);
 // when it has a boundary): what --check-bounds tests.
 bool within_bounds(const MeshQuality& q, const stuffing::AngleBounds& b);
 
-// The --improve-goal / --improve-seconds values (CLI-level defaults live here).
+// The --improve-goal / --improve-max / --improve-seconds values (CLI-level defaults live
+// here). The goal is every dihedral angle in [goal, max]; max defaults to 180 − 2·goal,
+// and sets the quality's bias to (180 − max) / goal.
 struct ImproveArgs {
   double goal = 30;
+  double max = std::numeric_limits<double>::quiet_NaN();
   double seconds = 0;
 };
 

@@ -25,7 +25,7 @@ nlohmann::json read_json(const std::string& path) {
 
 TEST(CliImprove, StuffImproveReportsTheImprovementAndStillPassesTheBoundsCheck) {
   const std::string json = tmp("imp.json"), mesh = tmp("imp.mesh");
-  const CliRun r = run("stuff --shape torus --spacing 0.12 --alpha-row 2 --improve --improve-goal 30 --check-bounds -o " + mesh + " --json " + json);
+  const CliRun r = run("stuff --shape torus --spacing 0.12 --alpha-row 2 --improve --improve-goal 28 --check-bounds -o " + mesh + " --json " + json);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("improvement:"), std::string::npos);
   EXPECT_TRUE(r.err.empty()) << "no progress line unless stderr is a terminal: " << r.err;
@@ -42,16 +42,16 @@ TEST(CliImprove, StuffImproveReportsTheImprovementAndStillPassesTheBoundsCheck) 
   const auto& after = imp["after"]["mesh"];
   EXPECT_EQ(before["dihedral_histogram_2deg"].size(), 90u);
   EXPECT_EQ(after["dihedral_histogram_2deg"].size(), 90u);
-  EXPECT_LT(before["dihedral_deg"]["min"].get<double>(), 30);
-  EXPECT_GE(after["dihedral_deg"]["min"].get<double>(), 30);
-  EXPECT_LE(after["dihedral_deg"]["max"].get<double>(), 138);
+  EXPECT_LT(before["dihedral_deg"]["min"].get<double>(), 28);
+  EXPECT_GE(after["dihedral_deg"]["min"].get<double>(), 28);
+  EXPECT_LE(after["dihedral_deg"]["max"].get<double>(), 124);
   // The top-level statistics are the improved mesh's.
   EXPECT_EQ(j["dihedral_deg"]["min"], after["dihedral_deg"]["min"]);
   EXPECT_EQ(j["table_3_2_published"]["mesh_within"], true);
   EXPECT_EQ(j["boundary_euler_characteristic"], 0);
   EXPECT_EQ(j["inverted_tetrahedra"], 0);
   // `improve` of that mesh again: already at the goal, nothing to do.
-  const CliRun again = run("improve " + mesh + " --shape torus --alpha-row 2 --goal 30 --check-bounds --json -");
+  const CliRun again = run("improve " + mesh + " --shape torus --alpha-row 2 --goal 28 --check-bounds --json -");
   ASSERT_EQ(again.code, 0) << again.err;
   const auto ja = nlohmann::json::parse(again.out);
   EXPECT_EQ(ja["improvement"]["stopped"], "goal");

@@ -109,7 +109,7 @@ TEST(ImproveEdgeRemoval, ThreeTwoFlipUndoesTwoThreeFlip) {
   TetComplex c = TetComplex::from_mesh(m, "bipyramid");
   Operation op;
   int face = c.local_index(0, 3);
-  ASSERT_TRUE(propose_flip23(c, 0, face, OpSettings{}, op));
+  ASSERT_TRUE(propose_face_removal(c, 0, face, OpSettings{}, op));
   EXPECT_EQ(op.kind, OpKind::Flip23);
   EXPECT_GT(op.new_worst, op.old_worst);
   ASSERT_TRUE(commit(c, op, nullptr));

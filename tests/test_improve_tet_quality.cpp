@@ -19,11 +19,13 @@ double deg(double r) { return r * 180 / kPi; }
 TEST(ImproveTetQuality, BiasedQualityOfKnownTetrahedra) {
   auto p = kRegular;
   if (orient6(p[0], p[1], p[2], p[3]) < 0) std::swap(p[2], p[3]);
-  EXPECT_NEAR(deg(tet_quality(p, kDefaultBias)), std::acos(1.0 / 3) * 180 / kPi, 1e-9);  // 70.53°
+  EXPECT_NEAR(deg(tet_quality(p, 1.4)), std::acos(1.0 / 3) * 180 / kPi, 1e-9);  // 70.53°
+  EXPECT_NEAR(deg(tet_quality(p, 2.0)), (180 - std::acos(1.0 / 3) * 180 / kPi) / 2, 1e-9);
   // The Kuhn tet: 45° ×2, 60° ×2, 90° ×2 — limited by its 45° angles.
   const std::array<Vec3d, 4> kuhn{Vec3d{0, 0, 0}, Vec3d{1, 0, 0}, Vec3d{1, 1, 0}, Vec3d{1, 1, 1}};
-  EXPECT_NEAR(deg(tet_quality(kuhn, kDefaultBias)), 45, 1e-9);
-  // A 150° angle counts as (180 − 150)/1.4 = 21.4°: q ≥ 25° is the range [25°, 145°].
+  EXPECT_NEAR(deg(tet_quality(kuhn, 1.4)), 45, 1e-9);
+  EXPECT_NEAR(deg(tet_quality(kuhn, 2.0)), 45, 1e-9);  // and by its 90° angles
+  // A 150° angle counts as (180 − 150)/bias: with bias 1.4, q ≥ 25° is [25°, 145°].
   const DihedralRange r{0.9, 150 * kPi / 180};
   EXPECT_NEAR(deg(biased_quality(r, 1.4)), 30 / 1.4, 1e-9);
   EXPECT_NEAR(180 - 1.4 * 25, 145, 1e-12);

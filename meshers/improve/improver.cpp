@@ -10,8 +10,10 @@
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
+#include "meshers/improve/contraction.hpp"
 #include "meshers/improve/edge_removal.hpp"
 #include "meshers/improve/face_removal.hpp"
+#include "meshers/improve/insertion.hpp"
 #include "meshers/improve/smoothing.hpp"
 #include "meshers/improve/surface_projection.hpp"
 #include "meshers/improve/vertex_coloring.hpp"
@@ -20,6 +22,7 @@ namespace certimesh::improve {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr size_t kCostlyTets = 256;  // the worst tets of a pass that may try contraction, insertion
 
 double deg(double rad) { return rad * (180.0 / kPi); }
 double rad(double d) { return d * (kPi / 180.0); }
@@ -93,8 +96,8 @@ class Improver {
   }
 
  private:
+  // Not thread-safe when slots were added since the last resize of info_ (callers resize).
   void refresh(int32_t t) {
-    if (size_t(t) >= info_.size()) info_.resize(size_t(c_.num_slots()));
     if (!c_.alive(t)) return;
     const auto p = c_.corners(t);
     TetInfo& I = info_[size_t(t)];
@@ -163,26 +166,38 @@ class Improver {
     return moved;
   }
 
-  // The best proposal among the removals of t's six edges and the 2-3 flips of its faces.
-  bool propose_best(int32_t t, Operation& best) const {
+  // The best proposal among the removals of t's six edges and the face removals from its
+  // four faces; failing those and if `costly`, the best contraction of one of its edges;
+  // failing that, an insertion in it.
+  bool propose_best(int32_t t, Operation& best, int64_t* evaluations, bool costly) const {
     Operation cand;
     bool found = false;
     const Tet T = c_.tet(t);
-    for (const auto& e : kTetEdges)
-      if (propose_edge_removal(c_, T[size_t(e[0])], T[size_t(e[1])], t, ops_, cand) && (!found || cand.new_worst > best.new_worst))
-        best = cand, found = true;
-    for (int i = 0; i < 4; ++i)
-      if (propose_flip23(c_, t, i, ops_, cand) && (!found || cand.new_worst > best.new_worst)) best = cand, found = true;
+    const auto take = [&](bool ok) {
+      if (ok && (!found || cand.new_worst > best.new_worst)) best = cand, found = true;
+    };
+    for (const auto& e : kTetEdges) take(propose_edge_removal(c_, T[size_t(e[0])], T[size_t(e[1])], t, ops_, cand));
+    for (int i = 0; i < 4; ++i) take(propose_face_removal(c_, t, i, ops_, cand));
+    if (found || !costly) return found;
+    const SurfaceProjector* proj = projector_ ? &*projector_ : nullptr;
+    for (const auto& e : kTetEdges) take(propose_contraction(c_, T[size_t(e[0])], T[size_t(e[1])], ops_, proj, cand, evaluations));
+    if (found) return true;
+    take(propose_insertion(c_, t, ops_, cand));
     return found;
   }
 
   int64_t topology_pass(ImproveStats& st) {
     const std::vector<int32_t> bad = bad_tets();
+    // Contraction and insertion cost far more to propose than flips and rarely pay: only the
+    // worst tets try them (a fixed count, so the choice does not depend on the threads).
+    const size_t costly = std::max<size_t>(kCostlyTets, bad.size() / 8);
     std::vector<Operation> props(bad.size());
     std::vector<uint8_t> has(bad.size(), 0);
+    std::vector<int64_t> evaluations(bad.size(), 0);
     parallel_chunks(int64_t(bad.size()), o_.threads, 16, [&](int64_t b, int64_t e) {
-      for (int64_t i = b; i < e; ++i) has[size_t(i)] = propose_best(bad[size_t(i)], props[size_t(i)]);
+      for (int64_t i = b; i < e; ++i) has[size_t(i)] = propose_best(bad[size_t(i)], props[size_t(i)], &evaluations[size_t(i)], size_t(i) < costly);
     });
+    for (int64_t n : evaluations) st.cut_function_evaluations += n;
     int64_t applied = 0;
     std::vector<int32_t> created;
     for (size_t i = 0; i < bad.size(); ++i) {
@@ -190,9 +205,10 @@ class Improver {
       Operation& op = props[i];
       // A boundary change also depends on edges outside its tets (the new boundary edge
       // must not exist): propose it again on the current mesh.
-      if (op.boundary_changes && !propose_best(bad[i], op)) continue;
+      if (op.boundary_changes && !propose_best(bad[i], op, &st.cut_function_evaluations, i < costly)) continue;
       created.clear();
       if (!commit(c_, op, &created)) continue;
+      info_.resize(size_t(c_.num_slots()));
       for (int32_t t : created) refresh(t);
       if (o_.check_each_operation) {
         const std::string msg = c_.check();

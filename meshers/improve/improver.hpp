@@ -30,8 +30,8 @@
 namespace certimesh::improve {
 
 struct ImproveOptions {
-  // Target: every tet's biased quality at least this (degrees): with bias 1.4 and goal 25,
-  // every dihedral angle in [25°, 145°].
+  // Target: every tet's biased quality at least this (degrees): every dihedral angle in
+  // [goal, 180° − bias·goal] (tet_quality.hpp).
   double goal_deg = 30;
   double bias = kDefaultBias;
   double max_seconds = 0;  // 0: no time limit; else stop after the pass that exceeds it

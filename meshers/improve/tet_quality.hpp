@@ -3,9 +3,11 @@
 // Objective: the *biased dihedral quality* of a tetrahedron,
 //   q = min over its six dihedral angles θ of  min(θ, (π − θ) / bias),
 // so a small angle counts as itself and a large one by its distance from π scaled down by
-// `bias`. With the default bias 1.4, q ≥ 25° means every dihedral angle is in [25°, 145°]
-// (180 − 1.4·25 = 145): one number for both ends of the angle range, the worst-angle
-// objective of the smoothing and the test every operation's improvement is measured by.
+// `bias`: q ≥ g means every dihedral angle is in [g, 180° − bias·g]. One number for both
+// ends of the angle range — the worst-angle objective of the smoothing and the test every
+// operation's improvement is measured by. The default bias 2 weighs both ends alike for
+// stuffed meshes (their improvement stalls near [31°, 120°] whatever the weighting): goal
+// 30° is [30°, 120°], goal 25° is [25°, 130°]; bias 1.4 makes goal 25° exactly [25°, 145°].
 //
 // Constraints (AngleLimits): the bounds a tetrahedron the improver creates must stay within
 // — exact positive orientation, and the dihedral, plane and exposed plane angles (of its
@@ -21,7 +23,7 @@
 
 namespace certimesh::improve {
 
-inline constexpr double kDefaultBias = 1.4;
+inline constexpr double kDefaultBias = 2.0;
 
 // Extreme dihedral angles of a tetrahedron, radians.
 struct DihedralRange {
