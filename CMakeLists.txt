@@ -12,6 +12,16 @@ endif()
 # No contraction anywhere: an FMA changes a rounding the proofs reason about, and the
 # mesher's measured angles must be the ones the `double` formulas define. Never fast-math.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+# GCC 12's -Wrestrict misfires inside libstdc++'s std::string operator+ (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  add_compile_options(-Wno-restrict)
+endif()
+# CI (the Makefile's default flags) builds warning-free: every warning in every target of the
+# tree, the fuzz build's included, is an error. Set here, before any target exists.
+option(CERTIMESH_WERROR "Treat compiler warnings as errors" OFF)
+if(CERTIMESH_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # The libFuzzer targets of the readers build alone, in their own build directory (fuzz/).
 option(CERTIMESH_FUZZ "Build only the libFuzzer targets (needs clang++)" OFF)
@@ -19,6 +29,7 @@ if(CERTIMESH_FUZZ)
   find_package(Boost 1.74 REQUIRED)
   find_package(fmt REQUIRED)
   find_package(ZLIB REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)  # mesh_quality (the tetrahedral-mesh targets)
   include_directories(${PROJECT_SOURCE_DIR})
   add_subdirectory(fuzz)
   return()
@@ -43,6 +54,11 @@ add_subdirectory(verifier)
 add_subdirectory(reports)
 add_subdirectory(app)
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+# The test suite and the benchmarks (GoogleTest, Google Benchmark). `make demo` builds without
+# them: the certimesh binary needs neither, nor their packages.
+option(CERTIMESH_TESTS "Build the test suite and the benchmarks" ON)
+if(CERTIMESH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()
