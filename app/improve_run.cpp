@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -28,6 +29,20 @@ bool within_bounds(const MeshQuality& q, const stuffing::AngleBounds& b) {
                                         in(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane)));
 }
 
+namespace {
+
+double boundary_max_abs_value(const TetMesh& m, const CutFunction& f) {
+  std::vector<int32_t> verts;
+  for (const auto& t : m.boundary) verts.insert(verts.end(), t.begin(), t.end());
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  double worst = 0;
+  for (int32_t v : verts) worst = std::max(worst, std::fabs(f.value(m.vertices[size_t(v)])));
+  return worst;
+}
+
+}  // namespace
+
 ImproveRun run_improvement(const TetMesh& mesh, const MeshQuality& before, const CutFunction* f, double tolerance,
                            const improve::AngleLimits& limits, const ImproveArgs& a, int threads) {
   if (!(a.goal > 0 && a.goal < 90)) throw InputError("--improve-goal must be between 0 and 90 degrees");
@@ -44,6 +59,10 @@ ImproveRun run_improvement(const TetMesh& mesh, const MeshQuality& before, const
   o.progress = isatty(STDERR_FILENO) != 0;
   auto r = improve::improve_mesh(mesh, o);
   ImproveRun out;
+  if (f) {
+    out.boundary_max_abs_f_before = boundary_max_abs_value(mesh, *f);
+    out.boundary_max_abs_f_after = boundary_max_abs_value(r.mesh, *f);
+  }
   out.mesh = std::move(r.mesh);
   out.stats = std::move(r.stats);
   out.before = before;
@@ -71,6 +90,8 @@ nlohmann::json improvement_json(const ImproveRun& r, const ImproveArgs& a) {
   j["before"]["mesh"] = angles(r.before);
   j["after"]["mesh"] = angles(r.after);
   j["max_seconds"] = a.seconds;
+  if (!std::isnan(r.boundary_max_abs_f_before))
+    j["boundary_max_abs_cut_value"] = {{"before", r.boundary_max_abs_f_before}, {"after", r.boundary_max_abs_f_after}};
   return j;
 }
 

@@ -35,6 +35,11 @@ struct ImproveRun {
   TetMesh mesh;
   improve::ImproveStats stats;
   MeshQuality before, after;
+  // The largest |f| over the boundary vertices (NaN without a domain): a stuffed mesh's cut
+  // points and a projected vertex are both bisected to the same tolerance, so `after` stays
+  // of the order of `before`.
+  double boundary_max_abs_f_before = std::numeric_limits<double>::quiet_NaN();
+  double boundary_max_abs_f_after = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Improves `mesh` (whose quality is `before`) against `limits`, boundary vertices kept on f's
@@ -43,7 +48,7 @@ ImproveRun run_improvement(const TetMesh& mesh, const MeshQuality& before, const
                            const improve::AngleLimits& limits, const ImproveArgs& a, int threads);
 
 // improvement{passes, operations{...}, seconds, stopped, ..., before{angles, histogram},
-// after{...}}.
+// after{...}, boundary_max_abs_cut_value{before, after}}.
 nlohmann::json improvement_json(const ImproveRun& r, const ImproveArgs& a);
 
 // One line for the terminal table.
