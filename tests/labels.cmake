@@ -35,7 +35,8 @@ set(certimesh_slow_tests
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
   "^GradedStuffer\\.Cli"
   "^CertificateCheck\\.Accepts" "^CertificateCheckSlow\\."  # certimesh-check on real certificates
-  "^Row13/CertificateMutation\\.")
+  "^Row13/CertificateMutation\\."
+  "^ImproveImprover\\.MonotoneOnAPerturbedLatticeMesh$")
 set(certimesh_proof_tests
   "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^Alpha(Box|ColumnProver|Search|Setting|Witness)\\." "^CaseEnumerator\\."
   "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\."
