@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "support_cli.hpp"
+#include "support_models.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,27 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using certimesh::test_support::CliRun;
 
-const char* const kCgalData = "/usr/share/doc/libcgal-dev/data.tar.gz";
-
-// Removes this process's extracted models at exit.
-struct ModelsDir {
-  ~ModelsDir() {
-    std::error_code ec;
-    fs::remove_all(certimesh::test_support::temp_path("models"), ec);
-  }
-} models_dir;
-
-// Extracts data/meshes/NAME from libcgal-demo's tarball into a per-process directory.
-std::string cgal_model(const std::string& name) {
-  const fs::path dir = certimesh::test_support::temp_path("models");
-  const fs::path out = dir / "data" / "meshes" / name;
-  if (fs::exists(out)) return out.string();
-  if (!fs::exists(kCgalData)) return "";
-  fs::create_directories(dir);
-  const std::string cmd = "tar xzf " + std::string(kCgalData) + " -C " + dir.string() + " data/meshes/" + name;
-  if (std::system(cmd.c_str()) != 0) return "";
-  return out.string();
-}
+using certimesh::test_support::cgal_model;
 
 std::string read_file(const std::string& p) {
   std::ifstream in(p, std::ios::binary);

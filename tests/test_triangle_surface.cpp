@@ -1,6 +1,7 @@
 // The triangle-surface cut function: BVH queries and the fast winding number against brute
 // force, exact crossings against bisection, orientation repair, zero-area triangles,
-// self-intersecting and holed surfaces meshed end to end, and thread-count independence.
+// self-intersecting and holed surfaces meshed end to end, thread-count independence, and the
+// sign path (sign(), sign_along(), certified crossings) against the winding number.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,12 +12,15 @@
 #include <unistd.h>
 
 #include "geometry/errors.hpp"
+#include "geometry/exact_orientation.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/domains/triangle_surface.hpp"
 #include "meshers/io/mesh_io.hpp"
 #include "meshers/io/mesh_quality.hpp"
+#include "meshers/stuffing/lattice_state.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
+#include "support_models.hpp"
 
 using namespace certimesh;
 using namespace certimesh::stuffing;
@@ -104,6 +108,15 @@ std::vector<Vec3d> random_points(int n, double half, uint64_t seed) {
   std::vector<Vec3d> p(static_cast<size_t>(n));
   for (auto& x : p) x = {u(rng), u(rng), u(rng)};
   return p;
+}
+
+// The axis-aligned cube [−½, ½]³ as 12 outward triangles: at spacing ¼ from the origin its
+// faces carry lattice points, where the value is exactly zero.
+Soup cube() {
+  Soup s;
+  for (int k = 0; k < 8; ++k) s.v.push_back({k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5});
+  s.t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return s;
 }
 
 }  // namespace
@@ -391,4 +404,208 @@ TEST(TriangleSurface, TriangleSoupsAreWeldedIntoAClosedSurface) {
   EXPECT_TRUE(ts.report().closed);
   EXPECT_EQ(ts.triangles().size(), s.t.size());
   EXPECT_NEAR(ts.report().volume, direct.report().volume, 1e-5 * direct.report().volume);  // STL stores floats
+}
+
+namespace {
+
+// A BCC grid of spacing h over f.bounds(), with the mesher's margins, every point unknown.
+LatticeState state_over(const CutFunction& f, double h) {
+  const Box3 b = f.bounds();
+  Vec3i lo, n;
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = 2 * int64_t(std::floor(b.lo[a] / h)) - 2 * (LatticeGrid::kMargin + 1);
+    n[a] = int64_t(std::ceil((b.hi[a] - b.lo[a]) / h)) + 2 * (LatticeGrid::kMargin + 2);
+  }
+  LatticeState s;
+  s.grid = LatticeGrid(lo, n, {0, 0, 0}, h);
+  s.region_lo = {lo.x + 2 * LatticeGrid::kMargin, lo.y + 2 * LatticeGrid::kMargin, lo.z + 2 * LatticeGrid::kMargin};
+  s.region_hi = {lo.x + 2 * (n.x - 1 - LatticeGrid::kMargin), lo.y + 2 * (n.y - 1 - LatticeGrid::kMargin), lo.z + 2 * (n.z - 1 - LatticeGrid::kMargin)};
+  const size_t N = size_t(s.grid.size());
+  s.value.assign(N, std::nan(""));
+  s.digit.assign(N, kNotInP);
+  s.edge_cut.assign(N * bcc::kOwnedDirections, -1);
+  return s;
+}
+
+struct SignCheck {
+  int64_t points = 0, zeros = 0, edges = 0, continued = 0;
+};
+
+// On every lattice point of a grid of spacing h over f: sign() has value()'s sign (zero
+// exactly where the value is) and the winding number's side; on a small surface, where it
+// is nonzero on a closed one, it is the exact winding number minus ½. Along every lattice
+// edge from a point, sign_along() (where it answers) is sign() at the other end.
+SignCheck check_signs_on_lattice(const TriangleSurface& f, double h, bool exact_too) {
+  const LatticeState s = state_over(f, h);
+  const LatticeGrid& g = s.grid;
+  std::vector<double> sg(size_t(g.size()), std::nan(""));
+  SignCheck c;
+  for (int64_t i = 0; i < g.size(); ++i) {
+    if (!g.contains(g.coords(i))) continue;
+    const Vec3d p = g.world(i);
+    const double v = f.value(p);
+    sg[i] = f.sign(p);
+    ++c.points;
+    EXPECT_EQ(digit_of(sg[i]), digit_of(v)) << p.x << " " << p.y << " " << p.z << ": sign " << sg[i] << ", value " << v;
+    if (sg[i] == 0) {
+      ++c.zeros;
+      continue;
+    }
+    EXPECT_EQ(sg[i] > 0, f.winding_number(p) >= 0.5) << p.x << " " << p.y << " " << p.z;
+    if (exact_too && f.report().closed) {
+      EXPECT_EQ(sg[i], std::round(f.winding().exact(p)) - 0.5) << p.x << " " << p.y << " " << p.z;
+    }
+  }
+  for (int64_t i = 0; i < g.size(); ++i) {
+    if (!g.interior(g.coords(i))) continue;
+    for (int d = 0; d < 14; ++d) {
+      const int64_t j = g.neighbor(i, d);
+      ++c.edges;
+      const std::optional<double> v = f.sign_along(g.world(i), sg[i], g.world(j));
+      if (!v) continue;
+      ++c.continued;
+      EXPECT_EQ(*v, sg[j]) << "from " << g.world(i).x << " " << g.world(i).y << " " << g.world(i).z << " to " << g.world(j).x << " "
+                           << g.world(j).y << " " << g.world(j).z;
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(TriangleBvh, CertifiedCrossingsCountTheWindingNumberChange) {
+  // Closed surfaces, one of them self-intersecting: the certified signed count of crossings
+  // is exactly the change of the (integer) winding number, short segments and long.
+  for (const Soup& s : {icosphere(3, 1, {0, 0, 0}, 0.2), join(icosphere(3, 1, {0, 0, 0}, 0.1), icosphere(3, 0.8, {0.9, 0.3, 0}, 0.1))}) {
+    const TriangleBvh bvh(s.v, s.t);
+    const FastWindingNumber wn(bvh);
+    const auto pts = random_points(1200, 1.6, 5);
+    int certified = 0, nonzero = 0, tried = 0;
+    for (size_t k = 0; k + 1 < pts.size(); k += 2) {
+      for (const double len : {1.0, 0.05}) {
+        const Vec3d a = pts[k], b = lerp(a, pts[k + 1], len);
+        ++tried;
+        const std::optional<int> n = bvh.certified_crossings(a, b);
+        if (!n) continue;
+        ++certified;
+        nonzero += *n != 0;
+        ASSERT_EQ(*n, std::lround(wn.exact(b)) - std::lround(wn.exact(a))) << a.x << " " << a.y << " " << a.z << " to " << b.x << " " << b.y << " " << b.z;
+      }
+    }
+    EXPECT_EQ(certified, tried);  // random segments do not graze edges
+    EXPECT_GT(nonzero, 100);
+  }
+  // Touching is never certified (exact coordinates): a segment through a vertex, along an
+  // edge, ending on a face; nor is an endpoint within rounding of a triangle.
+  const Soup k = cube();
+  const TriangleBvh bvh(k.v, k.t);
+  EXPECT_FALSE(bvh.certified_crossings({0, 0, 0}, {1, 1, 1}));
+  EXPECT_FALSE(bvh.certified_crossings({-1, 0.5, 0.5}, {1, 0.5, 0.5}));
+  EXPECT_FALSE(bvh.certified_crossings({0, 0.1, 0.2}, {0.5, 0.1, 0.2}));
+  EXPECT_FALSE(bvh.certified_crossings({0, 0.1, 0.2}, {std::nextafter(0.5, 1.0), 0.1, 0.2}));
+  EXPECT_EQ(bvh.certified_crossings({0, 0.1, 0.2}, {1, 0.1, 0.2}), std::optional<int>(-1));  // leaves through the front
+  EXPECT_EQ(bvh.certified_crossings({1, 0.1, 0.2}, {0, 0.1, 0.2}), std::optional<int>(1));
+  EXPECT_EQ(bvh.certified_crossings({1, 0.1, 0.2}, {-1, 0.1, 0.2}), std::optional<int>(0));
+  const Soup s = icosphere(2);
+  const TriangleBvh sphere(s.v, s.t);
+  const Vec3d centre = (1.0 / 3.0) * (s.v[s.t[0][0]] + s.v[s.t[0][1]] + s.v[s.t[0][2]]);
+  EXPECT_FALSE(sphere.certified_crossings(centre, 2.0 * centre));
+  EXPECT_FALSE(sphere.certified_crossings({0, 0, 0}, centre));
+}
+
+TEST(TriangleSurface, SignIsZeroExactlyWhereTheValueIs) {
+  // Points on the triangles (corners, edge points, interior points) and a few ulps off them
+  // along the normal: sign() and value() agree on positive, negative and zero.
+  const auto f = make(icosphere(3, 1, {0.01, 0.02, 0.03}, 0.2));
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(0, 1);
+  int zeros = 0, nonzero_near = 0;
+  for (const auto& t : f.triangles()) {
+    const Vec3d a = f.vertices()[t[0]], b = f.vertices()[t[1]], c = f.vertices()[t[2]];
+    const double r = u(rng), q = u(rng) * (1 - r);
+    const Vec3d n = cross(b - a, c - a);
+    for (const Vec3d& on : {a, lerp(a, b, u(rng)), a + r * (b - a) + q * (c - a)}) {
+      for (const int ulps : {0, 1, -1, 3, -3, 40}) {
+        Vec3d p = on;
+        for (int k = 0; k < std::abs(ulps); ++k)
+          for (int x = 0; x < 3; ++x) p[x] = std::nextafter(p[x], (ulps > 0) == (n[x] > 0) ? INFINITY : -INFINITY);
+        const double v = f.value(p), sg = f.sign(p);
+        ASSERT_EQ(digit_of(sg), digit_of(v)) << p.x << " " << p.y << " " << p.z << " value " << v << " sign " << sg;
+        zeros += v == 0;
+        nonzero_near += v != 0 && ulps != 0;
+      }
+    }
+  }
+  EXPECT_GT(zeros, int(f.triangles().size()));  // the corners at least
+  EXPECT_GT(nonzero_near, int(f.triangles().size()));
+}
+
+TEST(TriangleSurface, SignsAlongLatticeEdgesEqualTheWindingNumberSigns) {
+  // Closed (bumpy sphere), self-intersecting (two overlapping spheres, w = 2 in the lens),
+  // lattice-aligned (a cube whose faces carry lattice points: zeros), and open (a sphere
+  // with a hole: no continuation, w is not constant off it).
+  struct Case {
+    const char* name;
+    Soup soup;
+    double h;
+    double continued;  // the share of lattice edges continued, at least (closed surfaces)
+  };
+  Soup holed = icosphere(3, 1, {0, 0, 0}, 0.15);
+  holed.t.erase(holed.t.begin() + 40, holed.t.begin() + 52);
+  // The cube's face points are zeros, from which nothing is continued.
+  const std::vector<Case> cases = {{"bumpy sphere", icosphere(3, 1, {0.013, -0.021, 0.007}, 0.2), 0.15, 0.95},
+                                   {"two spheres", join(icosphere(3, 1, {0, 0, 0}, 0.1), icosphere(3, 0.8, {0.9, 0.3, 0}, 0.1)), 0.15, 0.95},
+                                   {"cube", cube(), 0.25, 0.75},
+                                   {"holed sphere", holed, 0.15, 0}};
+  for (const Case& k : cases) {
+    const auto f = make(k.soup, k.name);
+    const SignCheck c = check_signs_on_lattice(f, k.h, true);
+    std::printf("%s: %lld points (%lld zero), %lld of %lld edges continued\n", k.name, (long long)c.points, (long long)c.zeros,
+                (long long)c.continued, (long long)c.edges);
+    EXPECT_GT(c.points, 1000) << k.name;
+    if (f.report().closed) {
+      EXPECT_GT(double(c.continued), k.continued * double(c.edges)) << k.name;
+    } else {
+      EXPECT_EQ(c.continued, 0) << k.name;
+    }
+    if (std::string(k.name) == "cube") {
+      EXPECT_GT(c.zeros, 50);
+    }
+  }
+}
+
+TEST(TriangleSurface, Bunny00SignsAlongLatticeEdgesEqualTheWindingNumberSigns) {
+  const std::string path = test_support::cgal_model("bunny00.off");
+  ASSERT_FALSE(path.empty()) << "test model missing: run scripts/install-deps.sh (libcgal-demo)";
+  const auto f = load_triangle_surface(path);
+  const auto& ts = dynamic_cast<const TriangleSurface&>(*f);
+  const Vec3d d = ts.box().hi - ts.box().lo;
+  const SignCheck c = check_signs_on_lattice(ts, std::sqrt(dot(d, d)) / 30, false);
+  std::printf("bunny00: %lld points, %lld of %lld edges continued\n", (long long)c.points, (long long)c.continued, (long long)c.edges);
+  EXPECT_GT(c.continued, c.edges * 9 / 10);
+}
+
+TEST(TriangleSurface, DomainSearchBySignsFindsTheSameDomainAndCuts) {
+  // The mesher's domain search and cut points with signs only (continued along lattice
+  // edges) and with values: the same P, the same digits, the same cuts, the same count.
+  Soup holed = icosphere(3, 1, {0, 0, 0}, 0.15);
+  holed.t.erase(holed.t.begin() + 40, holed.t.begin() + 52);
+  for (const Soup& s : {holed, join(icosphere(4, 1, {0, 0, 0}, 0.1), icosphere(3, 0.8, {0.9, 0.3, 0}, 0.1))}) {
+    const auto f = make(s);
+    for (const bool scan : {false, true}) {
+      LatticeState by_value = state_over(f, 0.08), by_sign = by_value;
+      Evaluator ev(f), es(f);
+      EXPECT_EQ(find_domain(by_value, ev, scan, false), find_domain(by_sign, es, scan, true));
+      EXPECT_EQ(ev.count(), es.count());
+      ASSERT_EQ(by_value.digit, by_sign.digit);
+      compute_cut_points(by_value, ev, false, 1e-12);
+      compute_cut_points(by_sign, es, false, 1e-12);
+      EXPECT_EQ(ev.count(), es.count());
+      ASSERT_EQ(by_value.cuts.size(), by_sign.cuts.size());
+      for (size_t k = 0; k < by_value.cuts.size(); ++k) {
+        ASSERT_EQ(by_value.cuts[k].edge, by_sign.cuts[k].edge);
+        ASSERT_EQ(by_value.cuts[k].t, by_sign.cuts[k].t);
+      }
+    }
+  }
 }

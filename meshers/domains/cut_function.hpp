@@ -20,6 +20,15 @@ class CutFunction {
   virtual ~CutFunction() = default;
   // f(p). Must be a function of p (the same p always gives the same value).
   virtual double value(const Vec3d& p) const = 0;
+  // A number with the sign of value(p): positive, negative, zero (of either sign) or NaN
+  // exactly where value(p) is, for meshers that read only signs (stencil digits, the
+  // bisection of cut points). Its magnitude is the function's own: the default is value(p);
+  // a triangle surface skips the closest-point distance and keeps its winding number there.
+  virtual double sign(const Vec3d& p) const { return value(p); }
+  // sign(b), derived from sign_a = sign(a) (or a previous sign_along to a) without
+  // evaluating at b, where the function can prove it — a closed triangle surface counts its
+  // crossings with the segment a→b. nullopt: call sign(b).
+  virtual std::optional<double> sign_along(const Vec3d& /*a*/, double /*sign_a*/, const Vec3d& /*b*/) const { return std::nullopt; }
   // A box outside of which f < 0: the mesher's lattice never needs to leave it.
   virtual Box3 bounds() const = 0;
   // Points inside the domain, at least one per connected component, for continuation

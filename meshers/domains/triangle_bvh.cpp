@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/exact_orientation.hpp"
+
 namespace certimesh {
 namespace {
 
@@ -36,8 +38,26 @@ bool segment_meets_box(const Vec3d& a, const Vec3d& d, const Vec3d& lo, const Ve
 }
 
 double norm(const Vec3d& v) { return std::sqrt(dot(v, v)); }
+double max_abs(const Vec3d& v) { return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fmax(std::fabs(v.z), 0.0))); }
+
+// Does the box [lo, hi] meet the box [qlo, qhi]? Exact comparisons.
+bool boxes_meet(const Vec3d& lo, const Vec3d& hi, const Vec3d& qlo, const Vec3d& qhi) {
+  return lo.x <= qhi.x && qlo.x <= hi.x && lo.y <= qhi.y && qlo.y <= hi.y && lo.z <= qhi.z && qlo.z <= hi.z;
+}
 
 }  // namespace
+
+bool clear_of_triangle(const Vec3d& p, const std::array<Vec3d, 3>& c, double r) {
+  for (int a = 0; a < 3; ++a)
+    if (p[a] + r < std::fmin(c[0][a], std::fmin(c[1][a], c[2][a])) || p[a] - r > std::fmax(c[0][a], std::fmax(c[1][a], c[2][a]))) return true;
+  // The plane estimate h = n·(p − c0) is off by a few ulps of |e1||e2||p − c0|, that is by
+  // about 1e-12 of the coordinates once sin θ ≥ 1e-3 (|n|² ≥ 1e-6 |e1|²|e2|²): r is 1e-10.
+  const Vec3d e1 = c[1] - c[0], e2 = c[2] - c[0], n = cross(e1, e2);
+  const double nn = dot(n, n);
+  if (!(nn >= 1e-6 * dot(e1, e1) * dot(e2, e2))) return false;
+  const double h = dot(n, p - c[0]);
+  return h * h > 4 * r * r * nn;
+}
 
 Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
   const Vec3d ab = b - a, ac = c - a, ap = p - a;
@@ -89,6 +109,8 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
     const auto& t = triangles[i];
     corners_[i] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
   }
+  for (const auto& c : corners_)
+    for (const Vec3d& v : c) scale_ = std::fmax(scale_, max_abs(v));
   if (n == 0) return;
   nodes_.reserve(size_t(2 * (n / kLeafSize + 1)));
   build(0, n, centroids);
@@ -213,6 +235,69 @@ bool TriangleBvh::segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>&
   }
   std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.t < y.t || (x.t == y.t && x.triangle < y.triangle); });
   return true;
+}
+
+}  // namespace certimesh
+
+namespace certimesh {
+
+template <class F>
+bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const {
+  if (nodes_.empty()) return true;
+  int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const int32_t i = stack[--top];
+    const Node& nd = nodes_[i];
+    if (!boxes_meet(nd.lo, nd.hi, lo, hi)) continue;
+    if (!nd.leaf()) {
+      stack[top++] = nd.first;
+      stack[top++] = i + 1;
+      continue;
+    }
+    for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
+      if (!slot(k)) return false;
+  }
+  return true;
+}
+
+double TriangleBvh::clearance(const Vec3d& p) const { return 1e-10 * std::fmax(scale_, max_abs(p)); }
+
+bool TriangleBvh::clear_of_surface(const Vec3d& p) const {
+  const double r = clearance(p);
+  return every_slot_near(p - Vec3d{r, r, r}, p + Vec3d{r, r, r}, [&](int32_t k) { return clear_of_triangle(p, corners_[k], r); });
+}
+
+std::optional<int> TriangleBvh::certified_crossings(const Vec3d& a, const Vec3d& b) const {
+  // Every triangle within r of an endpoint is examined (their clearance), and every
+  // triangle that can meet the segment lies in a leaf whose box meets the segment's box.
+  const double ra = clearance(a), rb = clearance(b), r = std::fmax(ra, rb);
+  const Vec3d slo{std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)};
+  const Vec3d shi{std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};
+  int count = 0;
+  const bool certain = every_slot_near(slo - Vec3d{r, r, r}, shi + Vec3d{r, r, r}, [&](int32_t k) {
+    const auto& c = corners_[k];
+    if (!clear_of_triangle(a, c, ra) || !clear_of_triangle(b, c, rb)) return false;
+    Vec3d tlo = c[0], thi = c[0];
+    for (int v = 1; v < 3; ++v)
+      for (int x = 0; x < 3; ++x) tlo[x] = std::fmin(tlo[x], c[v][x]), thi[x] = std::fmax(thi[x], c[v][x]);
+    if (!boxes_meet(tlo, thi, slo, shi)) return true;
+    // Which side of the triangle's plane each endpoint lies (+1: the front).
+    const int sa = orient3d_sign(c[0], c[1], c[2], a), sb = orient3d_sign(c[0], c[1], c[2], b);
+    if (sa == 0 || sb == 0) return false;  // an endpoint on the plane
+    if (sa == sb) return true;
+    // The segment crosses the plane: inside the triangle exactly when the line through it
+    // passes every edge on the same side.
+    const int e0 = orient3d_sign(a, b, c[0], c[1]), e1 = orient3d_sign(a, b, c[1], c[2]), e2 = orient3d_sign(a, b, c[2], c[0]);
+    if ((e0 > 0 && e1 > 0 && e2 > 0) || (e0 < 0 && e1 < 0 && e2 < 0)) {
+      count += sa > 0 ? 1 : -1;
+      return true;
+    }
+    return e0 * e1 < 0 || e1 * e2 < 0 || e2 * e0 < 0;  // misses; else through an edge or a vertex
+  });
+  if (!certain) return std::nullopt;
+  return count;
 }
 
 }  // namespace certimesh

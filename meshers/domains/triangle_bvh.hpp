@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "geometry/vec3.hpp"
@@ -51,12 +52,41 @@ class TriangleBvh {
   // endpoint lies on a triangle.
   bool segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>& hits) const;
 
+  // Sign queries of the triangle-surface cut function (its winding number counted along
+  // lattice edges instead of summed at every point).
+  //
+  // The signed number of crossings of the closed segment [a, b] with the triangles (+1 where
+  // it passes from a triangle's front, the side its normal points to, to its back), when
+  // exact orientation predicates prove that it meets every triangle it meets transversally
+  // in the interior — no touching of an edge, a vertex or a triangle's plane at an endpoint —
+  // and both endpoints are clear of every triangle (clear_of_triangle: far enough that the
+  // closest-point distance and the winding number's nearby solid angles are computed
+  // reliably there). Otherwise nullopt.
+  std::optional<int> certified_crossings(const Vec3d& a, const Vec3d& b) const;
+  // Is p clear of every triangle, so that closest(p).distance_sq is surely positive? False
+  // when unsure (p within clearance(p) of a triangle, or near a sliver's bounding box).
+  bool clear_of_surface(const Vec3d& p) const;
+  // The margin of the two tests above: 1e-10 of the largest coordinate magnitude of the
+  // triangles and p, about a million times the rounding error of a computed closest point.
+  double clearance(const Vec3d& p) const;
+
  private:
   int32_t build(int32_t begin, int32_t end, const std::vector<Vec3d>& centroids);
+  // Calls slot(k) for the leaf slots of every leaf whose box meets [lo, hi] (exact
+  // comparisons) until it returns false; false when stopped.
+  template <class F>
+  bool every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const;
   std::vector<Node> nodes_;
   std::vector<int32_t> order_;
   std::vector<std::array<Vec3d, 3>> corners_;
+  double scale_ = 0;  // the largest |coordinate| of a corner
 };
+
+// Is p farther than 2r from triangle c — outside its bounding box widened by r, or farther
+// than 2r from its plane by a floating-point estimate accurate to far better than r — so
+// that a closest point computed on c (within rounding of c) cannot be p? A sliver (sine of
+// its angle at c[0] below 1e-3) has no reliable plane estimate: only the box decides.
+bool clear_of_triangle(const Vec3d& p, const std::array<Vec3d, 3>& c, double r);
 
 // The point of triangle (a, b, c) nearest to p (Ericson, Real-Time Collision Detection §5.1.5).
 Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c);

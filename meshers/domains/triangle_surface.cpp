@@ -198,6 +198,21 @@ double TriangleSurface::value(const Vec3d& p) const {
   return winding_number(p) >= 0.5 ? d : -d;
 }
 
+double TriangleSurface::sign(const Vec3d& p) const {
+  if (!bvh_.clear_of_surface(p) && bvh_.closest(p).distance_sq == 0) return 0;  // value(p) is ±0
+  const double w = winding_number(p);
+  if (!report_.closed) return w >= 0.5 ? 1.0 : -1.0;
+  // round(w) ≥ 1 exactly when w ≥ ½; fmax/fmin also map a NaN w to value()'s side (−).
+  return w >= 0.5 ? std::fmax(std::round(w), 1.0) - 0.5 : std::fmin(std::round(w), 0.0) - 0.5;
+}
+
+std::optional<double> TriangleSurface::sign_along(const Vec3d& a, double sign_a, const Vec3d& b) const {
+  if (!report_.closed || !(std::fabs(sign_a) >= 0.5)) return std::nullopt;
+  const std::optional<int> n = bvh_.certified_crossings(a, b);
+  if (!n) return std::nullopt;
+  return sign_a + *n;
+}
+
 Box3 TriangleSurface::bounds() const {
   const double pad = 0.01 * norm(box_.hi - box_.lo) + 1e-300;
   return {box_.lo - Vec3d{pad, pad, pad}, box_.hi + Vec3d{pad, pad, pad}};

@@ -3,7 +3,8 @@
 // The sign is the generalized winding number w (inside where w ≥ ½; robust to
 // self-intersections, small holes and non-manifold pieces), evaluated fast by the
 // hierarchy of fast_winding_number.hpp; the value is ± the unsigned distance to the
-// surface (closest point through a BVH), so linear cut points work too. On construction
+// surface (closest point through a BVH), so linear cut points work too. Meshers that need
+// only the sign call sign()/sign_along(), which skip the distance (see sign()). On construction
 // the surface is cleaned: exactly coincident vertices are merged, zero-area triangles are
 // dropped, orientation is made consistent across manifold edges (a breadth-first walk per
 // component, keeping the majority's orientation) and a globally inverted surface (negative
@@ -41,6 +42,17 @@ class TriangleSurface final : public CutFunction {
   TriangleSurface(std::vector<Vec3d> vertices, std::vector<std::array<int32_t, 3>> triangles, std::string name);
 
   double value(const Vec3d& p) const override;
+  // value(p)'s sign without the distance. Zero exactly where value(p) is (the closest point
+  // is computed only where p is not clearly off the surface); otherwise, on a closed
+  // surface, the integer nearest to w minus ½ (w is an integer off a closed surface), on an
+  // open one ±1.
+  double sign(const Vec3d& p) const override;
+  // Closed surfaces: w(b) = w(a) + the signed count of the segment's crossings, where the
+  // BVH certifies them exactly (TriangleBvh::certified_crossings) and a and b are clear of
+  // the surface; nullopt elsewhere, on open surfaces (w is not constant off them), and from a
+  // point on the surface (sign_a = 0). Wherever the hierarchical w(b) is within ½ of the
+  // integer it approximates — its escalation keeps it far closer — this is sign(b) exactly.
+  std::optional<double> sign_along(const Vec3d& a, double sign_a, const Vec3d& b) const override;
   Box3 bounds() const override;
   std::vector<Vec3d> seeds() const override { return seeds_; }
   std::optional<double> crossing(const Vec3d& a, const Vec3d& b) const override;

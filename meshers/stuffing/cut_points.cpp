@@ -13,6 +13,7 @@ namespace {
 // f(a + lo(b−a)) of a's sign and f(a + hi(b−a)) of b's, until its width times the edge
 // length is at most `tolerance`·H; the cut is the bracket's midpoint, so it lies within
 // tolerance·H/2 of a true sign change of f along the edge (of a zero, if f is continuous).
+// It reads only signs (f.sign(), cheaper than f's value for a triangle surface).
 // Pure (f is a function of the point): safe on any thread; *evaluations counts the calls.
 double bisect(const CutFunction& f, const Vec3d& a, const Vec3d& b, double fa, double width_limit, int64_t* evaluations) {
   double lo = 0, hi = 1;
@@ -21,7 +22,7 @@ double bisect(const CutFunction& f, const Vec3d& a, const Vec3d& b, double fa, d
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;  // no double between: as tight as it gets
     ++*evaluations;
-    const double v = Evaluator::checked(f, lerp(a, b, mid));
+    const double v = Evaluator::checked_sign(f, lerp(a, b, mid));
     if (v == 0) return mid;
     if ((v > 0) == a_positive) lo = mid;
     else hi = mid;

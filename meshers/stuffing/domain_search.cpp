@@ -5,7 +5,13 @@
 // blocks. A batch is evaluated on evaluation_threads() threads; since f is a function of
 // the point and the batches themselves do not depend on timing, P and every value in it —
 // hence the mesh — are the same whatever the thread count.
+//
+// With signs_only (every cut method but linear interpolation reads only signs) a point
+// gets f.sign(), continued from the neighbour that queued it where the function can prove
+// the continuation (CutFunction::sign_along: a closed triangle surface counts the edge's
+// crossings exactly), which costs a segment query instead of a winding-number sum.
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "meshers/domains/evaluation_threads.hpp"
@@ -16,7 +22,7 @@ namespace {
 
 // A point queued in the current batch: already "in P" for deduplication.
 constexpr uint8_t kPending = 4;
-// Batches smaller than this are evaluated in order through the Evaluator.
+// Batches smaller than this are evaluated on the calling thread.
 constexpr size_t kMinParallelBatch = 256;
 
 std::string where(const Vec3d& w) {
@@ -24,31 +30,44 @@ std::string where(const Vec3d& w) {
 }
 std::string where(const LatticeState& s, int64_t i) { return where(s.grid.world(i)); }
 
-void evaluate(LatticeState& s, Evaluator& f, int64_t i) {
-  const double v = f(s.grid.world(i));
+// A point to evaluate, and the point in P that queued it (its grid neighbour, whose value
+// is known), or −1.
+struct Queued {
+  int64_t point, from;
+};
+
+// f at the point, or with signs_only its sign: continued from the queueing neighbour where
+// the function can (CutFunction::sign_along), else evaluated. Depends on q alone (and on
+// the settled value of q.from), so any thread gives the same number.
+double point_value(const LatticeState& s, const CutFunction& fn, const Queued& q, bool signs_only) {
+  const Vec3d p = s.grid.world(q.point);
+  if (!signs_only) return fn.value(p);
+  if (q.from >= 0)
+    if (const std::optional<double> v = fn.sign_along(s.grid.world(q.from), s.value[q.from], p)) return *v;
+  return fn.sign(p);
+}
+
+void store(LatticeState& s, const CutFunction& fn, int64_t i, double v) {
+  if (std::isnan(v)) throw InputError("cut function " + fn.describe() + " returned NaN at " + where(s, i));
   s.value[i] = v;
   s.digit[i] = digit_of(v);
 }
 
-void evaluate_batch(LatticeState& s, Evaluator& f, const std::vector<int64_t>& batch) {
-  const int threads = evaluation_threads();
-  if (threads <= 1 || batch.size() < kMinParallelBatch) {
-    for (int64_t i : batch) evaluate(s, f, i);
-    return;
-  }
+void evaluate_batch(LatticeState& s, Evaluator& f, const std::vector<Queued>& batch, bool signs_only) {
   const CutFunction& fn = f.function();
   const int64_t n = int64_t(batch.size());
+  const int threads = evaluation_threads();
   std::vector<double> v(batch.size());
-  parallel_chunks(n, threads, 128, [&](int64_t b, int64_t e) {
-    for (int64_t k = b; k < e; ++k) v[k] = fn.value(s.grid.world(batch[k]));
-  });
-  f.add_count(n);
-  add_batch_evaluations(n);
-  for (int64_t k = 0; k < n; ++k) {
-    if (std::isnan(v[k])) throw InputError("cut function " + fn.describe() + " returned NaN at " + where(s, batch[k]));
-    s.value[batch[k]] = v[k];
-    s.digit[batch[k]] = digit_of(v[k]);
+  if (threads <= 1 || batch.size() < kMinParallelBatch) {
+    for (int64_t k = 0; k < n; ++k) v[k] = point_value(s, fn, batch[k], signs_only);
+  } else {
+    parallel_chunks(n, threads, 128, [&](int64_t b, int64_t e) {
+      for (int64_t k = b; k < e; ++k) v[k] = point_value(s, fn, batch[k], signs_only);
+    });
+    add_batch_evaluations(n);
   }
+  f.add_count(n);
+  for (int64_t k = 0; k < n; ++k) store(s, fn, batch[k].point, v[k]);
 }
 
 // A point with f ≥ 0 needs all 14 neighbours in P. Beyond a user's clip box they are left
@@ -62,9 +81,10 @@ bool may_expand(const LatticeState& s, int64_t i) {
   throw InputError("cut function is nonnegative at " + where(s, i) + ", at the border of the box it declares as its bounds");
 }
 
-// Breadth first from the nonnegative points in `frontier`.
-void flood(LatticeState& s, Evaluator& f, std::vector<int64_t> frontier) {
-  std::vector<int64_t> batch;
+// Breadth first from the nonnegative points in `frontier`. A new point is queued by the
+// first frontier point (in frontier order) that reaches it.
+void flood(LatticeState& s, Evaluator& f, std::vector<int64_t> frontier, bool signs_only) {
+  std::vector<Queued> batch;
   while (!frontier.empty()) {
     batch.clear();
     for (int64_t i : frontier) {
@@ -74,19 +94,19 @@ void flood(LatticeState& s, Evaluator& f, std::vector<int64_t> frontier) {
         if (s.in_p(j)) continue;
         if (!s.in_region(s.grid.coords(j))) continue;
         s.digit[j] = kPending;
-        batch.push_back(j);
+        batch.push_back({j, i});
       }
     }
-    evaluate_batch(s, f, batch);
+    evaluate_batch(s, f, batch, signs_only);
     frontier.clear();
-    for (int64_t j : batch)
-      if (s.digit[j] != 0) frontier.push_back(j);
+    for (const Queued& q : batch)
+      if (s.digit[q.point] != 0) frontier.push_back(q.point);
   }
 }
 
 }  // namespace
 
-std::string find_domain(LatticeState& s, Evaluator& f, bool scan) {
+std::string find_domain(LatticeState& s, Evaluator& f, bool scan, bool signs_only) {
   const LatticeGrid& g = s.grid;
   std::string how = "continuation";
   std::vector<int64_t> stack;
@@ -111,7 +131,7 @@ std::string find_domain(LatticeState& s, Evaluator& f, bool scan) {
         std::vector<int64_t> probe{i};
         for (int d = 0; d < 14; ++d) probe.push_back(g.neighbor(i, d));
         for (int64_t j : probe) {
-          if (!s.in_p(j)) evaluate(s, f, j);
+          if (!s.in_p(j)) evaluate_batch(s, f, {{j, -1}}, signs_only);
           if (s.digit[j] != 0) {
             stack.push_back(j);
             found = true;
@@ -124,23 +144,23 @@ std::string find_domain(LatticeState& s, Evaluator& f, bool scan) {
         break;
       }
     }
-    if (!scan) flood(s, f, std::move(stack));
+    if (!scan) flood(s, f, std::move(stack), signs_only);
   } else {
     how = "scan";
   }
   if (scan) {
     // In blocks, so the index list stays small beside the grid.
     constexpr int64_t kBlock = int64_t(1) << 20;
-    std::vector<int64_t> batch;
+    std::vector<Queued> batch;
     for (int64_t b = 0; b < g.size(); b += kBlock) {
       batch.clear();
       for (int64_t i = b; i < std::min(g.size(), b + kBlock); ++i) {
         const Vec3i p = g.coords(i);
         // Points on the grid's outer layers are never in the region (kMargin ≥ 1).
         if (s.in_p(i) || !g.contains(p) || !s.in_region(p)) continue;
-        batch.push_back(i);
+        batch.push_back({i, -1});
       }
-      evaluate_batch(s, f, batch);
+      evaluate_batch(s, f, batch, signs_only);
     }
     for (int64_t i = 0; i < g.size(); ++i)
       if (s.in_p(i) && s.digit[i] != 0) may_expand(s, i);

@@ -30,7 +30,7 @@ struct CutPoint {
 // Per point and per edge of a lattice topology (LatticeGrid or SparseLattice, indexed as
 // the topology indexes them).
 struct PointState {
-  std::vector<double> value;     // f at lattice points; NaN where not in P
+  std::vector<double> value;     // f at lattice points (or only its sign: find_domain); NaN where not in P
   std::vector<uint8_t> digit;    // sign digit after warping (warped points become 1)
   std::vector<int32_t> edge_cut; // per edge: index into cuts, or −1
   std::vector<CutPoint> cuts;
@@ -107,8 +107,11 @@ class Evaluator {
     return checked(f_, p);
   }
   // f(p), or InputError if it is NaN; thread-safe (no counting).
-  static double checked(const CutFunction& f, const Vec3d& p) {
-    const double v = f.value(p);
+  static double checked(const CutFunction& f, const Vec3d& p) { return not_nan(f, p, f.value(p)); }
+  // f.sign(p) (a number with f's sign), or InputError if it is NaN; thread-safe.
+  static double checked_sign(const CutFunction& f, const Vec3d& p) { return not_nan(f, p, f.sign(p)); }
+  // v, or InputError if v (f's value or sign at p) is NaN.
+  static double not_nan(const CutFunction& f, const Vec3d& p, double v) {
     if (std::isnan(v)) throw InputError("cut function " + f.describe() + " returned NaN at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
     return v;
   }
@@ -125,7 +128,10 @@ class Evaluator {
 // Step 1 (§3.1.1): evaluate f on P — every lattice point with f ≥ 0 and every grid
 // neighbour of one — by continuation from the function's seeds, or by scanning the region.
 // Returns how the domain was found ("continuation", or "scan" with the reason).
-std::string find_domain(LatticeState& s, Evaluator& f, bool scan);
+// signs_only: s.value holds f.sign() instead of f's value (for meshers that read only the
+// signs: every cut method but linear interpolation), continued along lattice edges by
+// f.sign_along() where the function can.
+std::string find_domain(LatticeState& s, Evaluator& f, bool scan, bool signs_only = false);
 
 // Step 2 (§3.1.2): a cut point on every edge with a + and a − endpoint (both in P).
 // One implementation for both topologies (cut_points.cpp).

@@ -88,7 +88,7 @@ StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& o, con
 
   LatticeState s = make_state(f, o);
   Evaluator eval(f);
-  st.domain_search = find_domain(s, eval, o.search == DomainSearch::Scan || o.double_sided);
+  st.domain_search = find_domain(s, eval, o.search == DomainSearch::Scan || o.double_sided, o.cut != CutMethod::Linear);
   compute_cut_points(s, eval, o.cut == CutMethod::Linear, o.bisection_tolerance);
   st.cut_points = int64_t(s.cuts.size());
   for (int64_t i = 0; i < s.grid.size(); ++i) st.lattice_points += s.in_p(i);
