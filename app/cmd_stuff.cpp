@@ -117,6 +117,9 @@ bool within(double v, double lo, double hi) { return (std::isnan(lo) || v >= lo)
 
 void run_stuff(const StuffArgs& a, Context& ctx) {
   auto options = to_options(a);
+  // Before loading: building a surface's winding-number expansions uses the threads too.
+  if (a.threads < 0) throw InputError("--threads must be at least 1");
+  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
   CutFunctionPtr f;
   if (!a.surface.empty() && (!a.image.empty() || !a.lattice_config.empty()))
     throw InputError("--surface cannot be combined with --image or --lattice-config");
@@ -143,8 +146,6 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     const Vec3d d = b.hi - b.lo;
     options.spacing = std::sqrt(dot(d, d)) / a.cells_across;
   }
-  if (a.threads < 0) throw InputError("--threads must be at least 1");
-  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
     if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "meshers/domains/evaluation_threads.hpp"
+
 namespace certimesh {
 namespace {
 
@@ -48,7 +50,9 @@ FastWindingNumber::FastWindingNumber(const TriangleBvh& bvh) : bvh_(&bvh) {
     // The quadrupole and radius need every triangle of the node: gather them by the leaf
     // range (a subtree's leaves are contiguous in leaf order).
   }
-  // Leaf-slot range of every node, then second moments and radii directly.
+  // Leaf-slot range of every node, then second moments and radii directly (the same sums
+  // in the same order as over the corners, from each triangle's area vector and centroid
+  // computed once; the largest squared distance's root is the largest distance).
   std::vector<int32_t> lo(nodes.size()), hi(nodes.size());
   for (int32_t i = int32_t(nodes.size()) - 1; i >= 0; --i) {
     if (nodes[i].leaf()) {
@@ -59,19 +63,32 @@ FastWindingNumber::FastWindingNumber(const TriangleBvh& bvh) : bvh_(&bvh) {
       hi[i] = hi[nodes[i].first];
     }
   }
-  for (size_t i = 0; i < nodes.size(); ++i) {
-    Expansion& e = exp_[i];
-    for (auto& row : e.quad) row[0] = row[1] = row[2] = 0;
-    e.radius = 0;
-    for (int32_t k = lo[i]; k < hi[i]; ++k) {
-      const auto& c = bvh.corners(k);
-      const Vec3d n = 0.5 * cross(c[1] - c[0], c[2] - c[0]);  // area·n
-      const Vec3d d = (1.0 / 3.0) * (c[0] + c[1] + c[2]) - e.centre;
-      for (int r = 0; r < 3; ++r)
-        for (int s = 0; s < 3; ++s) e.quad[r][s] += n[r] * d[s];
-      for (const Vec3d& v : c) e.radius = std::fmax(e.radius, norm(v - e.centre));
-    }
+  const int32_t slots = int32_t(bvh.order().size());
+  std::vector<Vec3d> area_normal(static_cast<size_t>(slots)), centroid(static_cast<size_t>(slots));
+  for (int32_t k = 0; k < slots; ++k) {
+    const auto& c = bvh.corners(k);
+    area_normal[k] = 0.5 * cross(c[1] - c[0], c[2] - c[0]);
+    centroid[k] = (1.0 / 3.0) * (c[0] + c[1] + c[2]);
   }
+  parallel_chunks(int64_t(nodes.size()), evaluation_threads(), 64, [&](int64_t begin, int64_t end) {
+    for (int64_t i = begin; i < end; ++i) {
+      Expansion& e = exp_[size_t(i)];
+      for (auto& row : e.quad) row[0] = row[1] = row[2] = 0;
+      double r2 = 0;
+      for (int32_t k = lo[i]; k < hi[i]; ++k) {
+        const Vec3d& n = area_normal[k];
+        const Vec3d d = centroid[k] - e.centre;
+        for (int r = 0; r < 3; ++r)
+          for (int s = 0; s < 3; ++s) e.quad[r][s] += n[r] * d[s];
+        for (const Vec3d& v : bvh.corners(k)) {
+          const Vec3d u = v - e.centre;
+          const double q = dot(u, u);
+          if (q > r2) r2 = q;
+        }
+      }
+      e.radius = std::sqrt(r2);
+    }
+  });
 }
 
 double FastWindingNumber::approximate(const Vec3d& p, double beta) const {

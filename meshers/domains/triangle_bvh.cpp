@@ -38,7 +38,7 @@ bool segment_meets_box(const Vec3d& a, const Vec3d& d, const Vec3d& lo, const Ve
 }
 
 double norm(const Vec3d& v) { return std::sqrt(dot(v, v)); }
-double max_abs(const Vec3d& v) { return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fmax(std::fabs(v.z), 0.0))); }
+double max_abs(const Vec3d& v) { return std::max(std::fabs(v.x), std::max(std::fabs(v.y), std::fabs(v.z))); }
 
 // Does the box [lo, hi] meet the box [qlo, qhi]? Exact comparisons.
 bool boxes_meet(const Vec3d& lo, const Vec3d& hi, const Vec3d& qlo, const Vec3d& qhi) {
@@ -49,7 +49,7 @@ bool boxes_meet(const Vec3d& lo, const Vec3d& hi, const Vec3d& qlo, const Vec3d&
 
 bool clear_of_triangle(const Vec3d& p, const std::array<Vec3d, 3>& c, double r) {
   for (int a = 0; a < 3; ++a)
-    if (p[a] + r < std::fmin(c[0][a], std::fmin(c[1][a], c[2][a])) || p[a] - r > std::fmax(c[0][a], std::fmax(c[1][a], c[2][a]))) return true;
+    if (p[a] + r < std::min(c[0][a], std::min(c[1][a], c[2][a])) || p[a] - r > std::max(c[0][a], std::max(c[1][a], c[2][a]))) return true;
   // The plane estimate h = n·(p − c0) is off by a few ulps of |e1||e2||p − c0|, that is by
   // about 1e-12 of the coordinates once sin θ ≥ 1e-3 (|n|² ≥ 1e-6 |e1|²|e2|²): r is 1e-10.
   const Vec3d e1 = c[1] - c[0], e2 = c[2] - c[0], n = cross(e1, e2);
@@ -97,55 +97,63 @@ Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, 
 
 TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<std::array<int32_t, 3>>& triangles) {
   const int32_t n = int32_t(triangles.size());
-  std::vector<Vec3d> centroids(triangles.size());
+  std::vector<BuildItem> items(static_cast<size_t>(n));
   for (int32_t i = 0; i < n; ++i) {
     const auto& t = triangles[i];
-    centroids[i] = (1.0 / 3.0) * (vertices[t[0]] + vertices[t[1]] + vertices[t[2]]);
+    items[i] = {(1.0 / 3.0) * (vertices[t[0]] + vertices[t[1]] + vertices[t[2]]), i};
+    for (int32_t v : t) scale_ = std::max(scale_, max_abs(vertices[v]));
   }
-  order_.resize(size_t(n));
-  for (int32_t i = 0; i < n; ++i) order_[i] = i;
-  corners_.resize(size_t(n));
-  for (int32_t i = 0; i < n; ++i) {
-    const auto& t = triangles[i];
-    corners_[i] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
-  }
-  for (const auto& c : corners_)
-    for (const Vec3d& v : c) scale_ = std::fmax(scale_, max_abs(v));
   if (n == 0) return;
   nodes_.reserve(size_t(2 * (n / kLeafSize + 1)));
-  build(0, n, centroids);
-  std::vector<std::array<Vec3d, 3>> sorted(corners_.size());
-  for (int32_t k = 0; k < n; ++k) sorted[k] = corners_[order_[k]];
-  corners_.swap(sorted);
+  build(0, n, items);
+  order_.resize(size_t(n));
+  corners_.resize(size_t(n));
+  for (int32_t k = 0; k < n; ++k) {
+    const auto& t = triangles[items[k].id];
+    order_[k] = items[k].id;
+    corners_[k] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
+  }
+  // Boxes bottom-up (children follow their parent): a leaf's from its corners, an inner
+  // node's from its children's, the same numbers as from all its corners (min and max).
+  for (int32_t i = int32_t(nodes_.size()) - 1; i >= 0; --i) {
+    Node& nd = nodes_[i];
+    if (nd.leaf()) {
+      nd.lo = nd.hi = corners_[nd.first][0];
+      for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
+        for (const Vec3d& v : corners_[k])
+          for (int a = 0; a < 3; ++a) nd.lo[a] = std::min(nd.lo[a], v[a]), nd.hi[a] = std::max(nd.hi[a], v[a]);
+    } else {
+      const Node &l = nodes_[i + 1], &r = nodes_[nd.first];
+      for (int a = 0; a < 3; ++a) nd.lo[a] = std::min(l.lo[a], r.lo[a]), nd.hi[a] = std::max(l.hi[a], r.hi[a]);
+    }
+  }
 }
 
-int32_t TriangleBvh::build(int32_t begin, int32_t end, const std::vector<Vec3d>& centroids) {
+int32_t TriangleBvh::build(int32_t begin, int32_t end, std::vector<BuildItem>& items) {
   const int32_t id = int32_t(nodes_.size());
   nodes_.push_back({});
-  Vec3d lo{DBL_MAX, DBL_MAX, DBL_MAX}, hi{-DBL_MAX, -DBL_MAX, -DBL_MAX}, clo = lo, chi = hi;
-  for (int32_t k = begin; k < end; ++k) {
-    for (const Vec3d& v : corners_[order_[k]])
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
-    const Vec3d& c = centroids[order_[k]];
-    for (int a = 0; a < 3; ++a) clo[a] = std::min(clo[a], c[a]), chi[a] = std::max(chi[a], c[a]);
-  }
-  nodes_[id].lo = lo;
-  nodes_[id].hi = hi;
   if (end - begin <= kLeafSize) {
     nodes_[id].first = begin;
     nodes_[id].count = end - begin;
     return id;
   }
+  Vec3d clo = items[begin].c, chi = clo;
+  for (int32_t k = begin + 1; k < end; ++k) {
+    const Vec3d& c = items[k].c;
+    clo = {std::min(clo.x, c.x), std::min(clo.y, c.y), std::min(clo.z, c.z)};
+    chi = {std::max(chi.x, c.x), std::max(chi.y, c.y), std::max(chi.z, c.z)};
+  }
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (chi[a] - clo[a] > chi[axis] - clo[axis]) axis = a;
   const int32_t mid = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end, [&](int32_t x, int32_t y) {
-    const double cx = centroids[x][axis], cy = centroids[y][axis];
-    return cx < cy || (cx == cy && x < y);
+  const auto key = [axis](const BuildItem& x) { return axis == 0 ? x.c.x : (axis == 1 ? x.c.y : x.c.z); };
+  std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end, [&](const BuildItem& x, const BuildItem& y) {
+    const double cx = key(x), cy = key(y);
+    return cx < cy || (cx == cy && x.id < y.id);
   });
-  build(begin, mid, centroids);
-  const int32_t right = build(mid, end, centroids);
+  build(begin, mid, items);
+  const int32_t right = build(mid, end, items);
   nodes_[id].first = right;
   nodes_[id].count = 0;
   return id;
@@ -262,7 +270,7 @@ bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) co
   return true;
 }
 
-double TriangleBvh::clearance(const Vec3d& p) const { return 1e-10 * std::fmax(scale_, max_abs(p)); }
+double TriangleBvh::clearance(const Vec3d& p) const { return 1e-10 * std::max(scale_, max_abs(p)); }
 
 bool TriangleBvh::clear_of_surface(const Vec3d& p) const {
   const double r = clearance(p);
@@ -272,16 +280,16 @@ bool TriangleBvh::clear_of_surface(const Vec3d& p) const {
 std::optional<int> TriangleBvh::certified_crossings(const Vec3d& a, const Vec3d& b) const {
   // Every triangle within r of an endpoint is examined (their clearance), and every
   // triangle that can meet the segment lies in a leaf whose box meets the segment's box.
-  const double ra = clearance(a), rb = clearance(b), r = std::fmax(ra, rb);
-  const Vec3d slo{std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)};
-  const Vec3d shi{std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};
+  const double ra = clearance(a), rb = clearance(b), r = std::max(ra, rb);
+  const Vec3d slo{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+  const Vec3d shi{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
   int count = 0;
   const bool certain = every_slot_near(slo - Vec3d{r, r, r}, shi + Vec3d{r, r, r}, [&](int32_t k) {
     const auto& c = corners_[k];
     if (!clear_of_triangle(a, c, ra) || !clear_of_triangle(b, c, rb)) return false;
     Vec3d tlo = c[0], thi = c[0];
     for (int v = 1; v < 3; ++v)
-      for (int x = 0; x < 3; ++x) tlo[x] = std::fmin(tlo[x], c[v][x]), thi[x] = std::fmax(thi[x], c[v][x]);
+      for (int x = 0; x < 3; ++x) tlo[x] = std::min(tlo[x], c[v][x]), thi[x] = std::max(thi[x], c[v][x]);
     if (!boxes_meet(tlo, thi, slo, shi)) return true;
     // Which side of the triangle's plane each endpoint lies (+1: the front).
     const int sa = orient3d_sign(c[0], c[1], c[2], a), sb = orient3d_sign(c[0], c[1], c[2], b);

@@ -71,7 +71,12 @@ class TriangleBvh {
   double clearance(const Vec3d& p) const;
 
  private:
-  int32_t build(int32_t begin, int32_t end, const std::vector<Vec3d>& centroids);
+  // A triangle while the tree is built: its centroid and id, moved by the median splits.
+  struct BuildItem {
+    Vec3d c;
+    int32_t id;
+  };
+  int32_t build(int32_t begin, int32_t end, std::vector<BuildItem>& items);
   // Calls slot(k) for the leaf slots of every leaf whose box meets [lo, hi] (exact
   // comparisons) until it returns false; false when stopped.
   template <class F>

@@ -19,18 +19,23 @@ struct EdgeUse {
   bool forward;      // the triangle runs lo → hi
 };
 
-// Directed-edge uses grouped by undirected edge (sorted), and each group's range.
-std::vector<EdgeUse> edge_uses(const std::vector<std::array<int32_t, 3>>& tris) {
-  std::vector<EdgeUse> uses;
-  uses.reserve(tris.size() * 3);
+// Directed-edge uses sorted by (lo, hi, triangle), so grouped by undirected edge: counted
+// into one bucket per lo vertex (in triangle order), each bucket then sorted by (hi, triangle).
+std::vector<EdgeUse> edge_uses(const std::vector<std::array<int32_t, 3>>& tris, size_t vertices) {
+  std::vector<int32_t> start(vertices + 1, 0);
+  for (const auto& t : tris)
+    for (int e = 0; e < 3; ++e) ++start[size_t(std::min(t[e], t[(e + 1) % 3])) + 1];
+  for (size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
+  std::vector<int32_t> next(start.begin(), start.end() - 1);
+  std::vector<EdgeUse> uses(tris.size() * 3);
   for (int32_t t = 0; t < int32_t(tris.size()); ++t)
     for (int e = 0; e < 3; ++e) {
       const int32_t u = tris[t][e], v = tris[t][(e + 1) % 3];
-      uses.push_back({std::min(u, v), std::max(u, v), t, u < v});
+      uses[size_t(next[size_t(std::min(u, v))]++)] = {std::min(u, v), std::max(u, v), t, u < v};
     }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.lo != y.lo ? x.lo < y.lo : (x.hi != y.hi ? x.hi < y.hi : x.triangle < y.triangle);
-  });
+  for (size_t v = 0; v < vertices; ++v)
+    std::sort(uses.begin() + start[v], uses.begin() + start[v + 1],
+              [](const EdgeUse& x, const EdgeUse& y) { return x.hi != y.hi ? x.hi < y.hi : x.triangle < y.triangle; });
   return uses;
 }
 
@@ -101,14 +106,23 @@ void TriangleSurface::clean_and_orient() {
   triangles_.swap(kept);
   const int32_t n = int32_t(triangles_.size());
 
-  // Neighbours across manifold edges, with whether the two run the edge the same way.
-  std::vector<EdgeUse> uses = edge_uses(triangles_);
-  std::vector<std::vector<std::pair<int32_t, bool>>> nbr(static_cast<size_t>(n));
+  // Neighbours across manifold edges, with whether the two run the edge the same way:
+  // triangle t's are nbr[first[t] .. first[t + 1]), in edge order.
+  std::vector<EdgeUse> uses = edge_uses(triangles_, vertices_.size());
+  std::vector<int32_t> first(static_cast<size_t>(n) + 1, 0);
+  for_each_edge(uses, [&](size_t i, size_t j) {
+    if (j - i != 2) return;
+    ++first[size_t(uses[i].triangle) + 1];
+    ++first[size_t(uses[i + 1].triangle) + 1];
+  });
+  for (int32_t t = 0; t < n; ++t) first[t + 1] += first[t];
+  std::vector<std::pair<int32_t, bool>> nbr(static_cast<size_t>(first[n]));
+  std::vector<int32_t> fill(first.begin(), first.end() - 1);
   for_each_edge(uses, [&](size_t i, size_t j) {
     if (j - i != 2) return;
     const bool same = uses[i].forward == uses[i + 1].forward;
-    nbr[uses[i].triangle].push_back({uses[i + 1].triangle, same});
-    nbr[uses[i + 1].triangle].push_back({uses[i].triangle, same});
+    nbr[size_t(fill[uses[i].triangle]++)] = {uses[i + 1].triangle, same};
+    nbr[size_t(fill[uses[i + 1].triangle]++)] = {uses[i].triangle, same};
   });
   // Breadth-first orientation per component; keep the majority's orientation.
   std::vector<int32_t> comp(static_cast<size_t>(n), -1);
@@ -122,7 +136,8 @@ void TriangleSurface::clean_and_orient() {
     size_t flipped = 0;
     for (size_t q = 0; q < queue.size(); ++q) {
       const int32_t t = queue[q];
-      for (auto [u, same] : nbr[t]) {
+      for (int32_t k = first[t]; k < first[t + 1]; ++k) {
+        const auto [u, same] = nbr[size_t(k)];
         if (comp[u] >= 0) continue;
         comp[u] = c;
         flip[u] = uint8_t(flip[t] ^ uint8_t(same));
@@ -140,8 +155,8 @@ void TriangleSurface::clean_and_orient() {
     }
   component_.swap(comp);
 
-  // Topology after the repair.
-  uses = edge_uses(triangles_);
+  // Topology after the repair: a flip reverses all three of a triangle's directed edges.
+  for (EdgeUse& u : uses) u.forward ^= flip[u.triangle] != 0;
   for_each_edge(uses, [&](size_t i, size_t j) {
     if (j - i == 1) ++report_.boundary_edges;
     else if (j - i > 2) ++report_.nonmanifold_edges;
