@@ -113,6 +113,12 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
     order_[k] = items[k].id;
     corners_[k] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
   }
+  planes_.resize(size_t(n));
+  for (int32_t k = 0; k < n; ++k) {
+    const auto& c = corners_[k];
+    const Vec3d nrm = cross(c[1] - c[0], c[2] - c[0]);
+    planes_[k] = {nrm, norm(nrm), norm(c[1] - c[0]), norm(c[2] - c[0])};
+  }
   // Boxes bottom-up (children follow their parent): a leaf's from its corners, an inner
   // node's from its children's, the same numbers as from all its corners (min and max).
   for (int32_t i = int32_t(nodes_.size()) - 1; i >= 0; --i) {
@@ -127,6 +133,8 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
       for (int a = 0; a < 3; ++a) nd.lo[a] = std::min(l.lo[a], r.lo[a]), nd.hi[a] = std::max(l.hi[a], r.hi[a]);
     }
   }
+  const Node& root = nodes_[0];
+  extent_ = std::fabs(root.hi.x - root.lo.x) + std::fabs(root.hi.y - root.lo.y) + std::fabs(root.hi.z - root.lo.z);
 }
 
 int32_t TriangleBvh::build(int32_t begin, int32_t end, std::vector<BuildItem>& items) {
@@ -198,57 +206,6 @@ TriangleBvh::Closest TriangleBvh::closest(const Vec3d& p) const {
   return best;
 }
 
-bool TriangleBvh::segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>& hits) const {
-  hits.clear();
-  if (nodes_.empty()) return true;
-  const Vec3d d = b - a;
-  const double len = norm(d);
-  constexpr double kRel = 64 * DBL_EPSILON;
-  int32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& nd = nodes_[stack[--top]];
-    const double pad = 1e-9 * (len + std::fabs(nd.hi.x - nd.lo.x) + std::fabs(nd.hi.y - nd.lo.y) + std::fabs(nd.hi.z - nd.lo.z));
-    if (!segment_meets_box(a, d, nd.lo, nd.hi, pad)) continue;
-    if (!nd.leaf()) {
-      stack[top++] = nd.first;
-      stack[top++] = int32_t(&nd - nodes_.data()) + 1;
-      continue;
-    }
-    for (int32_t k = nd.first; k < nd.first + nd.count; ++k) {
-      const auto& c = corners_[k];
-      const Vec3d n = cross(c[1] - c[0], c[2] - c[0]);
-      const double nn = norm(n);
-      if (nn == 0) continue;  // zero area: contributes nothing
-      const Vec3d pa = a - c[0], pb = b - c[0];
-      const double va = dot(n, pa), vb = dot(n, pb);
-      const double ea = kRel * nn * (norm(pa) + norm(c[1] - c[0]) + norm(c[2] - c[0]));
-      const double eb = kRel * nn * (norm(pb) + norm(c[1] - c[0]) + norm(c[2] - c[0]));
-      const bool a_off = std::fabs(va) > ea, b_off = std::fabs(vb) > eb;
-      if (a_off && b_off && (va > 0) == (vb > 0)) continue;  // both strictly on one side
-      // Which side of each edge line the segment's line passes.
-      const Vec3d qa = c[0] - a, qb = c[1] - a, qc = c[2] - a;
-      const double w0 = triple(d, qa, qb), w1 = triple(d, qb, qc), w2 = triple(d, qc, qa);
-      const double e0 = kRel * len * norm(qa) * norm(qb), e1 = kRel * len * norm(qb) * norm(qc), e2 = kRel * len * norm(qc) * norm(qa);
-      const bool all_pos = w0 > e0 && w1 > e1 && w2 > e2, all_neg = w0 < -e0 && w1 < -e1 && w2 < -e2;
-      const bool clearly_out = (w0 > e0 && w1 < -e1) || (w0 < -e0 && w1 > e1) || (w1 > e1 && w2 < -e2) || (w1 < -e1 && w2 > e2) ||
-                               (w0 > e0 && w2 < -e2) || (w0 < -e0 && w2 > e2);
-      if (clearly_out) continue;
-      if (!all_pos && !all_neg) return false;  // grazes an edge or a vertex
-      if (!a_off || !b_off) return false;      // an endpoint on the triangle's plane
-      const double t = va / (va - vb);
-      hits.push_back({t, order_[k], va > 0});
-    }
-  }
-  std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.t < y.t || (x.t == y.t && x.triangle < y.triangle); });
-  return true;
-}
-
-}  // namespace certimesh
-
-namespace certimesh {
-
 template <class F>
 bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const {
   if (nodes_.empty()) return true;
@@ -267,6 +224,79 @@ bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) co
     for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
       if (!slot(k)) return false;
   }
+  return true;
+}
+
+TriangleBvh::HitTest TriangleBvh::test_triangle(const Vec3d& a, const Vec3d& b, const Vec3d& d, double len, int32_t k, std::vector<Hit>& hits) const {
+  constexpr double kRel = 64 * DBL_EPSILON;
+  const auto& c = corners_[k];
+  const Plane& pl = planes_[k];
+  const Vec3d& n = pl.n;
+  const double nn = pl.n_len;
+  if (nn == 0) return HitTest::kMissed;  // zero area: contributes nothing
+  const Vec3d pa = a - c[0], pb = b - c[0];
+  const double va = dot(n, pa), vb = dot(n, pb);
+  // a is off the plane when |va| > ea = kRel·|n|·(|pa| + |e1| + |e2|); the 1-norm (times
+  // 1.0001, above any rounding of the 2-norm) gives a larger ea: past it, a is off for sure.
+  const double kn = kRel * nn;
+  const auto off = [&](double v, const Vec3d& q) {
+    if (std::fabs(v) > kn * (1.0001 * (std::fabs(q.x) + std::fabs(q.y) + std::fabs(q.z)) + pl.e1_len + pl.e2_len)) return true;
+    return std::fabs(v) > kn * (norm(q) + pl.e1_len + pl.e2_len);
+  };
+  const bool a_off = off(va, pa), b_off = off(vb, pb);
+  if (a_off && b_off && (va > 0) == (vb > 0)) return HitTest::kMissed;  // both strictly on one side
+  // Which side of each edge line the segment's line passes.
+  const Vec3d qa = c[0] - a, qb = c[1] - a, qc = c[2] - a;
+  const double w0 = triple(d, qa, qb), w1 = triple(d, qb, qc), w2 = triple(d, qc, qa);
+  const double e0 = kRel * len * norm(qa) * norm(qb), e1 = kRel * len * norm(qb) * norm(qc), e2 = kRel * len * norm(qc) * norm(qa);
+  const bool all_pos = w0 > e0 && w1 > e1 && w2 > e2, all_neg = w0 < -e0 && w1 < -e1 && w2 < -e2;
+  const bool clearly_out = (w0 > e0 && w1 < -e1) || (w0 < -e0 && w1 > e1) || (w1 > e1 && w2 < -e2) || (w1 < -e1 && w2 > e2) ||
+                           (w0 > e0 && w2 < -e2) || (w0 < -e0 && w2 > e2);
+  if (clearly_out) return HitTest::kMissed;
+  if (!all_pos && !all_neg) return HitTest::kUnsure;  // grazes an edge or a vertex
+  if (!a_off || !b_off) return HitTest::kUnsure;      // an endpoint on the triangle's plane
+  hits.push_back({va / (va - vb), order_[k], va > 0});
+  return HitTest::kHit;
+}
+
+bool TriangleBvh::segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>& hits) const {
+  hits.clear();
+  if (nodes_.empty()) return true;
+  const Vec3d d = b - a;
+  const double len = norm(d);
+  // The answer is defined by the slab traversal below: the triangles of the leaves whose
+  // boxes, padded by 1e-9 of (segment length + box extent), the segment meets. A box
+  // farther than twice its pad (plus the coordinates' rounding) from the segment's box along
+  // an axis fails the slab test whatever its rounding, so the leaves whose boxes meet the
+  // segment's box widened by `margin` include all of those: the same hits, found by cheap
+  // comparisons. Only an unsure triangle needs the slab traversal (it may lie in a leaf
+  // that traversal never opens).
+  const Vec3d slo{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+  const Vec3d shi{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+  const double margin = 2.5e-9 * (len + extent_) + 8 * DBL_EPSILON * (scale_ + max_abs(a) + max_abs(b));
+  const auto by_hit = [](const Hit& x, const Hit& y) { return x.t < y.t || (x.t == y.t && x.triangle < y.triangle); };
+  if (every_slot_near(slo - Vec3d{margin, margin, margin}, shi + Vec3d{margin, margin, margin},
+                      [&](int32_t k) { return test_triangle(a, b, d, len, k, hits) != HitTest::kUnsure; })) {
+    std::sort(hits.begin(), hits.end(), by_hit);
+    return true;
+  }
+  hits.clear();
+  int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[stack[--top]];
+    const double pad = 1e-9 * (len + std::fabs(nd.hi.x - nd.lo.x) + std::fabs(nd.hi.y - nd.lo.y) + std::fabs(nd.hi.z - nd.lo.z));
+    if (!segment_meets_box(a, d, nd.lo, nd.hi, pad)) continue;
+    if (!nd.leaf()) {
+      stack[top++] = nd.first;
+      stack[top++] = int32_t(&nd - nodes_.data()) + 1;
+      continue;
+    }
+    for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
+      if (test_triangle(a, b, d, len, k, hits) == HitTest::kUnsure) return false;
+  }
+  std::sort(hits.begin(), hits.end(), by_hit);
   return true;
 }
 

@@ -84,7 +84,19 @@ class TriangleBvh {
   std::vector<Node> nodes_;
   std::vector<int32_t> order_;
   std::vector<std::array<Vec3d, 3>> corners_;
-  double scale_ = 0;  // the largest |coordinate| of a corner
+  // Per leaf slot, what segment_hits computes of each triangle whatever the segment: the
+  // normal n = (c1 − c0) × (c2 − c0), |n|, |c1 − c0| and |c2 − c0|.
+  struct Plane {
+    Vec3d n;
+    double n_len, e1_len, e2_len;
+  };
+  std::vector<Plane> planes_;
+  double scale_ = 0;   // the largest |coordinate| of a corner
+  double extent_ = 0;  // the root box's |Δx| + |Δy| + |Δz|, at least any node's
+  enum class HitTest { kMissed, kHit, kUnsure };
+  // segment_hits' test of the triangle in leaf slot k (d = b − a, len = |d|); a hit is
+  // appended to hits.
+  HitTest test_triangle(const Vec3d& a, const Vec3d& b, const Vec3d& d, double len, int32_t k, std::vector<Hit>& hits) const;
 };
 
 // Is p farther than 2r from triangle c — outside its bounding box widened by r, or farther
