@@ -7,9 +7,11 @@
 // hence the mesh — are the same whatever the thread count.
 //
 // With signs_only (every cut method but linear interpolation reads only signs) a point
-// gets f.sign(), continued from the neighbour that queued it where the function can prove
-// the continuation (CutFunction::sign_along: a closed triangle surface counts the edge's
-// crossings exactly), which costs a segment query instead of a winding-number sum.
+// gets f.sign(), continued from a neighbour where the function can prove the continuation
+// (CutFunction::sign_along: a closed triangle surface counts the edge's crossings exactly),
+// which costs a segment query instead of a winding-number sum: continuation continues from
+// the point that queued it, the scan from the previous point of its row.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -30,20 +32,24 @@ std::string where(const Vec3d& w) {
 }
 std::string where(const LatticeState& s, int64_t i) { return where(s.grid.world(i)); }
 
-// A point to evaluate, and the point in P that queued it (its grid neighbour, whose value
-// is known), or −1.
+// A point to evaluate, and the neighbour its sign may be continued from: the point in P
+// that queued it (continuation), the previous point of the batch (kFromPrevious: the scan's
+// neighbour along x), or none (−1).
 struct Queued {
   int64_t point, from;
 };
+constexpr int64_t kFromPrevious = -2;
+// Batches are evaluated in chunks of this many points, on any thread; a kFromPrevious
+// point at the start of a chunk is evaluated afresh, so the chunks are independent.
+constexpr int64_t kChunk = 128;
 
-// f at the point, or with signs_only its sign: continued from the queueing neighbour where
-// the function can (CutFunction::sign_along), else evaluated. Depends on q alone (and on
-// the settled value of q.from), so any thread gives the same number.
-double point_value(const LatticeState& s, const CutFunction& fn, const Queued& q, bool signs_only) {
-  const Vec3d p = s.grid.world(q.point);
+// f at point i, or with signs_only its sign: continued from neighbour `from` (whose value
+// is v_from) where the function can (CutFunction::sign_along), else evaluated.
+double point_value(const LatticeState& s, const CutFunction& fn, int64_t i, int64_t from, double v_from, bool signs_only) {
+  const Vec3d p = s.grid.world(i);
   if (!signs_only) return fn.value(p);
-  if (q.from >= 0)
-    if (const std::optional<double> v = fn.sign_along(s.grid.world(q.from), s.value[q.from], p)) return *v;
+  if (from >= 0)
+    if (const std::optional<double> v = fn.sign_along(s.grid.world(from), v_from, p)) return *v;
   return fn.sign(p);
 }
 
@@ -53,17 +59,27 @@ void store(LatticeState& s, const CutFunction& fn, int64_t i, double v) {
   s.digit[i] = digit_of(v);
 }
 
+// Every value depends on its point, its `from` and the chunk boundaries alone (multiples
+// of kChunk), never on the thread count.
 void evaluate_batch(LatticeState& s, Evaluator& f, const std::vector<Queued>& batch, bool signs_only) {
   const CutFunction& fn = f.function();
   const int64_t n = int64_t(batch.size());
-  const int threads = evaluation_threads();
   std::vector<double> v(batch.size());
+  const auto chunk = [&](int64_t b, int64_t e) {
+    for (int64_t k = b; k < e; ++k) {
+      const Queued& q = batch[k];
+      if (q.from == kFromPrevious) {
+        v[k] = point_value(s, fn, q.point, k > b ? batch[k - 1].point : -1, k > b ? v[k - 1] : 0, signs_only);
+      } else {
+        v[k] = point_value(s, fn, q.point, q.from, q.from >= 0 ? s.value[q.from] : 0, signs_only);
+      }
+    }
+  };
+  const int threads = evaluation_threads();
   if (threads <= 1 || batch.size() < kMinParallelBatch) {
-    for (int64_t k = 0; k < n; ++k) v[k] = point_value(s, fn, batch[k], signs_only);
+    for (int64_t b = 0; b < n; b += kChunk) chunk(b, std::min(n, b + kChunk));
   } else {
-    parallel_chunks(n, threads, 128, [&](int64_t b, int64_t e) {
-      for (int64_t k = b; k < e; ++k) v[k] = point_value(s, fn, batch[k], signs_only);
-    });
+    parallel_chunks(n, threads, kChunk, chunk);
     add_batch_evaluations(n);
   }
   f.add_count(n);
@@ -158,7 +174,8 @@ std::string find_domain(LatticeState& s, Evaluator& f, bool scan, bool signs_onl
         const Vec3i p = g.coords(i);
         // Points on the grid's outer layers are never in the region (kMargin ≥ 1).
         if (s.in_p(i) || !g.contains(p) || !s.in_region(p)) continue;
-        batch.push_back({i, -1});
+        const bool after_neighbour = !batch.empty() && batch.back().point == i - 1 && g.coords(i - 1) == Vec3i{p.x - 2, p.y, p.z};
+        batch.push_back({i, after_neighbour ? kFromPrevious : -1});
       }
       evaluate_batch(s, f, batch, signs_only);
     }
