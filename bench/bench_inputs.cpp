@@ -1,8 +1,8 @@
-// Triangle-surface input (issue 7): the cut function's queries on CGAL's bunny00 (75,408
-// triangles, from libcgal-demo's data tarball), and uniform stuffing of it at about 1 M
-// tetrahedra on 1 and 2 threads, with the cut-function share of the time. Quartet, for
-// comparison, spends 18.2 s of 18.8 s building a signed-distance grid for the same model
-// at 1.2 M tetrahedra (2 cores); the whole-process figure is in reports/inputs-benchmark.md.
+// Triangle-surface input (issues 7 and 14): the cut function's queries on CGAL's bunny00
+// (75,408 triangles, from libcgal-demo's data tarball) — value (signed distance), the sign
+// alone, the sign continued along a lattice edge, the exact crossing — and uniform stuffing
+// of it at about 1 M tetrahedra on 1 and 2 threads, with the cut-function share of the
+// time. The whole-process figure is scripts/bench-inputs.sh's (reports/inputs-benchmark.md).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -55,17 +55,33 @@ void query_bench(benchmark::State& state, Query q) {
 void BM_Bunny00WindingNumber(benchmark::State& s) { query_bench(s, [](const TriangleSurface& f, const Vec3d& p) { return f.winding_number(p); }); }
 void BM_Bunny00UnsignedDistance(benchmark::State& s) { query_bench(s, [](const TriangleSurface& f, const Vec3d& p) { return f.unsigned_distance(p); }); }
 void BM_Bunny00Value(benchmark::State& s) { query_bench(s, [](const TriangleSurface& f, const Vec3d& p) { return f.value(p); }); }
+void BM_Bunny00Sign(benchmark::State& s) { query_bench(s, [](const TriangleSurface& f, const Vec3d& p) { return f.sign(p); }); }
+// Along a black lattice edge at 119 cells across (H = 0.0135), from a point whose sign is
+// known (computed beforehand).
+void BM_Bunny00SignAlong(benchmark::State& state) {
+  const TriangleSurface* f = bunny00();
+  if (!f) return state.SkipWithError("libcgal-demo's data.tar.gz is missing (scripts/install-deps.sh)");
+  const auto pts = points_in_box(f->box(), 4096);
+  std::vector<double> sign(pts.size());
+  for (size_t k = 0; k < pts.size(); ++k) sign[k] = f->sign(pts[k]);
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f->sign_along(pts[i], sign[i], pts[i] + Vec3d{0.0135, 0, 0}));
+    i = (i + 1) % pts.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
 void BM_Bunny00Crossing(benchmark::State& s) {
-  query_bench(s, [](const TriangleSurface& f, const Vec3d& p) { return f.crossing(p, p + Vec3d{0.0137, 0, 0}).value_or(-1); });
+  query_bench(s, [](const TriangleSurface& f, const Vec3d& p) { return f.crossing(p, p + Vec3d{0.0135, 0, 0}).value_or(-1); });
 }
 
-// H = diagonal / 117 gives ≈ 955,000 tetrahedra (Table 3.1 row 3).
+// H = diagonal / 119 gives 1,004,686 tetrahedra (Table 3.1 row 3).
 void BM_Bunny00Stuffing1M(benchmark::State& state) {
   const TriangleSurface* f = bunny00();
   if (!f) return state.SkipWithError("libcgal-demo's data.tar.gz is missing (scripts/install-deps.sh)");
   stuffing::StuffingOptions o;
   const Vec3d d = f->box().hi - f->box().lo;
-  o.spacing = std::sqrt(dot(d, d)) / 117;
+  o.spacing = std::sqrt(dot(d, d)) / 119;
   set_evaluation_threads(int(state.range(0)));
   double tets = 0, cut = 0, total = 0;
   for (auto _ : state) {
@@ -85,5 +101,7 @@ void BM_Bunny00Stuffing1M(benchmark::State& state) {
 BENCHMARK(BM_Bunny00WindingNumber);
 BENCHMARK(BM_Bunny00UnsignedDistance);
 BENCHMARK(BM_Bunny00Value);
+BENCHMARK(BM_Bunny00Sign);
+BENCHMARK(BM_Bunny00SignAlong);
 BENCHMARK(BM_Bunny00Crossing);
 BENCHMARK(BM_Bunny00Stuffing1M)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
