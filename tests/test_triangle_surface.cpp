@@ -359,6 +359,26 @@ TEST(TriangleSurface, MeshIsTheSameWhateverTheThreadCount) {
   }
 }
 
+TEST(TriangleSurface, StructuresAreTheSameWhateverTheThreadCount) {
+  // The BVH (split on two threads above 8192 triangles), the winding-number expansions and
+  // the seeds are built on the evaluation threads: the same numbers for every count.
+  const Soup s = join(icosphere(5, 1, {0, 0, 0}, 0.1), icosphere(3, 0.5, {2, 0, 0}, 0.1));
+  set_evaluation_threads(1);
+  const auto a = make(s);
+  set_evaluation_threads(3);
+  const auto b = make(s);
+  set_evaluation_threads(1);
+  ASSERT_EQ(a.bvh().nodes().size(), b.bvh().nodes().size());
+  for (size_t i = 0; i < a.bvh().nodes().size(); ++i) {
+    const auto &x = a.bvh().nodes()[i], &y = b.bvh().nodes()[i];
+    ASSERT_TRUE(x.lo == y.lo && x.hi == y.hi && x.first == y.first && x.count == y.count) << "node " << i;
+  }
+  EXPECT_EQ(a.bvh().order(), b.bvh().order());
+  EXPECT_EQ(a.seeds(), b.seeds());
+  EXPECT_EQ(a.seeds().size(), 2u);
+  for (const Vec3d& p : random_points(300, 1.5, 8)) ASSERT_EQ(a.winding().approximate(p, 2.0), b.winding().approximate(p, 2.0));
+}
+
 TEST(TriangleSurface, LoadingReportsBadFilesByName) {
   const auto dir = std::filesystem::temp_directory_path() / ("certimesh-ts-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "geometry/exact_orientation.hpp"
+#include "meshers/domains/evaluation_threads.hpp"
 
 namespace certimesh {
 namespace {
@@ -105,7 +106,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
   }
   if (n == 0) return;
   nodes_.reserve(size_t(2 * (n / kLeafSize + 1)));
-  build(0, n, items);
+  build(nodes_, 0, n, items, evaluation_threads());
   order_.resize(size_t(n));
   corners_.resize(size_t(n));
   for (int32_t k = 0; k < n; ++k) {
@@ -137,13 +138,13 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
   extent_ = std::fabs(root.hi.x - root.lo.x) + std::fabs(root.hi.y - root.lo.y) + std::fabs(root.hi.z - root.lo.z);
 }
 
-int32_t TriangleBvh::build(int32_t begin, int32_t end, std::vector<BuildItem>& items) {
-  const int32_t id = int32_t(nodes_.size());
-  nodes_.push_back({});
+void TriangleBvh::build(std::vector<Node>& out, int32_t begin, int32_t end, std::vector<BuildItem>& items, int threads) {
+  const int32_t id = int32_t(out.size());
+  out.push_back({});
   if (end - begin <= kLeafSize) {
-    nodes_[id].first = begin;
-    nodes_[id].count = end - begin;
-    return id;
+    out[id].first = begin;
+    out[id].count = end - begin;
+    return;
   }
   Vec3d clo = items[begin].c, chi = clo;
   for (int32_t k = begin + 1; k < end; ++k) {
@@ -160,11 +161,27 @@ int32_t TriangleBvh::build(int32_t begin, int32_t end, std::vector<BuildItem>& i
     const double cx = key(x), cy = key(y);
     return cx < cy || (cx == cy && x.id < y.id);
   });
-  build(begin, mid, items);
-  const int32_t right = build(mid, end, items);
-  nodes_[id].first = right;
-  nodes_[id].count = 0;
-  return id;
+  if (threads < 2 || end - begin < 8192) {
+    build(out, begin, mid, items, 1);
+    out[id].first = int32_t(out.size());
+    build(out, mid, end, items, 1);
+    return;
+  }
+  // The two halves on their own threads, then in place: the left subtree follows its
+  // parent, the right follows the left (a subtree's inner nodes point at their right child).
+  std::vector<Node> half[2];
+  parallel_chunks(2, 2, 1, [&](int64_t h, int64_t) {
+    if (h == 0) build(half[0], begin, mid, items, threads / 2);
+    else build(half[1], mid, end, items, threads - threads / 2);
+  });
+  for (const std::vector<Node>& part : half) {
+    const int32_t base = int32_t(out.size());
+    if (&part == &half[1]) out[id].first = base;
+    for (Node nd : part) {
+      if (!nd.leaf()) nd.first += base;
+      out.push_back(nd);
+    }
+  }
 }
 
 TriangleBvh::Closest TriangleBvh::closest(const Vec3d& p) const {

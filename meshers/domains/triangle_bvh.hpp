@@ -76,7 +76,9 @@ class TriangleBvh {
     Vec3d c;
     int32_t id;
   };
-  int32_t build(int32_t begin, int32_t end, std::vector<BuildItem>& items);
+  // Appends the subtree of items [begin, end) to out (its root first), splitting the work
+  // over `threads` threads; the same nodes for any count.
+  static void build(std::vector<Node>& out, int32_t begin, int32_t end, std::vector<BuildItem>& items, int threads);
   // Calls slot(k) for the leaf slots of every leaf whose box meets [lo, hi] (exact
   // comparisons) until it returns false; false when stopped.
   template <class F>

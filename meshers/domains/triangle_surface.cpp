@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "geometry/errors.hpp"
+#include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/io/mesh_io.hpp"
 
 namespace certimesh {
@@ -180,28 +181,37 @@ void TriangleSurface::clean_and_orient() {
 void TriangleSurface::find_seeds() {
   // Per component, a few of its triangles (evenly spread in index order) shoot a ray
   // inward from their centroid; the midpoint to the next hit is a candidate. The deepest
-  // candidate whose winding number is clearly inside is the component's seed.
+  // candidate whose winding number is clearly inside is the component's seed (the first
+  // of equals). Candidates are examined on the evaluation threads, chosen in order.
   const double diag = norm(box_.hi - box_.lo);
   const int32_t n = int32_t(triangles_.size());
   std::vector<std::vector<int32_t>> members(size_t(report_.components));
   for (int32_t t = 0; t < n; ++t) members[component_[t]].push_back(t);
-  std::vector<TriangleBvh::Hit> hits;
   for (const auto& m : members) {
     constexpr size_t kTries = 12;
+    const size_t tries = std::min(kTries, m.size());
+    std::vector<double> depth(tries, 0.0);
+    std::vector<Vec3d> cand(tries);
+    // Threads only for a large component (a soup of many small ones would pay more to
+    // start them than its queries cost).
+    const int threads = m.size() >= 4096 ? evaluation_threads() : 1;
+    parallel_chunks(int64_t(tries), threads, 1, [&](int64_t begin, int64_t end) {
+      std::vector<TriangleBvh::Hit> hits;
+      for (int64_t k = begin; k < end; ++k) {
+        const auto& t = triangles_[m[size_t(k) * m.size() / tries]];
+        const Vec3d a = vertices_[t[0]], b = vertices_[t[1]], c = vertices_[t[2]];
+        const Vec3d nrm = cross(b - a, c - a);
+        const Vec3d u = (1.0 / norm(nrm)) * nrm, centre = (1.0 / 3.0) * (a + b + c);
+        const Vec3d from = centre - (1e-9 * diag) * u, to = centre - (2.0 * diag) * u;
+        if (!bvh_.segment_hits(from, to, hits) || hits.empty()) continue;
+        cand[k] = lerp(centre, lerp(from, to, hits[0].t), 0.5);
+        if (winding_number(cand[k]) > 0.75) depth[k] = unsigned_distance(cand[k]);
+      }
+    });
     double best_depth = 0;
     Vec3d best{};
-    for (size_t k = 0; k < std::min(kTries, m.size()); ++k) {
-      const auto& t = triangles_[m[k * m.size() / std::min(kTries, m.size())]];
-      const Vec3d a = vertices_[t[0]], b = vertices_[t[1]], c = vertices_[t[2]];
-      const Vec3d nrm = cross(b - a, c - a);
-      const Vec3d u = (1.0 / norm(nrm)) * nrm, centre = (1.0 / 3.0) * (a + b + c);
-      const Vec3d from = centre - (1e-9 * diag) * u, to = centre - (2.0 * diag) * u;
-      if (!bvh_.segment_hits(from, to, hits) || hits.empty()) continue;
-      const Vec3d cand = lerp(centre, lerp(from, to, hits[0].t), 0.5);
-      if (!(winding_number(cand) > 0.75)) continue;
-      const double depth = unsigned_distance(cand);
-      if (depth > best_depth) best_depth = depth, best = cand;
-    }
+    for (size_t k = 0; k < tries; ++k)
+      if (depth[k] > best_depth) best_depth = depth[k], best = cand[k];
     if (best_depth > 0) seeds_.push_back(best);
   }
 }
