@@ -1,6 +1,6 @@
 // TriangleBvh: a bounding-volume hierarchy over a triangle surface, for closest-point and
-// segment queries (the triangle-surface cut function) and as the node tree of the fast
-// winding number. Built by median splits on the longest axis of the centroids' box, with
+// segment queries and exactly certified crossing counts (the triangle-surface cut function)
+// and as the node tree of the fast winding number. Built by median splits on the longest axis of the centroids' box, with
 // ties broken by triangle index, so the tree is a function of the input alone.
 #pragma once
 #include <array>
@@ -67,7 +67,7 @@ class TriangleBvh {
   // when unsure (p within clearance(p) of a triangle, or near a sliver's bounding box).
   bool clear_of_surface(const Vec3d& p) const;
   // The margin of the two tests above: 1e-10 of the largest coordinate magnitude of the
-  // triangles and p, about a million times the rounding error of a computed closest point.
+  // triangles and p, some 10⁵ times the rounding error of a computed closest point.
   double clearance(const Vec3d& p) const;
 
  private:
