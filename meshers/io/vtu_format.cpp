@@ -67,13 +67,19 @@ void write_vtu(const TetMesh& mesh, const std::string& path) {
   header(sizes[1]);
   out.write(mesh.tets.data(), sizes[1]);
   {
-    std::vector<int64_t> offs(nt);
-    for (uint64_t i = 0; i < nt; ++i) offs[i] = int64_t(4 * (i + 1));
+    // Offsets and types through one small buffer: a mesh-sized array would cost more to
+    // allocate (fresh pages) than to fill.
+    constexpr uint64_t kBlock = 1 << 14;
+    std::vector<int64_t> offs(kBlock);
     header(sizes[2]);
-    out.write(offs.data(), sizes[2]);
-    const std::vector<uint8_t> types(nt, kVtkTetra);
+    for (uint64_t b = 0; b < nt; b += kBlock) {
+      const uint64_t e = std::min(nt, b + kBlock);
+      for (uint64_t i = b; i < e; ++i) offs[i - b] = int64_t(4 * (i + 1));
+      out.write(offs.data(), (e - b) * 8);
+    }
+    const std::vector<uint8_t> types(kBlock, kVtkTetra);
     header(sizes[3]);
-    out.write(types.data(), sizes[3]);
+    for (uint64_t b = 0; b < nt; b += kBlock) out.write(types.data(), std::min(nt - b, kBlock));
   }
   if (labels) {
     const std::vector<int32_t> r(mesh.tet_region.begin(), mesh.tet_region.end());
