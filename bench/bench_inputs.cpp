@@ -1,8 +1,8 @@
-// Triangle-surface input (issues 7 and 14): the cut function's queries on CGAL's bunny00
-// (75,408 triangles, from libcgal-demo's data tarball) — value (signed distance), the sign
-// alone, the sign continued along a lattice edge, the exact crossing — and uniform stuffing
-// of it at about 1 M tetrahedra on 1 and 2 threads, with the cut-function share of the
-// time. The whole-process figure is scripts/bench-inputs.sh's (reports/inputs-benchmark.md).
+// Triangle-surface input (`certimesh stuff --surface`): the cut function's queries on CGAL's
+// bunny00 (75,408 triangles, from libcgal-demo's data tarball) — value (signed distance), the
+// sign alone, the sign continued along a lattice edge, the exact crossing — and uniform
+// stuffing of it at about 1 M tetrahedra on 1 and 2 threads, with the cut-function share of
+// the time. The whole-process figure is scripts/bench-inputs.sh's (reports/inputs-benchmark.md).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>

@@ -13,11 +13,11 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/exact_orientation.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/domains/triangle_surface.hpp"
 #include "meshers/io/mesh_io.hpp"
-#include "meshers/io/mesh_quality.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 #include "support_models.hpp"
