@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 
+#include "geometry/fnv1a.hpp"
 #include "meshers/domains/triangle_surface.hpp"
 
 namespace {
@@ -104,6 +105,25 @@ TEST(CliRealModels, OneAndTwoThreadsWriteTheSameMesh) {
   EXPECT_GT(a.size(), 100000u);
   EXPECT_TRUE(a == b) << "the mesh depends on the thread count";
   for (const auto& f : files) fs::remove(f);
+}
+
+// The surface mesher's output is pinned: the speed work on triangle surfaces (the sign
+// without the distance, signs continued along lattice edges, the scan, the BVH) must leave
+// the mesh byte for byte as it was. FNV-1a of the .node and .ele files of bunny00 at 50 cells
+// across (row 1), recorded from main at 1243d87 (before that work reached it); 1 and 2
+// threads write the same bytes. A deliberate change of the mesh updates the two numbers.
+TEST(CliRealModels, SurfaceMeshIsPinnedForEveryThreadCount) {
+  const std::string path = cgal_model("bunny00.off");
+  ASSERT_FALSE(path.empty());
+  for (int t = 1; t <= 2; ++t) {
+    const std::string stem = certimesh::test_support::temp_path("pinned" + std::to_string(t));
+    const CliRun r = certimesh::test_support::run_cli("stuff --surface " + path + " --cells-across 50 --threads " + std::to_string(t) +
+                                                      " -q -o " + stem + ".node " + stem + ".ele");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(certimesh::Fnv1a().bytes(read_file(stem + ".node")).hex(), "2e3527a8265bf018") << "threads " << t;
+    EXPECT_EQ(certimesh::Fnv1a().bytes(read_file(stem + ".ele")).hex(), "3c28cc0485a863d3") << "threads " << t;
+    for (const char* ext : {".node", ".ele", ".face"}) fs::remove(stem + ext);
+  }
 }
 
 TEST(CliRealModels, SurfaceOptionsRejectBadUsageWithOneLine) {
