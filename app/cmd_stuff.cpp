@@ -122,6 +122,9 @@ std::string fmt_g(double v) {
 
 void run_stuff(const StuffArgs& a, Context& ctx) {
   auto options = to_options(a);
+  // Before loading: building a surface's winding-number expansions uses the threads too.
+  if (a.threads < 0) throw InputError("--threads must be at least 1");
+  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
   CutFunctionPtr f;
   if (!a.surface.empty() && (!a.image.empty() || !a.lattice_config.empty()))
     throw InputError("--surface cannot be combined with --image or --lattice-config");
@@ -148,8 +151,6 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     const Vec3d d = b.hi - b.lo;
     options.spacing = std::sqrt(dot(d, d)) / a.cells_across;
   }
-  if (a.threads < 0) throw InputError("--threads must be at least 1");
-  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
   if (a.improve && (a.double_sided || !a.lattice_config.empty())) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "support_cli.hpp"
+#include "support_models.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include <sstream>
 #include <string>
 
+#include "geometry/fnv1a.hpp"
 #include "meshers/domains/triangle_surface.hpp"
 
 namespace {
@@ -24,27 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using certimesh::test_support::CliRun;
 
-const char* const kCgalData = "/usr/share/doc/libcgal-dev/data.tar.gz";
-
-// Removes this process's extracted models at exit.
-struct ModelsDir {
-  ~ModelsDir() {
-    std::error_code ec;
-    fs::remove_all(certimesh::test_support::temp_path("models"), ec);
-  }
-} models_dir;
-
-// Extracts data/meshes/NAME from libcgal-demo's tarball into a per-process directory.
-std::string cgal_model(const std::string& name) {
-  const fs::path dir = certimesh::test_support::temp_path("models");
-  const fs::path out = dir / "data" / "meshes" / name;
-  if (fs::exists(out)) return out.string();
-  if (!fs::exists(kCgalData)) return "";
-  fs::create_directories(dir);
-  const std::string cmd = "tar xzf " + std::string(kCgalData) + " -C " + dir.string() + " data/meshes/" + name;
-  if (std::system(cmd.c_str()) != 0) return "";
-  return out.string();
-}
+using certimesh::test_support::cgal_model;
 
 std::string read_file(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
@@ -123,6 +105,25 @@ TEST(CliRealModels, OneAndTwoThreadsWriteTheSameMesh) {
   EXPECT_GT(a.size(), 100000u);
   EXPECT_TRUE(a == b) << "the mesh depends on the thread count";
   for (const auto& f : files) fs::remove(f);
+}
+
+// The surface mesher's output is pinned: the speed work on triangle surfaces (the sign
+// without the distance, signs continued along lattice edges, the scan, the BVH) must leave
+// the mesh byte for byte as it was. FNV-1a of the .node and .ele files of bunny00 at 50 cells
+// across (row 1), recorded from main at 1243d87 (before that work reached it); 1 and 2
+// threads write the same bytes. A deliberate change of the mesh updates the two numbers.
+TEST(CliRealModels, SurfaceMeshIsPinnedForEveryThreadCount) {
+  const std::string path = cgal_model("bunny00.off");
+  ASSERT_FALSE(path.empty());
+  for (int t = 1; t <= 2; ++t) {
+    const std::string stem = certimesh::test_support::temp_path("pinned" + std::to_string(t));
+    const CliRun r = certimesh::test_support::run_cli("stuff --surface " + path + " --cells-across 50 --threads " + std::to_string(t) +
+                                                      " -q -o " + stem + ".node " + stem + ".ele");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(certimesh::Fnv1a().bytes(read_file(stem + ".node")).hex(), "2e3527a8265bf018") << "threads " << t;
+    EXPECT_EQ(certimesh::Fnv1a().bytes(read_file(stem + ".ele")).hex(), "3c28cc0485a863d3") << "threads " << t;
+    for (const char* ext : {".node", ".ele", ".face"}) fs::remove(stem + ext);
+  }
 }
 
 TEST(CliRealModels, SurfaceOptionsRejectBadUsageWithOneLine) {
