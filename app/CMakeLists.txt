@@ -3,6 +3,7 @@ add_executable(certimesh
   cmd_prove.cpp
   cmd_prove_graded.cpp
   cmd_prove_lattice.cpp
+  cmd_prove_scheme.cpp
   cmd_prove_stuffing.cpp
   cmd_quality.cpp
   cmd_refine.cpp

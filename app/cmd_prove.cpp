@@ -8,6 +8,7 @@ namespace certimesh::app {
 void add_stuffing_prove_commands(CLI::App& prove, Context& ctx);
 void add_lattice_prove_commands(CLI::App& prove, Context& ctx);
 void add_graded_prove_command(CLI::App& prove, Context& ctx);
+void add_scheme_prove_command(CLI::App& prove, Context& ctx);
 
 void add_prove_command(CLI::App& app, Context& ctx) {
   CLI::App* prove = app.add_subcommand("prove", "Computer-assisted proofs (exit 1 if a statement is found false or undecided)");
@@ -15,6 +16,7 @@ void add_prove_command(CLI::App& app, Context& ctx) {
   add_stuffing_prove_commands(*prove, ctx);
   add_lattice_prove_commands(*prove, ctx);
   add_graded_prove_command(*prove, ctx);
+  add_scheme_prove_command(*prove, ctx);
 }
 
 }  // namespace certimesh::app

@@ -3,5 +3,7 @@
 add_library(certimesh_cases STATIC
   enumerator.cpp
   graded_cases.cpp
-  placement.cpp)
+  placement.cpp
+  scheme.cpp
+  scheme_cases.cpp)
 target_link_libraries(certimesh_cases PUBLIC certimesh_meshers)

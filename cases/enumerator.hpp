@@ -87,6 +87,8 @@ struct TetCase {
   uint8_t surface_faces = 0;        // faces that can be exposed (kTetFaces order)
   int8_t graded_class = -1;         // ≥ 0: a graded background tetrahedron (graded_cases.hpp),
                                     // orientation/pattern/tet unused
+  std::string class_tag;            // non-empty: a whole background class of a scheme
+                                    // (cases/scheme.hpp), its tag; orientation/pattern/tet unused
   std::string id() const;           // "o3.p58.t1:+,cut(0-2),0:r2,0:x-" — unique per case
 };
 

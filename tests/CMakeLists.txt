@@ -39,6 +39,8 @@ add_executable(certimesh-tests
   test_refine_lattice_choice.cpp
   test_refine_lattice_refinement.cpp
   test_refine_quality_test.cpp
+  test_scheme.cpp
+  test_scheme_prover.cpp
   test_shapes.cpp
   test_stencil_table.cpp
   test_stuffing_matrix.cpp

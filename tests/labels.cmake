@@ -16,6 +16,7 @@ set(certimesh_slow_tests
   "^IntervalEnclosure\\.MillionBoxesTetMeasures$"
   "^IntervalAtan2\\.CornersMatchDenseSampling$"
   "^GradedCases\\.MesherWarpsStayInsideTheCaseModel$"
+  "^SchemeCases\\.InteriorGradedEnumerationIsTheGradedOne$"
   "^GradedStuffer\\.ElementCountRatioGrowsWithResolution$"
   "^(Inputs|Shapes)/RefineAlgorithm[0-9]\\."
   "^RefineAlgorithm1\\.GradedUsesFewerVerticesThanUniform$"
@@ -27,7 +28,7 @@ set(certimesh_slow_tests
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
   "^GradedStuffer\\.Cli")
 set(certimesh_proof_tests
-  "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^CaseEnumerator\\."
+  "^AllRows/(Table32Row|GradedRow|SchemeRow)\\." "^Scheme" "^Table32Mutations\\." "^AngleBnb\\." "^CaseEnumerator\\."
   "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\.")
 set(certimesh_cli_tests "^Cli" "^RefineCli\\." "\\.Cli")
 

@@ -8,6 +8,7 @@ add_library(certimesh_verifier STATIC
   angle_problem.cpp
   graded_prover.cpp
   realizer.cpp
+  scheme_prover.cpp
   table32_prover.cpp
   table33.cpp
   interval/atan2_bounds.cpp

@@ -1,0 +1,179 @@
+// certimesh prove scheme FILE.json: the six angle bounds of a cut-and-warp scheme
+// (cases/scheme.hpp, verifier/scheme_prover.hpp) for its α rows, or one given α.
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "app/prove_common.hpp"
+#include "geometry/errors.hpp"
+#include "reports/table32_report.hpp"
+#include "verifier/scheme_prover.hpp"
+
+namespace certimesh::app {
+namespace {
+
+struct SchemeArgs {
+  std::string file, rows, json, check_against;
+  double tolerance = 1e-4;
+  std::string arith = "double";
+  int precision = 128, threads = 0;
+  double alpha_long = 0, alpha_short = 0;  // > 0: prove this α instead of Table 3.1 rows
+  bool ordered = false, double_sided = false;
+};
+
+// Which part attains a column: the stuffed part or a whole class (its tag).
+std::string attained_by(const verifier::ColumnResult& c, bool from_whole) {
+  return from_whole ? c.witness_case.class_tag : std::string("stuffed");
+}
+
+nlohmann::json fingerprint_json(const verifier::RowResult& r) {
+  return {{"hash", r.case_fingerprint}, {"cases", r.cases}, {"per_class", r.per_class}, {"removed_by_rule", r.removed_by_rule},
+          {"subproblems", {{"dihedral", r.dihedral_problems}, {"plane", r.plane_problems}, {"degenerate_cases", r.degenerate_cases}}}};
+}
+
+nlohmann::json columns_json(const verifier::SchemeVariantResult& v) {
+  nlohmann::json cols;
+  for (int c = 0; c < verifier::kColumns; ++c) {
+    nlohmann::json x = reports::column_json(v.combined[c], c);
+    x["attained_by"] = attained_by(v.combined[c], v.from_whole[c]);
+    cols[verifier::column_name(verifier::Column(c))] = x;
+  }
+  return cols;
+}
+
+nlohmann::json row_json(const verifier::SchemeRowResult& r) {
+  nlohmann::json row = reports::row_spec_json(r.row, r.spec);
+  if (r.has_stuffed) {
+    const auto& s = r.stuffed.safety;
+    row["stuffed"] = {{"case_fingerprint", fingerprint_json(r.stuffed)},
+                      {"safety", {{"safe", s.safe}, {"witness", s.witness.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.witness)},
+                                  {"approaches_degenerate", s.approaches_degenerate}, {"triple_products", s.checked}}}};
+  }
+  row["columns"] = columns_json(r.variants.front());
+  row["safe"] = r.variants.front().safe;
+  for (const auto& v : r.variants) {
+    nlohmann::json x = {{"columns", columns_json(v)}, {"safe", v.safe}};
+    if (v.has_whole) x["whole"] = {{"case_fingerprint", fingerprint_json(v.whole)}};
+    row["variants"][v.name] = x;
+  }
+  row["seconds"] = r.seconds;
+  return row;
+}
+
+// Bounds and fingerprints that differ from a reference `prove scheme` JSON.
+std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json& ref) {
+  std::vector<std::string> diff;
+  for (const auto& r : now["rows"]) {
+    const nlohmann::json* it = reference_row(ref, r);
+    const std::string row = "row " + std::to_string(r["row"].get<int>());
+    if (!it) {
+      diff.push_back(row + ": not in the reference");
+      continue;
+    }
+    if (r.value("stuffed", nlohmann::json())["case_fingerprint"].value("hash", "") !=
+        it->value("stuffed", nlohmann::json())["case_fingerprint"].value("hash", ""))
+      diff.push_back(row + ": stuffed case fingerprint changed");
+    for (const auto& [name, v] : r["variants"].items()) {
+      if (!(*it)["variants"].contains(name)) {
+        diff.push_back(row + ": variant " + name + " not in the reference");
+        continue;
+      }
+      const auto& rv = (*it)["variants"][name];
+      if (v.contains("whole") && (!rv.contains("whole") || v["whole"]["case_fingerprint"]["hash"] != rv["whole"]["case_fingerprint"]["hash"]))
+        diff.push_back(row + " " + name + ": whole-class case fingerprint changed");
+      for (int c = 0; c < verifier::kColumns; ++c) {
+        const char* col = verifier::column_name(verifier::Column(c));
+        if (v["columns"][col]["bound"] != rv["columns"][col]["bound"])
+          diff.push_back(row + " " + name + " " + col + ": bound " + v["columns"][col]["bound"].dump() + " != reference " + rv["columns"][col]["bound"].dump());
+      }
+    }
+  }
+  return diff;
+}
+
+void run(const SchemeArgs& a, Context& ctx) {
+  const cases::Scheme scheme = cases::read_scheme(a.file);
+  if (!interval_self_test_passes(ctx)) return;
+  const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
+  std::vector<std::pair<int, cases::RowSpec>> rows;
+  if (a.alpha_long != 0 || a.alpha_short != 0) {
+    if (!a.rows.empty()) throw InputError("give either --rows or --alpha-long/--alpha-short, not both");
+    if (!(a.alpha_long > 0 && a.alpha_long <= 0.5 && a.alpha_short > 0 && a.alpha_short <= 0.5))
+      throw InputError("--alpha-long and --alpha-short must both lie in (0, 0.5]");
+    cases::RowSpec spec = cases::scheme_row_spec(scheme, 1);
+    spec.alpha_long = a.alpha_long;
+    spec.alpha_short = a.alpha_short;
+    spec.ordered_warping = a.ordered;
+    spec.double_sided = a.double_sided;
+    rows.push_back({0, spec});
+  } else {
+    for (int r : a.rows.empty() ? scheme.rows : parse_rows(a.rows)) rows.push_back({r, cases::scheme_row_spec(scheme, r)});
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json j;
+  j["generated_by"] = "certimesh prove scheme";
+  j["scheme"] = scheme.name;
+  j["description"] = scheme.description;
+  j["tolerance_deg"] = o.tolerance_deg;
+  j["arith"] = a.arith;
+  j["precision_bits"] = o.mpfr_precision;
+  if (scheme.has_stuffed) j["stencil_fingerprint"] = stuffing::StencilTable::standard().fingerprint_hex();
+  j["toolchain"] = reports::toolchain_json();
+  j["rows"] = nlohmann::json::array();
+  int gaps = 0;
+  for (const auto& [n, spec] : rows) {
+    const auto r = verifier::prove_scheme_row(scheme, n, spec, o);
+    j["rows"].push_back(row_json(r));
+    for (const auto& [name, v] : j["rows"].back()["variants"].items())
+      for (const auto& [cn, col] : v["columns"].items()) gaps += witness_gap(col, a.tolerance);
+  }
+  if (rows.size() == 1) j["columns"] = j["rows"][0]["columns"];
+  j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!a.json.empty()) write_json_file(a.json, j.dump(1));
+  if (a.json != "-") {
+    std::printf("scheme %s (%s backend, tolerance %g°): %.1f s\n", scheme.name.c_str(), a.arith.c_str(), a.tolerance, j["seconds"].get<double>());
+    for (const auto& v : scheme.variants) {
+      std::printf("\nvariant %s\n%4s %13s %13s %13s %13s %13s %13s %5s\n", v.name.c_str(), "row", "min dih", "max dih", "min plane", "max plane", "min exp", "max exp", "safe");
+      for (const auto& r : j["rows"]) {
+        std::printf("%4d", r["row"].get<int>());
+        const auto& vr = r["variants"][v.name];
+        for (int c = 0; c < verifier::kColumns; ++c) {
+          const auto& col = vr["columns"][verifier::column_name(verifier::Column(c))];
+          std::string s = col["bound"].is_null() ? "n/a" : reports::four(col["bound"].get<double>());
+          if (col["attained_by"] != "stuffed") s += "*";
+          std::printf(" %13s", s.c_str());
+        }
+        std::printf(" %5s\n", vr["safe"].get<bool>() ? "yes" : "no");
+      }
+    }
+    std::printf("(*: attained by a whole background class, not by the stuffed part)\n");
+  }
+  ProofFailures failures;
+  if (gaps) failures.push_back(std::to_string(gaps) + " bound(s) farther than the tolerance from their witness");
+  if (!a.check_against.empty())
+    for (const auto& d : compare(j, nlohmann::json::parse(read_file(a.check_against)))) failures.push_back(d);
+  finish_proof(ctx, failures);
+}
+
+}  // namespace
+
+void add_scheme_prove_command(CLI::App& prove, Context& ctx) {
+  auto a = std::make_shared<SchemeArgs>();
+  CLI::App* c = prove.add_subcommand("scheme", "Prove the angle bounds of a cut-and-warp scheme (cases/schemes/*.json)");
+  c->add_option("file", a->file, "The scheme (JSON, format certimesh-scheme/1)")->required();
+  c->add_option("--rows", a->rows, "Rows of Table 3.1 (default: the scheme's rows): all, or a list like 1,3,5-7");
+  c->add_option("--alpha-long", a->alpha_long, "Prove this α_long (with --alpha-short) instead of Table 3.1 rows");
+  c->add_option("--alpha-short", a->alpha_short, "Prove this α_short (with --alpha-long)");
+  c->add_flag("--ordered", a->ordered, "With --alpha-*: ordered warping");
+  c->add_flag("--double-sided", a->double_sided, "With --alpha-*: double-sided (keep quadruple-zero tetrahedra)");
+  c->add_option("--tolerance", a->tolerance, "Branch-and-bound tolerance in degrees")->capture_default_str();
+  c->add_option("--arith", a->arith, "Interval backend: double (Boost.Interval) or mpfr")->capture_default_str();
+  c->add_option("--precision", a->precision, "MPFR precision in bits (mpfr backend, and witnesses)")->capture_default_str();
+  c->add_option("--threads", a->threads, "Threads (0: all cores)")->capture_default_str();
+  c->add_option("--json", a->json, "Write the proof as JSON ('-' for stdout)");
+  c->add_option("--check-against", a->check_against, "Exit 1 if a bound or fingerprint differs from this reference JSON");
+  c->callback([a, &ctx]() { run(*a, ctx); });
+}
+
+}  // namespace certimesh::app
