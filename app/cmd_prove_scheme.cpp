@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/prove_common.hpp"
+#include "cases/surface_patches.hpp"
 #include "geometry/errors.hpp"
 #include "reports/table32_report.hpp"
 #include "verifier/scheme_prover.hpp"
@@ -15,6 +16,7 @@ namespace {
 
 struct SchemeArgs {
   std::string file, rows, json, check_against;
+  std::string derive, write_scheme;  // derive the uncut scheme of a surface-graded grid patch
   double tolerance = 1e-4;
   std::string arith = "double";
   int precision = 128, threads = 0;
@@ -92,8 +94,30 @@ std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json
   return diff;
 }
 
+const char* const kUncutDescription[] = {
+    "The uncut tetrahedra of the thesis's octree grid (Fig. 3.23) graded on the surface, at a planar transition (leaf, level-1, level-2 "
+    "octants; cases/surface_patches.hpp): every class of the transition patch's core with its vertices warped along every grid edge at "
+    "them, larger neighbours' edges included. Blue and long black edges use alpha_long, red ones alpha_short. A bound over the uncut "
+    "part only: every full scheme on this grid contains these cases, so none can prove better.",
+    "The uncut tetrahedra of a red-green refinement of the BCC lattice (Molino et al. 2003) at a planar transition "
+    "(cases/surface_patches.hpp): red BCC children, green closure tetrahedra and coarse BCC tetrahedra, each vertex warped along every "
+    "grid edge at it. Long black edges use alpha_long, red ones alpha_short. A bound over the uncut part only: every full scheme on "
+    "this grid contains these cases, so none can prove better."};
+
+cases::Scheme derive_scheme(const std::string& name) {
+  if (name == "octree-transition") return cases::uncut_scheme(cases::octree_transition_patch(), kUncutDescription[0]);
+  if (name == "red-green") return cases::uncut_scheme(cases::red_green_patch(), kUncutDescription[1]);
+  throw InputError("--derive must be octree-transition or red-green, got '" + name + "'");
+}
+
 void run(const SchemeArgs& a, Context& ctx) {
-  const cases::Scheme scheme = cases::read_scheme(a.file);
+  if (a.file.empty() == a.derive.empty()) throw InputError("give a scheme FILE or --derive NAME (one of them)");
+  if (!a.write_scheme.empty() && a.derive.empty()) throw InputError("--write-scheme needs --derive");
+  const cases::Scheme scheme = a.derive.empty() ? cases::read_scheme(a.file) : derive_scheme(a.derive);
+  if (!a.write_scheme.empty()) {
+    write_json_file(a.write_scheme, cases::scheme_json(scheme).dump(1));
+    return;
+  }
   if (!interval_self_test_passes(ctx)) return;
   const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
   std::vector<std::pair<int, cases::RowSpec>> rows;
@@ -161,7 +185,9 @@ void run(const SchemeArgs& a, Context& ctx) {
 void add_scheme_prove_command(CLI::App& prove, Context& ctx) {
   auto a = std::make_shared<SchemeArgs>();
   CLI::App* c = prove.add_subcommand("scheme", "Prove the angle bounds of a cut-and-warp scheme (cases/schemes/*.json)");
-  c->add_option("file", a->file, "The scheme (JSON, format certimesh-scheme/1)")->required();
+  c->add_option("file", a->file, "The scheme (JSON, format certimesh-scheme/1)");
+  c->add_option("--derive", a->derive, "Instead of FILE: the uncut scheme of a surface-graded grid patch (octree-transition, red-green)");
+  c->add_option("--write-scheme", a->write_scheme, "With --derive: write the derived scheme as JSON and stop");
   c->add_option("--rows", a->rows, "Rows of Table 3.1 (default: the scheme's rows): all, or a list like 1,3,5-7");
   c->add_option("--alpha-long", a->alpha_long, "Prove this α_long (with --alpha-short) instead of Table 3.1 rows");
   c->add_option("--alpha-short", a->alpha_short, "Prove this α_short (with --alpha-long)");

@@ -5,5 +5,6 @@ add_library(certimesh_cases STATIC
   graded_cases.cpp
   placement.cpp
   scheme.cpp
-  scheme_cases.cpp)
+  scheme_cases.cpp
+  surface_patches.cpp)
 target_link_libraries(certimesh_cases PUBLIC certimesh_meshers)

@@ -44,6 +44,7 @@ add_executable(certimesh-tests
   test_shapes.cpp
   test_stencil_table.cpp
   test_stuffing_matrix.cpp
+  test_surface_patches.cpp
   test_table32_graded.cpp
   test_table32_mutations.cpp
   test_table32_reference.cpp

@@ -1,0 +1,64 @@
+// Surface-graded background grids (issue 17, thesis §3.6) as finite patches, and the scheme
+// of their *uncut* tetrahedra.
+//
+// On a surface-graded grid the isosurface crosses level transitions, so every background
+// class near a transition can have 0-labelled (warped) vertices. A tetrahedron whose four
+// labels are + or 0 (at least one +) is output whole by any stencil table — the stencil of
+// an all-nonnegative pattern is the tetrahedron itself — and each 0 vertex may have warped
+// along any grid edge at it that leaves the tetrahedron (toward a negative neighbour),
+// including the longer edges of larger neighbours (the second obstacle of §3.6). The
+// uncut scheme is that case set: one whole class per congruence class of (tetrahedron,
+// stars of its vertices) in the patch's core, every warp direction of the core grid, no
+// rule. What a prover bound over it means:
+//   * it is a bound over the uncut tetrahedra only — NOT a bound for the surface-graded
+//     mesher, whose cut tetrahedra (stencils for non-BCC classes) it does not cover;
+//   * every case set of a full scheme on this grid contains it, so no stencil table and no
+//     tie-break rule on this grid can make `prove scheme` report a better bound for these
+//     α: its witness is the obstruction (an over-approximating case model: each vertex
+//     warps independently; the witness is not replayed through a mesher).
+// α classes: an edge whose vector has three equal magnitudes is red (α_short), every other
+// edge — black, and the blue face diagonals of graded grids, which the interior-graded
+// mesher never cuts — uses α_long. That choice is part of the scheme, stated in its JSON.
+#pragma once
+#include <array>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cases/scheme.hpp"
+
+namespace certimesh::cases {
+
+struct PatchTet {
+  std::array<Vec3i, 4> v;  // leaf-lattice doubled coordinates
+  std::string kind;        // e.g. "half-pyramid L0", "green-3 L1"
+};
+
+struct Patch {
+  std::string name;
+  std::vector<PatchTet> tets;
+  Vec3i core_lo{}, core_hi{};  // tetrahedra with every vertex in this box have complete stars
+};
+
+// (a) The thesis's octree grid (Fig. 3.23, the meshers' own stuffing::background_grid) with
+// a planar level transition: a slab of leaf cubes over a weakly balanced coarse region
+// (leaf width 2, level-1 width 4, level-2 width 8), as the isosurface crosses it when the
+// surface is graded too.
+Patch octree_transition_patch();
+
+// (b) Red-green refinement of the BCC lattice (Molino, Bridson, Teran and Fedkiw 2003): a
+// coarse BCC grid (black edge 4) whose tetrahedra in z ≥ 0 are red-refined (1:8, the
+// octahedron split along the diagonal that joins the black edges' midpoints, which gives
+// the half-size BCC tetrahedra), and the green closure of the tetrahedra below: 1 split edge
+// → 2 tetrahedra; 2 opposite split edges → 4; 2 split edges of one face → 3 (the
+// quadrilateral split from its lexicographically smaller corner, so both tetrahedra on the
+// face agree); 3 split edges on a face → 4; any other split pattern throws. Children's
+// volumes are checked to add up to the parent's.
+Patch red_green_patch();
+
+Scheme uncut_scheme(const Patch& p, const std::string& description);
+
+// The scheme as a certimesh-scheme/1 JSON document (parse_scheme reads it back).
+nlohmann::ordered_json scheme_json(const Scheme& s);
+
+}  // namespace certimesh::cases

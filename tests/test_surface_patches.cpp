@@ -1,0 +1,139 @@
+// Surface-graded background patches and their uncut schemes (cases/surface_patches.*): the
+// patches are conforming tetrahedralizations (every inner face shared by exactly two
+// tetrahedra), red children are half-size BCC tetrahedra, the uncut schemes round-trip
+// through JSON and equal the committed ones in cases/schemes/.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "cases/surface_patches.hpp"
+#include "geometry/tet_measures.hpp"
+
+using namespace certimesh;
+
+namespace {
+
+using Face = std::array<std::array<int64_t, 3>, 3>;
+
+// Faces with every vertex strictly inside the box [lo + margin, hi − margin] must be shared
+// by exactly two tetrahedra, and no face by more than two; returns the number checked.
+int check_conforming(const cases::Patch& p, int64_t margin) {
+  std::map<Face, int> count;
+  for (const auto& t : p.tets) {
+    EXPECT_NE(orient6(t.v[0], t.v[1], t.v[2], t.v[3]), 0) << "flat tetrahedron";
+    for (const auto& f : kTetFaces) {
+      Face k;
+      for (int i = 0; i < 3; ++i) k[size_t(i)] = {t.v[f[i]].x, t.v[f[i]].y, t.v[f[i]].z};
+      std::sort(k.begin(), k.end());
+      ++count[k];
+    }
+  }
+  int inner = 0;
+  for (const auto& [f, n] : count) {
+    EXPECT_LE(n, 2);
+    bool in = true;
+    for (const auto& v : f)
+      for (int a = 0; a < 3; ++a) in &= v[size_t(a)] > p.core_lo[a] - margin && v[size_t(a)] < p.core_hi[a] + margin;
+    if (in) {
+      ++inner;
+      EXPECT_EQ(n, 2) << "a hanging face at (" << f[0][0] << "," << f[0][1] << "," << f[0][2] << ")";
+    }
+  }
+  return inner;
+}
+
+std::array<int64_t, 6> sorted_edge_lengths2(const std::array<Vec3i, 4>& t) {
+  std::array<int64_t, 6> l{};
+  for (int e = 0; e < 6; ++e) {
+    const Vec3i d = t[kTetEdges[e][1]] - t[kTetEdges[e][0]];
+    l[size_t(e)] = d.x * d.x + d.y * d.y + d.z * d.z;
+  }
+  std::sort(l.begin(), l.end());
+  return l;
+}
+
+std::string committed(const std::string& name) {
+  std::ifstream in(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/" + name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(SurfacePatches, OctreeTransitionIsConformingAndHasTheTransitionClasses) {
+  const auto p = cases::octree_transition_patch();
+  EXPECT_GT(check_conforming(p, 2), 100);
+  std::set<std::string> kinds;
+  for (const auto& t : p.tets) kinds.insert(t.kind);
+  for (const char* k : {"BCC L0", "half-pyramid L0", "quadrisected L1", "bisected L1", "BCC L1"}) EXPECT_TRUE(kinds.count(k)) << k;
+}
+
+TEST(SurfacePatches, RedGreenIsConformingWithHalfSizeBccChildren) {
+  const auto p = cases::red_green_patch();
+  EXPECT_GT(check_conforming(p, 2), 100);
+  const std::array<int64_t, 6> leaf_bcc{3, 3, 3, 3, 4, 4}, coarse_bcc{12, 12, 12, 12, 16, 16};
+  int red = 0, green = 0;
+  for (const auto& t : p.tets) {
+    if (t.kind == "red BCC L0") {
+      ++red;
+      EXPECT_EQ(sorted_edge_lengths2(t.v), leaf_bcc);
+    } else if (t.kind == "BCC L1") {
+      EXPECT_EQ(sorted_edge_lengths2(t.v), coarse_bcc);
+    } else {
+      ++green;
+    }
+  }
+  EXPECT_GT(red, 0);
+  EXPECT_GT(green, 0);
+}
+
+TEST(SurfacePatches, UncutSchemesRoundTripAndEqualTheCommittedOnes) {
+  for (const auto& [patch, file] : {std::pair{cases::octree_transition_patch(), "octree-transition-uncut.json"},
+                                    std::pair{cases::red_green_patch(), "red-green-uncut.json"}}) {
+    SCOPED_TRACE(file);
+    const auto s = cases::uncut_scheme(patch, "x");
+    EXPECT_FALSE(s.has_stuffed);
+    EXPECT_FALSE(s.whole.empty());
+    const auto back = cases::parse_scheme(cases::scheme_json(s).dump(), "round trip");
+    ASSERT_EQ(back.whole.size(), s.whole.size());
+    for (size_t i = 0; i < s.whole.size(); ++i) {
+      EXPECT_EQ(back.whole[i].v, s.whole[i].v);
+      EXPECT_EQ(back.whole[i].warps, s.whole[i].warps);
+    }
+    const auto c = cases::parse_scheme(committed(file), file);
+    ASSERT_EQ(c.whole.size(), s.whole.size()) << "regenerate with certimesh prove scheme --derive ... --write-scheme";
+    for (size_t i = 0; i < s.whole.size(); ++i) {
+      EXPECT_EQ(c.whole[i].tag, s.whole[i].tag);
+      EXPECT_EQ(c.whole[i].v, s.whole[i].v);
+      EXPECT_EQ(c.whole[i].warps, s.whole[i].warps);
+    }
+  }
+}
+
+// Every warp of the uncut scheme is a grid edge at the vertex that leaves its tetrahedron.
+TEST(SurfacePatches, UncutWarpsAreGridEdgesLeavingTheTetrahedron) {
+  const auto p = cases::octree_transition_patch();
+  std::set<std::pair<std::array<int64_t, 3>, std::array<int64_t, 3>>> edges;
+  for (const auto& t : p.tets)
+    for (const auto& e : kTetEdges) {
+      const Vec3i a = t.v[e[0]], b = t.v[e[1]];
+      edges.insert({{a.x, a.y, a.z}, {b.x, b.y, b.z}});
+      edges.insert({{b.x, b.y, b.z}, {a.x, a.y, a.z}});
+    }
+  const auto s = cases::uncut_scheme(p, "x");
+  bool long_warp = false;
+  for (const auto& w : s.whole)
+    for (int k = 0; k < 4; ++k)
+      for (const auto& wp : w.warps[k]) {
+        const Vec3i u = w.v[k] + wp.D;
+        EXPECT_TRUE(edges.count({{w.v[k].x, w.v[k].y, w.v[k].z}, {u.x, u.y, u.z}})) << w.tag;
+        for (int j = 0; j < 4; ++j) EXPECT_NE(u, w.v[j]) << w.tag;
+        long_warp |= wp.leaf_direction < 0;
+      }
+  EXPECT_TRUE(long_warp) << "a transition patch has vertices on larger neighbours' edges";
+}
