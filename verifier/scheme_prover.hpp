@@ -36,6 +36,9 @@ struct SchemeRowResult {
   double seconds = 0;
 };
 
-SchemeRowResult prove_scheme_row(const cases::Scheme& s, int row_number, const cases::RowSpec& spec, const ProveOptions& o);
+// `table`: the stuffed part's stencil table (format 1: the Parity-Rule table the scheme
+// names, stuffing::StencilTable::standard(); a test may pass a mutated one).
+SchemeRowResult prove_scheme_row(const cases::Scheme& s, int row_number, const cases::RowSpec& spec, const ProveOptions& o,
+                                 const stuffing::StencilTable& table = stuffing::StencilTable::standard());
 
 }  // namespace certimesh::verifier
