@@ -8,6 +8,7 @@ add_executable(certimesh-tests
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
   test_cli_image.cpp
+  test_cli_prove_scheme.cpp
   test_cli_real_models.cpp
   test_cli_stuff.cpp
   test_exact_orientation.cpp

@@ -24,6 +24,7 @@ set(certimesh_slow_tests
   "^LatticeReports\\.Theorem14MatchesCommitted$"
   "^CliRealModels\\."
   "^CliProve\\."
+  "^CliProveScheme\\.UniformRow"
   "^RefineCli\\."
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
   "^GradedStuffer\\.Cli")

@@ -1,0 +1,61 @@
+// certimesh prove scheme end to end (app/cmd_prove_scheme.cpp): the JSON's columns, the
+// reference check, --derive, and bad input (one line on stderr, exit 2).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "support_cli.hpp"
+
+using certimesh::test_support::run_cli;
+using certimesh::test_support::temp_path;
+
+namespace {
+std::string scheme(const std::string& f) { return std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/" + f; }
+}  // namespace
+
+TEST(CliProveScheme, UniformRowWritesColumnsAndPassesItsOwnReference) {
+  const std::string out = temp_path("scheme-row13.json");
+  const auto r = run_cli("prove scheme " + scheme("uniform-bcc.json") + " --rows 13 --json " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  for (const char* c : {"min_dihedral", "max_dihedral", "min_plane", "max_plane", "min_exposed_plane", "max_exposed_plane"}) {
+    ASSERT_TRUE(j["columns"].contains(c)) << c;
+    EXPECT_TRUE(j["columns"][c].contains("bound") && j["columns"][c].contains("witness") && j["columns"][c].contains("case")) << c;
+  }
+  std::ifstream ref(std::string(CERTIMESH_SOURCE_DIR) + "/reports/table-3.2.json");
+  const auto table = nlohmann::json::parse(ref);
+  EXPECT_EQ(j["columns"]["min_dihedral"]["bound"], table["rows"][12]["min_dihedral"]["bound"]) << "row 13 of Table 3.2";
+  EXPECT_EQ(run_cli("prove scheme " + scheme("uniform-bcc.json") + " --rows 13 --check-against " + out).code, 0);
+  // A reference with another bound: exit 1, one line naming it.
+  auto k = j;
+  k["rows"][0]["variants"]["uniform"]["columns"]["min_dihedral"]["bound"] = 1.0;
+  const std::string bad = temp_path("scheme-row13-bad.json");
+  std::ofstream(bad) << k.dump();
+  const auto d = run_cli("prove scheme " + scheme("uniform-bcc.json") + " --rows 13 --check-against " + bad);
+  EXPECT_EQ(d.code, 1);
+  EXPECT_NE(d.err.find("min_dihedral: bound " + j["columns"]["min_dihedral"]["bound"].dump() + " != reference 1.0"), std::string::npos) << d.err;
+  std::filesystem::remove(out);
+  std::filesystem::remove(bad);
+}
+
+TEST(CliProveScheme, DeriveWritesTheCommittedUncutScheme) {
+  const std::string out = temp_path("derived.json");
+  ASSERT_EQ(run_cli("prove scheme --derive octree-transition --write-scheme " + out).code, 0);
+  std::ifstream a(out), b(scheme("octree-transition-uncut.json"));
+  EXPECT_EQ(nlohmann::json::parse(a), nlohmann::json::parse(b)) << "regenerate cases/schemes/octree-transition-uncut.json";
+  std::filesystem::remove(out);
+}
+
+TEST(CliProveScheme, BadInputIsOneLineAndExitTwo) {
+  const std::vector<std::string> bad = {"prove scheme /nonexistent/scheme.json", "prove scheme", "prove scheme --derive nothing",
+                                        "prove scheme " + scheme("uniform-bcc.json") + " --alpha-long 0.7 --alpha-short 0.3",
+                                        "prove scheme " + scheme("uniform-bcc.json") + " --rows 14"};
+  for (const std::string& args : bad) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+  }
+}
