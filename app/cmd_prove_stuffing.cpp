@@ -10,7 +10,6 @@
 
 #include "app/commands.hpp"
 #include "app/prove_common.hpp"
-#include "verifier/scheme_prover.hpp"
 #include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "reports/table32_report.hpp"
@@ -59,9 +58,7 @@ void run(const ProveArgs& a, Context& ctx) {
   const auto& table = stuffing::StencilTable::standard();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<verifier::RowResult> results;
-  // The uniform scheme through the general prover (its stuffed part is this table's proof).
-  for (int row : rows)
-    results.push_back(verifier::prove_scheme_row(cases::uniform_bcc_scheme(), row, cases::scheme_row_spec(cases::uniform_bcc_scheme(), row), o, table).stuffed);
+  for (int row : rows) results.push_back(verifier::prove_row(row, cases::row_spec(row), table, o));
   const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   nlohmann::json j = reports::table32_json(results, meta);
 

@@ -231,8 +231,8 @@ std::vector<Rule> all_rules() {
 }
 
 std::string TetCase::id() const {
-  if (!class_tag.empty()) {
-    std::string s = class_tag + ":";
+  if (graded_class >= 0 || !class_tag.empty()) {
+    std::string s = (graded_class >= 0 ? graded_classes()[size_t(graded_class)].tag : class_tag) + ":";
     for (int k = 0; k < 4; ++k) s += (k ? "," : "") + v[k].label();
     return s;
   }

@@ -85,6 +85,8 @@ struct TetCase {
   int tet = 0;                      // index in the stencil entry; −1: quadruple-zero BCC tetrahedron
   std::array<Placement, 4> v;       // in the stencil tetrahedron's (positive) vertex order
   uint8_t surface_faces = 0;        // faces that can be exposed (kTetFaces order)
+  int8_t graded_class = -1;         // ≥ 0: a graded background tetrahedron (graded_cases.hpp),
+                                    // orientation/pattern/tet unused
   std::string class_tag;            // non-empty: a whole background class of a scheme
                                     // (cases/scheme.hpp), its tag; orientation/pattern/tet unused
   std::string id() const;           // "o3.p58.t1:+,cut(0-2),0:r2,0:x-" — unique per case

@@ -1,6 +1,7 @@
 #include "cases/graded_cases.hpp"
 
 #include <algorithm>
+#include <bit>
 
 #include "geometry/tet_measures.hpp"
 
@@ -172,42 +173,105 @@ const std::vector<GradedClass>& graded_classes() {
   return classes;
 }
 
-const Scheme& interior_graded_scheme() {
-  static const Scheme scheme = [] {
-    Scheme s;
-    s.name = "interior-graded";
-    for (int r = 1; r <= 13; ++r) s.rows.push_back(r);
-    for (const GradedClass& g : graded_classes()) {
-      WholeClass w;
-      w.tag = g.tag;
-      w.kind = graded_kind_name(g.kind);
-      w.level = g.level;
-      w.v = g.v;
-      for (int k = 0; k < 4; ++k)
-        for (int d : g.warp_directions[k]) {
-          Warp wp;
-          wp.D = bcc::kDirections[d];
-          wp.leaf_direction = d;
-          wp.color = bcc::direction_color(d);
-          wp.odd_end = bcc::parity(g.v[k]) == 1;
-          w.warps[k].push_back(wp);
-        }
-      if (g.protected_face >= 0)
-        for (int i = 0; i < 3; ++i) w.protected_mask |= 1 << kTetFaces[g.protected_face][i];
-      w.diagonal_mask = g.diagonal_mask;
-      s.whole.push_back(w);
+namespace {
+
+// Rule red-target-neighbours-warp (ordered warping with α_short = 1/2): a positive vertex
+// warps toward a negative point q only if q did not warp in the first loop, i.e. no initial
+// cut violated q. With α_short = 1/2 every cut red edge violates an end, so each positive
+// red neighbour u of q is violated by its cut toward q, which survives (q never warps): u
+// warps too. A vertex of T that is a red neighbour of another vertex's target is warped.
+bool red_target_neighbours_warped(const GradedClass& gc, const TetCase& c) {
+  for (int k = 0; k < 4; ++k) {
+    if (c.v[k].kind != PlacementKind::Zero) continue;
+    const Vec3i q = gc.v[k] + c.v[k].seg.D;
+    for (int u = 0; u < 4; ++u) {
+      if (u == k || c.v[u].kind == PlacementKind::Zero) continue;
+      const int d = bcc::direction_index(q - gc.v[u]);
+      if (d >= 0 && bcc::direction_color(d) == bcc::EdgeColor::Red) return false;
     }
-    WholeRules thesis, none, diagonal;
-    none.extra_octants = false;
-    diagonal.diagonal_octants = true;
-    s.variants = {{"thesis", thesis}, {"none", none}, {"diagonal", diagonal}};
-    return s;
-  }();
-  return scheme;
+  }
+  return true;
 }
 
+// Ordered warping where no red cut survives (α_short = 1/2 with the midpoint convention).
+bool half_red_rule_applies(const RowSpec& row, const stuffing::WarpingRule& rule, const GradedSpec& g) {
+  return g.red_target_neighbours_warp && rule.ordered() && (row.rules & kOrderedWarping) && !rule.cuts_survive(bcc::EdgeColor::Red);
+}
+
+void enumerate_graded_into(const RowSpec& row, const GradedSpec& g, std::vector<TetCase>* out, std::map<std::string, int64_t>* per_class,
+                           int64_t* count) {
+  const auto& classes = graded_classes();
+  const stuffing::WarpingRule rule = warping_rule(row);
+  const bool half_red = half_red_rule_applies(row, rule, g);
+  for (size_t ci = 0; ci < classes.size(); ++ci) {
+    const GradedClass& gc = classes[ci];
+    int protected_mask = 0;
+    if (gc.protected_face >= 0)
+      for (int i = 0; i < 3; ++i) protected_mask |= 1 << kTetFaces[gc.protected_face][i];
+    for (int w = 0; w < 16; ++w) {
+      if (std::popcount(unsigned(w)) == 4) continue;  // a kept tetrahedron has a positive vertex
+      if (g.extra_octants && protected_mask && w == protected_mask) continue;
+      if (g.diagonal_octants && gc.diagonal_mask && (w & gc.diagonal_mask) == gc.diagonal_mask) continue;
+      std::array<std::vector<Placement>, 4> lists;
+      for (int k = 0; k < 4; ++k) {
+        if (!(w >> k & 1)) {
+          Placement p;
+          p.kind = PlacementKind::Plus;
+          p.seg.P = gc.v[k];
+          lists[k].push_back(p);
+          continue;
+        }
+        for (int d : gc.warp_directions[k]) lists[k].push_back(asterisk_line(rule, gc.v[k], d).plus);
+      }
+      uint8_t faces = 0;
+      for (int f = 0; f < 4; ++f) {
+        bool all = true;
+        for (int i = 0; i < 3; ++i) all &= (w >> kTetFaces[f][i] & 1) != 0;
+        if (all) faces |= uint8_t(1 << f);
+      }
+      bool empty = false;
+      for (const auto& l : lists) empty |= l.empty();
+      if (empty) continue;
+      const std::string key = gc.tag + " " + std::to_string(std::popcount(unsigned(w))) + " warped";
+      std::array<size_t, 4> idx{};
+      for (;;) {
+        TetCase c;
+        c.graded_class = int8_t(ci);
+        c.orientation = -1;
+        c.surface_faces = faces;
+        for (int k = 0; k < 4; ++k) c.v[k] = lists[k][idx[k]];
+        if (!half_red || red_target_neighbours_warped(gc, c)) {
+          if (per_class) ++(*per_class)[key];
+          if (count) ++*count;
+          if (out) out->push_back(c);
+        }
+        int k = 0;
+        while (k < 4 && ++idx[k] == lists[k].size()) idx[k++] = 0;
+        if (k == 4) break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 Enumeration enumerate_graded_cases(const RowSpec& row, const GradedSpec& g) {
-  return enumerate_whole_cases(interior_graded_scheme(), row, WholeRules{g.extra_octants, g.diagonal_octants, g.red_target_neighbours_warp});
+  Enumeration en;
+  enumerate_graded_into(row, g, &en.cases, &en.per_class, nullptr);
+  // What each graded rule removes: the enumeration with that rule flipped.
+  const auto removed = [&](GradedSpec other, bool on_now) {
+    int64_t n = 0;
+    enumerate_graded_into(row, other, nullptr, nullptr, &n);
+    return on_now ? n - int64_t(en.cases.size()) : int64_t(en.cases.size()) - n;
+  };
+  GradedSpec a = g, b = g, d = g;
+  a.extra_octants = !g.extra_octants;
+  b.red_target_neighbours_warp = !g.red_target_neighbours_warp;
+  d.diagonal_octants = !g.diagonal_octants;
+  en.removed_by_rule["extra-octants"] = removed(a, g.extra_octants);
+  en.removed_by_rule["red-target-neighbours-warp"] = removed(b, g.red_target_neighbours_warp);
+  en.removed_by_rule["diagonal-octants"] = removed(d, g.diagonal_octants);
+  return en;
 }
 
 }  // namespace certimesh::cases

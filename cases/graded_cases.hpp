@@ -33,7 +33,6 @@
 #include <vector>
 
 #include "cases/enumerator.hpp"
-#include "cases/scheme.hpp"
 
 namespace certimesh::cases {
 
@@ -71,13 +70,7 @@ struct GradedSpec {
   bool diagonal_octants = false;
 };
 
-// The interior-graded scheme (cases/schemes/interior-graded.json is its file form): leaf BCC
-// tetrahedra stuffed with the Parity-Rule table, the five classes whole, the three
-// protections (thesis, none, diagonal) as variants.
-const Scheme& interior_graded_scheme();
-
-// Every case of the five classes for the row (enumerate_whole_cases over
-// interior_graded_scheme()). Each case has `class_tag` set; a face is a
+// Every case of the five classes for the row. Each case has `graded_class` set; a face is a
 // surface face when its three vertices are warped. `removed_by_rule["extra-octants"]`
 // counts what the rule removes.
 Enumeration enumerate_graded_cases(const RowSpec& row, const GradedSpec& g = {});

@@ -184,17 +184,6 @@ Scheme read_scheme(const std::string& path) {
   return parse_scheme(ss.str(), path);
 }
 
-const Scheme& uniform_bcc_scheme() {
-  static const Scheme scheme = [] {
-    Scheme s;
-    s.name = "uniform-bcc";
-    for (int r = 1; r <= 13; ++r) s.rows.push_back(r);
-    s.variants = {{"uniform", WholeRules{false, false, false}}};
-    return s;
-  }();
-  return scheme;
-}
-
 RowSpec scheme_row_spec(const Scheme& s, int row) {
   RowSpec r = row_spec(row);
   r.rules = s.stuffed_rules;

@@ -98,10 +98,6 @@ struct Scheme {
 Scheme parse_scheme(const std::string& json_text, const std::string& where);
 Scheme read_scheme(const std::string& path);
 
-// The uniform scheme (cases/schemes/uniform-bcc.json is its file form): the BCC lattice,
-// the Parity-Rule table, every enumerator rule, no whole class.
-const Scheme& uniform_bcc_scheme();
-
 // The row's spec with the scheme's stuffed rules.
 RowSpec scheme_row_spec(const Scheme& s, int row);
 

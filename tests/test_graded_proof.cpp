@@ -201,7 +201,7 @@ TEST(GradedCases, ExtraOctantRuleRemovesExactlyTheFullyWarpedProtectedFace) {
   EXPECT_EQ(int64_t(without.cases.size() - with.cases.size()), expected);
   EXPECT_EQ(with.removed_by_rule.at("extra-octants"), expected);
   for (const auto& c : with.cases) {
-    if (c.class_tag != "hp0") continue;
+    if (cases::graded_classes()[size_t(c.graded_class)].tag != "hp0") continue;
     bool all = true;
     for (int i = 0; i < 3; ++i) all &= c.v[size_t(kTetFaces[size_t(hp.protected_face)][i])].kind == cases::PlacementKind::Zero;
     EXPECT_FALSE(all) << c.id();

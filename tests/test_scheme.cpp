@@ -80,33 +80,6 @@ TEST(SchemeFile, InteriorGradedClassesAreTheDerivedOnes) {
   }
 }
 
-// The built-in schemes the existing commands run (uniform_bcc_scheme, interior_graded_scheme)
-// are the committed files.
-TEST(SchemeFile, TheBuiltInSchemesAreTheCommittedFiles) {
-  for (const auto& [built, file] : {std::pair{&cases::uniform_bcc_scheme(), "uniform-bcc.json"}, std::pair{&cases::interior_graded_scheme(), "interior-graded.json"}}) {
-    SCOPED_TRACE(file);
-    const auto s = cases::read_scheme(schemes_dir() + file);
-    EXPECT_EQ(s.has_stuffed, built->has_stuffed);
-    EXPECT_EQ(s.stuffed_rules, built->stuffed_rules);
-    EXPECT_EQ(s.rows, built->rows);
-    ASSERT_EQ(s.whole.size(), built->whole.size());
-    for (size_t i = 0; i < s.whole.size(); ++i) {
-      EXPECT_EQ(s.whole[i].tag, built->whole[i].tag);
-      EXPECT_EQ(s.whole[i].v, built->whole[i].v);
-      EXPECT_EQ(s.whole[i].warps, built->whole[i].warps);
-      EXPECT_EQ(s.whole[i].protected_mask, built->whole[i].protected_mask);
-      EXPECT_EQ(s.whole[i].diagonal_mask, built->whole[i].diagonal_mask);
-    }
-    ASSERT_EQ(s.variants.size(), built->variants.size());
-    for (size_t i = 0; i < s.variants.size(); ++i) {
-      EXPECT_EQ(s.variants[i].name, built->variants[i].name);
-      EXPECT_EQ(s.variants[i].rules.extra_octants, built->variants[i].rules.extra_octants);
-      EXPECT_EQ(s.variants[i].rules.diagonal_octants, built->variants[i].rules.diagonal_octants);
-      EXPECT_EQ(s.variants[i].rules.red_target_neighbours_warp, built->variants[i].rules.red_target_neighbours_warp);
-    }
-  }
-}
-
 // Every row, every variant: the scheme's whole classes give the graded enumeration, case for
 // case and in the same order (the fingerprint hashes the ordered case ids), and the same
 // counts of what each rule removes.

@@ -3,8 +3,6 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "verifier/scheme_prover.hpp"
-
 
 namespace certimesh::verifier {
 
@@ -32,15 +30,10 @@ ColumnResult worse_column(const ColumnResult& a, const ColumnResult& b, bool min
 }
 
 std::vector<std::pair<std::string, cases::GradedSpec>> graded_variants() {
-  std::vector<std::pair<std::string, cases::GradedSpec>> out;
-  for (const auto& v : cases::interior_graded_scheme().variants) {
-    cases::GradedSpec g;
-    g.extra_octants = v.rules.extra_octants;
-    g.diagonal_octants = v.rules.diagonal_octants;
-    g.red_target_neighbours_warp = v.rules.red_target_neighbours_warp;
-    out.push_back({v.name, g});
-  }
-  return out;
+  cases::GradedSpec thesis, none, diagonal;
+  none.extra_octants = false;
+  diagonal.diagonal_octants = true;
+  return {{"thesis", thesis}, {"none", none}, {"diagonal", diagonal}};
 }
 
 const GradedVariant& GradedRowResult::variant(const std::string& name) const {
@@ -51,21 +44,16 @@ const GradedVariant& GradedRowResult::variant(const std::string& name) const {
 
 GradedRowResult prove_graded_row(int row_number, const cases::RowSpec& spec, const stuffing::StencilTable& table, const ProveOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  // The interior-graded scheme through the general prover, in the graded report's terms.
-  SchemeRowResult s = prove_scheme_row(cases::interior_graded_scheme(), row_number, spec, o, table);
   GradedRowResult g;
   g.row = row_number;
   g.spec = spec;
-  g.uniform = std::move(s.stuffed);
-  const auto names = graded_variants();
-  for (size_t i = 0; i < s.variants.size(); ++i) {
-    auto& sv = s.variants[i];
+  g.uniform = prove_row(row_number, spec, table, o);
+  for (const auto& [name, rules] : graded_variants()) {
     GradedVariant v;
-    v.name = sv.name;
-    v.rules = names[i].second;
-    v.extension = std::move(sv.whole);
-    v.combined = sv.combined;
-    v.from_extension = sv.from_whole;
+    v.name = name;
+    v.rules = rules;
+    v.extension = prove_enumeration(row_number, spec, cases::enumerate_graded_cases(spec, rules), o);
+    for (int c = 0; c < kColumns; ++c) v.combined[c] = worse_column(g.uniform.column[c], v.extension.column[c], c % 2 == 0, &v.from_extension[c]);
     g.variants.push_back(std::move(v));
   }
   g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,14 +6,13 @@
 
 namespace certimesh::verifier {
 
-SchemeRowResult prove_scheme_row(const cases::Scheme& s, int row_number, const cases::RowSpec& spec, const ProveOptions& o,
-                                 const stuffing::StencilTable& table) {
+SchemeRowResult prove_scheme_row(const cases::Scheme& s, int row_number, const cases::RowSpec& spec, const ProveOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   SchemeRowResult r;
   r.row = row_number;
   r.spec = spec;
   r.has_stuffed = s.has_stuffed;
-  if (s.has_stuffed) r.stuffed = prove_row(row_number, spec, table, o);
+  if (s.has_stuffed) r.stuffed = prove_row(row_number, spec, stuffing::StencilTable::standard(), o);
   for (const auto& sv : s.variants) {
     SchemeVariantResult v;
     v.name = sv.name;

@@ -36,9 +36,6 @@ struct SchemeRowResult {
   double seconds = 0;
 };
 
-// `table`: the stuffed part's stencil table (format 1: the Parity-Rule table the scheme
-// names, stuffing::StencilTable::standard(); a test may pass a mutated one).
-SchemeRowResult prove_scheme_row(const cases::Scheme& s, int row_number, const cases::RowSpec& spec, const ProveOptions& o,
-                                 const stuffing::StencilTable& table = stuffing::StencilTable::standard());
+SchemeRowResult prove_scheme_row(const cases::Scheme& s, int row_number, const cases::RowSpec& spec, const ProveOptions& o);
 
 }  // namespace certimesh::verifier
