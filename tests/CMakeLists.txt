@@ -17,6 +17,7 @@ add_executable(certimesh-tests
   test_cli_image.cpp
   test_cli_prove.cpp
   test_cli_improve.cpp
+  test_cli_prove_scheme.cpp
   test_cli_real_models.cpp
   test_cli_search_alpha.cpp
   test_cli_stuff.cpp
@@ -62,9 +63,12 @@ add_executable(certimesh-tests
   test_refine_lattice_choice.cpp
   test_refine_lattice_refinement.cpp
   test_refine_quality_test.cpp
+  test_scheme.cpp
+  test_scheme_prover.cpp
   test_shapes.cpp
   test_stencil_table.cpp
   test_stuffing_matrix.cpp
+  test_surface_patches.cpp
   test_table32_graded.cpp
   test_table32_mutations.cpp
   test_table32_reference.cpp

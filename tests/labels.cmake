@@ -23,6 +23,7 @@ set(certimesh_slow_tests
   "^GradedStuffer\\.DoubleSidedSphereInABox$"
   "^Shapes/GradedReference\\."
   "^CliGradedInputs\\."
+  "^SchemeCases\\.InteriorGradedEnumerationIsTheGradedOne$"
   "^GradedStuffer\\.ElementCountRatioGrowsWithResolution$"
   "^(Inputs|Shapes)/RefineAlgorithm[0-9]\\."
   "^RefineAlgorithm1\\.GradedUsesFewerVerticesThanUniform$"
@@ -31,6 +32,7 @@ set(certimesh_slow_tests
   "^CliRealModels\\."
   "^CliProve\\."
   "^CliSearchAlpha\\.APoint"
+  "^CliProveScheme\\.UniformRow"
   "^RefineCli\\."
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
   "^GradedStuffer\\.Cli"
@@ -38,8 +40,8 @@ set(certimesh_slow_tests
   "^Row13/CertificateMutation\\."
   "^ImproveImprover\\.MonotoneOnAPerturbedLatticeMesh$")
 set(certimesh_proof_tests
-  "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^Alpha(Box|ColumnProver|Search|Setting|Witness)\\." "^CaseEnumerator\\."
-  "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\."
+  "^AllRows/(Table32Row|GradedRow|SchemeRow)\\." "^Scheme" "^Table32Mutations\\." "^AngleBnb\\." "^Alpha(Box|ColumnProver|Search|Setting|Witness)\\."
+  "^CaseEnumerator\\." "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\."
   "^CertificateCheck" "^Row13/CertificateMutation\\.")
 set(certimesh_cli_tests "^Cli" "^RefineCli\\." "\\.Cli")
 

@@ -18,6 +18,7 @@ add_library(certimesh_verifier STATIC
   certificate/theorem14_certificate.cpp
   graded_prover.cpp
   realizer.cpp
+  scheme_prover.cpp
   table32_prover.cpp
   table33.cpp
   interval/atan2_bounds.cpp
