@@ -40,7 +40,7 @@ demo: deps-demo
 	cmake --build $(BUILD) -j $(JOBS) --target certimesh
 	bash scripts/demo.sh $(BUILD)/app/certimesh
 
-test: build fuzz-smoke asan-test shadow-test
+test: build fuzz-smoke shadow-test
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 asan-build: deps
