@@ -137,9 +137,11 @@ void variant_table(std::ostringstream& m, const std::vector<verifier::GradedRowR
     m << "\n";
   }
   std::vector<std::pair<std::string, const verifier::ColumnResult*>> entries;
-  for (const auto& r : rows)
+  for (const auto& r : rows) {
+    if (!has_variant(r, name)) continue;  // double-sided exists on rows 6-8 only
     for (int c = 0; c < verifier::kColumns; ++c)
       entries.push_back({"row " + std::to_string(r.row) + " " + verifier::column_name(verifier::Column(c)), &r.variant(name).combined[c]});
+  }
   m << loose_footnote(entries);
 }
 
