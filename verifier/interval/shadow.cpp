@@ -1,5 +1,7 @@
 #include "verifier/interval/shadow.hpp"
 
+#include "verifier/interval/oracle.hpp"
+
 #include <cstdint>  // before mpfr.h: mpfr_set_sj / mpfr_set_uj
 #include <mpfr.h>
 
@@ -15,16 +17,12 @@ namespace {
 std::atomic<uint64_t> g_checks{0}, g_violations{0};
 std::atomic<bool> g_abort{true};
 
-const char* op_name(Op op) {
-  switch (op) {
-    case Op::Add: return "+";
-    case Op::Sub: return "-";
-    case Op::Mul: return "*";
-    case Op::Div: return "/";
-    case Op::Sqrt: return "sqrt";
-  }
-  return "?";
-}
+// The oracle's operations, in the same order (the MPFR reference is shared with the
+// start-up self-test: interval_check::mpfr_rounded).
+interval_check::Op oracle_op(Op op) { return static_cast<interval_check::Op>(op); }
+static_assert(int(Op::Add) == int(interval_check::Op::Add) && int(Op::Sub) == int(interval_check::Op::Sub) &&
+              int(Op::Mul) == int(interval_check::Op::Mul) && int(Op::Div) == int(interval_check::Op::Div) &&
+              int(Op::Sqrt) == int(interval_check::Op::Sqrt));
 
 // The caller's rounding mode is restored on exit; MPFR works in round-to-nearest.
 struct NearestScope {
@@ -52,24 +50,13 @@ void check(Op op, bool up, double x, double y, double r) {
   if (!std::isfinite(x) || !std::isfinite(r) || (op != Op::Sqrt && !std::isfinite(y))) return;
   if ((op == Op::Div && y == 0) || (op == Op::Sqrt && x < 0)) return;
   g_checks.fetch_add(1, std::memory_order_relaxed);
-  NearestScope ns;
-  mpfr_t a, b, e;
-  mpfr_inits2(128, a, b, e, (mpfr_ptr)0);
-  mpfr_set_d(a, x, MPFR_RNDN);  // exact: 53 <= 128 bits
-  mpfr_set_d(b, op == Op::Sqrt ? 0.0 : y, MPFR_RNDN);
-  const mpfr_rnd_t rnd = up ? MPFR_RNDU : MPFR_RNDD;
-  switch (op) {
-    case Op::Add: mpfr_add(e, a, b, rnd); break;
-    case Op::Sub: mpfr_sub(e, a, b, rnd); break;
-    case Op::Mul: mpfr_mul(e, a, b, rnd); break;
-    case Op::Div: mpfr_div(e, a, b, rnd); break;
-    case Op::Sqrt: mpfr_sqrt(e, a, rnd); break;
-  }
-  const bool ok = right_side(e, up, r);
-  mpfr_clears(a, b, e, (mpfr_ptr)0);
+  // A double r encloses the exact value from above iff r >= its upward rounding to double
+  // (from below: r <= its downward rounding); mpfr_rounded is that directed rounding.
+  const double want = interval_check::mpfr_rounded(oracle_op(op), x, op == Op::Sqrt ? 0.0 : y, up ? MPFR_RNDU : MPFR_RNDD);
+  const bool ok = up ? r >= want : r <= want;
   if (!ok) {
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%s_%s(%.17g, %.17g) = %.17g is %s the exact value", op_name(op), up ? "up" : "down", x, y, r,
+    std::snprintf(buf, sizeof buf, "%s_%s(%.17g, %.17g) = %.17g is %s the exact value", interval_check::op_name(oracle_op(op)), up ? "up" : "down", x, y, r,
                   up ? "below" : "above");
     violation(buf);
   }
