@@ -86,6 +86,20 @@ add_dependencies(certimesh-tests certimesh certimesh-check certimesh-cert-mutate
 gtest_discover_tests(certimesh-tests TEST_LIST certimesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # Labels fast / slow / proof / cli by test name (ctest -L fast: the edit-test loop).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)
+# The sanitizer build's runtime options, on every test (and so on every certimesh,
+# certimesh-check and certimesh-cert-mutate process a test starts): any ASan, LSan or UBSan
+# finding exits with 99, a code no test expects (ASan's and UBSan's default, 1, is the
+# "proof failed" code the rejection tests assert); leaks are checked, with only the
+# library-internal ones of sanitizer.supp suppressed; UBSan prints the stack.
+if(CERTIMESH_SANITIZE)
+  set(certimesh_sanitizer_env
+    "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=99:abort_on_error=0:strict_string_checks=1:check_initialization_order=1"
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.cmake
+    "foreach(test IN LISTS certimesh_tests)\n  set_tests_properties(\"\${test}\" PROPERTIES ENVIRONMENT \"${certimesh_sanitizer_env}\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.cmake)
+endif()
 
 # certimesh-cert-mutate: edits a real certificate for the checker's mutation tests.
 add_executable(certimesh-cert-mutate certificate_mutate.cpp)
