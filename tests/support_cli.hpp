@@ -1,6 +1,7 @@
 // Test support: run the certimesh binary (CERTIMESH_CLI), or another program, and capture exit code, stdout and
 // stderr; temporary paths unique per test process.
 #pragma once
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,7 +37,13 @@ inline CliRun run_program(const std::string& program, const std::string& args) {
   std::stringstream ss;
   ss << e.rdbuf();
   std::filesystem::remove(err_path);
-  return {WEXITSTATUS(status), out, ss.str()};
+  CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out, ss.str()};
+  // A sanitizer finding in the program fails the test whatever exit code it expects (the
+  // sanitizer build: tests/CMakeLists.txt makes every finding exit 99 and print a report).
+  bool finding = r.code == 99;
+  for (const char* report : {"ERROR: AddressSanitizer", "ERROR: LeakSanitizer", ": runtime error: "}) finding = finding || r.err.find(report) != std::string::npos;
+  if (finding) ADD_FAILURE() << "sanitizer finding in `" << cmd << "` (exit " << r.code << "):\n" << r.err;
+  return r;
 }
 
 inline CliRun run_cli(const std::string& args) { return run_program(CERTIMESH_CLI, args); }
