@@ -115,6 +115,18 @@ TEST(CertificateCheckSlow, AcceptsTheorem14) {
   EXPECT_NE(r.out.find("the theorem's bounds hold"), std::string::npos) << r.out;
 }
 
+// The whole Table 3.2 (all 13 rows): CI re-checks the complete certificate on every run
+// (scripts/bench-certificates.sh stays the benchmark of the same two commands).
+TEST(CertificateCheckSlow, AcceptsTheWholeTable32) {
+  const CliRun r = check(certificate("table-3.2.cert", "table-3.2"));
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("ACCEPTED"), std::string::npos) << r.out;
+  for (int row = 1; row <= 13; ++row)
+    EXPECT_NE(r.out.find("  row " + std::to_string(row) + ": "), std::string::npos) << "row " << row << " not checked\n" << r.out;
+  EXPECT_NE(r.out.find("checked: 829416 cases,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sealed content intact"), std::string::npos) << r.out;
+}
+
 // A Theorem 14 certificate whose star is not the one the box face vertices give is rejected
 // before any leaf is evaluated (the bound and leaf mutations of Theorem 14 take a whole check
 // each: reports/trust.md lists them, measured by hand).
