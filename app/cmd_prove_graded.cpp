@@ -19,27 +19,19 @@ struct GradedArgs : ProveCommonArgs {
   std::string certificate;
 };
 
-// Bounds and fingerprints that differ from a reference graded JSON; empty when identical.
+// What --check-against compares: the stencil fingerprint, and per row each variant's case
+// fingerprint and each column's bound in every variant (thesis, none, diagonal, double-sided).
 std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json& ref) {
-  std::vector<std::string> diff;
-  if (now["stencil_fingerprint"] != ref["stencil_fingerprint"]) diff.push_back("stencil fingerprint changed");
-  for (const auto& r : now["rows"]) {
-    const nlohmann::json* it = reference_row(ref, r);
-    const std::string row = "row " + std::to_string(r["row"].get<int>());
-    if (!it) {
-      diff.push_back(row + ": not in the reference");
-      continue;
-    }
-    if (r["case_fingerprint"] != (*it)["case_fingerprint"]) diff.push_back(row + ": case fingerprints changed");
+  using P = nlohmann::json::json_pointer;
+  return reference_differences(now, ref, {{"stencil fingerprint", P("/stencil_fingerprint")}}, [](const nlohmann::json& row) {
+    std::vector<ReportField> f;
+    for (const auto& [variant, fp] : row["case_fingerprint"].items()) f.push_back({"case fingerprint (" + variant + ")", P("/case_fingerprint/" + variant + "/hash")});
     for (int c = 0; c < verifier::kColumns; ++c) {
-      const char* name = verifier::column_name(verifier::Column(c));
-      for (const char* v : {"thesis", "none", "diagonal", "double-sided"})
-        if (r[name].contains(v) != (*it)[name].contains(v)) diff.push_back(row + " " + name + " (" + v + "): in one of the two only");
-        else if (r[name].contains(v) && r[name][v]["bound"] != (*it)[name][v]["bound"])
-          diff.push_back(row + " " + name + " (" + v + "): bound " + r[name][v]["bound"].dump() + " != reference " + (*it)[name][v]["bound"].dump());
+      const std::string name = verifier::column_name(verifier::Column(c));
+      for (const std::string v : {"thesis", "none", "diagonal", "double-sided"}) f.push_back({name + " (" + v + ") bound", P("/" + name + "/" + v + "/bound")});
     }
-  }
-  return diff;
+    return f;
+  });
 }
 
 void run(const GradedArgs& a, Context& ctx) {

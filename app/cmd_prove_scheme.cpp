@@ -63,35 +63,21 @@ nlohmann::json row_json(const verifier::SchemeRowResult& r) {
   return row;
 }
 
-// Bounds and fingerprints that differ from a reference `prove scheme` JSON.
+// What --check-against compares: per row the stuffed part's case fingerprint, and for each
+// variant of this run its whole-class case fingerprint and its six bounds.
 std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json& ref) {
-  std::vector<std::string> diff;
-  for (const auto& r : now["rows"]) {
-    const nlohmann::json* it = reference_row(ref, r);
-    const std::string row = "row " + std::to_string(r["row"].get<int>());
-    if (!it) {
-      diff.push_back(row + ": not in the reference");
-      continue;
-    }
-    if (r.value("stuffed", nlohmann::json())["case_fingerprint"].value("hash", "") !=
-        it->value("stuffed", nlohmann::json())["case_fingerprint"].value("hash", ""))
-      diff.push_back(row + ": stuffed case fingerprint changed");
-    for (const auto& [name, v] : r["variants"].items()) {
-      if (!(*it)["variants"].contains(name)) {
-        diff.push_back(row + ": variant " + name + " not in the reference");
-        continue;
-      }
-      const auto& rv = (*it)["variants"][name];
-      if (v.contains("whole") && (!rv.contains("whole") || v["whole"]["case_fingerprint"]["hash"] != rv["whole"]["case_fingerprint"]["hash"]))
-        diff.push_back(row + " " + name + ": whole-class case fingerprint changed");
+  using P = nlohmann::json::json_pointer;
+  return reference_differences(now, ref, {}, [](const nlohmann::json& row) {
+    std::vector<ReportField> f = {{"stuffed case fingerprint", P("/stuffed/case_fingerprint/hash")}};
+    for (const auto& [name, v] : row["variants"].items()) {
+      if (v.contains("whole")) f.push_back({name + " whole-class case fingerprint", P("/variants/" + name + "/whole/case_fingerprint/hash")});
       for (int c = 0; c < verifier::kColumns; ++c) {
-        const char* col = verifier::column_name(verifier::Column(c));
-        if (v["columns"][col]["bound"] != rv["columns"][col]["bound"])
-          diff.push_back(row + " " + name + " " + col + ": bound " + v["columns"][col]["bound"].dump() + " != reference " + rv["columns"][col]["bound"].dump());
+        const std::string col = verifier::column_name(verifier::Column(c));
+        f.push_back({name + " " + col + " bound", P("/variants/" + name + "/columns/" + col + "/bound")});
       }
     }
-  }
-  return diff;
+    return f;
+  });
 }
 
 const char* const kUncutDescription[] = {

@@ -25,27 +25,18 @@ struct ProveArgs : ProveCommonArgs {
   std::string witnesses, compare_mesh, certificate;
 };
 
-// Differences of bounds and fingerprints against a reference JSON; empty when identical.
+// What --check-against compares: the stencil fingerprint, and per row the case fingerprint,
+// the safety decision and the six bounds.
 std::vector<std::string> compare_with_reference(const nlohmann::json& now, const nlohmann::json& ref) {
-  std::vector<std::string> diff;
-  if (now["stencil_fingerprint"] != ref["stencil_fingerprint"])
-    diff.push_back("stencil fingerprint " + now["stencil_fingerprint"].get<std::string>() + " != reference " + ref["stencil_fingerprint"].get<std::string>());
-  for (const auto& r : now["rows"]) {
-    const nlohmann::json* it = reference_row(ref, r);
-    const std::string row = "row " + std::to_string(r["row"].get<int>());
-    if (!it) {
-      diff.push_back(row + ": not in the reference");
-      continue;
-    }
-    if (r["case_fingerprint"]["hash"] != (*it)["case_fingerprint"]["hash"]) diff.push_back(row + ": case fingerprint changed");
-    if (r["safe"] != (*it)["safe"]) diff.push_back(row + ": safety changed");
+  using P = nlohmann::json::json_pointer;
+  return reference_differences(now, ref, {{"stencil fingerprint", P("/stencil_fingerprint")}}, [](const nlohmann::json&) {
+    std::vector<ReportField> f = {{"case fingerprint", P("/case_fingerprint/hash")}, {"safety", P("/safe")}};
     for (int c = 0; c < verifier::kColumns; ++c) {
-      const char* name = verifier::column_name(verifier::Column(c));
-      if (r[name]["bound"] != (*it)[name]["bound"])
-        diff.push_back(row + " " + name + ": bound " + r[name]["bound"].dump() + " != reference " + (*it)[name]["bound"].dump());
+      const std::string name = verifier::column_name(verifier::Column(c));
+      f.push_back({name + " bound", P("/" + name + "/bound")});
     }
-  }
-  return diff;
+    return f;
+  });
 }
 
 void run(const ProveArgs& a, Context& ctx) {

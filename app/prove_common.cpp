@@ -105,6 +105,29 @@ const nlohmann::json* reference_row(const nlohmann::json& ref, const nlohmann::j
   return nullptr;
 }
 
+namespace {
+// Appends "<prefix><label>: ..." to `diff` if the field differs between `now` and `ref`.
+void compare_field(const nlohmann::json& now, const nlohmann::json& ref, const ReportField& f, const std::string& prefix, std::vector<std::string>& diff) {
+  const bool in_now = now.contains(f.where), in_ref = ref.contains(f.where);
+  if (in_now != in_ref) diff.push_back(prefix + f.label + ": in " + (in_now ? "this run" : "the reference") + " only");
+  else if (in_now && now[f.where] != ref[f.where]) diff.push_back(prefix + f.label + ": " + now[f.where].dump() + " != reference " + ref[f.where].dump());
+}
+}  // namespace
+
+std::vector<std::string> reference_differences(const nlohmann::json& now, const nlohmann::json& ref, const std::vector<ReportField>& top,
+                                               const std::function<std::vector<ReportField>(const nlohmann::json& row)>& row_fields) {
+  std::vector<std::string> diff;
+  for (const auto& f : top) compare_field(now, ref, f, "", diff);
+  for (const auto& r : now["rows"]) {
+    const std::string row = "row " + r["row"].dump();
+    const nlohmann::json* it = reference_row(ref, r);
+    if (!it) diff.push_back(row + ": not in the reference");
+    else
+      for (const auto& f : row_fields(r)) compare_field(r, *it, f, row + " ", diff);
+  }
+  return diff;
+}
+
 void add_prove_common_options(CLI::App* c, ProveCommonArgs& a, const std::string& published_what) {
   c->add_option("--rows", a.rows, "Rows of Table 3.1: all, or a list like 1,3,5-7")->capture_default_str();
   c->add_option("--tolerance", a.tolerance, "Branch-and-bound tolerance in degrees")->capture_default_str();

@@ -1,6 +1,8 @@
 // Shared by the `prove` subcommands: row lists, files, prover options.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,20 @@ reports::Table32Meta table32_meta(const ProveCommonArgs& a, const verifier::Prov
 bool witness_gap(const nlohmann::json& column, double tolerance);
 // The row of `ref["rows"]` with the same row number as `row`, or null.
 const nlohmann::json* reference_row(const nlohmann::json& ref, const nlohmann::json& row);
+
+// One compared entry of a proof report: what the message calls it, and where it is (a JSON
+// pointer into the report, or into one row of it).
+struct ReportField {
+  std::string label;
+  nlohmann::json::json_pointer where;
+};
+// Where a proof report differs from a reference report of the same command (--check-against):
+// the fields `top` of the whole report, then for each row of `now["rows"]` (matched to the
+// reference's by its "row" number) the fields `row_fields(row)`. A field present in only one of
+// the two is a difference; so is a row the reference lacks. One line per difference, e.g.
+// "row 1 min_dihedral bound: 8.9716 != reference 9.5"; empty when identical.
+std::vector<std::string> reference_differences(const nlohmann::json& now, const nlohmann::json& ref, const std::vector<ReportField>& top,
+                                               const std::function<std::vector<ReportField>(const nlohmann::json& row)>& row_fields);
 
 // Says on stdout (stderr when stdout carries a report) where a certificate of `bytes` went.
 void certificate_written(const std::string& path, size_t bytes, bool stdout_is_report);

@@ -3,6 +3,9 @@
 // stderr and exit 1 — a reference that differs, an undecided Theorem 14.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/support_cli.hpp"
@@ -30,8 +33,26 @@ TEST(CliProve, Table32DifferingReferenceIsOneLinePerDifferenceAndExitOne) {
   const auto r = run_cli("prove table-3.2 --rows 1 --check-against " + tampered);
   std::filesystem::remove(tampered);
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, "certimesh: differs from " + tampered + ": row 1: case fingerprint changed\n" +
-                       "certimesh: differs from " + tampered + ": row 1 min_dihedral: bound 8.9716 != reference 9.5\n");
+  EXPECT_EQ(r.err, "certimesh: differs from " + tampered + ": row 1 case fingerprint: \"b4935f5d9c0c9311\" != reference \"0000000000000000\"\n" +
+                       "certimesh: differs from " + tampered + ": row 1 min_dihedral bound: 8.9716 != reference 9.5\n");
+}
+
+// The graded table's comparer reads every variant: a changed diagonal-variant fingerprint and
+// bound are each one line (the run's loose-entry warnings come first and are not failures).
+TEST(CliProve, GradedDifferingReferenceNamesTheVariant) {
+  std::ifstream in(std::string(CERTIMESH_SOURCE_DIR) + "/reports/table-3.2-graded.json");
+  nlohmann::json ref = nlohmann::json::parse(in);
+  ref["rows"][12]["min_dihedral"]["diagonal"]["bound"] = 1.0;
+  ref["rows"][12]["case_fingerprint"]["diagonal"]["hash"] = "0000000000000000";
+  const std::string tampered = temp_path("tampered-table-3.2-graded.json");
+  std::ofstream(tampered) << ref.dump();
+  const auto r = run_cli("prove table-3.2-graded --rows 13 --tolerance 1e-5 --json /dev/null --check-against " + tampered);
+  std::filesystem::remove(tampered);
+  EXPECT_EQ(r.code, 1);
+  const std::string head = "certimesh: differs from " + tampered + ": row 13 ";
+  EXPECT_NE(r.err.find(head + "case fingerprint (diagonal): \"57bd9b64e319c07d\" != reference \"0000000000000000\"\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(head + "min_dihedral (diagonal) bound: 7.4904 != reference 1.0\n"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("(none) bound"), std::string::npos) << r.err;  // the other variants agree
 }
 
 // Row 13's minimum exposed plane angle at 1e-5° (the committed reference's tolerance) is

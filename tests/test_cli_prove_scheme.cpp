@@ -36,7 +36,7 @@ TEST(CliProveScheme, UniformRowWritesColumnsAndPassesItsOwnReference) {
   std::ofstream(bad) << k.dump();
   const auto d = run_cli("prove scheme " + scheme("uniform-bcc.json") + " --rows 13 --check-against " + bad);
   EXPECT_EQ(d.code, 1);
-  EXPECT_NE(d.err.find("min_dihedral: bound " + j["columns"]["min_dihedral"]["bound"].dump() + " != reference 1.0"), std::string::npos) << d.err;
+  EXPECT_NE(d.err.find("row 13 uniform min_dihedral bound: " + j["columns"]["min_dihedral"]["bound"].dump() + " != reference 1.0"), std::string::npos) << d.err;
   std::filesystem::remove(out);
   std::filesystem::remove(bad);
 }
