@@ -11,10 +11,11 @@ FUZZ_SECONDS ?= 15
 FUZZ_RUNS ?= 100000
 FUZZ_CXX ?= clang++-14
 
-# The sanitizer build: the whole test suite built with ASan + UBSan (-O1, any finding fatal)
-# in its own build directory, run by `make test` beside the fuzzers.
+# The sanitizer build: the whole test suite built with ASan + UBSan (-O1, -Werror, every
+# finding fatal) in its own build directory. The runtime options (exit code 99 on any finding,
+# leak check, the suppressions of tests/sanitizer.supp) are CTest properties set by
+# tests/CMakeLists.txt, so `ctest` in $(ASAN_BUILD) needs nothing from here.
 ASAN_BUILD ?= build-asan
-ASAN_ENV ?= ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # The shadow build (verifier/interval/shadow.hpp): every interval endpoint checked against
 # MPFR, on one row of Table 3.2 against the committed reference.
 SHADOW_BUILD ?= build-shadow
@@ -40,16 +41,21 @@ demo: deps-demo
 	cmake --build $(BUILD) -j $(JOBS) --target certimesh
 	bash scripts/demo.sh $(BUILD)/app/certimesh
 
+# The Release suite. The sanitized suite (asan-test) is not in it yet: at -O1 its proof
+# tests cost about 6x their Release CPU time, so the whole of it does not fit the 45-minute
+# budget beside this one (measured figures in README.md, "Tests").
 test: build fuzz-smoke shadow-test
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# certimesh-tests depends on every program the tests run (certimesh, certimesh-check,
+# certimesh-cert-mutate); certimesh-bench is only compiled (-Werror), never run here.
 asan-build: deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCERTIMESH_WERROR=ON -DCERTIMESH_SANITIZE=ON -DCERTIMESH_TESTS=ON
-	cmake --build $(ASAN_BUILD) -j $(JOBS) --target certimesh certimesh-tests
+	cmake -S . -B $(ASAN_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SANITIZE=ON -DCERTIMESH_TESTS=ON
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target certimesh-tests certimesh-bench
 
 # Every test of the suite, sanitized (the same tests as `build`, nothing reduced).
 asan-test: asan-build
-	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS)
+	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS)
 
 shadow-build: deps
 	cmake -S . -B $(SHADOW_BUILD) -DCMAKE_BUILD_TYPE=Release -DCERTIMESH_WERROR=ON -DCERTIMESH_SHADOW=ON -DCERTIMESH_TESTS=OFF
