@@ -71,7 +71,10 @@ int cmp_rad(const Q& x, const Rad& k, bool square) {
     mpfr_inits2(prec, lo, hi, xl, xh, (mpfr_ptr)0);
     rad_bounds(k, prec, lo, hi);
     if (square) {
-      if (mpfr_sgn(lo) <= 0) throw std::logic_error("cmp_rad: K not positive");
+      if (mpfr_sgn(lo) <= 0) {
+        mpfr_clears(lo, hi, xl, xh, (mpfr_ptr)0);  // before the throw: they would leak
+        throw std::logic_error("cmp_rad: K not positive");
+      }
       mpfr_sqr(lo, lo, MPFR_RNDD);
       mpfr_sqr(hi, hi, MPFR_RNDU);
     }
