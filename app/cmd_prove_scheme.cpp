@@ -17,6 +17,7 @@ namespace {
 struct SchemeArgs {
   std::string file, rows, json, check_against;
   std::string derive, write_scheme;  // derive the uncut scheme of a surface-graded grid patch
+  std::string warp_limit = "full";   // with --derive: cases::WarpLimit
   double tolerance = 1e-4;
   std::string arith = "double";
   int precision = 128, threads = 0;
@@ -104,16 +105,58 @@ const char* const kUncutDescription[] = {
     "grid edge at it. Long black edges use alpha_long, red ones alpha_short. A bound over the uncut part only: every full scheme on "
     "this grid contains these cases, so none can prove better."};
 
-cases::Scheme derive_scheme(const std::string& name) {
-  if (name == "octree-transition") return cases::uncut_scheme(cases::octree_transition_patch(), kUncutDescription[0]);
-  if (name == "red-green") return cases::uncut_scheme(cases::red_green_patch(), kUncutDescription[1]);
-  throw InputError("--derive must be octree-transition or red-green, got '" + name + "'");
+const char* const kKuhnDescription =
+    "The uncut tetrahedra of our own surface-graded grid (cases/surface_patches.hpp): the Kuhn triangulation graded by longest-edge "
+    "bisection with conforming closure, so every tetrahedron is in the Sommerville cycle K, C, B (no dihedral angle above 90 degrees) "
+    "and neighbours differ by a few bisection generations. Each vertex warped along every grid edge at it; edges along (1,1,1) use "
+    "alpha_short, all others alpha_long. A bound over the uncut part only.";
+
+cases::WarpLimit parse_warp_limit(const std::string& s) {
+  if (s == "full") return cases::WarpLimit::Full;
+  if (s == "level-scaled") return cases::WarpLimit::LevelScaled;
+  if (s == "forbid") return cases::WarpLimit::Forbid;
+  if (s == "local-size") return cases::WarpLimit::LocalSize;
+  throw InputError("--warp-limit must be full, level-scaled, local-size or forbid, got '" + s + "'");
+}
+
+std::string limit_note(cases::WarpLimit l) {
+  switch (l) {
+    case cases::WarpLimit::LevelScaled:
+      return " Warp limit level-scaled: a vertex warps along an edge at least 2^j times its shortest edge only within (2^-j)*alpha "
+             "(format 2 alpha_scale; the edge's other end keeps its own).";
+    case cases::WarpLimit::LocalSize:
+      return " Warp limit local-size: a vertex warps along any edge only within alpha times its shortest edge, rounded down to "
+             "quarters of the edge (format 2 alpha_scale p/4; the edge's other end keeps its own).";
+    case cases::WarpLimit::Forbid:
+      return " Warp limit forbid: a vertex never warps along an edge at least twice as long as its shortest edge.";
+    case cases::WarpLimit::Full: break;
+  }
+  return "";
+}
+
+cases::Scheme derive_scheme(const std::string& name, const std::string& limit_name) {
+  const cases::WarpLimit limit = parse_warp_limit(limit_name);
+  cases::Scheme s;
+  int g = 0, st = 0;
+  char tail = 0;
+  if (name == "octree-transition") {
+    s = cases::uncut_scheme(cases::octree_transition_patch(), kUncutDescription[0] + limit_note(limit), limit);
+  } else if (name == "red-green") {
+    s = cases::uncut_scheme(cases::red_green_patch(), kUncutDescription[1] + limit_note(limit), limit);
+  } else if (std::sscanf(name.c_str(), "kuhn-bisection-g%d-s%d%c", &g, &st, &tail) == 2 && g >= 1 && g <= 6 && st >= 0 && st <= 2) {
+    s = cases::uncut_scheme(cases::kuhn_bisection_patch(g, st), kKuhnDescription + limit_note(limit), limit);
+  } else {
+    throw InputError("--derive must be octree-transition, red-green or kuhn-bisection-gG-sS (G 1..6 generations, S 0..2 start), got '" + name + "'");
+  }
+  if (limit != cases::WarpLimit::Full) s.name += "-" + limit_name;
+  return s;
 }
 
 void run(const SchemeArgs& a, Context& ctx) {
   if (a.file.empty() == a.derive.empty()) throw InputError("give a scheme FILE or --derive NAME (one of them)");
   if (!a.write_scheme.empty() && a.derive.empty()) throw InputError("--write-scheme needs --derive");
-  const cases::Scheme scheme = a.derive.empty() ? cases::read_scheme(a.file) : derive_scheme(a.derive);
+  if (a.warp_limit != "full" && a.derive.empty()) throw InputError("--warp-limit needs --derive");
+  const cases::Scheme scheme = a.derive.empty() ? cases::read_scheme(a.file) : derive_scheme(a.derive, a.warp_limit);
   if (!a.write_scheme.empty()) {
     write_json_file(a.write_scheme, cases::scheme_json(scheme).dump(1));
     return;
@@ -185,8 +228,10 @@ void run(const SchemeArgs& a, Context& ctx) {
 void add_scheme_prove_command(CLI::App& prove, Context& ctx) {
   auto a = std::make_shared<SchemeArgs>();
   CLI::App* c = prove.add_subcommand("scheme", "Prove the angle bounds of a cut-and-warp scheme (cases/schemes/*.json)");
-  c->add_option("file", a->file, "The scheme (JSON, format certimesh-scheme/1)");
+  c->add_option("file", a->file, "The scheme (JSON, format certimesh-scheme/1 or /2)");
   c->add_option("--derive", a->derive, "Instead of FILE: the uncut scheme of a surface-graded grid patch (octree-transition, red-green)");
+  c->add_option("--warp-limit", a->warp_limit, "With --derive: full, level-scaled, local-size (format 2 alpha_scale) or forbid (cases::WarpLimit)")
+      ->capture_default_str();
   c->add_option("--write-scheme", a->write_scheme, "With --derive: write the derived scheme as JSON and stop");
   c->add_option("--rows", a->rows, "Rows of Table 3.1 (default: the scheme's rows): all, or a list like 1,3,5-7");
   c->add_option("--alpha-long", a->alpha_long, "Prove this α_long (with --alpha-short) instead of Table 3.1 rows");

@@ -1,6 +1,8 @@
 #include "cases/scheme.hpp"
 
 #include <bit>
+#include <cstdlib>
+#include <numeric>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -72,7 +74,7 @@ uint32_t parse_rules(const Reader& r, const json& list, const std::string& path)
   return rules;
 }
 
-WholeClass parse_class(const Reader& r, const json& c, const std::string& path) {
+WholeClass parse_class(const Reader& r, const json& c, const std::string& path, int format) {
   r.only_keys(c, {"tag", "kind", "level", "vertices", "warp_directions", "protected_face", "diagonal"}, path);
   WholeClass w;
   w.tag = r.string(c, "tag", path);
@@ -91,13 +93,23 @@ WholeClass parse_class(const Reader& r, const json& c, const std::string& path) 
     for (const auto& d : ws[k]) {
       Warp wp;
       if (d.is_object()) {
-        r.only_keys(d, {"d", "class", "odd_end"}, p);
+        if (format >= 2) r.only_keys(d, {"d", "class", "odd_end", "alpha_scale"}, p);
+        else r.only_keys(d, {"d", "class", "odd_end"}, p);
         wp.D = r.vec(r.at(d, "d", p), p + ".d");
         const std::string cls = r.string(d, "class", p);
         if (cls != "black" && cls != "red") r.fail(p + ".class must be \"black\" or \"red\" (the α classes of format 1)");
         wp.color = cls == "black" ? bcc::EdgeColor::Black : bcc::EdgeColor::Red;
         wp.odd_end = r.boolean(d, "odd_end", p);
         if (wp.D == Vec3i{0, 0, 0}) r.fail(p + ": a zero warp direction");
+        if (d.contains("alpha_scale")) {
+          const json& sc = d["alpha_scale"];
+          if (!sc.is_array() || sc.size() != 2) r.fail(p + ".alpha_scale must be [p, q]");
+          wp.scale_num = int(r.integer(sc[0], p + ".alpha_scale[0]", 1, 8));
+          wp.scale_den = int(r.integer(sc[1], p + ".alpha_scale[1]", 1, 8));
+          if (wp.scale_num > wp.scale_den) r.fail(p + ".alpha_scale must be at most 1 (p <= q)");
+          const int g = std::gcd(wp.scale_num, wp.scale_den);
+          wp.scale_num /= g, wp.scale_den /= g;
+        }
       } else {
         wp.D = r.vec(d, p);
         wp.leaf_direction = bcc::direction_index(wp.D);
@@ -112,6 +124,15 @@ WholeClass parse_class(const Reader& r, const json& c, const std::string& path) 
         if (w.v[k] + wp.D == w.v[u]) r.fail(p + ": " + d.dump() + " aims at vertex " + std::to_string(u) + " of the class, which is never negative");
       w.warps[k].push_back(wp);
     }
+  }
+  const int sc = w.scale();
+  for (int k = 0; k < 4; ++k) {
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(sc * w.v[k][a]) > 64) r.fail(path + ": the class scaled by its alpha_scale denominators (" + std::to_string(sc) + ") leaves the coordinate range [-64, 64]");
+    for (const Warp& wp : w.warps[k])
+      for (int a = 0; a < 3; ++a)
+        if (std::abs(sc / wp.scale_den * wp.scale_num * wp.D[a]) > 64)
+          r.fail(path + ": a scaled warp leaves the coordinate range [-64, 64]");
   }
   if (c.contains("protected_face")) w.protected_mask = r.vertex_mask(c["protected_face"], 3, path + ".protected_face");
   if (c.contains("diagonal")) w.diagonal_mask = r.vertex_mask(c["diagonal"], 2, path + ".diagonal");
@@ -130,8 +151,10 @@ Scheme parse_scheme(const std::string& text, const std::string& where) {
   }
   if (!j.is_object()) r.fail("a scheme is a JSON object");
   r.only_keys(j, {"format", "name", "description", "rows", "stuffed", "whole_classes", "variants"}, "scheme");
-  if (r.string(j, "format", "scheme") != "certimesh-scheme/1") r.fail("format must be \"certimesh-scheme/1\"");
+  const std::string format = r.string(j, "format", "scheme");
+  if (format != "certimesh-scheme/1" && format != "certimesh-scheme/2") r.fail("format must be \"certimesh-scheme/1\" or \"certimesh-scheme/2\"");
   Scheme s;
+  s.format = format == "certimesh-scheme/1" ? 1 : 2;
   s.name = r.string(j, "name", "scheme");
   s.description = r.string(j, "description", "scheme");
   const json& rows = r.at(j, "rows", "scheme");
@@ -155,7 +178,7 @@ Scheme parse_scheme(const std::string& text, const std::string& where) {
   if (!wc.is_array()) r.fail("whole_classes must be a list");
   std::set<std::string> tags;
   for (size_t i = 0; i < wc.size(); ++i) {
-    s.whole.push_back(parse_class(r, wc[i], "whole_classes[" + std::to_string(i) + "]"));
+    s.whole.push_back(parse_class(r, wc[i], "whole_classes[" + std::to_string(i) + "]", s.format));
     if (!tags.insert(s.whole.back().tag).second) r.fail("whole_classes: tag \"" + s.whole.back().tag + "\" used twice");
   }
   if (!s.has_stuffed && s.whole.empty()) r.fail("a scheme needs a stuffed part or whole classes");
@@ -171,6 +194,9 @@ Scheme parse_scheme(const std::string& text, const std::string& where) {
     v.rules.diagonal_octants = r.boolean(vs[i], "diagonal-octants", p);
     v.rules.red_target_neighbours_warp = r.boolean(vs[i], "red-target-neighbours-warp", p);
     if (!names.insert(v.name).second) r.fail(p + ": variant name \"" + v.name + "\" used twice");
+    if (v.rules.red_target_neighbours_warp)
+      for (const auto& w : s.whole)
+        if (w.scale() != 1) r.fail(p + ": red-target-neighbours-warp cannot apply to class " + w.tag + ", which has alpha_scale warps");
     s.variants.push_back(v);
   }
   return s;
@@ -182,6 +208,13 @@ Scheme read_scheme(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_scheme(ss.str(), path);
+}
+
+int WholeClass::scale() const {
+  int l = 1;
+  for (const auto& ws : warps)
+    for (const Warp& w : ws) l = std::lcm(l, w.scale_den);
+  return l;
 }
 
 RowSpec scheme_row_spec(const Scheme& s, int row) {

@@ -40,9 +40,18 @@
 // the rule gives for that α class, odd_end saying whether the vertex is the end the
 // midpoint convention gives the cut to. A warp never aims at another vertex of its class (a
 // kept tetrahedron has no negative vertex).
-// What version 1 cannot express (and a surface-graded scheme needs): stencil tables for
-// non-BCC classes, warps along edges that are not leaf-lattice edges, α per edge class
-// beyond black/red. parse_scheme rejects such input with a clear message.
+// Format version 2 ("certimesh-scheme/2") is version 1 plus an α per edge end: a warp object
+// may carry "alpha_scale": [p, q] (integers, 1 ≤ p ≤ q ≤ 8): the vertex's violation
+// threshold on that edge is (p/q)·α of the edge's class instead of α — an asymmetric α when
+// the edge's other end keeps its own (e.g. the fine end of a coarse transition edge warping
+// only as far as its own level's α allows). Exactly: the vertex lands at P + s·(p/q)·D,
+// s ∈ [0, α]; the enumerator scales the class by the lcm of its q's (angles are
+// scale-invariant), so such cases' coordinates are the file's times that lcm. A scaled warp
+// is never a leaf-lattice asterisk line (its landing comes from WarpingRule::landing of its
+// class), and a class with one cannot be under red-target-neighbours-warp (parse_scheme
+// rejects it). Version 1 files read exactly as before.
+// What neither version can express: stencil tables for non-BCC classes (a surface-graded
+// scheme's cut part). parse_scheme rejects such input with a clear message.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -59,6 +68,8 @@ struct Warp {
   bcc::EdgeColor color = bcc::EdgeColor::Black;  // whose α
   bool odd_end = false;                      // the midpoint convention's end
   int leaf_direction = -1;                   // ≥ 0: D is bcc::kDirections[leaf_direction]
+  int scale_num = 1, scale_den = 1;          // format 2: the threshold is (num/den)·α
+  bool scaled() const { return scale_num != scale_den; }
   friend bool operator==(const Warp&, const Warp&) = default;
 };
 
@@ -70,6 +81,8 @@ struct WholeClass {
   std::array<std::vector<Warp>, 4> warps;      // in file order
   int protected_mask = 0;                      // vertex bits of the protected face (0: none)
   int diagonal_mask = 0;                       // vertex bits of the diagonal (0: none)
+  // The lcm of the warps' scale denominators: the factor the enumerator scales the class by.
+  int scale() const;
 };
 
 struct WholeRules {
@@ -84,6 +97,7 @@ struct SchemeVariant {
 };
 
 struct Scheme {
+  int format = 1;  // 1 or 2 (cases/scheme.hpp's header); scheme_json writes the lowest that fits
   std::string name, description;
   bool has_stuffed = true;             // version 1: the BCC Parity-Rule table
   uint32_t stuffed_rules = kAllRules;  // enumerator rules in force for the stuffed part
@@ -102,9 +116,10 @@ Scheme read_scheme(const std::string& path);
 RowSpec scheme_row_spec(const Scheme& s, int row);
 
 // Where a vertex at P lands when it warps along w: the segment P + s·D, s from 0 (P itself,
-// an exact zero) to the rule's landing fraction (asterisk_line's `plus` half for a leaf
-// direction).
-Placement warp_placement(const stuffing::WarpingRule& rule, const Vec3i& P, const Warp& w);
+// an exact zero) to the rule's landing fraction (asterisk_line's `plus` half for an unscaled
+// leaf direction). `scale`: the class's scale (WholeClass::scale()); the segment is then
+// scale·P + s·(scale·num/den)·D.
+Placement warp_placement(const stuffing::WarpingRule& rule, const Vec3i& P, const Warp& w, int scale = 1);
 
 // Every case of the scheme's whole classes for `row` under `rules`: for each class, each
 // set of warped vertices (not all four: a kept tetrahedron has a positive vertex) that the

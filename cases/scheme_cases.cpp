@@ -30,6 +30,7 @@ void enumerate_into(const Scheme& s, const RowSpec& row, const WholeRules& rules
   const bool half_red =
       rules.red_target_neighbours_warp && rule.ordered() && (row.rules & kOrderedWarping) && !rule.cuts_survive(bcc::EdgeColor::Red);
   for (const WholeClass& wc : s.whole) {
+    const int sc = wc.scale();
     for (int w = 0; w < 16; ++w) {
       if (std::popcount(unsigned(w)) == 4) continue;  // a kept tetrahedron has a positive vertex
       if (rules.extra_octants && wc.protected_mask && w == wc.protected_mask) continue;
@@ -39,11 +40,11 @@ void enumerate_into(const Scheme& s, const RowSpec& row, const WholeRules& rules
         if (!(w >> k & 1)) {
           Placement p;
           p.kind = PlacementKind::Plus;
-          p.seg.P = wc.v[k];
+          p.seg.P = sc * wc.v[k];
           lists[k].push_back(p);
           continue;
         }
-        for (const Warp& d : wc.warps[k]) lists[k].push_back(warp_placement(rule, wc.v[k], d));
+        for (const Warp& d : wc.warps[k]) lists[k].push_back(warp_placement(rule, wc.v[k], d, sc));
       }
       bool empty = false;
       for (const auto& l : lists) empty |= l.empty();
@@ -77,13 +78,13 @@ void enumerate_into(const Scheme& s, const RowSpec& row, const WholeRules& rules
 
 }  // namespace
 
-Placement warp_placement(const stuffing::WarpingRule& rule, const Vec3i& P, const Warp& w) {
-  if (w.leaf_direction >= 0) return asterisk_line(rule, P, w.leaf_direction).plus;
+Placement warp_placement(const stuffing::WarpingRule& rule, const Vec3i& P, const Warp& w, int scale) {
+  if (w.leaf_direction >= 0 && !w.scaled() && scale == 1) return asterisk_line(rule, P, w.leaf_direction).plus;
   const stuffing::FractionRange land = rule.landing(w.color, w.odd_end);
   Placement p;
   p.kind = PlacementKind::Zero;
-  p.seg.P = P;
-  p.seg.D = w.D;
+  p.seg.P = scale * P;
+  p.seg.D = (scale / w.scale_den * w.scale_num) * w.D;
   p.seg.color = w.color;
   p.seg.lo = {land.lo.one, land.lo.alpha};
   p.seg.lo_closed = land.lo.closed;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <set>
 #include <stdexcept>
 
@@ -74,7 +75,7 @@ int64_t volume6(const Tet& t) { return orient6(t[0], t[1], t[2], t[3]); }
 // The canonical key of a tetrahedron with its vertices' warp vectors, up to the 48 signed
 // axis permutations, the 24 vertex orders and translation: congruent (tetrahedron, stars)
 // have equal keys and equal case sets up to congruence.
-std::vector<int64_t> class_key(const Tet& t, const std::array<std::vector<Vec3i>, 4>& warps) {
+std::vector<int64_t> class_key(const Tet& t, const std::array<std::vector<Vec3i>, 4>& warps, const std::array<std::vector<int>, 4>& levels) {
   static const int perms3[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   std::vector<int64_t> best;
   std::array<int, 4> order{0, 1, 2, 3};
@@ -93,11 +94,16 @@ std::vector<int64_t> class_key(const Tet& t, const std::array<std::vector<Vec3i>
         for (int k = 0; k < 4; ++k) {
           const Vec3i p = g(t[o[k]] - t[o[0]]);
           key.insert(key.end(), {p.x, p.y, p.z});
-          std::vector<Vec3i> w;
-          for (const auto& d : warps[o[k]]) w.push_back(g(d));
-          std::sort(w.begin(), w.end(), lex_less);
+          std::vector<std::array<int64_t, 4>> w;
+          for (size_t i = 0; i < warps[o[k]].size(); ++i) {
+            const Vec3i d = g(warps[o[k]][i]);
+            w.push_back({d.x, d.y, d.z, levels[o[k]][i]});
+          }
+          std::sort(w.begin(), w.end());
           key.push_back(int64_t(w.size()));
-          for (const auto& d : w) key.insert(key.end(), {d.x, d.y, d.z});
+          for (const auto& d : w) key.insert(key.end(), {d[0], d[1], d[2]});
+          for (const auto& d : w)
+            if (d[3]) key.push_back(d[3]);
         }
         if (best.empty() || key < best) best = key;
       }
@@ -227,7 +233,120 @@ Patch red_green_patch() {
   return p;
 }
 
-Scheme uncut_scheme(const Patch& p, const std::string& description) {
+namespace {
+
+int64_t norm2(const Vec3i& d) { return int64_t(d.x) * d.x + int64_t(d.y) * d.y + int64_t(d.z) * d.z; }
+
+// Longest-edge bisection: the two children of t split at the midpoint of its unique longest edge.
+std::array<Tet, 2> bisect(const Tet& t) {
+  int best = -1;
+  int64_t l = -1;
+  bool tie = false;
+  for (int e = 0; e < 6; ++e) {
+    const int64_t n = norm2(t[kTetEdges[e][1]] - t[kTetEdges[e][0]]);
+    if (n > l) l = n, best = e, tie = false;
+    else if (n == l) tie = true;
+  }
+  if (tie) throw std::logic_error("kuhn bisection: the longest edge is not unique");
+  const int a = kTetEdges[best][0], b = kTetEdges[best][1];
+  const Vec3i m = mid(t[a], t[b]);
+  Tet c0 = t, c1 = t;
+  c0[size_t(a)] = m;
+  c1[size_t(b)] = m;
+  return {c0, c1};
+}
+
+// The Sommerville class of a tetrahedron of the cycle, by its sorted squared edge lengths
+// relative to the shortest: K (1,1,1,2,2,3), C (3,3,3,4,4,8), B (1,2,2,3,3,4).
+std::string sommerville_class(const Tet& t) {
+  std::vector<int64_t> l;
+  for (const auto& e : kTetEdges) l.push_back(norm2(t[e[1]] - t[e[0]]));
+  std::sort(l.begin(), l.end());
+  const auto is = [&](std::array<int64_t, 6> r) {
+    for (int i = 0; i < 6; ++i)
+      if (l[size_t(i)] * r[0] != r[size_t(i)] * l[0]) return false;
+    return true;
+  };
+  if (is({1, 1, 1, 2, 2, 3})) return "K";
+  if (is({3, 3, 3, 4, 4, 8})) return "C";
+  if (is({1, 2, 2, 3, 3, 4})) return "B";
+  throw std::logic_error("kuhn bisection: a tetrahedron outside the Sommerville cycle");
+}
+
+}  // namespace
+
+Patch kuhn_bisection_patch(int generations, int start) {
+  if (generations < 1 || generations > 6 || start < 0 || start > 2) throw std::logic_error("kuhn bisection: generations 1..6, start 0..2");
+  constexpr int kSide = 8, kLayers = 3;  // cube side; cube layers above and below z = 0
+  struct GTet {
+    Tet t;
+    int gen;
+  };
+  // The Kuhn triangulation: each cube split into the six tetrahedra along its (1,1,1)
+  // diagonal, one per axis order (a monotone lattice path from corner to corner).
+  std::vector<GTet> tets;
+  static const int orders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int z = -kLayers; z < kLayers; ++z)
+    for (const auto& o : orders) {
+      Tet t;
+      Vec3i p{0, 0, z * kSide};
+      t[0] = p;
+      for (int i = 0; i < 3; ++i) {
+        p[o[i]] += kSide;
+        t[size_t(i + 1)] = p;
+      }
+      tets.push_back({oriented(t), 0});
+    }
+  // Periodic in x and y (period kSide): vertices and hanging midpoints are compared mod it.
+  const auto wrap = [](Vec3i v) {
+    v.x = ((v.x % kSide) + kSide) % kSide;
+    v.y = ((v.y % kSide) + kSide) % kSide;
+    return v;
+  };
+  std::set<Vec3i, VecLess> verts;
+  for (const auto& g : tets)
+    for (const auto& v : g.t) verts.insert(wrap(v));
+  const auto split = [&](size_t i) {
+    const auto kids = bisect(tets[i].t);
+    const int gen = tets[i].gen + 1;
+    for (const auto& v : kids[0]) verts.insert(wrap(v));
+    tets[i] = {oriented(kids[0]), gen};
+    tets.push_back({oriented(kids[1]), gen});
+  };
+  for (bool again = true; again;) {
+    again = false;
+    for (size_t i = 0; i < tets.size(); ++i) {
+      const Tet& t = tets[i].t;
+      const int64_t zsum = int64_t(t[0].z) + t[1].z + t[2].z + t[3].z;
+      const int target = start + (zsum > 0 ? generations : 0);
+      bool hanging = false;
+      for (const auto& e : kTetEdges) {
+        const Vec3i a = t[e[0]], b = t[e[1]];
+        if ((a.x + b.x) % 2 == 0 && (a.y + b.y) % 2 == 0 && (a.z + b.z) % 2 == 0 && verts.count(wrap(mid(a, b)))) hanging = true;
+      }
+      if (tets[i].gen < target || hanging) {
+        split(i);
+        again = true;
+        --i;  // re-examine the first child in place
+      }
+    }
+  }
+  Patch p;
+  p.name = "kuhn-bisection-g" + std::to_string(generations) + "-s" + std::to_string(start);
+  for (int tx = -1; tx <= 1; ++tx)
+    for (int ty = -1; ty <= 1; ++ty)
+      for (const auto& g : tets) {
+        Tet t = g.t;
+        for (auto& v : t) v = v + Vec3i{(tx + 1) * kSide, (ty + 1) * kSide, 0};
+        p.tets.push_back({t, sommerville_class(t) + " G" + std::to_string(g.gen)});
+      }
+  p.core_lo = {kSide, kSide, -(kLayers - 1) * kSide};
+  p.core_hi = {2 * kSide, 2 * kSide, (kLayers - 1) * kSide};
+  p.translate_step = kSide;
+  return p;
+}
+
+Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit limit) {
   std::map<Vec3i, std::set<Vec3i, VecLess>, VecLess> star;
   for (const auto& t : p.tets)
     for (const auto& e : kTetEdges) {
@@ -247,21 +366,41 @@ Scheme uncut_scheme(const Patch& p, const std::string& description) {
     bool core = true;
     for (const auto& v : pt.v) core &= in_box(v, p.core_lo, p.core_hi);
     if (!core) continue;
-    const Tet t = oriented(pt.v);
+    Tet t = oriented(pt.v);
     std::array<std::vector<Vec3i>, 4> dirs;
-    for (int k = 0; k < 4; ++k)
-      for (const auto& u : star[t[k]])
-        if (std::find(t.begin(), t.end(), u) == t.end()) dirs[k].push_back(u - t[k]);
+    std::array<std::vector<int>, 4> levels;  // the warp's α scale, as 8 + quarters (WarpLimit)
+    for (int k = 0; k < 4; ++k) {
+      int64_t h = -1;
+      for (const auto& u : star[t[k]]) {
+        const int64_t n = norm2(u - t[k]);
+        if (h < 0 || n < h) h = n;
+      }
+      for (const auto& u : star[t[k]]) {
+        if (std::find(t.begin(), t.end(), u) != t.end()) continue;
+        int j = 0;
+        while (j < 3 && (int64_t(4) << (2 * j)) * h <= norm2(u - t[k])) ++j;
+        if (limit == WarpLimit::Forbid && j > 0) continue;
+        int code = 0;  // 0: unscaled; j in 1..3: 2^-j; 8 + p: p/4
+        if (limit == WarpLimit::LevelScaled) code = j;
+        if (limit == WarpLimit::LocalSize) {
+          int q = 4;
+          while (q > 1 && 3 * int64_t(q) * q * norm2(u - t[k]) > 64 * h) --q;
+          code = q == 4 ? 0 : 8 + q;
+        }
+        dirs[k].push_back(u - t[k]);
+        levels[k].push_back(code);
+      }
+    }
     // Translates of one another (most of a periodic patch) share the canonical key: look it
     // up by the translated raw form first.
     std::vector<int64_t> raw;
     for (int k = 0; k < 4; ++k) {
       const Vec3i q = t[k] - t[0];
       raw.insert(raw.end(), {q.x, q.y, q.z, int64_t(dirs[k].size())});
-      for (const auto& d : dirs[k]) raw.insert(raw.end(), {d.x, d.y, d.z});
+      for (size_t i = 0; i < dirs[k].size(); ++i) raw.insert(raw.end(), {dirs[k][i].x, dirs[k][i].y, dirs[k][i].z, levels[k][i]});
     }
     auto it = canonical.find(raw);
-    if (it == canonical.end()) it = canonical.emplace(raw, class_key(t, dirs)).first;
+    if (it == canonical.end()) it = canonical.emplace(raw, class_key(t, dirs, levels)).first;
     if (!seen.insert(it->second).second) continue;
     WholeClass w;
     std::string kind = pt.kind;
@@ -269,15 +408,36 @@ Scheme uncut_scheme(const Patch& p, const std::string& description) {
     w.tag = kind + "." + std::to_string(per_kind[kind]++);
     w.kind = pt.kind;
     w.level = pt.kind.back() - '0';
+    const int step = p.translate_step > 0 ? p.translate_step : limit == WarpLimit::Full ? 0 : 2;
+    if (step > 0) {
+      Vec3i lo = t[0];
+      for (const auto& v : t)
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]);
+      for (int a = 0; a < 3; ++a) {
+        const int q = lo[a] >= 0 ? lo[a] / step : -((-lo[a] + step - 1) / step);
+        lo[a] = q * step;
+      }
+      for (auto& v : t) v = v - lo;
+    }
     w.v = t;
     for (int k = 0; k < 4; ++k)
-      for (const auto& D : dirs[k]) {
+      for (size_t i = 0; i < dirs[k].size(); ++i) {
+        const Vec3i D = dirs[k][i];
         Warp wp;
         wp.D = D;
         wp.leaf_direction = bcc::direction_index(D);
         const bool red = std::abs(D.x) == std::abs(D.y) && std::abs(D.y) == std::abs(D.z);
         wp.color = wp.leaf_direction >= 0 ? bcc::direction_color(wp.leaf_direction) : red ? bcc::EdgeColor::Red : bcc::EdgeColor::Black;
         wp.odd_end = bcc::parity(t[k]) == 1;
+        const int code = levels[k][i];
+        if (code >= 8) {
+          const int g = std::gcd(code - 8, 4);
+          wp.scale_num = (code - 8) / g;
+          wp.scale_den = 4 / g;
+        } else {
+          wp.scale_den = 1 << code;
+        }
+        if (wp.scaled()) wp.leaf_direction = -1;
         w.warps[k].push_back(wp);
       }
     s.whole.push_back(w);
@@ -288,7 +448,9 @@ Scheme uncut_scheme(const Patch& p, const std::string& description) {
 nlohmann::ordered_json scheme_json(const Scheme& s) {
   using J = nlohmann::ordered_json;
   J j;
-  j["format"] = "certimesh-scheme/1";
+  bool scaled = false;
+  for (const auto& w : s.whole) scaled |= w.scale() != 1;
+  j["format"] = scaled || s.format == 2 ? "certimesh-scheme/2" : "certimesh-scheme/1";
   j["name"] = s.name;
   j["description"] = s.description;
   J rows = J::array();
@@ -313,8 +475,13 @@ nlohmann::ordered_json scheme_json(const Scheme& s) {
       J l = J::array();
       for (const auto& wp : w.warps[k]) {
         const J d = {wp.D.x, wp.D.y, wp.D.z};
-        if (wp.leaf_direction >= 0) l.push_back(d);
-        else l.push_back({{"d", d}, {"class", wp.color == bcc::EdgeColor::Red ? "red" : "black"}, {"odd_end", wp.odd_end}});
+        if (wp.leaf_direction >= 0 && !wp.scaled()) {
+          l.push_back(d);
+          continue;
+        }
+        J o = {{"d", d}, {"class", wp.color == bcc::EdgeColor::Red ? "red" : "black"}, {"odd_end", wp.odd_end}};
+        if (wp.scaled()) o["alpha_scale"] = {wp.scale_num, wp.scale_den};
+        l.push_back(o);
       }
       c["warp_directions"].push_back(l);
     }

@@ -38,6 +38,10 @@ struct Patch {
   std::string name;
   std::vector<PatchTet> tets;
   Vec3i core_lo{}, core_hi{};  // tetrahedra with every vertex in this box have complete stars
+  // Translate each class by a multiple of this (> 0) toward the origin before it goes into
+  // the scheme (keeps coordinates in the scheme's range; 0: absolute patch coordinates, or
+  // steps of 2 under a WarpLimit other than Full, whose scaled classes need the room).
+  int translate_step = 0;
 };
 
 // (a) The thesis's octree grid (Fig. 3.23, the meshers' own stuffing::background_grid) with
@@ -56,7 +60,35 @@ Patch octree_transition_patch();
 // volumes are checked to add up to the parent's.
 Patch red_green_patch();
 
-Scheme uncut_scheme(const Patch& p, const std::string& description);
+// (c) Our own design: the Kuhn (Freudenthal) triangulation of cubes of side 8, graded by
+// longest-edge bisection with conforming closure (Rivara): a bisection always splits the
+// unique longest edge, so every tetrahedron is in the Sommerville cycle K → C → B → K/2 of
+// three similarity classes, none with a dihedral angle above 90° (K: 45,45,60,90,90,90;
+// C and B: 60,60,60,60,90,90? — the tests measure them), and neighbours differ by a few
+// bisection generations (size ratio 2^(1/3) per generation) instead of a factor 2 at once.
+// Every tetrahedron with its centroid above z = 0 is bisected `generations` times (3: one
+// halving of the cube size, 6: two), then the hanging midpoints are closed. The patch is one
+// x-y period (8) of the periodic grid, tiled 3 × 3; the core is the central tile.
+// `start`: bisections applied to the whole coarse grid first (0: K, 1: C, 2: B), so the
+// transition can start at each class of the cycle.
+Patch kuhn_bisection_patch(int generations, int start);
+
+// How far a vertex may warp along an edge longer than its own shortest one (format 2's
+// alpha_scale, the second obstacle of §3.6):
+//   Full        α of the edge's class (format 1; the thesis's rule);
+//   LevelScaled α·2^-j, j the largest integer with 2^j·h(v) ≤ |e| (h(v): v's shortest grid
+//               edge, j ≤ 3): the warp moves v by at most about α times its own local size.
+//               The edge's other end keeps its own threshold (an asymmetric α);
+//   LocalSize   α·p/4, p the largest integer in [1, 4] with p·|e| ≤ 4·b(v), b(v) = (2/√3)·h(v)
+//               the black edge length of a BCC lattice whose red edge is v's shortest: v warps
+//               at most α·b(v), whatever the edge (an absolute threshold at v's local size,
+//               rounded down to quarters so the mesher's table is exact and the scaled class
+//               stays in the coordinate range); uniform BCC edges keep their whole α;
+//   Forbid      no warp along an edge with j ≥ 1: a vertex that has a shorter edge does not
+//               warp along a longer one at all.
+enum class WarpLimit { Full, LevelScaled, LocalSize, Forbid };
+
+Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit limit = WarpLimit::Full);
 
 // The scheme as a certimesh-scheme/1 JSON document (parse_scheme reads it back).
 nlohmann::ordered_json scheme_json(const Scheme& s);

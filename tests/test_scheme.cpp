@@ -149,7 +149,9 @@ TEST(SchemeFile, BadInputIsRejectedWithWhereAndWhat) {
     edit(k);
     return k.dump();
   };
-  rejects(with([](auto& k) { k["format"] = "certimesh-scheme/2"; }), "format");
+  rejects(with([](auto& k) { k["format"] = "certimesh-scheme/3"; }), "format");
+  rejects(with([](auto& k) { k["whole_classes"][0]["warp_directions"][0].push_back({{"d", {4, 0, 0}}, {"class", "black"}, {"odd_end", false}, {"alpha_scale", {1, 2}}}); }),
+          "unknown key \"alpha_scale\"");
   rejects(with([](auto& k) { k["extra"] = 1; }), "unknown key \"extra\"");
   rejects(with([](auto& k) { k["rows"] = nlohmann::json::array({14}); }), "rows[]");
   rejects(with([](auto& k) { k["stuffed"]["rules"].push_back("no-such-rule"); }), "unknown rule");
@@ -180,4 +182,75 @@ TEST(SchemeFile, BadInputIsRejectedWithWhereAndWhat) {
           }),
           "needs a stuffed part");
   EXPECT_THROW(cases::read_scheme("/nonexistent/scheme.json"), InputError);
+}
+
+// Format 2: alpha_scale on a warp object; format 1 files read as before.
+namespace {
+
+std::string format2_text(const nlohmann::json& scale) {
+  // A leaf BCC tetrahedron, no rule, one warp per vertex; vertex 0's along (4,0,0) scaled.
+  nlohmann::json j = {{"format", "certimesh-scheme/2"}, {"name", "t"}, {"description", "t"}, {"rows", {1}}, {"stuffed", nullptr}};
+  nlohmann::json c = {{"tag", "b"}, {"kind", "bcc"}, {"level", 0}, {"vertices", {{0, 0, 0}, {2, 0, 0}, {1, 1, 1}, {1, -1, 1}}}};
+  nlohmann::json w0 = {{"d", {-4, 0, 0}}, {"class", "black"}, {"odd_end", false}};
+  if (!scale.is_null()) w0["alpha_scale"] = scale;
+  c["warp_directions"] = {{w0}, {{2, 0, 0}}, {{1, 1, -1}}, {{0, -2, 0}}};
+  j["whole_classes"] = {c};
+  j["variants"] = {{{"name", "v"}, {"extra-octants", false}, {"diagonal-octants", false}, {"red-target-neighbours-warp", false}}};
+  return j.dump();
+}
+
+}  // namespace
+
+TEST(SchemeFormat2, AlphaScaleIsReadReducedAndRangeChecked) {
+  const auto s = cases::parse_scheme(format2_text({2, 4}), "x.json");
+  EXPECT_EQ(s.format, 2);
+  const auto& w = s.whole[0].warps[0][0];
+  EXPECT_EQ(w.scale_num, 1);
+  EXPECT_EQ(w.scale_den, 2);
+  EXPECT_EQ(s.whole[0].scale(), 2);
+  EXPECT_EQ(cases::parse_scheme(format2_text(nullptr), "x.json").whole[0].scale(), 1);
+  for (const auto& [bad, needle] : {std::pair{nlohmann::json{3, 2}, "at most 1"}, std::pair{nlohmann::json{0, 2}, "alpha_scale[0]"},
+                                    std::pair{nlohmann::json{1, 9}, "alpha_scale[1]"}, std::pair{nlohmann::json{1}, "[p, q]"}}) {
+    try {
+      cases::parse_scheme(format2_text(bad), "x.json");
+      ADD_FAILURE() << "accepted " << bad.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+  // Scaled by 8 the class leaves the int8 coordinate range of case segments.
+  nlohmann::json j = nlohmann::json::parse(format2_text({1, 8}));
+  j["whole_classes"][0]["vertices"] = {{0, 0, 0}, {10, 0, 0}, {5, 5, 5}, {5, -5, 5}};
+  j["whole_classes"][0]["warp_directions"] = {{j["whole_classes"][0]["warp_directions"][0][0]}, {}, {}, {}};
+  EXPECT_THROW(cases::parse_scheme(j.dump(), "x.json"), InputError);
+  // red-target-neighbours-warp reads leaf-lattice targets: not with scaled warps.
+  j = nlohmann::json::parse(format2_text({1, 2}));
+  j["variants"][0]["red-target-neighbours-warp"] = true;
+  EXPECT_THROW(cases::parse_scheme(j.dump(), "x.json"), InputError);
+}
+
+// A warp along D with threshold (p/q)·α lands exactly where a warp along (p/q)·D with α
+// lands: the enumerator scales the class by q and the warp by p.
+TEST(SchemeFormat2, ScaledWarpLandsOnTheScaledSegment) {
+  const auto s = cases::parse_scheme(format2_text({1, 2}), "x.json");
+  const auto en = cases::enumerate_whole_cases(s, cases::row_spec(1), s.variants[0].rules);
+  bool seen = false;
+  for (const auto& c : en.cases) {
+    if (c.v[0].kind != cases::PlacementKind::Zero) continue;
+    seen = true;
+    EXPECT_EQ(c.v[0].seg.P, (Vec3i{0, 0, 0}));
+    EXPECT_EQ(c.v[0].seg.D, (Vec3i{-4, 0, 0}));  // 2·(1/2)·(−4,0,0)
+    EXPECT_EQ(c.v[0].seg.lo, (cases::AlphaAffine{0, 0}));
+    EXPECT_EQ(c.v[0].seg.hi, (cases::AlphaAffine{0, 1}));
+    for (int k = 1; k < 4; ++k) EXPECT_EQ(c.v[k].seg.P, 2 * s.whole[0].v[k]) << k;  // the whole class scaled by 2
+  }
+  EXPECT_TRUE(seen);
+  // Unscaled, the same file gives the class's own coordinates and the whole warp vector.
+  const auto u = cases::parse_scheme(format2_text(nullptr), "x.json");
+  for (const auto& c : cases::enumerate_whole_cases(u, cases::row_spec(1), u.variants[0].rules).cases) {
+    if (c.v[0].kind == cases::PlacementKind::Zero) {
+      EXPECT_EQ(c.v[0].seg.D, (Vec3i{-4, 0, 0}));
+    }
+    EXPECT_EQ(c.v[1].seg.P, u.whole[0].v[1]);
+  }
 }

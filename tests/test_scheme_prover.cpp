@@ -95,3 +95,38 @@ TEST_P(SchemeRow, InteriorGradedReproducesTheGradedTable) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRows, SchemeRow, ::testing::Range(1, 14), [](const auto& i) { return "row" + std::to_string(i.param); });
+
+// Format 2's alpha_scale is geometry, not a new proof: a leaf BCC tetrahedron whose vertex 0
+// warps along (−4,0,0) within α/2 has the bounds of the same tetrahedron warping along the
+// leaf edge (−2,0,0) within α (the prover sees the class scaled by 2).
+TEST(SchemeFormat2Prover, HalfAlphaAlongADoubleEdgeIsAlphaAlongTheEdge) {
+  const auto text = [](const nlohmann::json& w0, const char* format) {
+    nlohmann::json j = {{"format", format}, {"name", "t"}, {"description", "t"}, {"rows", {1}}, {"stuffed", nullptr}};
+    nlohmann::json c = {{"tag", "b"}, {"kind", "bcc"}, {"level", 0}, {"vertices", {{0, 0, 0}, {2, 0, 0}, {1, 1, 1}, {1, -1, 1}}}};
+    c["warp_directions"] = {{w0}, {{2, 0, 0}, {1, -1, -1}}, {{1, 1, -1}}, {{0, -2, 0}}};
+    j["whole_classes"] = {c};
+    j["variants"] = {{{"name", "v"}, {"extra-octants", false}, {"diagonal-octants", false}, {"red-target-neighbours-warp", false}}};
+    return cases::parse_scheme(j.dump(), "t.json");
+  };
+  const auto scaled = text({{"d", {-4, 0, 0}}, {"class", "black"}, {"odd_end", false}, {"alpha_scale", {1, 2}}}, "certimesh-scheme/2");
+  const auto leaf = text({-2, 0, 0}, "certimesh-scheme/1");
+  const auto full = text({{"d", {-4, 0, 0}}, {"class", "black"}, {"odd_end", false}}, "certimesh-scheme/1");
+  verifier::ProveOptions o;
+  o.tolerance_deg = 1e-3;
+  o.threads = 1;
+  cases::RowSpec spec = cases::row_spec(1);
+  spec.alpha_long = spec.alpha_short = 0.4;
+  const auto a = verifier::prove_scheme_row(scaled, 0, spec, o), b = verifier::prove_scheme_row(leaf, 0, spec, o),
+             f = verifier::prove_scheme_row(full, 0, spec, o);
+  for (int c = 0; c < verifier::kColumns; ++c) {
+    const auto& x = a.variants[0].combined[c];
+    const auto& y = b.variants[0].combined[c];
+    ASSERT_TRUE(x.bounded && y.bounded) << c;
+    EXPECT_NEAR(x.bound, y.bound, 2 * o.tolerance_deg) << verifier::column_name(verifier::Column(c));
+  }
+  // The unscaled long warp is a different case set: the scale is not ignored.
+  double most = 0;
+  for (int c = 0; c < verifier::kColumns; ++c)
+    if (f.variants[0].combined[c].bounded) most = std::max(most, std::abs(f.variants[0].combined[c].bound - a.variants[0].combined[c].bound));
+  EXPECT_GT(most, 0.1);
+}

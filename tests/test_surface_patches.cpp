@@ -137,3 +137,67 @@ TEST(SurfacePatches, UncutWarpsAreGridEdgesLeavingTheTetrahedron) {
       }
   EXPECT_TRUE(long_warp) << "a transition patch has vertices on larger neighbours' edges";
 }
+
+// Our own design (cases::kuhn_bisection_patch): conforming, every tetrahedron in the
+// Sommerville cycle K → C → B, both sides of the transition present.
+TEST(SurfacePatches, KuhnBisectionIsConformingAndStaysInTheSommervilleCycle) {
+  for (int start = 0; start <= 2; ++start) {
+    SCOPED_TRACE(start);
+    const auto p = cases::kuhn_bisection_patch(3, start);
+    EXPECT_GT(check_conforming(p, 8), 1000);
+    int64_t volume = 0;
+    std::set<char> classes;
+    std::set<int64_t> sizes;
+    for (const auto& t : p.tets) {
+      volume += orient6(t.v[0], t.v[1], t.v[2], t.v[3]);
+      classes.insert(t.kind[0]);
+      sizes.insert(sorted_edge_lengths2(t.v)[0]);
+    }
+    // 3 × 3 tiles of 8 × 8 × 48, six times the volume in orient6 units.
+    EXPECT_EQ(volume, int64_t(9) * 8 * 8 * 48 * 6);
+    EXPECT_EQ(classes, (std::set<char>{'B', 'C', 'K'}));
+    EXPECT_GE(sizes.size(), 3u);  // coarse, fine and the generations between
+  }
+}
+
+// The warp limits (cases::WarpLimit): level-scaled and local-size give long edges an
+// alpha_scale < 1 and keep the leaf BCC edges whole; forbid drops the long warps; none changes
+// the classes' tetrahedra, and the schemes round-trip through format 2.
+TEST(SurfacePatches, WarpLimitsScaleOrDropLongWarpsOnly) {
+  const auto p = cases::red_green_patch();
+  const auto full = cases::uncut_scheme(p, "x");
+  for (auto limit : {cases::WarpLimit::LevelScaled, cases::WarpLimit::LocalSize, cases::WarpLimit::Forbid}) {
+    const auto s = cases::uncut_scheme(p, "x", limit);
+    size_t warps = 0, full_warps = 0;
+    bool scaled = false;
+    for (const auto& w : s.whole)
+      for (int k = 0; k < 4; ++k) {
+        warps += w.warps[k].size();
+        for (const auto& wp : w.warps[k]) {
+          EXPECT_LE(wp.scale_num, wp.scale_den);
+          scaled |= wp.scaled();
+          // A leaf BCC black edge is never shortened (the local size is the black length).
+          if (wp.D.x * wp.D.x + wp.D.y * wp.D.y + wp.D.z * wp.D.z <= 4) {
+            EXPECT_FALSE(wp.scaled()) << w.tag;
+          }
+        }
+      }
+    for (const auto& w : full.whole)
+      for (int k = 0; k < 4; ++k) full_warps += w.warps[k].size();
+    EXPECT_EQ(s.whole.size(), full.whole.size());
+    if (limit == cases::WarpLimit::Forbid) {
+      EXPECT_LT(warps, full_warps);
+      EXPECT_FALSE(scaled);
+    } else {
+      EXPECT_TRUE(scaled);
+      const auto j = cases::scheme_json(s);
+      EXPECT_EQ(j["format"], "certimesh-scheme/2");
+      const auto back = cases::parse_scheme(j.dump(), "round trip");
+      ASSERT_EQ(back.whole.size(), s.whole.size());
+      for (size_t i = 0; i < s.whole.size(); ++i) {
+        EXPECT_EQ(back.whole[i].v, s.whole[i].v);
+        EXPECT_EQ(back.whole[i].warps, s.whole[i].warps);
+      }
+    }
+  }
+}
