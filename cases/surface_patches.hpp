@@ -62,10 +62,11 @@ Patch red_green_patch();
 
 // (c) Our own design: the Kuhn (Freudenthal) triangulation of cubes of side 8, graded by
 // longest-edge bisection with conforming closure (Rivara): a bisection always splits the
-// unique longest edge, so every tetrahedron is in the Sommerville cycle K → C → B → K/2 of
-// three similarity classes, none with a dihedral angle above 90° (K: 45,45,60,90,90,90;
-// C and B: 60,60,60,60,90,90? — the tests measure them), and neighbours differ by a few
-// bisection generations (size ratio 2^(1/3) per generation) instead of a factor 2 at once.
+// unique longest edge, so every tetrahedron is in the Sommerville (Maubach) cycle
+// K → C → B → K/2 of three similarity classes (dihedral angles K: 45,45,60,90,90,90;
+// B: 45,60,60,90,90,90; C: 45,45,60,60,90,120 — C is the octree's half-pyramid, so this
+// design does NOT avoid the 120° angle; reports/surface-grading.md), and neighbours differ
+// by a few bisection generations (size ratio 2^(1/3) per generation), not a factor 2 at once.
 // Every tetrahedron with its centroid above z = 0 is bisected `generations` times (3: one
 // halving of the cube size, 6: two), then the hanging midpoints are closed. The patch is one
 // x-y period (8) of the periodic grid, tiled 3 × 3; the core is the central tile.
