@@ -125,8 +125,9 @@ std::string limit_note(cases::WarpLimit l) {
       return " Warp limit level-scaled: a vertex warps along an edge at least 2^j times its shortest edge only within (2^-j)*alpha "
              "(format 2 alpha_scale; the edge's other end keeps its own).";
     case cases::WarpLimit::LocalSize:
-      return " Warp limit local-size: a vertex warps along any edge only within alpha times its shortest edge, rounded down to "
-             "quarters of the edge (format 2 alpha_scale p/4; the edge's other end keeps its own).";
+      return " Warp limit local-size: a vertex warps along any edge only within alpha times its local size b = (2/sqrt 3) x its "
+             "shortest edge (the black edge of a BCC lattice with that red edge), rounded down to quarters of the edge (format 2 "
+             "alpha_scale p/4; the edge's other end keeps its own; uniform BCC edges keep their whole alpha).";
     case cases::WarpLimit::Forbid:
       return " Warp limit forbid: a vertex never warps along an edge at least twice as long as its shortest edge.";
     case cases::WarpLimit::Full: break;

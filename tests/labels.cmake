@@ -12,6 +12,7 @@ set(certimesh_slow_tests
   "^AllRows/"                      # Table32Row, GradedRow (every row), StuffingMatrix
   "^Rows/GradedMatrix\\."
   "^Table32Mutations\\."
+  "^SurfaceGradedUncut\\."       # two rows of the red-green local-size uncut scheme
   "^AngleBnb\\."
   "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
   "^AlphaColumnProver\\."

@@ -130,3 +130,24 @@ TEST(SchemeFormat2Prover, HalfAlphaAlongADoubleEdgeIsAlphaAlongTheEdge) {
     if (f.variants[0].combined[c].bounded) most = std::max(most, std::abs(f.variants[0].combined[c].bound - a.variants[0].combined[c].bound));
   EXPECT_GT(most, 0.1);
 }
+
+// The headline of reports/surface-grading.md: on the red-green BCC refinement with the
+// local-size warp limit, the uncut part (what no stencil table can change) clears the
+// 5° / 170° goal at Table 3.1 rows 6 and 9 (screening tolerance; the report gives 1e-4).
+TEST(SurfaceGradedUncut, RedGreenLocalSizeClearsFiveDegreesAtRows6And9) {
+  const auto s = scheme("red-green-local-size-uncut.json");
+  verifier::ProveOptions o;
+  o.tolerance_deg = 1e-2;
+  o.threads = 1;
+  for (int row : {6, 9}) {
+    SCOPED_TRACE(row);
+    const auto r = verifier::prove_scheme_row(s, row, cases::scheme_row_spec(s, row), o);
+    ASSERT_EQ(r.variants.size(), 1u);
+    const auto& v = r.variants[0];
+    EXPECT_TRUE(v.safe);
+    ASSERT_TRUE(v.combined[0].bounded && v.combined[1].bounded);
+    EXPECT_GE(v.combined[0].bound, 5.0);
+    EXPECT_LE(v.combined[1].bound, 170.0);
+    EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind("green-3", 0), 0u) << v.combined[0].case_id;
+  }
+}

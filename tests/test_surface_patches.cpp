@@ -93,10 +93,16 @@ TEST(SurfacePatches, RedGreenIsConformingWithHalfSizeBccChildren) {
 }
 
 TEST(SurfacePatches, UncutSchemesRoundTripAndEqualTheCommittedOnes) {
-  for (const auto& [patch, file] : {std::pair{cases::octree_transition_patch(), "octree-transition-uncut.json"},
-                                    std::pair{cases::red_green_patch(), "red-green-uncut.json"}}) {
+  struct Committed {
+    cases::Patch patch;
+    cases::WarpLimit limit;
+    const char* file;
+  };
+  for (const auto& [patch, limit, file] : {Committed{cases::octree_transition_patch(), cases::WarpLimit::Full, "octree-transition-uncut.json"},
+                                           Committed{cases::red_green_patch(), cases::WarpLimit::Full, "red-green-uncut.json"},
+                                           Committed{cases::red_green_patch(), cases::WarpLimit::LocalSize, "red-green-local-size-uncut.json"}}) {
     SCOPED_TRACE(file);
-    const auto s = cases::uncut_scheme(patch, "x");
+    const auto s = cases::uncut_scheme(patch, "x", limit);
     EXPECT_FALSE(s.has_stuffed);
     EXPECT_FALSE(s.whole.empty());
     const auto back = cases::parse_scheme(cases::scheme_json(s).dump(), "round trip");
