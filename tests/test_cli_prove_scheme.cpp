@@ -46,13 +46,20 @@ TEST(CliProveScheme, DeriveWritesTheCommittedUncutScheme) {
   ASSERT_EQ(run_cli("prove scheme --derive octree-transition --write-scheme " + out).code, 0);
   std::ifstream a(out), b(scheme("octree-transition-uncut.json"));
   EXPECT_EQ(nlohmann::json::parse(a), nlohmann::json::parse(b)) << "regenerate cases/schemes/octree-transition-uncut.json";
+  // Format 2, with the local-size warp limit.
+  ASSERT_EQ(run_cli("prove scheme --derive red-green --warp-limit local-size --write-scheme " + out).code, 0);
+  std::ifstream c(out), d(scheme("red-green-local-size-uncut.json"));
+  EXPECT_EQ(nlohmann::json::parse(c), nlohmann::json::parse(d)) << "regenerate cases/schemes/red-green-local-size-uncut.json";
   std::filesystem::remove(out);
 }
 
 TEST(CliProveScheme, BadInputIsOneLineAndExitTwo) {
   const std::vector<std::string> bad = {"prove scheme /nonexistent/scheme.json", "prove scheme", "prove scheme --derive nothing",
                                         "prove scheme " + scheme("uniform-bcc.json") + " --alpha-long 0.7 --alpha-short 0.3",
-                                        "prove scheme " + scheme("uniform-bcc.json") + " --rows 14"};
+                                        "prove scheme " + scheme("uniform-bcc.json") + " --rows 14",
+                                        "prove scheme --derive red-green --warp-limit sideways --write-scheme /dev/null",
+                                        "prove scheme " + scheme("uniform-bcc.json") + " --warp-limit forbid",
+                                        "prove scheme --derive kuhn-bisection-g9-s0 --write-scheme /dev/null"};
   for (const std::string& args : bad) {
     const auto r = run_cli(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
