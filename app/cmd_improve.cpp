@@ -80,7 +80,7 @@ void run(const Args& a, Context& ctx) {
   std::optional<stuffing::AngleBounds> bounds;
   if (a.alpha_row) bounds = a.graded ? stuffing::graded_guaranteed_bounds(a.alpha_row) : stuffing::published_bounds(a.alpha_row);
   const double h = std::isnan(a.spacing) ? mean_boundary_edge(mesh) : a.spacing;
-  const ImproveRun r = run_improvement(mesh, before, f.get(), a.tolerance * h, bounds ? limits_of(*bounds) : improve::AngleLimits{}, a.improve, threads);
+  const ImproveRun r = run_improvement(mesh, before, f.get(), a.tolerance * h, bounds ? *bounds : improve::kNoBounds, a.improve, threads);
   const MeshQuality& q = r.after;
 
   nlohmann::json j = quality_to_json(q);

@@ -164,7 +164,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
                          : !a.graded        ? &stuffing::published_bounds(*options.alpha_row)
                                             : &stuffing::graded_guaranteed_bounds(*options.alpha_row);
     improved = run_improvement(result.mesh, q, f.get(), options.bisection_tolerance * options.spacing,
-                               bounds ? limits_of(*bounds) : improve::AngleLimits{}, a.improve_args, evaluation_threads());
+                               bounds ? *bounds : improve::kNoBounds, a.improve_args, evaluation_threads());
     result.mesh = std::move(improved->mesh);
     q = improved->after;
   }

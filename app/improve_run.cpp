@@ -10,17 +10,6 @@
 
 namespace certimesh::app {
 
-improve::AngleLimits limits_of(const stuffing::AngleBounds& b) {
-  improve::AngleLimits l;
-  l.min_dihedral = b.min_dihedral;
-  l.max_dihedral = b.max_dihedral;
-  l.min_plane = b.min_plane;
-  l.max_plane = b.max_plane;
-  l.min_exposed_plane = b.min_exposed_plane;
-  l.max_exposed_plane = b.max_exposed_plane;
-  return l;
-}
-
 bool within_bounds(const MeshQuality& q, const stuffing::AngleBounds& b) {
   const auto in = [](double v, double lo, double hi) { return (std::isnan(lo) || v >= lo) && (std::isnan(hi) || v <= hi); };
   return in(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral) && in(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral) &&
@@ -44,7 +33,7 @@ double boundary_max_abs_value(const TetMesh& m, const CutFunction& f) {
 }  // namespace
 
 ImproveRun run_improvement(const TetMesh& mesh, const MeshQuality& before, const CutFunction* f, double tolerance,
-                           const improve::AngleLimits& limits, const ImproveArgs& a, int threads) {
+                           const stuffing::AngleBounds& limits, const ImproveArgs& a, int threads) {
   if (!(a.goal > 0 && a.goal < 90)) throw InputError("--improve-goal must be between 0 and 90 degrees");
   if (a.seconds < 0 || !std::isfinite(a.seconds)) throw InputError("--improve-seconds must be a non-negative number");
   if (!std::isnan(a.max) && !(a.max > 90 && a.max < 180)) throw InputError("--improve-max must be between 90 and 180 degrees");

@@ -15,9 +15,6 @@
 
 namespace certimesh::app {
 
-// The angle bounds `--check-bounds` applies, as the improver's limits.
-improve::AngleLimits limits_of(const stuffing::AngleBounds& b);
-
 // The mesh's angle extremes within b (NaN bounds do not bind; exposed plane angles only
 // when it has a boundary): what --check-bounds tests.
 bool within_bounds(const MeshQuality& q, const stuffing::AngleBounds& b);
@@ -45,7 +42,7 @@ struct ImproveRun {
 // Improves `mesh` (whose quality is `before`) against `limits`, boundary vertices kept on f's
 // zero-surface with bisection width `tolerance` (world units). Progress on a terminal only.
 ImproveRun run_improvement(const TetMesh& mesh, const MeshQuality& before, const CutFunction* f, double tolerance,
-                           const improve::AngleLimits& limits, const ImproveArgs& a, int threads);
+                           const stuffing::AngleBounds& limits, const ImproveArgs& a, int threads);
 
 // improvement{passes, operations{...}, seconds, stopped, ..., before{angles, histogram},
 // after{...}, boundary_max_abs_cut_value{before, after}}.

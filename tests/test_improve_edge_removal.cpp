@@ -67,8 +67,8 @@ TEST(ImproveEdgeRemoval, RingDynamicProgramFindsTheBestTriangulation) {
         for (const auto& t : tri) {
           const std::array<Vec3d, 4> ta{a, c.position(r.ring[size_t(t[0])]), c.position(r.ring[size_t(t[1])]), c.position(r.ring[size_t(t[2])])};
           const std::array<Vec3d, 4> tb{b, c.position(r.ring[size_t(t[2])]), c.position(r.ring[size_t(t[1])]), c.position(r.ring[size_t(t[0])])};
-          worst = std::min({worst, admissible(ta, 0, {}) ? tet_quality(ta, kDefaultBias) : -INFINITY,
-                            admissible(tb, 0, {}) ? tet_quality(tb, kDefaultBias) : -INFINITY});
+          worst = std::min({worst, admissible(ta, 0, kNoBounds) ? tet_quality(ta, kDefaultBias) : -INFINITY,
+                            admissible(tb, 0, kNoBounds) ? tet_quality(tb, kDefaultBias) : -INFINITY});
         }
         best = std::max(best, worst);
       }

@@ -45,7 +45,7 @@ ImproveOptions options_for(const Stuffed& s, double goal) {
   ImproveOptions o;
   o.goal_deg = goal;
   const auto& b = stuffing::published_bounds(*s.o.alpha_row);
-  o.limits = {b.min_dihedral, b.max_dihedral, b.min_plane, b.max_plane, b.min_exposed_plane, b.max_exposed_plane};
+  o.limits = b;
   o.surface = s.f.get();
   o.projection_tolerance = s.o.bisection_tolerance * s.o.spacing;
   o.check_each_operation = true;

@@ -68,18 +68,18 @@ TEST(ImproveTetQuality, GradientsMatchFiniteDifferences) {
 TEST(ImproveTetQuality, AdmissibleEnforcesOrientationAndEveryLimit) {
   auto p = kRegular;
   if (orient6(p[0], p[1], p[2], p[3]) < 0) std::swap(p[2], p[3]);
-  AngleLimits none;
+  const AngleBounds none = kNoBounds;
   EXPECT_TRUE(admissible(p, 0, none));
   auto inv = p;
   std::swap(inv[0], inv[1]);
   EXPECT_FALSE(admissible(inv, 0, none));
-  AngleLimits l;
+  AngleBounds l = kNoBounds;
   l.min_dihedral = 71;  // the regular tet's 70.53° is below it
   EXPECT_FALSE(admissible(p, 0, l));
-  l = {};
+  l = kNoBounds;
   l.max_plane = 59.9;  // its faces are equilateral
   EXPECT_FALSE(admissible(p, 0, l));
-  l = {};
+  l = kNoBounds;
   l.min_exposed_plane = 60.1;
   EXPECT_TRUE(admissible(p, 0, l));   // no boundary face: exposed limits do not apply
   EXPECT_FALSE(admissible(p, 4, l));  // face 2 on the boundary

@@ -37,7 +37,7 @@ struct ImproveOptions {
   double max_seconds = 0;  // 0: no time limit; else stop after the pass that exceeds it
   int max_passes = 60;
   int threads = 1;
-  AngleLimits limits;      // the proven bounds no new tet may leave
+  AngleBounds limits = kNoBounds;  // the proven bounds no new tet may leave
   // The zero-surface boundary vertices stay on; null: boundary vertices do not move.
   const CutFunction* surface = nullptr;
   double projection_tolerance = 0;  // bisection bracket width, world units (stuffing: tolerance·H)

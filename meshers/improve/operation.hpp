@@ -48,7 +48,7 @@ struct Operation {
 // What every proposal is measured against.
 struct OpSettings {
   double bias = kDefaultBias;
-  AngleLimits limits;       // every new tet must be admissible
+  AngleBounds limits = kNoBounds;  // every new tet must be admissible
   double min_gain = 1e-9;   // the worst quality must rise by more than this (radians)
   int max_ring = 10;        // edge removal: the largest ring tried
   // Operations that change boundary triangles (boundary flips) only where the surface is

@@ -14,7 +14,7 @@
 // Boundary vertices whose boundary link is not one cycle do not move.
 //
 // The move is accepted only if the star's worst quality strictly rises and every star
-// tetrahedron is admissible (exact orientation, AngleLimits): never an inverted tet.
+// tetrahedron is admissible (exact orientation, AngleBounds): never an inverted tet.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -27,7 +27,7 @@ namespace certimesh::improve {
 
 struct SmoothSettings {
   double bias = kDefaultBias;
-  AngleLimits limits;
+  AngleBounds limits = kNoBounds;
   const SurfaceProjector* surface = nullptr;  // null: boundary vertices stay where they are
   int max_iterations = 16;
 };

@@ -72,7 +72,7 @@ void dihedral_gradients(const std::array<Vec3d, 4>& p, int moving, std::array<do
   }
 }
 
-bool exposed_face_admissible(const Vec3d& a, const Vec3d& b, const Vec3d& c, const AngleLimits& l) {
+bool exposed_face_admissible(const Vec3d& a, const Vec3d& b, const Vec3d& c, const AngleBounds& l) {
   if (std::isnan(l.min_exposed_plane) && std::isnan(l.max_exposed_plane)) return true;
   const Vec3d v[3] = {a, b, c};
   for (int k = 0; k < 3; ++k)
@@ -80,7 +80,7 @@ bool exposed_face_admissible(const Vec3d& a, const Vec3d& b, const Vec3d& c, con
   return true;
 }
 
-bool admissible(const std::array<Vec3d, 4>& p, unsigned boundary_faces, const AngleLimits& l) {
+bool admissible(const std::array<Vec3d, 4>& p, unsigned boundary_faces, const AngleBounds& l) {
   if (orient3d_sign(p[0], p[1], p[2], p[3]) <= 0) return false;
   if (!std::isnan(l.min_dihedral) || !std::isnan(l.max_dihedral))
     for (const auto& e : kTetEdges)

@@ -9,17 +9,18 @@
 // stuffed meshes (their improvement stalls near [31°, 120°] whatever the weighting): goal
 // 30° is [30°, 120°], goal 25° is [25°, 130°]; bias 1.4 makes goal 25° exactly [25°, 145°].
 //
-// Constraints (AngleLimits): the bounds a tetrahedron the improver creates must stay within
-// — exact positive orientation, and the dihedral, plane and exposed plane angles (of its
-// boundary faces) of `stuff --check-bounds`, measured by the same formulas as
-// measure_quality (geometry/tet_measures.hpp), so a mesh that passed the check passes it
-// again after improvement.
+// Constraints (stuffing::AngleBounds, the very type `stuff --check-bounds` tests against):
+// the bounds a tetrahedron the improver creates must stay within — exact positive
+// orientation, and the dihedral, plane and exposed plane angles (of its boundary faces),
+// measured by the same formulas as measure_quality (geometry/tet_measures.hpp), so a mesh
+// that passed the check passes it again after improvement. NaN: that side does not bind.
 #pragma once
 #include <array>
 #include <cmath>
 #include <limits>
 
 #include "geometry/vec3.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
 
 namespace certimesh::improve {
 
@@ -45,20 +46,18 @@ inline double tet_quality(const std::array<Vec3d, 4>& p, double bias) { return t
 // to corner `moving` (0..3). Requires a tetrahedron of positive volume.
 void dihedral_gradients(const std::array<Vec3d, 4>& p, int moving, std::array<double, 6>& angle, std::array<Vec3d, 6>& grad);
 
-// Limits in degrees; NaN means unconstrained.
-struct AngleLimits {
-  static constexpr double kNoLimit = std::numeric_limits<double>::quiet_NaN();
-  double min_dihedral = kNoLimit, max_dihedral = kNoLimit;
-  double min_plane = kNoLimit, max_plane = kNoLimit;
-  double min_exposed_plane = kNoLimit, max_exposed_plane = kNoLimit;
-};
+using stuffing::AngleBounds;  // degrees; NaN means unconstrained
+
+// No bound on any side (a mesh without a proven row, tests).
+inline constexpr double kNoLimit = std::numeric_limits<double>::quiet_NaN();
+inline constexpr AngleBounds kNoBounds{kNoLimit, kNoLimit, kNoLimit, kNoLimit, kNoLimit, kNoLimit};
 
 // True if abcd is positively oriented by the exact predicate and its angles are within
 // `limits`; the faces i with bit i of `boundary_faces` set (face i is opposite corner i)
 // are boundary faces, whose plane angles must also be within the exposed limits.
-bool admissible(const std::array<Vec3d, 4>& p, unsigned boundary_faces, const AngleLimits& limits);
+bool admissible(const std::array<Vec3d, 4>& p, unsigned boundary_faces, const AngleBounds& limits);
 
 // The plane angles of triangle abc within the exposed limits (a boundary face).
-bool exposed_face_admissible(const Vec3d& a, const Vec3d& b, const Vec3d& c, const AngleLimits& limits);
+bool exposed_face_admissible(const Vec3d& a, const Vec3d& b, const Vec3d& c, const AngleBounds& limits);
 
 }  // namespace certimesh::improve
