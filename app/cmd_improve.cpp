@@ -126,7 +126,7 @@ void add_improve_command(CLI::App& app, Context& ctx) {
   c->add_option("--alpha-row", a->alpha_row, "The mesh was stuffed with row N of Table 3.1: keep its Table 3.2 bounds");
   c->add_flag("--graded", a->graded, "With --alpha-row: the graded mesher's proven bounds");
   c->add_option("--goal", a->improve.goal, "Goal (degrees): every dihedral angle in [goal, max]")->capture_default_str();
-  c->add_option("--max", a->improve.max, "Goal for the largest dihedral angle (degrees; default 180 - 2 goal)");
+  c->add_option("--max", a->improve.max, "Goal for the largest dihedral angle (degrees; default 180 - (32/15) goal: 116 at goal 30)");
   c->add_option("--seconds", a->improve.seconds, "Stop after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
   c->add_option("--spacing,-H", a->spacing, "Length the projection tolerance is relative to (default: the mean boundary edge)");
   c->add_option("--tolerance", a->tolerance, "Projection bisection tolerance as a fraction of the spacing")->capture_default_str();

@@ -282,7 +282,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("-q,--quiet", args->quiet, "No table on stdout");
   c->add_flag("--improve", args->improve, "Improve the mesh (smoothing, flips) without leaving the row's proven bounds");
   c->add_option("--improve-goal", args->improve_args.goal, "Improvement goal (degrees): every dihedral angle in [goal, --improve-max]")->capture_default_str();
-  c->add_option("--improve-max", args->improve_args.max, "Improvement goal for the largest dihedral angle (degrees; default 180 - 2 goal)");
+  c->add_option("--improve-max", args->improve_args.max, "Improvement goal for the largest dihedral angle (degrees; default 180 - (32/15) goal: 116 at goal 30)");
   c->add_option("--improve-seconds", args->improve_args.seconds, "Stop improving after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
   c->callback([args, &ctx]() { run_stuff(*args, ctx); });
 }

@@ -20,8 +20,8 @@ namespace certimesh::app {
 bool within_bounds(const MeshQuality& q, const stuffing::AngleBounds& b);
 
 // The --improve-goal / --improve-max / --improve-seconds values (CLI-level defaults live
-// here). The goal is every dihedral angle in [goal, max]; max defaults to 180 − 2·goal,
-// and sets the quality's bias to (180 − max) / goal.
+// here). The goal is every dihedral angle in [goal, max]; max defaults to 180 − (32/15)·goal
+// (116° at goal 30°) and sets the quality's bias to (180 − max) / goal.
 struct ImproveArgs {
   double goal = 30;
   double max = std::numeric_limits<double>::quiet_NaN();

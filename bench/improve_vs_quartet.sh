@@ -8,7 +8,7 @@
 # Usage: bench/improve_vs_quartet.sh QUARTET_BINARY [REPORT.md]
 #   env CERTIMESH  the certimesh binary (default build/app/certimesh)
 #       MODELS     default "sphere torus bunny00 fandisk"
-#       GOAL       --improve-goal (default 30; max defaults to 180 - 2 goal)
+#       GOAL       --improve-goal (default 30; max defaults to 180 - (32/15) goal, 116 at 30)
 #       WORK       scratch directory (default a fresh mktemp -d)
 #       SPHERE_H TORUS_H BUNNY_CELLS FANDISK_CELLS  sizes (defaults 0.065, 0.06, 70, 70:
 #                  about 190 k, 200 k, 200 k, 200 k tetrahedra; Quartet -o takes minutes each)

@@ -33,6 +33,7 @@ add_executable(certimesh-tests
   test_improve_contraction.cpp
   test_improve_edge_removal.cpp
   test_improve_face_removal.cpp
+  test_improve_flip_with_move.cpp
   test_improve_improver.cpp
   test_improve_insertion.cpp
   test_improve_smoothing.cpp

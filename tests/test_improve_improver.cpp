@@ -108,6 +108,33 @@ TEST(ImproveImprover, MonotoneOnAStuffedShapeWithinTheRowsBoundsAndOnTheSurface)
   EXPECT_GT(r.stats.cut_function_evaluations, 0);
 }
 
+TEST(ImproveImprover, ALowerMaxGoalLowersTheLargestAngleAndKeepsTheMinimum) {
+  // The max-angle objective: the bias (180 − max) / goal weighs the largest angle. Bias 2
+  // (max 124° at goal 28°) against max 118°: the lower max goal ends with a lower largest
+  // angle, below the 120° an interior edge with three tets forces (flips with a vertex move
+  // remove those edges), and never a smaller minimum than the input's. (Not every lower
+  // max goal gets there: at 116° or 112° this mesh stalls at 120.0°, 114° reaches it.)
+  const Stuffed s = stuffed("torus(1,0.4)", 2, 0.12);
+  const MeshQuality before = measure_quality(s.mesh);
+  ImproveOptions o = options_for(s, 28);
+  o.check_each_operation = false;
+  o.bias = 2;
+  const ImproveResult loose = improve_mesh(s.mesh, o);
+  o.bias = (180 - 118) / 28.0;
+  const ImproveResult tight = improve_mesh(s.mesh, o);
+  expect_monotone(loose.stats);
+  expect_monotone(tight.stats);
+  const MeshQuality a = measure_quality(loose.mesh), b = measure_quality(tight.mesh);
+  EXPECT_LT(b.dihedral_deg.max, a.dihedral_deg.max);
+  EXPECT_LT(b.dihedral_deg.max, 120);
+  EXPECT_GT(b.dihedral_deg.min, before.dihedral_deg.min);
+  EXPECT_GE(b.dihedral_deg.min, 26);
+  EXPECT_GT(tight.stats.operations[size_t(OpKind::FlipWithMove)], 0);
+  test_support::expect_angles_within(b, stuffing::published_bounds(2), true);
+  EXPECT_EQ(b.inverted_tetrahedra, 0);
+  EXPECT_TRUE(b.boundary_closed_manifold);
+}
+
 TEST(ImproveImprover, AnOptimalMeshIsLeftUnchanged) {
   // Every BCC tet has quality 45° (its two 90° angles count (180 − 90)/2); with the goal
   // above that, every tet is tried and no operation can beat it.

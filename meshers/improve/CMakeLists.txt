@@ -5,6 +5,7 @@ add_library(certimesh_improve STATIC
   contraction.cpp
   edge_removal.cpp
   face_removal.cpp
+  flip_with_move.cpp
   improver.cpp
   insertion.cpp
   operation.cpp

@@ -13,6 +13,7 @@
 #include "meshers/improve/contraction.hpp"
 #include "meshers/improve/edge_removal.hpp"
 #include "meshers/improve/face_removal.hpp"
+#include "meshers/improve/flip_with_move.hpp"
 #include "meshers/improve/insertion.hpp"
 #include "meshers/improve/smoothing.hpp"
 #include "meshers/improve/surface_projection.hpp"
@@ -179,6 +180,14 @@ class Improver {
     for (const auto& e : kTetEdges) take(propose_edge_removal(c_, T[size_t(e[0])], T[size_t(e[1])], t, ops_, cand));
     for (int i = 0; i < 4; ++i) take(propose_face_removal(c_, t, i, ops_, cand));
     if (found || !costly) return found;
+    // The same flips with a vertex move that repairs them (flip_with_move.hpp).
+    const OpSettings raw = raw_settings(ops_);
+    Operation flip;
+    for (const auto& e : kTetEdges)
+      if (propose_edge_removal(c_, T[size_t(e[0])], T[size_t(e[1])], t, raw, flip)) take(propose_flip_with_move(c_, flip, ops_, cand));
+    for (int i = 0; i < 4; ++i)
+      if (propose_face_removal(c_, t, i, raw, flip)) take(propose_flip_with_move(c_, flip, ops_, cand));
+    if (found) return true;
     const SurfaceProjector* proj = projector_ ? &*projector_ : nullptr;
     for (const auto& e : kTetEdges) take(propose_contraction(c_, T[size_t(e[0])], T[size_t(e[1])], ops_, proj, cand, evaluations));
     if (found) return true;

@@ -16,6 +16,7 @@ std::string_view op_name(OpKind k) {
     case OpKind::MultiFaceRemoval: return "multi_face_removal";
     case OpKind::Insertion: return "insertion";
     case OpKind::Contraction: return "contraction";
+    case OpKind::FlipWithMove: return "flip_with_move";
   }
   return "?";
 }
@@ -75,7 +76,7 @@ bool commit(TetComplex& c, const Operation& op, std::vector<int32_t>* created) {
         if (w == kNewVertex) w = v;
     return c.replace(op.old_tets, tets, op.boundary_changes, created);
   }
-  if (op.kind == OpKind::Contraction) {
+  if (op.moved != kNone) {
     const Vec3d before = c.position(op.moved);
     c.set_position(op.moved, op.point);
     if (c.replace(op.old_tets, op.new_tets, op.boundary_changes, created)) return true;

@@ -24,8 +24,9 @@ enum class OpKind : int {
   MultiFaceRemoval,     // faces sandwiched between two vertices → a new edge between them
   Insertion,            // a new vertex in a cavity
   Contraction,          // an edge collapsed to a point
+  FlipWithMove,         // a flip and the move of one interior vertex, as one change (flip_with_move.hpp)
 };
-inline constexpr int kOpKinds = 10;
+inline constexpr int kOpKinds = 11;
 std::string_view op_name(OpKind k);
 
 // In new_tets, a vertex that does not exist yet (insertion).
@@ -39,7 +40,8 @@ struct Operation {
   bool boundary_changes = false;
   double old_worst = 0, new_worst = 0;  // worst quality of old_tets / new_tets (radians)
   double volume_change = 0;             // of the whole mesh
-  // Insertion: the new vertex's position and side. Contraction: `moved` goes to `point`.
+  // Insertion: the new vertex's position and side. Contraction, FlipWithMove: `moved` goes
+  // to `point`.
   Vec3d point{0, 0, 0};
   bool new_vertex_on_boundary = false;
   int32_t moved = kNone;
@@ -66,7 +68,7 @@ std::vector<unsigned> new_boundary_masks(const TetComplex& c, const std::vector<
 void stamp(const TetComplex& c, Operation& op);
 // Every old tet still alive with the generation it had when the op was proposed.
 bool still_valid(const TetComplex& c, const Operation& op);
-// Applies op (insertion: adds the vertex; contraction: moves `moved` first). False, with
+// Applies op (insertion: adds the vertex; contraction, flip with move: moves `moved` first). False, with
 // nothing changed, if the faces do not match (TetComplex::replace).
 bool commit(TetComplex& c, const Operation& op, std::vector<int32_t>* created);
 

@@ -5,9 +5,13 @@
 // so a small angle counts as itself and a large one by its distance from π scaled down by
 // `bias`: q ≥ g means every dihedral angle is in [g, 180° − bias·g]. One number for both
 // ends of the angle range — the worst-angle objective of the smoothing and the test every
-// operation's improvement is measured by. The default bias 2 weighs both ends alike for
-// stuffed meshes (their improvement stalls near [31°, 120°] whatever the weighting): goal
-// 30° is [30°, 120°], goal 25° is [25°, 130°]; bias 1.4 makes goal 25° exactly [25°, 145°].
+// operation's improvement is measured by. The default bias 32/15 makes goal 30° the range
+// [30°, 116°] (goal 25°: [25°, 126.7°]; bias 1.4 makes goal 25° exactly [25°, 145°]).
+// Bias 2 ([30°, 120°]) stops at 120°: an interior edge with three tets has an angle ≥ 120°,
+// so only a goal below 120° sends those tets to the flips that remove such edges
+// (flip_with_move.hpp). Measured on the four bench models (reports/improve-vs-quartet.md):
+// 116° is reached or nearly; a tighter 115.5° (bias 2.15) ended worse on the sphere
+// (28.8°–120.0° against 30.0°–116.0°): the trade of small for large angles stalls earlier.
 //
 // Constraints (stuffing::AngleBounds, the very type `stuff --check-bounds` tests against):
 // the bounds a tetrahedron the improver creates must stay within — exact positive
@@ -24,7 +28,7 @@
 
 namespace certimesh::improve {
 
-inline constexpr double kDefaultBias = 2.0;
+inline constexpr double kDefaultBias = 32.0 / 15;  // goal 30° → max 116°
 
 // Extreme dihedral angles of a tetrahedron, radians.
 struct DihedralRange {
