@@ -164,7 +164,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
                          : !a.graded        ? &stuffing::published_bounds(*options.alpha_row)
                                             : &stuffing::graded_guaranteed_bounds(*options.alpha_row);
     improved = run_improvement(result.mesh, q, f.get(), options.bisection_tolerance * options.spacing,
-                               bounds ? limits_of(*bounds) : improve::AngleLimits{}, a.improve_args, evaluation_threads());
+                               bounds ? *bounds : improve::kNoBounds, a.improve_args, evaluation_threads());
     result.mesh = std::move(improved->mesh);
     q = improved->after;
   }
@@ -282,7 +282,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("-q,--quiet", args->quiet, "No table on stdout");
   c->add_flag("--improve", args->improve, "Improve the mesh (smoothing, flips) without leaving the row's proven bounds");
   c->add_option("--improve-goal", args->improve_args.goal, "Improvement goal (degrees): every dihedral angle in [goal, --improve-max]")->capture_default_str();
-  c->add_option("--improve-max", args->improve_args.max, "Improvement goal for the largest dihedral angle (degrees; default 180 - 2 goal)");
+  c->add_option("--improve-max", args->improve_args.max, "Improvement goal for the largest dihedral angle (degrees; default 180 - (32/15) goal: 116 at goal 30)");
   c->add_option("--improve-seconds", args->improve_args.seconds, "Stop improving after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
   c->callback([args, &ctx]() { run_stuff(*args, ctx); });
 }
