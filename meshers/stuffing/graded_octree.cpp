@@ -1,6 +1,8 @@
 #include "meshers/stuffing/graded_octree.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <tuple>
 #include <cmath>
 #include <stdexcept>
@@ -72,16 +74,51 @@ double ProbeValues::at(const Vec3i& p) {
   return v;
 }
 
+double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* continued) const {
+  const Vec3i& p = index_[first + size_t(k)];
+  *continued = false;
+  if (!along_) return eval_(p);
+  *continued = true;
+  // The previous new point of the chunk when it is within two leaf widths.
+  if (k > b) {
+    const Vec3i& q = index_[first + size_t(k) - 1];
+    if (std::abs(q.x - p.x) <= 4 && std::abs(q.y - p.y) <= 4 && std::abs(q.z - p.z) <= 4)
+      if (const std::optional<double> v = along_(q, values_[first + size_t(k) - 1], p)) return *v;
+  }
+  // Else a BCC neighbour known before the batch (the 8 diagonal ones first: shorter).
+  for (int d = 0; d < 14; ++d) {
+    const Vec3i q = d < 8 ? Vec3i{p.x + ((d & 1) ? 1 : -1), p.y + ((d & 2) ? 1 : -1), p.z + ((d & 4) ? 1 : -1)} : p + axis_vector((d - 8) >> 1, (d & 1) ? 2 : -2);
+    const int32_t id = index_.find(q);
+    if (id < 0 || size_t(id) >= first) continue;
+    if (const std::optional<double> v = along_(q, values_[size_t(id)], p)) return *v;
+    break;
+  }
+  *continued = false;
+  return eval_(p);
+}
+
 void ProbeValues::evaluate(const std::vector<Vec3i>& points) {
   const size_t first = index_.size();
   for (const Vec3i& p : points) index_.insert(p);
-  const size_t n = index_.size() - first;
+  const int64_t n = int64_t(index_.size() - first);
   values_.resize(index_.size());
-  const int threads = n < kMinParallelBatch ? 1 : evaluation_threads();
-  parallel_chunks(int64_t(n), threads, 64, [&](int64_t b, int64_t e) {
-    for (int64_t k = b; k < e; ++k) values_[first + size_t(k)] = eval_(index_[first + size_t(k)]);
+  const int threads = size_t(n) < kMinParallelBatch ? 1 : evaluation_threads();
+  std::atomic<int64_t> continued{0};
+  const auto chunk = [&](int64_t b, int64_t e) {
+    int64_t c = 0;
+    for (int64_t k = b; k < e; ++k) {
+      bool from_neighbour;
+      values_[first + size_t(k)] = value_in_batch(first, b, k, &from_neighbour);
+      c += from_neighbour;
+    }
+    continued += c;
+  };
+  // Chunks of kChunk on every thread count (parallel_chunks gives one thread [0, n)).
+  parallel_chunks(n, threads, kChunk, [&](int64_t b, int64_t e) {
+    for (int64_t c = b; c < e; c += kChunk) chunk(c, std::min(e, c + kChunk));
   });
-  if (threads > 1) add_batch_evaluations(int64_t(n));
+  continued_ += continued;
+  if (threads > 1) add_batch_evaluations(n);
 }
 
 double ProbeValues::known(const Vec3i& p) const {

@@ -28,6 +28,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,19 +51,35 @@ using PointSet = PointIndex;
 // `eval` must be pure and safe to call from several threads at once: evaluate() runs a
 // batch on evaluation_threads() threads. After an exception from `eval` (bad input) the
 // object is not to be used again.
+//
+// `along` (optional, for functions that read only signs): along(a, f(a), b) is f(b) derived
+// from a nearby known point a without evaluating at b (CutFunction::sign_along: a closed
+// triangle surface counts the segment's crossings), or nullopt to evaluate. evaluate() takes
+// a as the batch's previous new point when it is near, else a neighbour known before the
+// batch; the batch runs in chunks of kChunk new points whose first point never continues
+// from inside the batch, so every value is the same for every thread count.
 class ProbeValues {
  public:
-  explicit ProbeValues(std::function<double(const Vec3i&)> eval) : eval_(std::move(eval)) {}
+  using Along = std::function<std::optional<double>(const Vec3i& a, double value_a, const Vec3i& b)>;
+  explicit ProbeValues(std::function<double(const Vec3i&)> eval, Along along = {}) : eval_(std::move(eval)), along_(std::move(along)) {}
   double at(const Vec3i& p);
   // Evaluates every point of `points` not known yet (duplicates allowed), in parallel.
   void evaluate(const std::vector<Vec3i>& points);
+  // Values derived by `along` so far (the rest of size() were evaluated).
+  int64_t continued() const { return continued_; }
   // f at p, evaluated before (at() or evaluate()); std::logic_error otherwise.
   double known(const Vec3i& p) const;
   // Points evaluated so far: the number of evaluations.
   size_t size() const { return index_.size(); }
 
  private:
+  static constexpr int64_t kChunk = 64;
+  // The value of new point index_[first + k], the chunk's new points before it (from b)
+  // done; *continued: derived by along_.
+  double value_in_batch(size_t first, int64_t b, int64_t k, bool* continued) const;
   std::function<double(const Vec3i&)> eval_;
+  Along along_;
+  int64_t continued_ = 0;
   PointIndex index_;
   std::vector<double> values_;  // by index_ id
 };

@@ -79,9 +79,22 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
 
   Evaluator eval(f);  // counts the cut points' evaluations; probes counts its own
   const double half = 0.5 * o.spacing;
-  ProbeValues probes([&](const Vec3i& p) {
-    return Evaluator::checked(f, Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)});
-  });
+  // The probes' values decide signs (octree, stencil digits, bisection) and, with --cut
+  // linear alone, the cut points' positions: every other cut method takes f.sign(), which
+  // has value()'s sign everywhere and skips a triangle surface's closest-point distance,
+  // as the uniform mesher does.
+  const bool signs_only = o.cut != CutMethod::Linear;
+  const auto world = [&o, half](const Vec3i& p) { return Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)}; };
+  ProbeValues::Along along;
+  if (signs_only)
+    along = [&f, world](const Vec3i& a, double sign_a, const Vec3i& b) -> std::optional<double> {
+      const Vec3d wb = world(b);
+      const std::optional<double> v = f.sign_along(world(a), sign_a, wb);
+      if (v) Evaluator::not_nan(f, wb, *v);
+      return v;
+    };
+  ProbeValues probes([&f, world, signs_only](const Vec3i& p) { return signs_only ? Evaluator::checked_sign(f, world(p)) : Evaluator::checked(f, world(p)); },
+                     std::move(along));
   CutCache cut_cache;
   LeafLattice leaves;
   const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &cut_cache, &leaves);
