@@ -42,6 +42,7 @@ struct StuffArgs {
   bool graded = false;             // --graded (§3.5)
   std::string extra_octants = "diagonal";
   int max_level = -1;              // --max-level N (graded): coarsest octant level
+  int grading_rate = -1;           // --grading-rate N (graded): layers per octant size
   bool quiet = false;
   std::string image;              // --image FILE: a 3-D image (.nrrd .nhdr .mha .mhd)
   std::optional<double> iso;      // --iso V: scalar image, domain {I >= V}
@@ -100,6 +101,8 @@ stuffing::StuffingOptions to_options(const StuffArgs& a) {
   if (a.extra_octants != "diagonal" && !a.graded) throw InputError("--extra-octants needs --graded");
   if (a.max_level != -1 && !a.graded) throw InputError("--max-level needs --graded");
   o.graded_max_level = a.max_level;
+  if (a.grading_rate != -1 && !a.graded) throw InputError("--grading-rate needs --graded");
+  o.graded_grading_rate = a.grading_rate;
   if (a.graded && a.check_bounds && a.extra_octants != "diagonal")
     throw InputError("--check-bounds: graded bounds are proven here for --extra-octants diagonal; see reports/table-3.2-graded.md for the others");
   if (a.graded && a.double_sided && a.check_bounds && o.alpha_row) graded_double_sided_bounds(*o.alpha_row);  // InputError off rows 6-8
@@ -202,6 +205,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
                    {"continuation_added", g.continuation_added}, {"extra_octants", g.extra_octants},
                    {"extra_octants_rule", a.extra_octants}, {"balance_added", g.balance_added},
                    {"max_level", a.max_level < 0 ? nlohmann::json(nullptr) : nlohmann::json(a.max_level)}, {"max_level_added", g.max_level_added},
+                   {"grading_rate", a.grading_rate < 0 ? nlohmann::json(nullptr) : nlohmann::json(a.grading_rate)}, {"grading_added", g.grading_added},
                    {"background_vertices", g.background_vertices}, {"background_tetrahedra", bg}, {"output_tetrahedra", out},
                    {"seconds_octree", g.seconds_octree}};
   }
@@ -273,6 +277,9 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
   c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
+  c->add_option("--grading-rate", args->grading_rate,
+                "Graded: layers per octant size, N in 1..64: every octant of level >= 2 within N of its own widths from one holding a leaf is split, "
+                "so sizes double at most once per N layers (larger N: gentler grading, more tetrahedra); default: as fast as Weak Balance allows");
   c->add_option("--box", args->box, "X0,Y0,Z0,X1,Y1,Z1: lattice box (clip region)")->delimiter(',');
   c->add_option("--origin", args->origin, "X,Y,Z: world position of lattice point (0,0,0)")->delimiter(',');
   c->add_option("-o,--output", args->outputs, "Mesh file(s): .vtu .mesh .msh .node .ele, surface .obj .stl .off");

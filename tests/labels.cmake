@@ -21,6 +21,7 @@ set(certimesh_slow_tests
   "^GradedCases\\.MesherWarpsStayInsideTheCaseModel$"
   "^GradedCases\\.DoubleSidedMeshesStayInsideTheCaseModel$"
   "^GradedStuffer\\.DoubleSidedSphereInABox$"
+  "^GradedStuffer\\.GradingRateTradesCountMonotonicallyAndKeepsTheBounds$"
   "^Shapes/GradedReference\\."
   "^CliGradedInputs\\."
   "^SchemeCases\\.InteriorGradedEnumerationIsTheGradedOne$"

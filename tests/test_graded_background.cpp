@@ -182,6 +182,21 @@ TEST(GradedBackground, MaxLevelOctreesTileTheirRootsConformingly) {
   }
 }
 
+TEST(GradedBackground, GradedOctreesKeepWeakBalanceAndTileTheirRootsConformingly) {
+  std::mt19937_64 rng(2026);
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<Vec3i> leaves;
+    for (int i = 0; i < 1 + int(rng() % 6); ++i) leaves.push_back({int64_t(rng() % 28), int64_t(rng() % 28) - 14, int64_t(rng() % 28)});
+    OctreeOptions o;
+    o.grading_layers = 1 + int(rng() % 3);
+    if (trial % 3 == 0) o.max_level = 3;
+    const GradedOctree t(leaves, o);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", layers " + std::to_string(o.grading_layers));
+    check_weak_balance(t);
+    check_tiling(t, background_grid(t));
+  }
+}
+
 TEST(GradedBackground, WithoutWeakBalanceTheTilingBreaks) {
   // The condition is needed: leaves 0 and (8,0,0) without balance leave a level-3 octant
   // beside a leaf, and the grid has hanging vertices (faces with one tetrahedron inside).

@@ -194,3 +194,42 @@ TEST(GradedOctree, MaxLevelSplitsEveryCoarserOctantAndKeepsTheLeaves) {
   tight.memory_limit_bytes = 1e4;
   EXPECT_THROW(GradedOctree(std::vector<Vec3i>{{0, 0, 0}, {1000, 0, 0}}, tight), InputError);
 }
+
+TEST(GradedOctree, GradingLayersSplitOctantsNearTheLeavesAndGrowWithN) {
+  // Two leaves far apart: roots at level 5. Layers N: every level-L octant (L >= 2) within
+  // N level-L keys of a leaf's level-L ancestor has all eight children; the leaves stay, and
+  // each N's octree holds the previous one's.
+  const std::vector<Vec3i> leaves{{0, 0, 0}, {37, 5, 19}};
+  const GradedOctree free(leaves);
+  ASSERT_GE(free.top_level(), 5);
+  EXPECT_EQ(free.stats().grading_added, 0);
+  const GradedOctree* previous = &free;
+  std::vector<GradedOctree> trees;
+  trees.reserve(3);
+  for (int N : {1, 2, 3}) {
+    OctreeOptions o;
+    o.grading_layers = N;
+    trees.emplace_back(leaves, o);
+    const GradedOctree& t = trees.back();
+    SCOPED_TRACE("N " + std::to_string(N));
+    ASSERT_EQ(t.top_level(), free.top_level());
+    EXPECT_EQ(t.sorted_level(0), free.sorted_level(0));
+    EXPECT_GT(t.stats().grading_added, 0);
+    EXPECT_GT(t.octant_count(), previous->octant_count());
+    for (int L = 0; L <= t.top_level(); ++L)
+      for (const Vec3i& k : previous->level(L)) EXPECT_TRUE(t.has(L, k)) << "level " << L;
+    for (int L = 2; L <= t.top_level(); ++L)
+      for (const Vec3i& k : t.level(L)) {
+        bool near = false;
+        for (const Vec3i& c : leaves)
+          near |= std::abs((c.x >> L) - k.x) <= N && std::abs((c.y >> L) - k.y) <= N && std::abs((c.z >> L) - k.z) <= N;
+        if (!near) continue;
+        for (int c = 0; c < 8; ++c) EXPECT_TRUE(t.has(L - 1, 2 * k + Vec3i{c & 1, (c >> 1) & 1, c >> 2})) << "level " << L;
+      }
+    previous = &t;
+  }
+  OctreeOptions tight;
+  tight.grading_layers = 64;
+  tight.memory_limit_bytes = 1e4;
+  EXPECT_THROW(GradedOctree(leaves, tight), InputError);
+}

@@ -306,6 +306,42 @@ TEST(GradedStuffer, MaxLevelTradesCountForSmallerInteriorTetrahedra) {
   EXPECT_EQ(run_cli("stuff --graded --max-level 0 --shape sphere --spacing 0.1").code, 2);
 }
 
+TEST(GradedStuffer, GradingRateTradesCountMonotonicallyAndKeepsTheBounds) {
+  // The sphere at N = 40: more layers per size, more tetrahedra (never fewer; from 2 layers
+  // on the whole interior is at most level 2 wide and only octants outside the sphere, which
+  // make no tetrahedra, are added), the same boundary as the uniform mesh, the proven
+  // bounds, no inverted tetrahedron.
+  const auto f = make_shape("sphere");
+  StuffingOptions o = row_options(2, 0.05, false);
+  const auto uniform = stuff_uniform(*f, o);
+  size_t previous = stuff_graded(*f, o).mesh.tets.size();
+  int64_t octants = 0;
+  for (int N : {1, 2, 3}) {
+    SCOPED_TRACE("grading rate " + std::to_string(N));
+    o.graded_grading_rate = N;
+    const auto g = stuff_graded(*f, o);
+    if (N <= 2) EXPECT_GT(g.mesh.tets.size(), previous);
+    else EXPECT_EQ(g.mesh.tets.size(), previous);
+    EXPECT_GT(g.stats.graded->octants, octants);
+    octants = g.stats.graded->octants;
+    EXPECT_LT(g.mesh.tets.size(), uniform.mesh.tets.size());
+    EXPECT_GT(g.stats.graded->grading_added, 0);
+    EXPECT_TRUE(world_boundary(g.mesh) == world_boundary(uniform.mesh));
+    const MeshQuality q = measure_quality(g.mesh);
+    expect_angles_within(q, graded_guaranteed_bounds(2), true);
+    EXPECT_EQ(q.inverted_tetrahedra, 0);
+    EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+    previous = g.mesh.tets.size();
+  }
+  o.graded_grading_rate = 0;
+  EXPECT_THROW(stuff_graded(*f, o), InputError);
+  using test_support::run_cli;
+  EXPECT_EQ(run_cli("stuff --graded --grading-rate 2 --shape sphere --spacing 0.1 --alpha-row 2 --check-bounds -q").code, 0);
+  EXPECT_EQ(run_cli("stuff --graded --grading-rate 2 --max-level 3 --shape torus --spacing 0.08 --alpha-row 3 --check-bounds -q").code, 0);
+  EXPECT_EQ(run_cli("stuff --grading-rate 2 --shape sphere --spacing 0.1").code, 2);
+  EXPECT_EQ(run_cli("stuff --graded --grading-rate 0 --shape sphere --spacing 0.1").code, 2);
+}
+
 namespace {
 
 double region_volume(const TetMesh& m, int8_t region) {

@@ -232,7 +232,41 @@ void GradedOctree::build(CubeSet leaves, const OctreeOptions& o) {
           if (levels_[size_t(L) - 1].insert(2 * keys[i] + Vec3i{c & 1, (c >> 1) & 1, c >> 2}).second) ++stats_.max_level_added;
     }
   }
+  if (o.grading_layers >= 1) grade(o.grading_layers, o.memory_limit_bytes);
   if (o.weak_balance) weak_balance();
+}
+
+// OctreeOptions::grading_layers: top-down, so that an octant split at level L is tested
+// again as a parent at level L − 1; the octants a leaf lies in ("holders") at each level
+// come from the leaves alone. Every octant of the result is one of the result for a larger
+// N, so counts grow with N.
+void GradedOctree::grade(int layers, double memory_limit_bytes) {
+  const int top = top_level();
+  const int64_t N = layers;
+  std::vector<CubeSet> holders(size_t(top) + 1);
+  double estimate = 0;  // octants the splits may add, at most
+  for (int L = 2; L <= top; ++L) {
+    for (const Vec3i& k : levels_[0]) holders[size_t(L)].insert({k.x >> L, k.y >> L, k.z >> L});
+    estimate += 8 * double(holders[size_t(L)].size()) * double(2 * N + 1) * double(2 * N + 1) * double(2 * N + 1);
+  }
+  constexpr double kBytesPerOctant = 1000;  // as for max_level: octree and background grid
+  if (memory_limit_bytes > 0 && estimate * kBytesPerOctant > memory_limit_bytes)
+    throw InputError("graded octree: --grading-rate " + std::to_string(layers) + " could add about " + std::to_string(int64_t(estimate)) +
+                     " octants, more than the " + std::to_string(int64_t(memory_limit_bytes / 1e6)) + " MB this machine allows");
+  for (int L = top; L >= 2; --L) {
+    const CubeSet& keys = levels_[size_t(L)];
+    const CubeSet& near = holders[size_t(L)];
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const Vec3i K = keys[i];
+      bool split = false;
+      for (int64_t dz = -N; dz <= N && !split; ++dz)
+        for (int64_t dy = -N; dy <= N && !split; ++dy)
+          for (int64_t dx = -N; dx <= N && !split; ++dx) split = near.contains({K.x + dx, K.y + dy, K.z + dz});
+      if (!split) continue;
+      for (int c = 0; c < 8; ++c)
+        if (levels_[size_t(L) - 1].insert(2 * K + Vec3i{c & 1, (c >> 1) & 1, c >> 2}).second) ++stats_.grading_added;
+    }
+  }
 }
 
 // Weak Balance Condition (§3.5.4): an octant o that intersects an edge e of the octree
@@ -539,10 +573,12 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
   GradedOctree t;
   OctreeOptions oo;
   oo.max_level = o.graded_max_level;
+  oo.grading_layers = o.graded_grading_rate;
   oo.memory_limit_bytes = limit;
   t.build(std::move(leaves), oo);
   st.balance_added = t.stats_.balance_added;
   st.max_level_added = t.stats_.max_level_added;
+  st.grading_added = t.stats_.grading_added;
   st.probe_evaluations = int64_t(probes.size());
   t.stats_ = st;
   return t;

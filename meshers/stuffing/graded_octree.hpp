@@ -18,7 +18,8 @@
 //   (d) octree = leaves + their ancestors up to the top level (the roots: the smallest level
 //       at which the leaves' keys span at most two octants per axis, so up to 8 roots);
 //   (e) the Weak Balance Condition, to closure.
-// Optionally, before (e), octants above a coarsest level are split (OctreeOptions::max_level).
+// Optionally, before (e), octants above a coarsest level are split (OctreeOptions::max_level)
+// and octants near the leaves are split to grade more gently (OctreeOptions::grading_layers).
 //
 // Sets of cubes and points are PointIndex (graded_point_index.hpp: open addressing, dense
 // ids, insertion order); f is evaluated in batches on evaluation_threads() threads. Every
@@ -137,7 +138,14 @@ struct OctreeOptions {
   // eight children, before (e). No leaf is added, so the extra leaves of (c) still protect
   // every leaf half-pyramid.
   int max_level = -1;
-  double memory_limit_bytes = 0;  // max_level: the octants it would add must fit (0: no check)
+  // Layers per size (≥ 1; −1: none): a level-L octant, L ≥ 2, within this many level-L
+  // widths of an octant that holds a leaf (Chebyshev distance of their keys ≤ N) gets all
+  // eight children, before (e), after max_level. So around the leaves every level ℓ ≥ 1
+  // reaches at least N level-(ℓ+1) widths out before a coarser octant begins: sizes double
+  // at most once per N layers, and a larger N grades more gently. No leaf is added (level-1
+  // octants are never split).
+  int grading_layers = -1;
+  double memory_limit_bytes = 0;  // max_level, grading_layers: the octants they would add must fit (0: no check)
 };
 
 struct GradedOctreeStats {
@@ -147,6 +155,7 @@ struct GradedOctreeStats {
   int64_t extra_octants = 0;        // (c)
   int64_t balance_added = 0;        // (e): octants created by the Weak Balance Condition
   int64_t max_level_added = 0;      // octants created to respect OctreeOptions::max_level
+  int64_t grading_added = 0;        // octants created to respect OctreeOptions::grading_layers
   int64_t probe_evaluations = 0;
 };
 
@@ -185,6 +194,7 @@ class GradedOctree {
  private:
   GradedOctree() = default;
   void build(CubeSet leaves, const OctreeOptions& o);
+  void grade(int layers, double memory_limit_bytes);
   void weak_balance();
   std::vector<CubeSet> levels_;
   GradedOctreeStats stats_;

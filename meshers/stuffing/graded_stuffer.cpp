@@ -108,6 +108,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   gs.extra_octants = ts.extra_octants;
   gs.balance_added = ts.balance_added;
   gs.max_level_added = ts.max_level_added;
+  gs.grading_added = ts.grading_added;
   gs.seconds_octree = seconds_since(t_start);
 
   // The background grid; cut points and warping on its vertices with the leaf BCC edges

@@ -17,6 +17,8 @@ void validate(const StuffingOptions& o) {
     if (!std::isfinite(o.origin[a])) throw InputError("lattice origin must be finite");
   if (o.graded_max_level != -1 && o.graded_max_level < 1)
     throw InputError("--max-level must be at least 1 (level 0 is the leaves: the uniform mesher), got " + std::to_string(o.graded_max_level));
+  if (o.graded_grading_rate != -1 && (o.graded_grading_rate < 1 || o.graded_grading_rate > 64))
+    throw InputError("--grading-rate must be a number of layers from 1 to 64, got " + std::to_string(o.graded_grading_rate));
   if (o.double_sided && !o.box) throw InputError("--double-sided needs --box X0,Y0,Z0,X1,Y1,Z1");
   if (o.box) {
     for (int a = 0; a < 3; ++a)

@@ -45,6 +45,12 @@ struct StuffingOptions {
   // tetrahedron is wider than 2^max_level · H: more tetrahedra, better shaped and finer inside.
   // Weak Balance holds as always.
   int graded_max_level = -1;
+  // Graded mesher only: how gently the octree grades, in layers per size (≥ 1; −1: as fast as
+  // the Weak Balance Condition allows). Every octant of level ≥ 2 within this many octants of
+  // its own width from one that holds a leaf is split (OctreeOptions::grading_layers), so
+  // sizes double at most once per N layers: more tetrahedra, better graded. Weak Balance
+  // holds as always.
+  int graded_grading_rate = -1;
 };
 
 // The warping rule of these options (their α, ordering and conventions).

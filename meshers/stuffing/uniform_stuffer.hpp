@@ -22,6 +22,7 @@ struct GradedStats {
   int64_t extra_octants = 0;                  // leaves added to protect half-pyramids
   int64_t balance_added = 0;                  // octants the Weak Balance Condition added
   int64_t max_level_added = 0;                // octants added to respect graded_max_level
+  int64_t grading_added = 0;                  // octants added to respect graded_grading_rate
   int64_t background_vertices = 0;
   std::array<int64_t, 4> background_tets{};   // per kind
   std::array<int64_t, 4> output_tets{};       // per kind of the background tetrahedron it came from
