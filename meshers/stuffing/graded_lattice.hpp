@@ -18,6 +18,7 @@
 
 #include "meshers/stuffing/graded_octree.hpp"
 #include "meshers/stuffing/lattice_grid.hpp"
+#include "meshers/stuffing/lattice_state.hpp"
 
 namespace certimesh::stuffing {
 
@@ -28,6 +29,11 @@ std::vector<std::pair<int32_t, int32_t>> leaf_edges(const CubeSet& leaves, const
 struct LeafLattice {
   SparseLattice lattice;   // the leaves' corners and centres in (z, y, x) order, leaf_edges
   LeafPoints leaf_points;
+  // Its cut points as compute_cut_points left them (PointState's edge_cut and cuts), when
+  // from_function computed them: a lattice with these edges and more points without edges
+  // (the mesh's) has exactly these cut points.
+  std::vector<int32_t> edge_cut;
+  std::vector<CutPoint> cuts;
 };
 // origin, h: the mesh lattice's (world positions and edge lengths).
 LeafLattice leaf_lattice(const CubeSet& leaves, const Vec3d& origin, double h);

@@ -364,8 +364,7 @@ std::vector<int32_t> zyx_ranks(const std::vector<Vec3i>& points) {
   return rank;
 }
 
-GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOptions& o, ProbeValues& probes, Evaluator& eval, CutCache* cut_cache,
-                                         LeafLattice* lattice_out) {
+GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOptions& o, ProbeValues& probes, Evaluator& eval, LeafLattice* lattice_out) {
   GradedOctreeStats st;
   const double h = o.spacing;
   const bool two_sides = o.double_sided;
@@ -522,8 +521,24 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
 
   // (b), (c): Continuation Condition, and the extra leaves that protect half-pyramids, until
   // neither adds a leaf.
-  CutCache local_cuts;
-  CutCache& cuts = cut_cache ? *cut_cache : local_cuts;
+  // A round after the first reuses the previous round's cut fractions (cuts: by the edges'
+  // endpoint sums), so every cut is computed once.
+  CutCache cuts;
+  const auto remember_cuts = [&cuts](const SparseLattice& g, const PointState& ps) {
+    for (int64_t i = 0; i < g.size(); ++i)
+      for (const SparseLattice::Edge* e = g.edges_begin(i); e != g.edges_end(i); ++e) {
+        if (!e->owner || ps.edge_cut[size_t(e->id)] < 0) continue;
+        const auto [id, fresh] = cuts.edges.insert(g.coords(i) + g.coords(e->to));
+        if (fresh) cuts.t.push_back(ps.cuts[size_t(ps.edge_cut[size_t(e->id)])].t);
+        (void)id;
+      }
+  };
+  const auto keep = [lattice_out](LeafLattice& ll, PointState& ps) {
+    if (!lattice_out) return;
+    ll.edge_cut = std::move(ps.edge_cut);
+    ll.cuts = std::move(ps.cuts);
+    *lattice_out = std::move(ll);
+  };
   while (true) {
     st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides);
     check_memory(leaves.size() + probes.size(), "octree");
@@ -545,13 +560,13 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     }
     ps.edge_cut.assign(size_t(ll.lattice.edge_count()), -1);
     ps.warped_to.assign(ps.value.size(), -1);
-    compute_cut_points(ps, ll.lattice, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, &cuts);
+    compute_cut_points(ps, ll.lattice, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, cuts.t.empty() ? nullptr : &cuts);
     const std::vector<uint8_t> vio = violated_points(ps, ll.lattice, warping_rule(o));
     const std::vector<Vec3i> add = extra_octants_where(
         leaves, [&](size_t i, int k) { return vio[size_t(ll.leaf_points[i][size_t(k)])] != 0; },
         o.graded_extra_octants == ExtraOctants::Thesis);
     if (add.empty()) {
-      if (lattice_out) *lattice_out = std::move(ll);
+      keep(ll, ps);
       break;
     }
     int64_t added = 0;
@@ -564,10 +579,11 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       ++added;
     }
     if (added == 0) {
-      if (lattice_out) *lattice_out = std::move(ll);
+      keep(ll, ps);
       break;
     }
     st.extra_octants += added;
+    remember_cuts(ll.lattice, ps);
   }
 
   GradedOctree t;

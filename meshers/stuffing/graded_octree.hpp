@@ -42,7 +42,6 @@
 namespace certimesh::stuffing {
 
 class Evaluator;
-struct CutCache;
 struct LeafLattice;
 
 using CubeSet = PointIndex;
@@ -164,12 +163,11 @@ class GradedOctree {
   // From explicit leaf cubes (keys at level 0): leaves + ancestors, then (e).
   explicit GradedOctree(const std::vector<Vec3i>& leaves, const OctreeOptions& o = {});
   // From a cut function, steps (a)–(e). `probes` memoises f on the lattice of spacing
-  // options.spacing and origin options.origin (the caller reuses it for the mesh); `cuts`
-  // (optional) receives the leaf cut points that step (c) computed, and `lattice` (optional)
-  // the leaf lattice (graded_lattice.hpp) of the final leaves that step (c) built, or an
-  // empty one when (c) is off.
+  // options.spacing and origin options.origin (the caller reuses it for the mesh); `lattice`
+  // (optional) receives the leaf lattice (graded_lattice.hpp) of the final leaves that step
+  // (c) built, with its cut points, or an empty one when (c) is off.
   static GradedOctree from_function(const CutFunction& f, const StuffingOptions& options, ProbeValues& probes, Evaluator& eval,
-                                    CutCache* cuts = nullptr, LeafLattice* lattice = nullptr);
+                                    LeafLattice* lattice = nullptr);
 
   int top_level() const { return int(levels_.size()) - 1; }
   // Level L's keys; their ids (PointIndex) index per-octant arrays.

@@ -95,9 +95,8 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
     };
   ProbeValues probes([&f, world, signs_only](const Vec3i& p) { return signs_only ? Evaluator::checked_sign(f, world(p)) : Evaluator::checked(f, world(p)); },
                      std::move(along));
-  CutCache cut_cache;
   LeafLattice leaves;
-  const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &cut_cache, &leaves);
+  const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &leaves);
   const GradedOctreeStats& ts = tree.stats();
   st.domain_search = ts.domain_search;
   gs.octree_depth = tree.top_level();
@@ -119,6 +118,9 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   // The extra-octant rule's leaf lattice has these edges already.
   const SparseLattice lat = leaves.lattice.size() > 0 ? SparseLattice(leaves.lattice, bg.vertices)
                                                       : SparseLattice(bg.vertices, leaf_edges(tree.level(0), bg.leaf_points), o.origin, o.spacing);
+  const bool cuts_known = leaves.lattice.size() > 0;
+  std::vector<int32_t> known_edge_cut = std::move(leaves.edge_cut);
+  std::vector<CutPoint> known_cuts = std::move(leaves.cuts);
   leaves = {};
   gs.background_vertices = lat.size();
   const double seconds_background = seconds_since(t_bg);
@@ -190,7 +192,14 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
                      "; the leaves (spacing " + std::to_string(o.spacing) +
                      ") do not resolve the surface there: try a smaller spacing, or --search scan if the continuation from the seeds missed a part of it");
   }
-  compute_cut_points(s, lat, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, &cut_cache);
+  // lat is the extra-octant rule's leaf lattice with more points, none on an edge: its cut
+  // points are that lattice's (graded_lattice.hpp), in the same order.
+  if (cuts_known) {
+    s.edge_cut = std::move(known_edge_cut);
+    s.cuts = std::move(known_cuts);
+  } else {
+    compute_cut_points(s, lat, eval, o.cut == CutMethod::Linear, o.bisection_tolerance);
+  }
   st.cut_points = int64_t(s.cuts.size());
   st.seconds_cut_function = seconds_since(t_start) - seconds_background;
   const auto t_mesh = std::chrono::steady_clock::now();

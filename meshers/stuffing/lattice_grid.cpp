@@ -152,7 +152,8 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<in
       id[size_t(first_[size_t(j)] + cursor[size_t(j)]++)] = id[size_t(k)];
     }
   adj_.resize(raw.size());
-  const double red_len = h_ * std::sqrt(3.0) / 2, blue_len = 0.5 * h_ * std::sqrt(2.0);
+  red_len_ = h_ * std::sqrt(3.0) / 2;
+  blue_len_ = 0.5 * h_ * std::sqrt(2.0);
   const auto make = [&](int32_t i, int32_t j, int32_t eid) {
     const Vec3i v = points_[size_t(j)] - points_[size_t(i)];
     int nonzero = 0, signs = 0;
@@ -163,19 +164,16 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<in
       if (av != 0) ++nonzero, m = av;
       signs = 3 * signs + (v[a] > 0 ? 2 : (v[a] < 0 ? 0 : 1));
     }
-    Edge e{j, eid, 0, false, false, kDirectionOfSigns[size_t(signs)], 0};
+    Edge e{j, eid, 0, false, false, kDirectionOfSigns[size_t(signs)], int32_t(m)};
     if (nonzero == 1) {
       e.color = 0;
-      e.length = h_ * double(m / 2) + (m % 2 ? h_ * 0.5 : 0.0);
     } else if (nonzero == 3) {
       e.color = 1;
-      e.length = red_len * double(m);
       const Vec3i& p = points_[size_t(i)];
       e.odd_end = ((p.x % (2 * m)) + 2 * m) % (2 * m) == m;
     } else {
       e.color = 2;
       e.dir = -1;
-      e.length = blue_len * double(m);
     }
     e.owner = e.dir >= 0 ? (e.dir & 1) == 0 : i < j;
     return e;
@@ -186,7 +184,7 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<in
 }
 
 SparseLattice::SparseLattice(const SparseLattice& base, std::vector<Vec3i> points)
-    : points_(std::move(points)), edge_count_(base.edge_count_), origin_(base.origin_), h_(base.h_) {
+    : points_(std::move(points)), edge_count_(base.edge_count_), origin_(base.origin_), h_(base.h_), red_len_(base.red_len_), blue_len_(base.blue_len_) {
   // base's points keep their order among the new ones: one merge walk maps them.
   std::vector<int32_t> to_new(size_t(base.size()));
   size_t at = 0;
@@ -212,7 +210,7 @@ void SparseLattice::sort_edges() {
   for (size_t i = 0; i < points_.size(); ++i)
     std::sort(adj_.begin() + first_[i], adj_.begin() + first_[i + 1], [](const Edge& a, const Edge& b) {
       const int da = a.dir < 0 ? 14 : a.dir, db = b.dir < 0 ? 14 : b.dir;
-      return da != db ? da < db : a.length < b.length;
+      return da != db ? da < db : a.span < b.span;  // the same colour: length grows with span
     });
 }
 

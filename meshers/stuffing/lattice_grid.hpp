@@ -114,8 +114,12 @@ class SparseLattice {
     bool owner;
     bool odd_end;    // red: this end is the centre of the octant (the Z³+(½,½,½) role)
     int8_t dir;      // bcc::kDirections index of the unit direction, −1 for blue
-    double length;   // world length
-  };
+    int32_t span;    // the largest |coordinate difference| (doubled units): the length's scale
+  };  // 16 bytes: the adjacency is the lattice's largest array
+  // An edge's world length (from its colour and span, always computed the same way).
+  double length(const Edge& e) const {
+    return e.color == 0 ? h_ * double(e.span / 2) + (e.span % 2 ? h_ * 0.5 : 0.0) : (e.color == 1 ? red_len_ : blue_len_) * double(e.span);
+  }
   SparseLattice() = default;
   // `points`: unique, sorted by (z, y, x). `edges`: index pairs, duplicates allowed.
   SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<int32_t, int32_t>> edges, const Vec3d& origin, double h);
@@ -146,7 +150,7 @@ class SparseLattice {
     return e.id;
   }
   int color_at(int64_t i, int k) const { return edges_begin(i)[k].color; }
-  double length_at(int64_t i, int k) const { return edges_begin(i)[k].length; }
+  double length_at(int64_t i, int k) const { return length(edges_begin(i)[k]); }
   bool odd_end_at(int64_t i, int k) const { return edges_begin(i)[k].odd_end; }
   template <class F>
   void for_each_in_order(F&& fn) const {
@@ -160,7 +164,7 @@ class SparseLattice {
   std::vector<Edge> adj_;
   int64_t edge_count_ = 0;
   Vec3d origin_{};
-  double h_ = 1;
+  double h_ = 1, red_len_ = 0, blue_len_ = 0;
 };
 
 // The world box [lo, hi] snapped outward to the lattice's even points, in doubled
