@@ -99,7 +99,7 @@ double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* con
 
 void ProbeValues::evaluate(const std::vector<Vec3i>& points) {
   const size_t first = index_.size();
-  for (const Vec3i& p : points) index_.insert(p);
+  index_.insert_all(points);
   const int64_t n = int64_t(index_.size() - first);
   values_.resize(index_.size());
   const int threads = size_t(n) < kMinParallelBatch ? 1 : evaluation_threads();

@@ -20,6 +20,14 @@ std::pair<int32_t, bool> PointIndex::insert(const Vec3i& p) {
   return {int32_t(keys_.size() - 1), true};
 }
 
+void PointIndex::insert_all(const std::vector<Vec3i>& keys) {
+  constexpr size_t kAhead = 8;
+  for (size_t k = 0; k < keys.size(); ++k) {
+    if (k + kAhead < keys.size() && !slots_.empty()) __builtin_prefetch(&slots_[hash(keys[k + kAhead]) & mask_]);
+    insert(keys[k]);
+  }
+}
+
 void PointIndex::reserve(size_t n) {
   keys_.reserve(n);
   size_t capacity = 64;

@@ -43,6 +43,9 @@ class PointIndex {
   size_t count(const Vec3i& p) const { return contains(p) ? 1 : 0; }
   // (id of p, whether p was new).
   std::pair<int32_t, bool> insert(const Vec3i& p);
+  // insert() of each key in order, prefetching the table slot of a key a few ahead: a batch
+  // of keys scattered over a large table waits on memory once per key otherwise.
+  void insert_all(const std::vector<Vec3i>& keys);
 
   void reserve(size_t n);
   void clear();
