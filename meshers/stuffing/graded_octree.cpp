@@ -137,10 +137,10 @@ bool crossing_cube(const Vec3i& cube, ProbeValues& f) {
   return nonneg && nonpos;
 }
 
-int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range, bool clip) {
+int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range, bool clip, size_t from) {
   // In rounds: the probes of a round's leaves are evaluated as one batch, then the rules
   // add the next round's leaves. The result is the closure, whatever the order.
-  std::vector<Vec3i> work(leaves.begin(), leaves.end()), next, probes;
+  std::vector<Vec3i> work(leaves.begin() + std::ptrdiff_t(std::min(from, leaves.size())), leaves.end()), next, probes;
   int64_t added = 0;
   const auto add = [&](const Vec3i& n) {
     if (clip && !range.contains(n)) return;
@@ -539,8 +539,10 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     ll.cuts = std::move(ps.cuts);
     *lattice_out = std::move(ll);
   };
+  size_t closed = 0;  // leaves [0, closed) meet the Continuation Condition
   while (true) {
-    st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides);
+    st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides, closed);
+    closed = leaves.size();
     check_memory(leaves.size() + probes.size(), "octree");
     if (o.graded_extra_octants == ExtraOctants::None) break;
     // The leaf lattice (graded_lattice.hpp), its cut points and violated points.

@@ -121,7 +121,9 @@ struct CubeRange {
 // leaf octants incident on v that share a square face with o." Adds leaves until it holds;
 // returns how many it added. A leaf outside `range` is an InputError, or with `clip` left
 // out (the double-sided mesh's box: the condition then holds inside the range's border).
-int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range = {}, bool clip = false);
+// `from`: the leaves with a smaller id already meet the condition (an earlier call's result):
+// only the later ones are checked, which gives the same leaves, in the same order.
+int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range = {}, bool clip = false, size_t from = 0);
 
 // (c) One round of the extra-octant rule for the given violated points (doubled
 // coordinates): returns the leaves to add (not yet leaves), sorted (z, y, x).
