@@ -1,6 +1,8 @@
 #include "meshers/stuffing/graded_octree.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <tuple>
 #include <cmath>
 #include <stdexcept>
@@ -72,16 +74,51 @@ double ProbeValues::at(const Vec3i& p) {
   return v;
 }
 
+double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* continued) const {
+  const Vec3i& p = index_[first + size_t(k)];
+  *continued = false;
+  if (!along_) return eval_(p);
+  *continued = true;
+  // The previous new point of the chunk when it is within two leaf widths.
+  if (k > b) {
+    const Vec3i& q = index_[first + size_t(k) - 1];
+    if (std::abs(q.x - p.x) <= 4 && std::abs(q.y - p.y) <= 4 && std::abs(q.z - p.z) <= 4)
+      if (const std::optional<double> v = along_(q, values_[first + size_t(k) - 1], p)) return *v;
+  }
+  // Else a BCC neighbour known before the batch (the 8 diagonal ones first: shorter).
+  for (int d = 0; d < 14; ++d) {
+    const Vec3i q = d < 8 ? Vec3i{p.x + ((d & 1) ? 1 : -1), p.y + ((d & 2) ? 1 : -1), p.z + ((d & 4) ? 1 : -1)} : p + axis_vector((d - 8) >> 1, (d & 1) ? 2 : -2);
+    const int32_t id = index_.find(q);
+    if (id < 0 || size_t(id) >= first) continue;
+    if (const std::optional<double> v = along_(q, values_[size_t(id)], p)) return *v;
+    break;
+  }
+  *continued = false;
+  return eval_(p);
+}
+
 void ProbeValues::evaluate(const std::vector<Vec3i>& points) {
   const size_t first = index_.size();
-  for (const Vec3i& p : points) index_.insert(p);
-  const size_t n = index_.size() - first;
+  index_.insert_all(points);
+  const int64_t n = int64_t(index_.size() - first);
   values_.resize(index_.size());
-  const int threads = n < kMinParallelBatch ? 1 : evaluation_threads();
-  parallel_chunks(int64_t(n), threads, 64, [&](int64_t b, int64_t e) {
-    for (int64_t k = b; k < e; ++k) values_[first + size_t(k)] = eval_(index_[first + size_t(k)]);
+  const int threads = size_t(n) < kMinParallelBatch ? 1 : evaluation_threads();
+  std::atomic<int64_t> continued{0};
+  const auto chunk = [&](int64_t b, int64_t e) {
+    int64_t c = 0;
+    for (int64_t k = b; k < e; ++k) {
+      bool from_neighbour;
+      values_[first + size_t(k)] = value_in_batch(first, b, k, &from_neighbour);
+      c += from_neighbour;
+    }
+    continued += c;
+  };
+  // Chunks of kChunk on every thread count (parallel_chunks gives one thread [0, n)).
+  parallel_chunks(n, threads, kChunk, [&](int64_t b, int64_t e) {
+    for (int64_t c = b; c < e; c += kChunk) chunk(c, std::min(e, c + kChunk));
   });
-  if (threads > 1) add_batch_evaluations(int64_t(n));
+  continued_ += continued;
+  if (threads > 1) add_batch_evaluations(n);
 }
 
 double ProbeValues::known(const Vec3i& p) const {
@@ -100,10 +137,10 @@ bool crossing_cube(const Vec3i& cube, ProbeValues& f) {
   return nonneg && nonpos;
 }
 
-int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range, bool clip) {
+int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range, bool clip, size_t from) {
   // In rounds: the probes of a round's leaves are evaluated as one batch, then the rules
   // add the next round's leaves. The result is the closure, whatever the order.
-  std::vector<Vec3i> work(leaves.begin(), leaves.end()), next, probes;
+  std::vector<Vec3i> work(leaves.begin() + std::ptrdiff_t(std::min(from, leaves.size())), leaves.end()), next, probes;
   int64_t added = 0;
   const auto add = [&](const Vec3i& n) {
     if (clip && !range.contains(n)) return;
@@ -195,7 +232,41 @@ void GradedOctree::build(CubeSet leaves, const OctreeOptions& o) {
           if (levels_[size_t(L) - 1].insert(2 * keys[i] + Vec3i{c & 1, (c >> 1) & 1, c >> 2}).second) ++stats_.max_level_added;
     }
   }
+  if (o.grading_layers >= 1) grade(o.grading_layers, o.memory_limit_bytes);
   if (o.weak_balance) weak_balance();
+}
+
+// OctreeOptions::grading_layers: top-down, so that an octant split at level L is tested
+// again as a parent at level L − 1; the octants a leaf lies in ("holders") at each level
+// come from the leaves alone. Every octant of the result is one of the result for a larger
+// N, so counts grow with N.
+void GradedOctree::grade(int layers, double memory_limit_bytes) {
+  const int top = top_level();
+  const int64_t N = layers;
+  std::vector<CubeSet> holders(size_t(top) + 1);
+  double estimate = 0;  // octants the splits may add, at most
+  for (int L = 2; L <= top; ++L) {
+    for (const Vec3i& k : levels_[0]) holders[size_t(L)].insert({k.x >> L, k.y >> L, k.z >> L});
+    estimate += 8 * double(holders[size_t(L)].size()) * double(2 * N + 1) * double(2 * N + 1) * double(2 * N + 1);
+  }
+  constexpr double kBytesPerOctant = 1000;  // as for max_level: octree and background grid
+  if (memory_limit_bytes > 0 && estimate * kBytesPerOctant > memory_limit_bytes)
+    throw InputError("graded octree: --grading-rate " + std::to_string(layers) + " could add about " + std::to_string(int64_t(estimate)) +
+                     " octants, more than the " + std::to_string(int64_t(memory_limit_bytes / 1e6)) + " MB this machine allows");
+  for (int L = top; L >= 2; --L) {
+    const CubeSet& keys = levels_[size_t(L)];
+    const CubeSet& near = holders[size_t(L)];
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const Vec3i K = keys[i];
+      bool split = false;
+      for (int64_t dz = -N; dz <= N && !split; ++dz)
+        for (int64_t dy = -N; dy <= N && !split; ++dy)
+          for (int64_t dx = -N; dx <= N && !split; ++dx) split = near.contains({K.x + dx, K.y + dy, K.z + dz});
+      if (!split) continue;
+      for (int c = 0; c < 8; ++c)
+        if (levels_[size_t(L) - 1].insert(2 * K + Vec3i{c & 1, (c >> 1) & 1, c >> 2}).second) ++stats_.grading_added;
+    }
+  }
 }
 
 // Weak Balance Condition (§3.5.4): an octant o that intersects an edge e of the octree
@@ -293,8 +364,7 @@ std::vector<int32_t> zyx_ranks(const std::vector<Vec3i>& points) {
   return rank;
 }
 
-GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOptions& o, ProbeValues& probes, Evaluator& eval, CutCache* cut_cache,
-                                         LeafLattice* lattice_out) {
+GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOptions& o, ProbeValues& probes, Evaluator& eval, LeafLattice* lattice_out) {
   GradedOctreeStats st;
   const double h = o.spacing;
   const bool two_sides = o.double_sided;
@@ -451,10 +521,28 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
 
   // (b), (c): Continuation Condition, and the extra leaves that protect half-pyramids, until
   // neither adds a leaf.
-  CutCache local_cuts;
-  CutCache& cuts = cut_cache ? *cut_cache : local_cuts;
+  // A round after the first reuses the previous round's cut fractions (cuts: by the edges'
+  // endpoint sums), so every cut is computed once.
+  CutCache cuts;
+  const auto remember_cuts = [&cuts](const SparseLattice& g, const PointState& ps) {
+    for (int64_t i = 0; i < g.size(); ++i)
+      for (const SparseLattice::Edge* e = g.edges_begin(i); e != g.edges_end(i); ++e) {
+        if (!e->owner || ps.edge_cut[size_t(e->id)] < 0) continue;
+        const auto [id, fresh] = cuts.edges.insert(g.coords(i) + g.coords(e->to));
+        if (fresh) cuts.t.push_back(ps.cuts[size_t(ps.edge_cut[size_t(e->id)])].t);
+        (void)id;
+      }
+  };
+  const auto keep = [lattice_out](LeafLattice& ll, PointState& ps) {
+    if (!lattice_out) return;
+    ll.edge_cut = std::move(ps.edge_cut);
+    ll.cuts = std::move(ps.cuts);
+    *lattice_out = std::move(ll);
+  };
+  size_t closed = 0;  // leaves [0, closed) meet the Continuation Condition
   while (true) {
-    st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides);
+    st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides, closed);
+    closed = leaves.size();
     check_memory(leaves.size() + probes.size(), "octree");
     if (o.graded_extra_octants == ExtraOctants::None) break;
     // The leaf lattice (graded_lattice.hpp), its cut points and violated points.
@@ -474,13 +562,13 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     }
     ps.edge_cut.assign(size_t(ll.lattice.edge_count()), -1);
     ps.warped_to.assign(ps.value.size(), -1);
-    compute_cut_points(ps, ll.lattice, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, &cuts);
+    compute_cut_points(ps, ll.lattice, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, cuts.t.empty() ? nullptr : &cuts);
     const std::vector<uint8_t> vio = violated_points(ps, ll.lattice, warping_rule(o));
     const std::vector<Vec3i> add = extra_octants_where(
         leaves, [&](size_t i, int k) { return vio[size_t(ll.leaf_points[i][size_t(k)])] != 0; },
         o.graded_extra_octants == ExtraOctants::Thesis);
     if (add.empty()) {
-      if (lattice_out) *lattice_out = std::move(ll);
+      keep(ll, ps);
       break;
     }
     int64_t added = 0;
@@ -493,19 +581,22 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       ++added;
     }
     if (added == 0) {
-      if (lattice_out) *lattice_out = std::move(ll);
+      keep(ll, ps);
       break;
     }
     st.extra_octants += added;
+    remember_cuts(ll.lattice, ps);
   }
 
   GradedOctree t;
   OctreeOptions oo;
   oo.max_level = o.graded_max_level;
+  oo.grading_layers = o.graded_grading_rate;
   oo.memory_limit_bytes = limit;
   t.build(std::move(leaves), oo);
   st.balance_added = t.stats_.balance_added;
   st.max_level_added = t.stats_.max_level_added;
+  st.grading_added = t.stats_.grading_added;
   st.probe_evaluations = int64_t(probes.size());
   t.stats_ = st;
   return t;

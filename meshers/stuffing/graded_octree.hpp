@@ -18,7 +18,8 @@
 //   (d) octree = leaves + their ancestors up to the top level (the roots: the smallest level
 //       at which the leaves' keys span at most two octants per axis, so up to 8 roots);
 //   (e) the Weak Balance Condition, to closure.
-// Optionally, before (e), octants above a coarsest level are split (OctreeOptions::max_level).
+// Optionally, before (e), octants above a coarsest level are split (OctreeOptions::max_level)
+// and octants near the leaves are split to grade more gently (OctreeOptions::grading_layers).
 //
 // Sets of cubes and points are PointIndex (graded_point_index.hpp: open addressing, dense
 // ids, insertion order); f is evaluated in batches on evaluation_threads() threads. Every
@@ -28,6 +29,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,6 @@
 namespace certimesh::stuffing {
 
 class Evaluator;
-struct CutCache;
 struct LeafLattice;
 
 using CubeSet = PointIndex;
@@ -50,19 +51,35 @@ using PointSet = PointIndex;
 // `eval` must be pure and safe to call from several threads at once: evaluate() runs a
 // batch on evaluation_threads() threads. After an exception from `eval` (bad input) the
 // object is not to be used again.
+//
+// `along` (optional, for functions that read only signs): along(a, f(a), b) is f(b) derived
+// from a nearby known point a without evaluating at b (CutFunction::sign_along: a closed
+// triangle surface counts the segment's crossings), or nullopt to evaluate. evaluate() takes
+// a as the batch's previous new point when it is near, else a neighbour known before the
+// batch; the batch runs in chunks of kChunk new points whose first point never continues
+// from inside the batch, so every value is the same for every thread count.
 class ProbeValues {
  public:
-  explicit ProbeValues(std::function<double(const Vec3i&)> eval) : eval_(std::move(eval)) {}
+  using Along = std::function<std::optional<double>(const Vec3i& a, double value_a, const Vec3i& b)>;
+  explicit ProbeValues(std::function<double(const Vec3i&)> eval, Along along = {}) : eval_(std::move(eval)), along_(std::move(along)) {}
   double at(const Vec3i& p);
   // Evaluates every point of `points` not known yet (duplicates allowed), in parallel.
   void evaluate(const std::vector<Vec3i>& points);
+  // Values derived by `along` so far (the rest of size() were evaluated).
+  int64_t continued() const { return continued_; }
   // f at p, evaluated before (at() or evaluate()); std::logic_error otherwise.
   double known(const Vec3i& p) const;
   // Points evaluated so far: the number of evaluations.
   size_t size() const { return index_.size(); }
 
  private:
+  static constexpr int64_t kChunk = 64;
+  // The value of new point index_[first + k], the chunk's new points before it (from b)
+  // done; *continued: derived by along_.
+  double value_in_batch(size_t first, int64_t b, int64_t k, bool* continued) const;
   std::function<double(const Vec3i&)> eval_;
+  Along along_;
+  int64_t continued_ = 0;
   PointIndex index_;
   std::vector<double> values_;  // by index_ id
 };
@@ -104,7 +121,9 @@ struct CubeRange {
 // leaf octants incident on v that share a square face with o." Adds leaves until it holds;
 // returns how many it added. A leaf outside `range` is an InputError, or with `clip` left
 // out (the double-sided mesh's box: the condition then holds inside the range's border).
-int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range = {}, bool clip = false);
+// `from`: the leaves with a smaller id already meet the condition (an earlier call's result):
+// only the later ones are checked, which gives the same leaves, in the same order.
+int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range = {}, bool clip = false, size_t from = 0);
 
 // (c) One round of the extra-octant rule for the given violated points (doubled
 // coordinates): returns the leaves to add (not yet leaves), sorted (z, y, x).
@@ -120,7 +139,14 @@ struct OctreeOptions {
   // eight children, before (e). No leaf is added, so the extra leaves of (c) still protect
   // every leaf half-pyramid.
   int max_level = -1;
-  double memory_limit_bytes = 0;  // max_level: the octants it would add must fit (0: no check)
+  // Layers per size (≥ 1; −1: none): a level-L octant, L ≥ 2, within this many level-L
+  // widths of an octant that holds a leaf (Chebyshev distance of their keys ≤ N) gets all
+  // eight children, before (e), after max_level. So around the leaves every level ℓ ≥ 1
+  // reaches at least N level-(ℓ+1) widths out before a coarser octant begins: sizes double
+  // at most once per N layers, and a larger N grades more gently. No leaf is added (level-1
+  // octants are never split).
+  int grading_layers = -1;
+  double memory_limit_bytes = 0;  // max_level, grading_layers: the octants they would add must fit (0: no check)
 };
 
 struct GradedOctreeStats {
@@ -130,6 +156,7 @@ struct GradedOctreeStats {
   int64_t extra_octants = 0;        // (c)
   int64_t balance_added = 0;        // (e): octants created by the Weak Balance Condition
   int64_t max_level_added = 0;      // octants created to respect OctreeOptions::max_level
+  int64_t grading_added = 0;        // octants created to respect OctreeOptions::grading_layers
   int64_t probe_evaluations = 0;
 };
 
@@ -138,12 +165,11 @@ class GradedOctree {
   // From explicit leaf cubes (keys at level 0): leaves + ancestors, then (e).
   explicit GradedOctree(const std::vector<Vec3i>& leaves, const OctreeOptions& o = {});
   // From a cut function, steps (a)–(e). `probes` memoises f on the lattice of spacing
-  // options.spacing and origin options.origin (the caller reuses it for the mesh); `cuts`
-  // (optional) receives the leaf cut points that step (c) computed, and `lattice` (optional)
-  // the leaf lattice (graded_lattice.hpp) of the final leaves that step (c) built, or an
-  // empty one when (c) is off.
+  // options.spacing and origin options.origin (the caller reuses it for the mesh); `lattice`
+  // (optional) receives the leaf lattice (graded_lattice.hpp) of the final leaves that step
+  // (c) built, with its cut points, or an empty one when (c) is off.
   static GradedOctree from_function(const CutFunction& f, const StuffingOptions& options, ProbeValues& probes, Evaluator& eval,
-                                    CutCache* cuts = nullptr, LeafLattice* lattice = nullptr);
+                                    LeafLattice* lattice = nullptr);
 
   int top_level() const { return int(levels_.size()) - 1; }
   // Level L's keys; their ids (PointIndex) index per-octant arrays.
@@ -168,6 +194,7 @@ class GradedOctree {
  private:
   GradedOctree() = default;
   void build(CubeSet leaves, const OctreeOptions& o);
+  void grade(int layers, double memory_limit_bytes);
   void weak_balance();
   std::vector<CubeSet> levels_;
   GradedOctreeStats stats_;
