@@ -45,7 +45,7 @@ ImproveOptions options_for(const Stuffed& s, double goal) {
   ImproveOptions o;
   o.goal_deg = goal;
   const auto& b = stuffing::published_bounds(*s.o.alpha_row);
-  o.limits = {b.min_dihedral, b.max_dihedral, b.min_plane, b.max_plane, b.min_exposed_plane, b.max_exposed_plane};
+  o.limits = b;
   o.surface = s.f.get();
   o.projection_tolerance = s.o.bisection_tolerance * s.o.spacing;
   o.check_each_operation = true;
@@ -106,6 +106,33 @@ TEST(ImproveImprover, MonotoneOnAStuffedShapeWithinTheRowsBoundsAndOnTheSurface)
   EXPECT_LE(test_support::worst_boundary_value(r.mesh, *s.f), std::max(1e-12, 2 * test_support::worst_boundary_value(s.mesh, *s.f)));
   EXPECT_GT(r.stats.operations[size_t(OpKind::Smoothing)], 0);
   EXPECT_GT(r.stats.cut_function_evaluations, 0);
+}
+
+TEST(ImproveImprover, ALowerMaxGoalLowersTheLargestAngleAndKeepsTheMinimum) {
+  // The max-angle objective: the bias (180 − max) / goal weighs the largest angle. Bias 2
+  // (max 124° at goal 28°) against max 118°: the lower max goal ends with a lower largest
+  // angle, below the 120° an interior edge with three tets forces (flips with a vertex move
+  // remove those edges), and never a smaller minimum than the input's. (Not every lower
+  // max goal gets there: at 116° or 112° this mesh stalls at 120.0°, 114° reaches it.)
+  const Stuffed s = stuffed("torus(1,0.4)", 2, 0.12);
+  const MeshQuality before = measure_quality(s.mesh);
+  ImproveOptions o = options_for(s, 28);
+  o.check_each_operation = false;
+  o.bias = 2;
+  const ImproveResult loose = improve_mesh(s.mesh, o);
+  o.bias = (180 - 118) / 28.0;
+  const ImproveResult tight = improve_mesh(s.mesh, o);
+  expect_monotone(loose.stats);
+  expect_monotone(tight.stats);
+  const MeshQuality a = measure_quality(loose.mesh), b = measure_quality(tight.mesh);
+  EXPECT_LT(b.dihedral_deg.max, a.dihedral_deg.max);
+  EXPECT_LT(b.dihedral_deg.max, 120);
+  EXPECT_GT(b.dihedral_deg.min, before.dihedral_deg.min);
+  EXPECT_GE(b.dihedral_deg.min, 26);
+  EXPECT_GT(tight.stats.operations[size_t(OpKind::FlipWithMove)], 0);
+  test_support::expect_angles_within(b, stuffing::published_bounds(2), true);
+  EXPECT_EQ(b.inverted_tetrahedra, 0);
+  EXPECT_TRUE(b.boundary_closed_manifold);
 }
 
 TEST(ImproveImprover, AnOptimalMeshIsLeftUnchanged) {
