@@ -32,10 +32,24 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+# MPI (Open MPI: libopenmpi-dev, openmpi-bin) is optional: with it, `mpirun -np K certimesh
+# prove ...` shares a proof over K ranks; without it (or with -DCERTIMESH_MPI=OFF) every
+# run is one process and its threads.
+option(CERTIMESH_MPI "Share the proofs over MPI ranks when MPI is installed" ON)
+set(CERTIMESH_HAVE_MPI OFF)
+if(CERTIMESH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(CERTIMESH_HAVE_MPI ON)
+  else()
+    message(STATUS "MPI not found: certimesh runs as one process (install libopenmpi-dev for mpirun)")
+  endif()
+endif()
 
 include_directories(${PROJECT_SOURCE_DIR})
 
 add_subdirectory(geometry)
+add_subdirectory(parallel)
 add_subdirectory(mesh)
 add_subdirectory(meshers)
 add_subdirectory(cases)

@@ -34,6 +34,11 @@ add_executable(certimesh-tests
   test_lattice_table41.cpp
   test_lattice_theorem14.cpp
   test_mesh_quality.cpp
+  test_parallel_codec.cpp
+  test_parallel_map_indexed.cpp
+  test_parallel_round_failure.cpp
+  test_parallel_thread_team.cpp
+  test_parallel_work_source.cpp
   test_refine_cli.cpp
   test_refine_exact_radicals.cpp
   test_refine_lattice_choice.cpp
@@ -54,3 +59,4 @@ target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_CLI="$<TARGET_FILE:certimesh>")
 add_dependencies(certimesh-tests certimesh)
 gtest_discover_tests(certimesh-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+

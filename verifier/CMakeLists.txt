@@ -30,4 +30,4 @@ add_library(certimesh_verifier STATIC
   lattice/theorem14_min_angle30.cpp
   lattice/theorem14_objective.cpp)
 target_compile_options(certimesh_verifier PUBLIC -frounding-math)
-target_link_libraries(certimesh_verifier PUBLIC certimesh_cases certimesh_meshers certimesh_mesh PkgConfig::MPFR PkgConfig::GMP)
+target_link_libraries(certimesh_verifier PUBLIC certimesh_parallel certimesh_cases certimesh_meshers certimesh_mesh PkgConfig::MPFR PkgConfig::GMP)
