@@ -6,8 +6,8 @@
 #include <unordered_map>
 
 #include "geometry/tet_measures.hpp"
+#include "parallel/map_indexed.hpp"
 #include "verifier/interval/rounding.hpp"
-#include "verifier/parallel_for.hpp"
 #include "verifier/segment_eval.hpp"
 
 namespace certimesh::verifier {
@@ -265,24 +265,51 @@ void build_chunk(const cases::Enumeration& en, const cases::RowSpec& row, const 
   }
 }
 
+// A case that is the first of its congruence class within its block of cases.
+struct BlockFirst {
+  int case_index;
+  CaseKey key;
+};
+
+// The cases of [begin, end) that are the first of their class within it, in order.
+std::vector<BlockFirst> block_firsts(const cases::Enumeration& en, int begin, int end) {
+  std::vector<BlockFirst> firsts;
+  std::unordered_map<CaseKey, int, CaseKeyHash> seen;
+  for (int i = begin; i < end; ++i) {
+    const CaseKey k = case_congruence_key(en.cases[i]);
+    if (seen.emplace(k, i).second) firsts.push_back({i, k});
+  }
+  return firsts;
+}
+
 }  // namespace
 
-ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row) {
+ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row, int threads) {
   ProblemSet out;
   // Merge congruent cases first (each class keeps its first case in enumeration order).
-  std::vector<CaseKey> ckeys(en.cases.size());
-  parallel_for(int64_t(en.cases.size()), 0, [&](int64_t i) { ckeys[i] = case_congruence_key(en.cases[i]); });
+  // The canonical keys are most of the cost: they are computed in blocks of cases shared
+  // over the threads and ranks (parallel/map_indexed.hpp), each block keeping the first
+  // case of each class it meets; taken in block order, the first of a class over all
+  // blocks is its first case overall.
+  constexpr int kBlock = 256;
+  const int cases = int(en.cases.size());
+  parallel::RoundOptions round;
+  round.threads = threads;
+  round.label = "case classes";
+  const auto blocks = parallel::map_indexed<std::vector<BlockFirst>>(
+      (cases + kBlock - 1) / kBlock, [&](int64_t b) { return block_firsts(en, int(b) * kBlock, std::min(cases, int(b + 1) * kBlock)); }, round);
   std::vector<int> reps;
   {
     std::unordered_map<CaseKey, int, CaseKeyHash> seen;
-    for (int i = 0; i < int(en.cases.size()); ++i)
-      if (seen.emplace(ckeys[i], i).second) reps.push_back(i);
+    for (const auto& block : blocks)
+      for (const BlockFirst& f : block)
+        if (seen.emplace(f.key, f.case_index).second) reps.push_back(f.case_index);
   }
   out.case_classes = int64_t(reps.size());
   const int n = int(reps.size());
   const int chunks = std::max(1, std::min(64, n / 200));
   std::vector<Chunk> parts(static_cast<size_t>(chunks));
-  parallel_for(chunks, 0, [&](int64_t c) { build_chunk(en, row, reps, int(int64_t(n) * c / chunks), int(int64_t(n) * (c + 1) / chunks), parts[c]); });
+  parallel::for_each_index(chunks, threads, [&](int64_t c) { build_chunk(en, row, reps, int(int64_t(n) * c / chunks), int(int64_t(n) * (c + 1) / chunks), parts[c]); });
   for (auto& c : parts) {
     out.dihedral.insert(out.dihedral.end(), c.dihedral.begin(), c.dihedral.end());
     out.plane.insert(out.plane.end(), c.plane.begin(), c.plane.end());
@@ -291,9 +318,9 @@ ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& ro
     out.plane_before_merge += c.plane_raw;
   }
   // Merge congruent subproblems (each class keeps its first member, in enumeration order).
-  const auto merge = [](std::vector<AngleProblem>& list, bool split_exposed, std::vector<AngleProblem>* exposed_out) {
+  const auto merge = [threads](std::vector<AngleProblem>& list, bool split_exposed, std::vector<AngleProblem>* exposed_out) {
     std::vector<Key> keys(list.size());
-    parallel_for(int64_t(list.size()), 0, [&](int64_t i) {
+    parallel::for_each_index(int64_t(list.size()), threads, [&](int64_t i) {
       const AngleProblem& p = list[i];
       if (p.kind == AngleKind::Dihedral) {
         keys[i] = congruence_key(p.kind, {p.seg, {p.seg[1], p.seg[0], p.seg[3], p.seg[2]}}, 4);

@@ -49,6 +49,8 @@ struct ProblemSet {
   int64_t dihedral_before_merge = 0, plane_before_merge = 0;
 };
 
-ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row);
+// On `threads` threads (0: all cores); the case classes are shared over the ranks too
+// (parallel/map_indexed.hpp).
+ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row, int threads = 0);
 
 }  // namespace certimesh::verifier

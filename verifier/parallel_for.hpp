@@ -1,39 +1,20 @@
-// parallel_for(n, threads, f): calls f(i) for every i in [0, n) on `threads` threads,
-// each index exactly once; results written by index make the output independent of the
-// thread count and of scheduling. `tick` (if set) is called from the calling thread
-// about every 200 ms with the number of finished indices.
+// parallel_for(n, threads, f, tick): calls f(i) for every i in [0, n) on `threads` threads
+// of this process (0: all cores), each index exactly once; results written by index make
+// the output independent of the thread count and of scheduling. `tick` (if set) is called
+// from the calling thread about every 200 ms with the number of finished indices. An
+// exception from f is rethrown here (the smallest failing index's).
+// This is parallel::for_each_index (parallel/map_indexed.hpp); work that should also be
+// shared over MPI ranks uses parallel::map_indexed, which returns the results instead.
 #pragma once
-#include <atomic>
-#include <chrono>
+#include <cstdint>
 #include <functional>
-#include <thread>
-#include <vector>
+
+#include "parallel/map_indexed.hpp"
 
 namespace certimesh::verifier {
 
-inline void parallel_for(int64_t n, int threads, const std::function<void(int64_t)>& f,
-                         const std::function<void(int64_t)>& tick = {}) {
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  std::atomic<int64_t> next{0}, done{0};
-  const auto work = [&]() {
-    for (int64_t i; (i = next.fetch_add(1)) < n;) {
-      f(i);
-      done.fetch_add(1);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  if (!tick) {
-    work();
-  } else {
-    std::thread last(work);
-    while (done.load() < n) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      tick(done.load());
-    }
-    last.join();
-  }
-  for (auto& t : pool) t.join();
+inline void parallel_for(int64_t n, int threads, const std::function<void(int64_t)>& f, const std::function<void(int64_t)>& tick = {}) {
+  parallel::for_each_index(n, threads, f, tick);
 }
 
 }  // namespace certimesh::verifier

@@ -1,17 +1,34 @@
 #include "verifier/table32_prover.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <variant>
 
 #include "geometry/tet_measures.hpp"
 #include "verifier/interval/mpfr_interval.hpp"
+#include "parallel/map_indexed.hpp"
 #include "verifier/interval/rounding.hpp"
-#include "verifier/parallel_for.hpp"
 #include "verifier/segment_eval.hpp"
 
 namespace certimesh::verifier {
+
+// A safety decision travels between ranks (parallel/codec.hpp) field by field.
+static void encode(parallel::ByteWriter& w, const SafetyResult& r) {
+  parallel::encode(w, r.safe);
+  parallel::encode(w, r.approaches_degenerate);
+  parallel::encode(w, r.witness);
+  parallel::encode(w, r.checked);
+}
+static void decode(parallel::ByteReader& rd, SafetyResult& r) {
+  parallel::decode(rd, r.safe);
+  parallel::decode(rd, r.approaches_degenerate);
+  parallel::decode(rd, r.witness);
+  parallel::decode(rd, r.checked);
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -28,38 +45,45 @@ std::string describe(const AngleProblem& p) {
          std::to_string(a[2]) + ")" + (p.exposed ? ", exposed" : "");
 }
 
-ColumnResult prove_column(const std::vector<const AngleProblem*>& probs, const cases::Enumeration& en, const cases::RowSpec& spec,
-                          bool minimize, const ProveOptions& o, const std::string& label) {
+// A column's subproblems, sampled at their segment ends and centres (deterministic) for
+// the seed of their branch and bound.
+struct ColumnPlan {
+  std::vector<const AngleProblem*> probs;
+  bool minimize = true;
+  std::vector<std::array<double, 3>> sample_lam;
+  int64_t seed_i = 0;
+  double seed = 0;
+};
+
+ColumnPlan plan_column(std::vector<const AngleProblem*> probs, const cases::RowSpec& spec, bool minimize, const ProveOptions& o) {
+  ColumnPlan plan;
+  plan.probs = std::move(probs);
+  plan.minimize = minimize;
+  const int64_t n = int64_t(plan.probs.size());
+  if (n == 0) return plan;
+  // Cheap: every rank does it on its own threads.
+  std::vector<double> sample(static_cast<size_t>(n));
+  plan.sample_lam.resize(static_cast<size_t>(n));
+  parallel::for_each_index(n, o.threads, [&](int64_t i) { sample[i] = sample_angle(*plan.probs[i], spec, minimize, &plan.sample_lam[i]); });
+  for (int64_t i = 1; i < n; ++i)
+    if (minimize ? sample[i] < sample[plan.seed_i] : sample[i] > sample[plan.seed_i]) plan.seed_i = i;
+  plan.seed = sample[plan.seed_i];
+  return plan;
+}
+
+// The column's bound from the branch and bound of each of its subproblems (res[i] for
+// plan.probs[i]), and its witness.
+ColumnResult finish_column(const ColumnPlan& plan, const std::vector<BnbResult>& res, const cases::Enumeration& en, const cases::RowSpec& spec,
+                           const ProveOptions& o) {
   ColumnResult col;
+  const auto& probs = plan.probs;
+  const bool minimize = plan.minimize;
   col.problems = int64_t(probs.size());
   const int64_t n = int64_t(probs.size());
   if (n == 0) {
     col.bounded = false;
     return col;
   }
-  // Phase 1: sample every subproblem at its segment ends and centre (deterministic).
-  std::vector<double> sample(static_cast<size_t>(n));
-  std::vector<std::array<double, 3>> sample_lam(static_cast<size_t>(n));
-  parallel_for(n, o.threads, [&](int64_t i) { sample[i] = sample_angle(*probs[i], spec, minimize, &sample_lam[i]); });
-  int64_t seed_i = 0;
-  for (int64_t i = 1; i < n; ++i)
-    if (minimize ? sample[i] < sample[seed_i] : sample[i] > sample[seed_i]) seed_i = i;
-  const double seed = sample[seed_i];
-  // Phase 2: branch and bound on every subproblem against the seed's threshold.
-  BnbSettings st;
-  st.tolerance_deg = o.tolerance_deg;
-  st.max_boxes = o.max_boxes_per_subproblem;
-  std::vector<BnbResult> res(static_cast<size_t>(n));
-  const bool tty = o.progress;
-  parallel_for(
-      n, o.threads,
-      [&](int64_t i) {
-        MpfrInterval::PrecisionScope prec(o.mpfr_precision);
-        res[i] = solve_angle(*probs[i], spec, minimize, seed, st, o.backend);
-      },
-      tty ? std::function<void(int64_t)>([&](int64_t done) { std::fprintf(stderr, "\r  %-28s %9lld / %lld subproblems", label.c_str(), (long long)done, (long long)n); })
-          : std::function<void(int64_t)>());
-  if (tty) std::fprintf(stderr, "\r%80s\r", "");
   double bound = minimize ? kInf : -kInf;
   int64_t best_i = -1;
   for (int64_t i = 0; i < n; ++i) {
@@ -68,9 +92,9 @@ ColumnResult prove_column(const std::vector<const AngleProblem*>& probs, const c
     col.tolerance_met &= res[i].tolerance_met;
     if (std::isfinite(res[i].best) && (best_i < 0 || (minimize ? res[i].best < res[best_i].best : res[i].best > res[best_i].best))) best_i = i;
   }
-  std::array<double, 3> lam = sample_lam[seed_i];
-  int64_t wi = seed_i;
-  if (best_i >= 0 && (minimize ? res[best_i].best < seed : res[best_i].best > seed)) {
+  std::array<double, 3> lam = plan.sample_lam[plan.seed_i];
+  int64_t wi = plan.seed_i;
+  if (best_i >= 0 && (minimize ? res[best_i].best < plan.seed : res[best_i].best > plan.seed)) {
     wi = best_i;
     lam = res[best_i].best_lambda;
   }
@@ -89,62 +113,80 @@ ColumnResult prove_column(const std::vector<const AngleProblem*>& probs, const c
   return col;
 }
 
-}  // namespace
-
-SafetyResult decide_safety(const cases::RowSpec& spec) {
+// The safety decision over the placements of one of the 12 BCC tetrahedron orientations
+// (the witness: its first invertible placement and corner, in placement order).
+SafetyResult orientation_safety(int o, const cases::RowSpec& spec) {
   SafetyResult out;
-  for (int o = 0; o < 12; ++o) {
-    const auto placements = cases::warped_bcc_placements(o, spec);
-    for (const auto& pl : placements)
-      for (int code = 0; code < 16; ++code) {
-        std::array<int, 4> ends;
-        bool skip = false;
-        for (int k = 0; k < 4; ++k) {
-          ends[k] = code >> k & 1;
-          skip |= ends[k] == 1 && pl[k].seg.is_point();
-        }
-        if (skip) continue;
-        ++out.checked;
-        std::array<Vec3<IntervalFast>, 4> p;
-        bool positive;
-        {
-          RoundingScope up;
-          for (int k = 0; k < 4; ++k) p[k] = segment_end<IntervalFast>(pl[k].seg, ends[k], spec);
-          positive = orient6(p[0], p[1], p[2], p[3]).lower() > 0;
-        }
-        if (positive) continue;
-        // Not proven positive in double intervals: evaluate exactly (320 bits hold every
-        // product of these ≤ 60-bit coordinates without rounding).
-        MpfrInterval::PrecisionScope prec(320);
-        std::array<Vec3<MpfrInterval>, 4> q;
-        for (int k = 0; k < 4; ++k) q[k] = segment_end<MpfrInterval>(pl[k].seg, ends[k], spec);
-        const MpfrInterval v = orient6(q[0], q[1], q[2], q[3]);
-        if (v.lower() > 0) continue;
-        bool attained = v.upper() < 0;
-        if (!attained) {  // exactly zero: attained only if every end involved is closed
-          attained = true;
-          for (int k = 0; k < 4; ++k)
-            if (!pl[k].seg.is_point()) attained &= ends[k] == 0 ? pl[k].seg.lo_closed : pl[k].seg.hi_closed;
-        }
-        if (!attained) {
-          out.approaches_degenerate = true;
-          continue;
-        }
-        if (out.safe) {
-          out.safe = false;
-          std::string w = "orientation " + std::to_string(o) + ":";
-          for (int k = 0; k < 4; ++k) w += " " + pl[k].label() + (pl[k].seg.is_point() ? "" : (ends[k] ? "@hi" : "@lo"));
-          char buf[64];
-          std::snprintf(buf, sizeof buf, " (6·volume %.3g)", v.lower());
-          out.witness = w + buf;
-        }
+  const auto placements = cases::warped_bcc_placements(o, spec);
+  for (const auto& pl : placements)
+    for (int code = 0; code < 16; ++code) {
+      std::array<int, 4> ends;
+      bool skip = false;
+      for (int k = 0; k < 4; ++k) {
+        ends[k] = code >> k & 1;
+        skip |= ends[k] == 1 && pl[k].seg.is_point();
       }
+      if (skip) continue;
+      ++out.checked;
+      std::array<Vec3<IntervalFast>, 4> p;
+      bool positive;
+      {
+        RoundingScope up;
+        for (int k = 0; k < 4; ++k) p[k] = segment_end<IntervalFast>(pl[k].seg, ends[k], spec);
+        positive = orient6(p[0], p[1], p[2], p[3]).lower() > 0;
+      }
+      if (positive) continue;
+      // Not proven positive in double intervals: evaluate exactly (320 bits hold every
+      // product of these ≤ 60-bit coordinates without rounding).
+      MpfrInterval::PrecisionScope prec(320);
+      std::array<Vec3<MpfrInterval>, 4> q;
+      for (int k = 0; k < 4; ++k) q[k] = segment_end<MpfrInterval>(pl[k].seg, ends[k], spec);
+      const MpfrInterval v = orient6(q[0], q[1], q[2], q[3]);
+      if (v.lower() > 0) continue;
+      bool attained = v.upper() < 0;
+      if (!attained) {  // exactly zero: attained only if every end involved is closed
+        attained = true;
+        for (int k = 0; k < 4; ++k)
+          if (!pl[k].seg.is_point()) attained &= ends[k] == 0 ? pl[k].seg.lo_closed : pl[k].seg.hi_closed;
+      }
+      if (!attained) {
+        out.approaches_degenerate = true;
+        continue;
+      }
+      if (out.safe) {
+        out.safe = false;
+        std::string w = "orientation " + std::to_string(o) + ":";
+        for (int k = 0; k < 4; ++k) w += " " + pl[k].label() + (pl[k].seg.is_point() ? "" : (ends[k] ? "@hi" : "@lo"));
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " (6·volume %.3g)", v.lower());
+        out.witness = w + buf;
+      }
+    }
+  return out;
+}
+
+// The 12 orientations' decisions combined in order: the witness is the first one of the
+// first orientation that has one.
+SafetyResult combine_safety(const std::vector<SafetyResult>& parts) {
+  SafetyResult out;
+  for (const SafetyResult& p : parts) {
+    out.checked += p.checked;
+    out.approaches_degenerate |= p.approaches_degenerate;
+    if (out.safe && !p.safe) {
+      out.safe = false;
+      out.witness = p.witness;
+    }
   }
   return out;
 }
 
-RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+constexpr int kOrientations = 12;
+
+// The columns of one enumeration and, if `safety`, the safety decision of its row: every
+// subproblem's branch and bound and every orientation's decision are the items of one
+// round shared over the threads and ranks (their costs differ by orders of magnitude; one
+// round rather than seven, so that the ranks meet twice per row, not eight times).
+RowResult prove_columns(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o, bool safety) {
   RowResult r;
   r.row = row_number;
   r.spec = spec;
@@ -152,7 +194,7 @@ RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const ca
   r.case_fingerprint = en.fingerprint();
   r.per_class = en.per_class;
   r.removed_by_rule = en.removed_by_rule;
-  const ProblemSet ps = build_problems(en, spec);
+  const ProblemSet ps = build_problems(en, spec, o.threads);
   r.dihedral_problems = int64_t(ps.dihedral.size());
   r.plane_problems = int64_t(ps.plane.size());
   r.degenerate_cases = int64_t(ps.degenerate.size());
@@ -160,11 +202,48 @@ RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const ca
   for (const auto& p : ps.dihedral) dih.push_back(&p);
   for (const auto& p : ps.plane) pla.push_back(&p);
   for (const auto& p : ps.exposed) exp.push_back(&p);
-  const std::string prefix = "row " + std::to_string(row_number) + " ";
+  std::array<ColumnPlan, kColumns> plan;
   if (ps.degenerate.empty()) {
-    r.column[0] = prove_column(dih, en, spec, true, o, prefix + "min dihedral");
-    r.column[1] = prove_column(dih, en, spec, false, o, prefix + "max dihedral");
-  } else {
+    plan[0] = plan_column(dih, spec, true, o);
+    plan[1] = plan_column(dih, spec, false, o);
+  }
+  plan[2] = plan_column(pla, spec, true, o);
+  plan[3] = plan_column(pla, spec, false, o);
+  plan[4] = plan_column(exp, spec, true, o);
+  plan[5] = plan_column(exp, spec, false, o);
+
+  // Items: column 0's subproblems, column 1's, ..., column 5's, then the orientations.
+  std::array<int64_t, kColumns + 1> first{};
+  for (int c = 0; c < kColumns; ++c) first[c + 1] = first[c] + int64_t(plan[c].probs.size());
+  const int64_t items = first[kColumns] + (safety ? kOrientations : 0);
+  BnbSettings st;
+  st.tolerance_deg = o.tolerance_deg;
+  st.max_boxes = o.max_boxes_per_subproblem;
+  const std::string label = "row " + std::to_string(row_number);
+  parallel::RoundOptions round;
+  round.threads = o.threads;
+  round.label = label + (safety ? " columns and safety" : " columns");
+  if (o.progress)
+    round.progress = [&](int64_t done) { std::fprintf(stderr, "\r  %-8s %9lld / %lld subproblems", label.c_str(), (long long)done, (long long)items); };
+  using Item = std::variant<BnbResult, SafetyResult>;
+  std::vector<Item> done = parallel::map_indexed<Item>(
+      items,
+      [&](int64_t k) -> Item {
+        if (k >= first[kColumns]) return orientation_safety(int(k - first[kColumns]), spec);
+        const int c = int(std::upper_bound(first.begin(), first.end(), k) - first.begin()) - 1;
+        MpfrInterval::PrecisionScope prec(o.mpfr_precision);
+        return solve_angle(*plan[c].probs[k - first[c]], spec, plan[c].minimize, plan[c].seed, st, o.backend);
+      },
+      round);
+  if (o.progress) std::fprintf(stderr, "\r%80s\r", "");
+
+  for (int c = 0; c < kColumns; ++c) {
+    std::vector<BnbResult> res;
+    res.reserve(plan[c].probs.size());
+    for (int64_t k = first[c]; k < first[c + 1]; ++k) res.push_back(std::get<BnbResult>(done[k]));
+    r.column[c] = finish_column(plan[c], res, en, spec, o);
+  }
+  if (!ps.degenerate.empty()) {
     const auto& d = ps.degenerate.front();
     std::string w = en.cases[d.case_index].id() + " at segment ends (";
     for (int k = 0; k < 4; ++k) w += (k ? "," : "") + std::string(d.corner[k] ? "hi" : "lo");
@@ -177,18 +256,33 @@ RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const ca
       r.column[c].problems = int64_t(ps.degenerate.size());
     }
   }
-  r.column[2] = prove_column(pla, en, spec, true, o, prefix + "min plane");
-  r.column[3] = prove_column(pla, en, spec, false, o, prefix + "max plane");
-  r.column[4] = prove_column(exp, en, spec, true, o, prefix + "min exposed plane");
-  r.column[5] = prove_column(exp, en, spec, false, o, prefix + "max exposed plane");
+  if (safety) {
+    std::vector<SafetyResult> parts;
+    for (int64_t k = first[kColumns]; k < items; ++k) parts.push_back(std::get<SafetyResult>(done[k]));
+    r.safety = combine_safety(parts);
+  }
+  return r;
+}
+
+}  // namespace
+
+SafetyResult decide_safety(const cases::RowSpec& spec, int threads) {
+  parallel::RoundOptions round;
+  round.threads = threads;
+  round.label = "safety";
+  return combine_safety(parallel::map_indexed<SafetyResult>(kOrientations, [&](int64_t o) { return orientation_safety(int(o), spec); }, round));
+}
+
+RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RowResult r = prove_columns(row_number, spec, en, o, false);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
 RowResult prove_row(int row_number, const cases::RowSpec& spec, const stuffing::StencilTable& table, const ProveOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  RowResult r = prove_enumeration(row_number, spec, cases::enumerate_cases(table, spec, o.count_rules), o);
-  r.safety = decide_safety(spec);
+  RowResult r = prove_columns(row_number, spec, cases::enumerate_cases(table, spec, o.count_rules), o, true);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

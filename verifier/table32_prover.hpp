@@ -50,7 +50,7 @@ struct ProveOptions {
   double tolerance_deg = 1e-4;
   Backend backend = Backend::Double;
   int mpfr_precision = 128;
-  int threads = 0;               // 0: hardware concurrency
+  int threads = 0;               // per rank (parallel/session.hpp); 0: its share of the cores
   bool progress = false;         // progress line on stderr
   bool count_rules = true;
   int64_t max_boxes_per_subproblem = 4'000'000;  // beyond, boxes are bounded as they are (tolerance_met = false)
@@ -64,7 +64,8 @@ RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const ca
 
 // Is any BCC tetrahedron invertible for these α (any signs, any vertices warped)? Decided
 // exactly: the triple product is multilinear, its extremes are at segment ends, and each
-// corner value is evaluated exactly.
-SafetyResult decide_safety(const cases::RowSpec& spec);
+// corner value is evaluated exactly. The 12 orientations are shared over `threads`
+// threads (0: all cores) and the ranks (parallel/map_indexed.hpp).
+SafetyResult decide_safety(const cases::RowSpec& spec, int threads = 0);
 
 }  // namespace certimesh::verifier
