@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
+#include "parallel/session.hpp"
 #include "reports/table32_graded_report.hpp"
 #include "verifier/graded_prover.hpp"
 
@@ -45,6 +46,8 @@ void run(const GradedArgs& a, Context& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<verifier::GradedRowResult> results;
   for (int row : rows) results.push_back(verifier::prove_graded_row(row, cases::row_spec(row), table, o));
+  // Every rank holds the same results; the root alone reports them (parallel/session.hpp).
+  if (!parallel::is_root()) return;
   const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const nlohmann::json j = reports::graded_table32_json(results, meta);
   if (!a.json.empty()) write_json_file(a.json, j.dump(1));

@@ -12,6 +12,7 @@
 #include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "parallel/session.hpp"
 #include "reports/table32_report.hpp"
 #include "verifier/realizer.hpp"
 #include "verifier/table32_prover.hpp"
@@ -50,7 +51,7 @@ void run(const ProveArgs& a, Context& ctx) {
   if (!interval_self_test_passes(ctx)) return;
   const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
   const auto rows = parse_rows(a.rows);
-  if (!a.witnesses.empty()) {
+  if (!a.witnesses.empty() && parallel::is_root()) {
     std::error_code ec;
     std::filesystem::create_directories(a.witnesses, ec);
     if (ec) throw InputError(a.witnesses + ": cannot create directory: " + ec.message());
@@ -59,6 +60,8 @@ void run(const ProveArgs& a, Context& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<verifier::RowResult> results;
   for (int row : rows) results.push_back(verifier::prove_row(row, cases::row_spec(row), table, o));
+  // Every rank holds the same results; the root alone reports them (parallel/session.hpp).
+  if (!parallel::is_root()) return;
   const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   nlohmann::json j = reports::table32_json(results, meta);
 

@@ -1,10 +1,12 @@
-// certimesh: tetrahedral meshing with proven angle bounds (see README.md).
+// certimesh: tetrahedral meshing with proven angle bounds (see README.md). Under mpirun
+// (parallel/session.hpp) the Table 3.2 proofs are shared over the ranks.
 #include <cstdio>
 #include <exception>
 #include <fstream>
 
 #include "app/commands.hpp"
 #include "geometry/errors.hpp"
+#include "parallel/session.hpp"
 
 namespace certimesh::app {
 
@@ -23,8 +25,30 @@ void write_json_file(const std::string& path, const std::string& text) { write_t
 
 }  // namespace certimesh::app
 
-int main(int argc, char** argv) {
-  using namespace certimesh;
+namespace {
+
+using namespace certimesh;
+
+// The subcommands that share their work over the ranks under mpirun. Every other one runs
+// on the root alone; the other ranks only parse its arguments (the same errors, once).
+bool shares_work(const std::string& path) { return path == "prove table-3.2" || path == "prove table-3.2-graded"; }
+
+void run_on_root_only_unless_shared(CLI::App& app, const std::string& prefix) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    const std::string path = prefix + sub->get_name();
+    if (!sub->get_subcommands({}).empty()) run_on_root_only_unless_shared(*sub, path + " ");
+    else if (!shares_work(path)) sub->callback([] {});
+  }
+}
+
+// What this rank ran into: its exit code and the one line it would print on stderr.
+struct Outcome {
+  int code = 0;
+  std::string error;          // without the "certimesh: " prefix
+  bool said_by_root = false;  // the root reports it (another rank stopped the run)
+};
+
+Outcome run_cli(int argc, char** argv) {
   CLI::App app{"certimesh — tetrahedral meshes whose angles are proven good (Labelle 2007)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "certimesh 0.1.0");
@@ -33,36 +57,51 @@ int main(int argc, char** argv) {
   app::add_quality_command(app, ctx);
   app::add_prove_command(app, ctx);
   app::add_refine_command(app, ctx);
+  if (!parallel::is_root()) run_on_root_only_unless_shared(app, "");
   std::string known;
   bool is_known = false;
   for (const auto* sub : app.get_subcommands({})) {
     known += (known.empty() ? "" : ", ") + sub->get_name();
     is_known |= argc > 1 && sub->get_name() == argv[1];
   }
-  if (argc > 1 && argv[1][0] != '-' && !is_known) {
-    std::fprintf(stderr, "certimesh: error: unknown subcommand '%s' (known: %s)\n", argv[1], known.c_str());
-    return 2;
-  }
+  if (argc > 1 && argv[1][0] != '-' && !is_known) return {2, "error: unknown subcommand '" + std::string(argv[1]) + "' (known: " + known + ")"};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return {app.exit(e), ""};
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return {app.exit(e), ""};
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return {app.exit(e), ""};
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "certimesh: error: %s (see certimesh --help)\n", e.what());
-    return 2;
+    return {2, std::string("error: ") + e.what() + " (see certimesh --help)"};
   } catch (const InputError& e) {
-    std::fprintf(stderr, "certimesh: error: %s\n", e.what());
-    return 2;
+    return {2, std::string("error: ") + e.what()};
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "certimesh: error: out of memory\n");
-    return 2;
+    return {2, "error: out of memory"};
+  } catch (const parallel::PeerStopped& e) {
+    return {e.exit_code, std::string("error: ") + e.what(), true};
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "certimesh: internal error: %s\n", e.what());
-    return 3;
+    return {3, std::string("internal error: ") + e.what()};
   }
-  return ctx.exit_code;
+  return {ctx.exit_code, ""};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Under mpirun every rank runs the same command; only the root prints and writes.
+  parallel::Session session(argc, argv);
+  if (!parallel::is_root() && !std::freopen("/dev/null", "w", stdout)) std::fclose(stdout);
+  const Outcome mine = session.configuration_error().empty() ? run_cli(argc, argv) : Outcome{2, "error: " + session.configuration_error()};
+  const parallel::Finish all = session.finish(mine.code);
+  // An error every rank met is reported by the root alone; one that only this rank met,
+  // by this rank too.
+  if (!mine.error.empty()) {
+    if (parallel::is_root())
+      std::fprintf(stderr, "certimesh: %s\n", mine.error.c_str());
+    else if (!mine.said_by_root && all.root_exit_code != mine.code)
+      std::fprintf(stderr, "certimesh (rank %d): %s\n", parallel::rank(), mine.error.c_str());
+  }
+  return all.exit_code;
 }

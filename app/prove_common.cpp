@@ -11,6 +11,7 @@
 #include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
+#include "parallel/session.hpp"
 #include "verifier/interval/self_test.hpp"
 
 namespace certimesh::app {
@@ -81,7 +82,7 @@ void add_prove_common_options(CLI::App* c, ProveCommonArgs& a, const std::string
   c->add_option("--tolerance", a.tolerance, "Branch-and-bound tolerance in degrees")->capture_default_str();
   c->add_option("--arith", a.arith, "Interval backend: double (Boost.Interval) or mpfr")->capture_default_str();
   c->add_option("--precision", a.precision, "MPFR precision in bits (mpfr backend, and witnesses)")->capture_default_str();
-  c->add_option("--threads", a.threads, "Threads (0: all cores)")->capture_default_str();
+  c->add_option("--threads", a.threads, "Threads per process (0: all cores, shared by the MPI ranks on a host)")->capture_default_str();
   c->add_option("--json", a.json, "Write the proof as JSON ('-' for stdout)");
   c->add_option("--markdown", a.markdown, "Write the table and witnesses as Markdown ('-' for stdout)");
   c->add_option("--check-against", a.check_against, "Exit 1 if a bound or fingerprint differs from this reference JSON");
@@ -98,7 +99,7 @@ verifier::ProveOptions prove_options(double tolerance, const std::string& arith,
   if (precision < 53 || precision > 4096) throw InputError("--precision must lie in [53, 4096] bits");
   o.mpfr_precision = precision;
   o.threads = threads;
-  o.progress = isatty(STDERR_FILENO) != 0;
+  o.progress = isatty(STDERR_FILENO) != 0 && parallel::is_root();
   return o;
 }
 

@@ -37,7 +37,7 @@ std::vector<int> parse_rows(const std::string& s);
 // The whole file; throws InputError if it cannot be opened.
 std::string read_file(const std::string& path);
 // Validated options (tolerance in (0,1]°, backend double|mpfr, precision 53..4096 bits);
-// progress on stderr only when it is a terminal.
+// progress on stderr only when it is a terminal, and only on the root rank.
 verifier::ProveOptions prove_options(double tolerance, const std::string& arith, int precision, int threads);
 
 }  // namespace certimesh::app
