@@ -9,6 +9,7 @@ packages=(
   libmpfr-dev libgmp-dev  # correctly rounded transcendentals, exact rationals
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libcgal-dev
+  libopenmpi-dev openmpi-bin  # Open MPI: `mpirun -np K certimesh prove ...` (optional to build; CI tests 2 ranks)
   zlib1g-dev              # gzip/zlib-compressed NRRD and MetaImage image data
   clang-14 libclang-rt-14-dev  # libFuzzer + ASan/UBSan runtimes for the reader fuzzers (fuzz/)
   libcgal-demo            # test data only: its data.tar.gz holds bunny00, elephant, fandisk, ChineseDragon-10kv

@@ -60,3 +60,34 @@ target_compile_definitions(certimesh-tests PRIVATE
 add_dependencies(certimesh-tests certimesh)
 gtest_discover_tests(certimesh-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
+# With MPI (CERTIMESH_HAVE_MPI): the layer's rounds on 2 ranks, ranks that leave early
+# (the exit code every rank agrees on, no rank left waiting: TIMEOUT), and the Table 3.2
+# proofs byte-identical for 1 process, 2 ranks and 2 threads. `--oversubscribe`: 2 ranks
+# on any machine; `--allow-run-as-root`: CI runs as root; the OMPI_MCA variables keep
+# Open MPI working in containers (no cross-memory attach; more ranks than cores).
+if(CERTIMESH_HAVE_MPI)
+  add_executable(certimesh-mpi-tests test_parallel_distributed_round.cpp)
+  target_link_libraries(certimesh-mpi-tests PRIVATE certimesh_parallel GTest::gtest)
+  set(mpirun ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root)
+  set(mpi_env OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
+  add_test(NAME mpi.rounds_on_2_ranks COMMAND ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests>)
+  add_test(NAME mpi.rounds_in_1_process COMMAND $<TARGET_FILE:certimesh-mpi-tests>)
+  set_tests_properties(mpi.rounds_on_2_ranks mpi.rounds_in_1_process PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${mpi_env}")
+  # scenario:exit code of the run
+  foreach(scenario last-rank-fails:2 root-fails:1 last-rank-returns-0:3)
+    string(REPLACE ":" ";" parts ${scenario})
+    list(GET parts 0 name)
+    list(GET parts 1 code)
+    add_test(NAME mpi.stop.${name}
+             COMMAND bash -c "\"$@\"; echo \"mpirun exit code $?\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario ${name})
+    # Every rank ends with the agreed code, and so does mpirun.
+    set_tests_properties(mpi.stop.${name} PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}"
+                         PASS_REGULAR_EXPRESSION "mpirun exit code ${code}" FAIL_REGULAR_EXPRESSION "rank [0-9]+: exit code [^${code}]")
+  endforeach()
+  add_test(NAME mpi.stop.last-rank-crashes
+           COMMAND bash -c "\"$@\"; echo \"mpirun exit code $?\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario last-rank-crashes)
+  set_tests_properties(mpi.stop.last-rank-crashes PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}" PASS_REGULAR_EXPRESSION "mpirun exit code [1-9]")
+  add_test(NAME mpi.table32_identical_for_ranks_and_threads
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_table32_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
+  set_tests_properties(mpi.table32_identical_for_ranks_and_threads PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT "${mpi_env}")
+endif()
