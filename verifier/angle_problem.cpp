@@ -5,6 +5,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "geometry/fnv1a.hpp"
 #include "geometry/tet_measures.hpp"
 #include "parallel/map_indexed.hpp"
 #include "verifier/interval/rounding.hpp"
@@ -14,12 +15,9 @@ namespace certimesh::verifier {
 namespace {
 
 using Key = std::array<int8_t, 56>;
+// The hash of both byte keys (Key and CaseKey below).
 struct KeyHash {
-  size_t operator()(const Key& k) const {
-    uint64_t h = 1469598103934665603ull;
-    for (int8_t c : k) h = (h ^ uint8_t(c)) * 1099511628211ull;
-    return size_t(h);
-  }
+  size_t operator()(std::span<const int8_t> k) const { return size_t(Fnv1a().bytes(k).value()); }
 };
 
 void put(Key& k, int& at, const cases::Segment& s) {
@@ -183,14 +181,6 @@ CaseKey case_congruence_key(const cases::TetCase& c) {
   return best;
 }
 
-struct CaseKeyHash {
-  size_t operator()(const CaseKey& k) const {
-    uint64_t h = 1469598103934665603ull;
-    for (int8_t c : k) h = (h ^ uint8_t(c)) * 1099511628211ull;
-    return size_t(h);
-  }
-};
-
 // Subproblems of cases [begin, end), exact duplicates removed (first occurrence kept).
 struct Chunk {
   std::vector<AngleProblem> dihedral, plane;
@@ -274,7 +264,7 @@ struct BlockFirst {
 // The cases of [begin, end) that are the first of their class within it, in order.
 std::vector<BlockFirst> block_firsts(const cases::Enumeration& en, int begin, int end) {
   std::vector<BlockFirst> firsts;
-  std::unordered_map<CaseKey, int, CaseKeyHash> seen;
+  std::unordered_map<CaseKey, int, KeyHash> seen;
   for (int i = begin; i < end; ++i) {
     const CaseKey k = case_congruence_key(en.cases[i]);
     if (seen.emplace(k, i).second) firsts.push_back({i, k});
@@ -300,7 +290,7 @@ ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& ro
       (cases + kBlock - 1) / kBlock, [&](int64_t b) { return block_firsts(en, int(b) * kBlock, std::min(cases, int(b + 1) * kBlock)); }, round);
   std::vector<int> reps;
   {
-    std::unordered_map<CaseKey, int, CaseKeyHash> seen;
+    std::unordered_map<CaseKey, int, KeyHash> seen;
     for (const auto& block : blocks)
       for (const BlockFirst& f : block)
         if (seen.emplace(f.key, f.case_index).second) reps.push_back(f.case_index);
