@@ -23,6 +23,15 @@ if(CERTIMESH_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# The sanitizer build (`make asan-test`, part of `make test`): the whole tree and test suite
+# with AddressSanitizer and UndefinedBehaviorSanitizer, any finding fatal. -O1 keeps it
+# affordable; it comes after CMAKE_BUILD_TYPE's -O3, so it wins.
+option(CERTIMESH_SANITIZE "Build with -fsanitize=address,undefined (-fno-sanitize-recover)" OFF)
+if(CERTIMESH_SANITIZE)
+  add_compile_options(-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The libFuzzer targets of the readers build alone, in their own build directory (fuzz/).
 option(CERTIMESH_FUZZ "Build only the libFuzzer targets (needs clang++)" OFF)
 if(CERTIMESH_FUZZ)
@@ -56,6 +65,11 @@ if(CERTIMESH_MPI)
     message(STATUS "MPI not found: certimesh runs as one process (install libopenmpi-dev for mpirun)")
   endif()
 endif()
+# Proof certificates: zstd compression, SHA-256 (nettle); the checker's ball arithmetic (Arb).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+find_package(ZLIB REQUIRED)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" CMAKE_BUILD_TYPE_UPPER)
 
 include_directories(${PROJECT_SOURCE_DIR})
 
@@ -67,6 +81,7 @@ add_subdirectory(cases)
 add_subdirectory(verifier)
 add_subdirectory(reports)
 add_subdirectory(app)
+add_subdirectory(checker)
 
 # The test suite and the benchmarks (GoogleTest, Google Benchmark). `make demo` builds without
 # them: the certimesh binary needs neither, nor their packages.

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/improve_run.hpp"
 #include "geometry/errors.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "meshers/domains/image_domain.hpp"
@@ -40,6 +41,7 @@ struct StuffArgs {
   std::string lattice_config;
   bool graded = false;             // --graded (§3.5)
   std::string extra_octants = "diagonal";
+  int max_level = -1;              // --max-level N (graded): coarsest octant level
   bool quiet = false;
   std::string image;              // --image FILE: a 3-D image (.nrrd .nhdr .mha .mhd)
   std::optional<double> iso;      // --iso V: scalar image, domain {I >= V}
@@ -49,6 +51,8 @@ struct StuffArgs {
   double cells_across = std::nan("");  // --cells-across N: H = bounding-box diagonal / N
   bool spacing_given = false;
   int threads = 0;              // --threads N (0: hardware concurrency)
+  bool improve = false;         // --improve: improvement after stuffing (meshers/improve/)
+  ImproveArgs improve_args;     // --improve-goal, --improve-seconds
 };
 
 Vec3d vec3_of(const std::vector<double>& v, size_t at) { return {v[at], v[at + 1], v[at + 2]}; }
@@ -94,8 +98,11 @@ stuffing::StuffingOptions to_options(const StuffArgs& a) {
   else if (a.extra_octants == "none") o.graded_extra_octants = ExtraOctants::None;
   else throw InputError("--extra-octants must be diagonal, thesis or none, got '" + a.extra_octants + "'");
   if (a.extra_octants != "diagonal" && !a.graded) throw InputError("--extra-octants needs --graded");
+  if (a.max_level != -1 && !a.graded) throw InputError("--max-level needs --graded");
+  o.graded_max_level = a.max_level;
   if (a.graded && a.check_bounds && a.extra_octants != "diagonal")
     throw InputError("--check-bounds: graded bounds are proven here for --extra-octants diagonal; see reports/table-3.2-graded.md for the others");
+  if (a.graded && a.double_sided && a.check_bounds && o.alpha_row) graded_double_sided_bounds(*o.alpha_row);  // InputError off rows 6-8
   if (!a.box.empty()) {
     if (a.box.size() != 6) throw InputError("--box takes six numbers X0,Y0,Z0,X1,Y1,Z1");
     o.box = std::make_pair(vec3_of(a.box, 0), vec3_of(a.box, 3));
@@ -113,10 +120,11 @@ std::string fmt_g(double v) {
   return buf;
 }
 
-bool within(double v, double lo, double hi) { return (std::isnan(lo) || v >= lo) && (std::isnan(hi) || v <= hi); }
-
 void run_stuff(const StuffArgs& a, Context& ctx) {
   auto options = to_options(a);
+  // Before loading: building a surface's winding-number expansions uses the threads too.
+  if (a.threads < 0) throw InputError("--threads must be at least 1");
+  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
   CutFunctionPtr f;
   if (!a.surface.empty() && (!a.image.empty() || !a.lattice_config.empty()))
     throw InputError("--surface cannot be combined with --image or --lattice-config");
@@ -143,13 +151,23 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     const Vec3d d = b.hi - b.lo;
     options.spacing = std::sqrt(dot(d, d)) / a.cells_across;
   }
-  if (a.threads < 0) throw InputError("--threads must be at least 1");
-  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
+  if (a.improve && (a.double_sided || !a.lattice_config.empty())) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
     if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");
   auto result = a.graded ? stuffing::stuff_graded(*f, options) : stuffing::stuff_uniform(*f, options);
-  const MeshQuality q = measure_quality(result.mesh);
+  MeshQuality q = measure_quality(result.mesh);
+  // Improvement keeps the bounds --check-bounds tests and the cut points' tolerance.
+  std::optional<ImproveRun> improved;
+  if (a.improve) {
+    const auto* bounds = !options.alpha_row ? nullptr
+                         : !a.graded        ? &stuffing::published_bounds(*options.alpha_row)
+                                            : &stuffing::graded_guaranteed_bounds(*options.alpha_row);
+    improved = run_improvement(result.mesh, q, f.get(), options.bisection_tolerance * options.spacing,
+                               bounds ? limits_of(*bounds) : improve::AngleLimits{}, a.improve_args, evaluation_threads());
+    result.mesh = std::move(improved->mesh);
+    q = improved->after;
+  }
 
   nlohmann::json j = quality_to_json(q);
   const auto& st = result.stats;
@@ -171,6 +189,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   j["stencil_fingerprint"] = st.stencil_fingerprint;
   j["notes"] = st.notes;
   j["mesher"] = a.graded ? "graded" : "uniform";
+  if (improved) j["improvement"] = improvement_json(*improved, a.improve_args);
   if (st.graded) {
     const auto& g = *st.graded;
     nlohmann::json bg, out;
@@ -182,20 +201,21 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     j["graded"] = {{"octree_depth", g.octree_depth}, {"leaves", g.leaves}, {"octants", g.octants}, {"crossing_cubes", g.crossing_cubes},
                    {"continuation_added", g.continuation_added}, {"extra_octants", g.extra_octants},
                    {"extra_octants_rule", a.extra_octants}, {"balance_added", g.balance_added},
+                   {"max_level", a.max_level < 0 ? nlohmann::json(nullptr) : nlohmann::json(a.max_level)}, {"max_level_added", g.max_level_added},
                    {"background_vertices", g.background_vertices}, {"background_tetrahedra", bg}, {"output_tetrahedra", out},
                    {"seconds_octree", g.seconds_octree}};
   }
   bool inside_bounds = true;
   if (options.alpha_row) {
-    // Graded meshes: certimesh's proven graded bounds (diagonal octants); with the thesis's
-    // extra octants or none, the thesis's claims of §3.5.3 for reference (not guarantees).
-    const auto& b = !a.graded ? stuffing::published_bounds(*options.alpha_row)
-                    : a.extra_octants == "diagonal" ? stuffing::graded_guaranteed_bounds(*options.alpha_row)
-                                                    : stuffing::published_graded_bounds(*options.alpha_row);
-    inside_bounds = within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral) && within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral) &&
-                    within(q.plane_deg.min, b.min_plane, b.max_plane) && within(q.plane_deg.max, b.min_plane, b.max_plane) &&
-                    (q.boundary_triangles == 0 || (within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane) &&
-                                                   within(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane)));
+    // Graded meshes: certimesh's proven graded bounds (diagonal octants; double-sided: proven
+    // on the double-sided rows, which --check-bounds needs); with the thesis's extra octants
+    // or none, the thesis's claims of §3.5.3 for reference (not guarantees).
+    const bool alpha_row_is_double_sided = stuffing::alpha_row(*options.alpha_row).double_sided;
+    const auto& b = !a.graded                    ? stuffing::published_bounds(*options.alpha_row)
+                    : a.extra_octants != "diagonal" ? stuffing::published_graded_bounds(*options.alpha_row)
+                    : a.double_sided && alpha_row_is_double_sided ? stuffing::graded_double_sided_bounds(*options.alpha_row)
+                                                                  : stuffing::graded_guaranteed_bounds(*options.alpha_row);
+    inside_bounds = within_bounds(q, b);
     const auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
     j["table_3_2_published"] = {{"min_dihedral", num(b.min_dihedral)}, {"max_dihedral", num(b.max_dihedral)},
                                 {"min_plane", num(b.min_plane)},       {"max_plane", num(b.max_plane)},
@@ -217,6 +237,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
                   st.graded->octree_depth, (long long)st.graded->leaves, (long long)st.graded->extra_octants, (long long)st.graded->output_tets[0],
                   (long long)st.graded->output_tets[1], (long long)st.graded->output_tets[2], (long long)st.graded->output_tets[3]);
     for (const auto& n : st.notes) std::printf("note: %s\n", n.c_str());
+    if (improved) std::printf("%s", improvement_line(*improved).c_str());
   }
   if (a.check_bounds && (!inside_bounds || q.inverted_tetrahedra > 0 || q.faces_with_more_than_two_owners > 0)) {
     std::fprintf(stderr, "certimesh: quality check failed: the mesh leaves the row's Table 3.2 bounds or is not valid\n");
@@ -251,6 +272,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
+  c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--box", args->box, "X0,Y0,Z0,X1,Y1,Z1: lattice box (clip region)")->delimiter(',');
   c->add_option("--origin", args->origin, "X,Y,Z: world position of lattice point (0,0,0)")->delimiter(',');
   c->add_option("-o,--output", args->outputs, "Mesh file(s): .vtu .mesh .msh .node .ele, surface .obj .stl .off");
@@ -258,6 +280,10 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--histogram", args->histogram, "Write a 2-degree dihedral histogram SVG");
   c->add_flag("--check-bounds", args->check_bounds, "Exit 1 if the mesh leaves the row's Table 3.2 bounds or is invalid");
   c->add_flag("-q,--quiet", args->quiet, "No table on stdout");
+  c->add_flag("--improve", args->improve, "Improve the mesh (smoothing, flips) without leaving the row's proven bounds");
+  c->add_option("--improve-goal", args->improve_args.goal, "Improvement goal (degrees): every dihedral angle in [goal, --improve-max]")->capture_default_str();
+  c->add_option("--improve-max", args->improve_args.max, "Improvement goal for the largest dihedral angle (degrees; default 180 - 2 goal)");
+  c->add_option("--improve-seconds", args->improve_args.seconds, "Stop improving after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
   c->callback([args, &ctx]() { run_stuff(*args, ctx); });
 }
 

@@ -3,12 +3,13 @@
 // result type is encodable when it is trivially copyable (copied as its bytes: every rank
 // runs the same binary on the same architecture, checked when the ranks meet), a string,
 // an array or vector of encodable values, or a type with its own encode/decode overloads
-// in its namespace (written field by field with these), or a variant of encodable types
-// (a round whose items are of several kinds).
+// in its namespace (written field by field with these), a variant of encodable types
+// (a round whose items are of several kinds), or an optional of an encodable type.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -124,6 +125,21 @@ void decode(ByteReader& r, std::variant<Ts...>& v) {
   uint32_t index = 0;
   decode(r, index);
   decode_alternative(r, v, index);
+}
+
+template <class T>
+  requires(!std::is_trivially_copyable_v<std::optional<T>>)
+void encode(ByteWriter& w, const std::optional<T>& v) {
+  encode(w, uint8_t(v.has_value()));
+  if (v) encode(w, *v);
+}
+template <class T>
+  requires(!std::is_trivially_copyable_v<std::optional<T>>)
+void decode(ByteReader& r, std::optional<T>& v) {
+  uint8_t has = 0;
+  decode(r, has);
+  v.reset();
+  if (has) decode(r, v.emplace());
 }
 
 }  // namespace certimesh::parallel

@@ -4,23 +4,46 @@ include(GoogleTest)
 # support code (support_*), in one binary; CTest sees each test through gtest_discover_tests.
 add_executable(certimesh-tests
   support_cube_grid_mesh.cpp
+  test_alpha_box.cpp
+  test_alpha_column_prover.cpp
+  test_alpha_search.cpp
+  test_alpha_setting.cpp
+  test_alpha_witness.cpp
   test_angle_bnb.cpp
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
+  test_certificate_check.cpp
+  test_cli_graded_inputs.cpp
   test_cli_image.cpp
+  test_cli_prove.cpp
+  test_cli_improve.cpp
+  test_cli_prove_scheme.cpp
   test_cli_real_models.cpp
+  test_cli_search_alpha.cpp
   test_cli_stuff.cpp
   test_exact_orientation.cpp
+  test_fnv1a.cpp
   test_graded_background.cpp
   test_graded_octree.cpp
   test_graded_proof.cpp
+  test_graded_reference_meshes.cpp
   test_graded_stuffer.cpp
   test_image_domain.cpp
   test_image_io.cpp
+  test_improve_contraction.cpp
+  test_improve_edge_removal.cpp
+  test_improve_face_removal.cpp
+  test_improve_improver.cpp
+  test_improve_insertion.cpp
+  test_improve_smoothing.cpp
+  test_improve_tet_complex.cpp
+  test_improve_tet_quality.cpp
+  test_improve_vertex_coloring.cpp
   test_interval_atan2.cpp
   test_interval_enclosure.cpp
   test_interval_mpfr.cpp
   test_interval_rounding.cpp
+  test_interval_shadow.cpp
   test_io_histogram_svg.cpp
   test_io_malformed.cpp
   test_io_ply.cpp
@@ -40,13 +63,17 @@ add_executable(certimesh-tests
   test_parallel_thread_team.cpp
   test_parallel_work_source.cpp
   test_refine_cli.cpp
+  test_refine_dyadic_grid.cpp
   test_refine_exact_radicals.cpp
   test_refine_lattice_choice.cpp
   test_refine_lattice_refinement.cpp
   test_refine_quality_test.cpp
+  test_scheme.cpp
+  test_scheme_prover.cpp
   test_shapes.cpp
   test_stencil_table.cpp
   test_stuffing_matrix.cpp
+  test_surface_patches.cpp
   test_table32_graded.cpp
   test_table32_mutations.cpp
   test_table32_reference.cpp
@@ -56,15 +83,23 @@ add_executable(certimesh-tests
 target_link_libraries(certimesh-tests PRIVATE certimesh_reports certimesh_verifier certimesh_meshers GTest::gtest GTest::gtest_main)
 target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CERTIMESH_CLI="$<TARGET_FILE:certimesh>")
-add_dependencies(certimesh-tests certimesh)
+  CERTIMESH_CLI="$<TARGET_FILE:certimesh>"
+  CERTIMESH_CHECK="$<TARGET_FILE:certimesh-check>"
+  CERTIMESH_CERT_MUTATE="$<TARGET_FILE:certimesh-cert-mutate>"
+  CERTIMESH_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache")
+add_dependencies(certimesh-tests certimesh certimesh-check certimesh-cert-mutate)
 gtest_discover_tests(certimesh-tests TEST_LIST certimesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # Labels fast / slow / proof / cli by test name (ctest -L fast: the edit-test loop).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)
 
+# certimesh-cert-mutate: edits a real certificate for the checker's mutation tests.
+add_executable(certimesh-cert-mutate certificate_mutate.cpp)
+target_link_libraries(certimesh-cert-mutate PRIVATE certimesh_check certimesh_verifier)
+
 # With MPI (CERTIMESH_HAVE_MPI): the layer's rounds on 2 ranks, ranks that leave early
-# (the exit code every rank agrees on, no rank left waiting: TIMEOUT), and the Table 3.2
-# proofs byte-identical for 1 process, 2 ranks and 2 threads. `--oversubscribe`: 2 ranks
+# (the exit code every rank agrees on, no rank left waiting: TIMEOUT), the Table 3.2
+# proofs and the α search byte-identical for 1 process, 2 ranks and 2 threads, and the
+# certificate byte-identical for 1 process and 2 ranks. `--oversubscribe`: 2 ranks
 # on any machine; `--allow-run-as-root`: CI runs as root; the OMPI_MCA variables keep
 # Open MPI working in containers (no cross-memory attach; more ranks than cores).
 if(CERTIMESH_HAVE_MPI)
@@ -92,4 +127,10 @@ if(CERTIMESH_HAVE_MPI)
   add_test(NAME mpi.table32_identical_for_ranks_and_threads
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_table32_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
   set_tests_properties(mpi.table32_identical_for_ranks_and_threads PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT "${mpi_env}")
+  add_test(NAME mpi.certificate_identical_for_ranks
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_certificate_identical.sh $<TARGET_FILE:certimesh> $<TARGET_FILE:certimesh-check> ${mpirun})
+  set_tests_properties(mpi.certificate_identical_for_ranks PROPERTIES LABELS "mpi;slow" TIMEOUT 900 ENVIRONMENT "${mpi_env}")
+  add_test(NAME mpi.search_alpha_identical_for_ranks_and_threads
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_search_alpha_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
+  set_tests_properties(mpi.search_alpha_identical_for_ranks_and_threads PROPERTIES LABELS "mpi;slow" TIMEOUT 900 ENVIRONMENT "${mpi_env}")
 endif()

@@ -13,9 +13,17 @@ set(certimesh_slow_tests
   "^Rows/GradedMatrix\\."
   "^Table32Mutations\\."
   "^AngleBnb\\."
+  "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
+  "^AlphaColumnProver\\."
+  "^AlphaSearch\\.ACertificate"
   "^IntervalEnclosure\\.MillionBoxesTetMeasures$"
   "^IntervalAtan2\\.CornersMatchDenseSampling$"
   "^GradedCases\\.MesherWarpsStayInsideTheCaseModel$"
+  "^GradedCases\\.DoubleSidedMeshesStayInsideTheCaseModel$"
+  "^GradedStuffer\\.DoubleSidedSphereInABox$"
+  "^Shapes/GradedReference\\."
+  "^CliGradedInputs\\."
+  "^SchemeCases\\.InteriorGradedEnumerationIsTheGradedOne$"
   "^GradedStuffer\\.ElementCountRatioGrowsWithResolution$"
   "^(Inputs|Shapes)/RefineAlgorithm[0-9]\\."
   "^RefineAlgorithm1\\.GradedUsesFewerVerticesThanUniform$"
@@ -23,12 +31,18 @@ set(certimesh_slow_tests
   "^LatticeReports\\.Theorem14MatchesCommitted$"
   "^CliRealModels\\."
   "^CliProve\\."
+  "^CliSearchAlpha\\.APoint"
+  "^CliProveScheme\\.UniformRow"
   "^RefineCli\\."
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
-  "^GradedStuffer\\.Cli")
+  "^GradedStuffer\\.Cli"
+  "^CertificateCheck\\.Accepts" "^CertificateCheckSlow\\."  # certimesh-check on real certificates
+  "^Row13/CertificateMutation\\."
+  "^ImproveImprover\\.MonotoneOnAPerturbedLatticeMesh$")
 set(certimesh_proof_tests
-  "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^CaseEnumerator\\."
-  "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\.")
+  "^AllRows/(Table32Row|GradedRow|SchemeRow)\\." "^Scheme" "^Table32Mutations\\." "^AngleBnb\\." "^Alpha(Box|ColumnProver|Search|Setting|Witness)\\."
+  "^CaseEnumerator\\." "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\."
+  "^CertificateCheck" "^Row13/CertificateMutation\\.")
 set(certimesh_cli_tests "^Cli" "^RefineCli\\." "\\.Cli")
 
 foreach(test IN LISTS certimesh_tests)

@@ -4,6 +4,7 @@
 // one's bound holds at its region's centre.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "geometry/tet_measures.hpp"
@@ -118,16 +119,18 @@ TEST(AngleBnb, ProvenBoundsHoldAgainstDenseSampling) {
 }
 
 TEST(AngleBnb, DualEnclosuresContainPointValuesAndDerivatives) {
-  // A million random boxes on random subproblems: the Dual<IntervalFast> value of the
-  // atan2 arguments over the box contains the 256-bit MPFR value at a random point inside,
-  // and its gradient contains the MPFR Dual gradient there.
+  // A million random boxes on random subproblems, each evaluated in Dual<IntervalFast>
+  // (its enclosures must be proper: finite, lower <= upper); every 16th is compared with
+  // MPFR (the slow part): the enclosure of the atan2 arguments over the box contains the
+  // 256-bit MPFR value at a random point inside, and its gradient contains the MPFR Dual
+  // gradient there. The counts are of boxes that passed those checks, not loop iterations.
   const auto row = spec(2);
   const auto& list = problems().dihedral;
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(0, 1);
   using DF = Dual<IntervalFast, 3>;
   using DM = Dual<MpfrInterval, 3>;
-  int64_t boxes = 0, failures = 0;
+  int64_t proper = 0, compared = 0, failures = 0;
   MpfrInterval::PrecisionScope prec(256);
   for (int64_t n = 0; n < 1000000; ++n) {
     const AngleProblem& p = list[size_t(rng() % list.size())];
@@ -152,8 +155,10 @@ TEST(AngleBnb, DualEnclosuresContainPointValuesAndDerivatives) {
       }
       gf = dihedral_args(v[0], v[1], v[2], v[3]);
     }
-    // Sparse MPFR reference (it is the slow part): every 16th box.
-    ++boxes;
+    const auto is_proper = [](const IntervalFast& x) { return std::isfinite(x.lower()) && std::isfinite(x.upper()) && x.lower() <= x.upper(); };
+    bool good = is_proper(gf.y.v) && is_proper(gf.x.v);
+    for (int d = 0; d < 2; ++d) good &= is_proper(gf.y.d[d]) && is_proper(gf.x.d[d]);
+    proper += good;
     if (n % 16 != 0) continue;
     std::array<Vec3<DM>, 4> w;
     for (int k = 0; k < 4; ++k) {
@@ -169,8 +174,10 @@ TEST(AngleBnb, DualEnclosuresContainPointValuesAndDerivatives) {
     bool ok = inside(gf.y.v, gm.y.v) && inside(gf.x.v, gm.x.v);
     for (int d = 0; d < 2; ++d) ok &= inside(gf.y.d[d], gm.y.d[d]) && inside(gf.x.d[d], gm.x.d[d]);
     failures += !ok;
+    compared += ok;
   }
-  EXPECT_EQ(boxes, 1000000);
+  EXPECT_EQ(proper, 1000000);
+  EXPECT_EQ(compared, 1000000 / 16);
   EXPECT_EQ(failures, 0);
 }
 
@@ -188,4 +195,48 @@ TEST(AngleBnb, DoubleAndMpfrBackendsAgree) {
     EXPECT_NEAR(d.column[c].bound, m.column[c].bound, o.tolerance_deg) << column_name(Column(c));
   }
   EXPECT_EQ(d.safety.safe, m.safety.safe);
+}
+
+TEST(AngleBnb, OverAnAlphaBoxLeavesTileTheBoxAndBoundsHoldAtEveryAlpha) {
+  // α as two more parameters: the leaves tile [0, 1]^n × {0}^(3−n) × the α box, and the
+  // bound holds (MPFR, 128 bits) at random λ and random α of the box.
+  struct Record : AlphaAngleLeafObserver {
+    test::LeafRecorder<5> rec;
+    void closed(const bnb::Leaf<5>& leaf) override { rec.closed(leaf); }
+  };
+  const auto row = spec(2);
+  const alpha::AlphaBox box{{row.alpha_long - 1e-3, row.alpha_short - 2e-3}, {row.alpha_long + 1e-3, row.alpha_short}};
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0, 1);
+  int checked = 0;
+  for (const auto* list : {&problems().dihedral, &problems().plane})
+    for (size_t i = 0; i < list->size(); i += list->size() / 25 + 1) {
+      const AngleProblem& p = (*list)[i];
+      for (bool minimize : {true, false}) {
+        BnbSettings st;
+        st.tolerance_deg = 1e-3;
+        st.max_boxes = 100'000;  // the bound holds whatever the budget (boxes left are bounded as they are)
+        Record obs;
+        const BnbResult r = solve_angle_over_alpha(p, box, minimize, minimize ? 1e9 : -1e9, st, Backend::Double, &obs);
+        ASSERT_FALSE(r.degenerate);
+        std::vector<bnb::Box<5>> regions;
+        for (const auto& l : obs.rec.leaves) regions.push_back(l.region);
+        bnb::Box<5> root;
+        const bnb::Box<3> pb = parameter_box(p);
+        for (int d = 0; d < 3; ++d) root.lo[d] = pb.lo[d], root.hi[d] = pb.hi[d];
+        for (int a = 0; a < 2; ++a) root.lo[3 + a] = box.lo[a], root.hi[3 + a] = box.hi[a];
+        EXPECT_TRUE(test::tiles(root, regions));
+        EXPECT_TRUE(box.contains(r.best_alpha[0], r.best_alpha[1]));
+        for (int k = 0; k < 40; ++k) {
+          std::array<double, 3> lam;
+          for (auto& l : lam) l = u(rng);
+          const AlphaValues<double> at{box.lo[0] + u(rng) * box.width(0), box.lo[1] + u(rng) * box.width(1)};
+          const auto a = angle_at(p, at, lam, 128);
+          if (minimize) EXPECT_GE(a[1], r.bound);
+          else EXPECT_LE(a[0], r.bound);
+          ++checked;
+        }
+      }
+    }
+  EXPECT_GT(checked, 3000);
 }

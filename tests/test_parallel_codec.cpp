@@ -6,6 +6,7 @@
 #include <array>
 #include <cstring>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,20 @@ TEST(ParallelCodec, Variants) {
   parallel::ByteReader r(bytes.data(), bytes.size());
   Item v;
   EXPECT_THROW(parallel::decode(r, v), std::runtime_error);
+}
+
+TEST(ParallelCodec, Optionals) {
+  EXPECT_EQ(round_trip(std::optional<Named>()), std::optional<Named>());
+  const std::optional<Named> some = Named{"flat", {{0.5, 1, true}}};
+  EXPECT_EQ(round_trip(some), some);
+  // A present value replaces whatever the target held; an absent one clears it.
+  std::vector<char> bytes;
+  parallel::ByteWriter w(bytes);
+  parallel::encode(w, std::optional<Named>());
+  parallel::ByteReader r(bytes.data(), bytes.size());
+  std::optional<Named> target = Named{"old", {}};
+  parallel::decode(r, target);
+  EXPECT_FALSE(target.has_value());
 }
 
 TEST(ParallelCodec, DamagedBytesThrow) {

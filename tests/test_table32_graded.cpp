@@ -1,15 +1,18 @@
 // The CI gate of the graded proof: every row of the graded Table 3.2 is proven again (the
 // uniform proof plus the graded extension under each protection of half-pyramids) and must
-// equal the committed reports/table-3.2-graded.json — bounds, case fingerprints — and keep
-// what the report claims about the thesis.
+// equal the committed reports/table-3.2-graded.json — printed bounds, full bounds (to
+// kBoundFullRelTol, see tests/support_reference_compare.hpp), subproblem counts, case
+// fingerprints and counts — and keep what the report claims about the thesis.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "reports/table32_graded_report.hpp"
+#include "tests/support_reference_compare.hpp"
 #include "verifier/graded_prover.hpp"
 
 using namespace certimesh;
@@ -45,7 +48,7 @@ TEST_P(GradedRow, MatchesTheReference) {
     const char* name = verifier::column_name(verifier::Column(c));
     SCOPED_TRACE(name);
     for (const auto& v : r.variants) {
-      EXPECT_EQ(j[name][v.name]["bound"], jr[name][v.name]["bound"]) << v.name << ": bound changed against the reference";
+      test_support::expect_column_matches_reference(j[name][v.name], jr[name][v.name], v.name);
       const auto& col = v.combined[c];
       if (!col.bounded) continue;
       EXPECT_LE(std::fabs(col.witness - col.bound), o.tolerance_deg * (1 + 1e-6)) << v.name;
@@ -85,6 +88,30 @@ TEST(GradedTable, TheMeshersThresholdsAreTheProvenDiagonalBounds) {
       else EXPECT_EQ(x.get<double>(), v) << "row " << r["row"] << " " << verifier::column_name(verifier::Column(c));
     }
   }
+}
+
+// `stuff --graded --double-sided --check-bounds` checks graded_double_sided_bounds: they must
+// be the proven double-sided variant, on exactly the double-sided rows.
+TEST(GradedTable, TheDoubleSidedThresholdsAreTheProvenDoubleSidedBounds) {
+  int rows = 0;
+  for (const auto& r : reference()["rows"]) {
+    const int row = r["row"].get<int>();
+    const bool two = r["min_dihedral"].contains("double-sided");
+    EXPECT_EQ(two, stuffing::alpha_row(row).double_sided) << "row " << row;
+    if (!two) {
+      EXPECT_THROW(stuffing::graded_double_sided_bounds(row), InputError);
+      continue;
+    }
+    ++rows;
+    const auto& b = stuffing::graded_double_sided_bounds(row);
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      const double v = stuffing::column_bound(b, c);
+      const auto& x = r[verifier::column_name(verifier::Column(c))]["double-sided"]["bound"];
+      if (x.is_null()) EXPECT_TRUE(std::isnan(v));
+      else EXPECT_EQ(x.get<double>(), v) << "row " << row << " " << verifier::column_name(verifier::Column(c));
+    }
+  }
+  EXPECT_EQ(rows, 3);
 }
 
 TEST(GradedTable, DiagonalOctantsKeepTheUniformDihedralAndPlaneBounds) {

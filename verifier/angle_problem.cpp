@@ -122,12 +122,52 @@ const char* column_name(Column c) {
   return names[int(c)];
 }
 
-namespace {
+std::vector<AngleProblem> dihedral_subproblems(const cases::TetCase& c, int case_index) {
+  std::vector<AngleProblem> out;
+  for (const auto& e : kTetEdges) {
+    const auto& sc = c.v[e[2]].seg;
+    const auto& sd = c.v[e[3]].seg;
+    for (int ec = 0; ec < (sc.is_point() ? 1 : 2); ++ec)
+      for (int ed = 0; ed < (sd.is_point() ? 1 : 2); ++ed) {
+        AngleProblem pr;
+        pr.kind = AngleKind::Dihedral;
+        pr.seg = {c.v[e[0]].seg, c.v[e[1]].seg, end_point(sc, ec), end_point(sd, ed)};
+        pr.case_index = case_index;
+        for (int k = 0; k < 4; ++k) pr.at[k] = int8_t(e[k]);
+        pr.endpoint[2] = int8_t(ec);
+        pr.endpoint[3] = int8_t(ed);
+        out.push_back(pr);
+      }
+  }
+  return out;
+}
+
+std::vector<AngleProblem> plane_subproblems(const cases::TetCase& c, int case_index) {
+  std::vector<AngleProblem> out;
+  for (int f = 0; f < 4; ++f) {
+    const auto& fv = kTetFaces[f];
+    for (int corner = 0; corner < 3; ++corner) {
+      AngleProblem pr;
+      pr.kind = AngleKind::Plane;
+      const int ia = fv[corner], ib = fv[(corner + 1) % 3], ic = fv[(corner + 2) % 3];
+      pr.seg = {c.v[ia].seg, c.v[ib].seg, c.v[ic].seg, cases::Segment{}};
+      pr.at[0] = int8_t(ia), pr.at[1] = int8_t(ib), pr.at[2] = int8_t(ic), pr.at[3] = -1;
+      pr.case_index = case_index;
+      pr.exposed = (c.surface_faces >> f & 1) != 0;
+      out.push_back(pr);
+    }
+  }
+  return out;
+}
+
+SubproblemKey subproblem_congruence_key(const AngleProblem& p) {
+  if (p.kind == AngleKind::Dihedral) return congruence_key(p.kind, {p.seg, {p.seg[1], p.seg[0], p.seg[3], p.seg[2]}}, 4);
+  return congruence_key(p.kind, {p.seg, {p.seg[0], p.seg[2], p.seg[1], p.seg[3]}}, 3);
+}
 
 // Canonical key of a case up to congruence: its four placements (kind and segment) in some
 // vertex order, moved by a signed permutation so the first vertex's base point is the
 // origin, plus which faces can be exposed. Congruent cases have congruent angle sets.
-using CaseKey = std::array<int8_t, 4 * 12 + 1>;
 CaseKey case_congruence_key(const cases::TetCase& c) {
   static const std::array<std::array<int, 4>, 24> perms = [] {
     std::array<std::array<int, 4>, 24> out{};
@@ -181,6 +221,8 @@ CaseKey case_congruence_key(const cases::TetCase& c) {
   return best;
 }
 
+namespace {
+
 // Subproblems of cases [begin, end), exact duplicates removed (first occurrence kept).
 struct Chunk {
   std::vector<AngleProblem> dihedral, plane;
@@ -188,69 +230,59 @@ struct Chunk {
   int64_t dihedral_raw = 0, plane_raw = 0;
 };
 
-void build_chunk(const cases::Enumeration& en, const cases::RowSpec& row, const std::vector<int>& reps, int begin, int end, Chunk& out) {
+// Can the case's four vertices become coplanar for some α of `alpha`? The triple product
+// is multilinear in the four parameters: check the 16 combinations of segment ends, each
+// enclosed in outward-rounded arithmetic (inside a RoundingScope). *bad: a combination
+// where it is not proven positive.
+bool may_flatten(const cases::TetCase& c, const AlphaValues<IntervalFast>& alpha, std::array<int, 4>* bad) {
+  std::array<std::array<Vec3<IntervalFast>, 2>, 4> ends_at;
+  for (int k = 0; k < 4; ++k)
+    for (int e = 0; e < 2; ++e) ends_at[k][e] = segment_end<IntervalFast>(c.v[k].seg, e, alpha);
+  for (int code = 0; code < 16; ++code) {
+    std::array<int, 4> ends;
+    bool skip = false;
+    for (int k = 0; k < 4; ++k) {
+      ends[k] = code >> k & 1;
+      skip |= ends[k] == 1 && c.v[k].seg.is_point();
+    }
+    if (skip) continue;
+    const IntervalFast t = orient6(ends_at[0][ends[0]], ends_at[1][ends[1]], ends_at[2][ends[2]], ends_at[3][ends[3]]);
+    if (!(t.lower() > 0)) {
+      *bad = ends;
+      return true;
+    }
+  }
+  return false;
+}
+
+AlphaValues<IntervalFast> alpha_interval(const alpha::AlphaBox& box) {
+  return {IntervalFast(box.lo[0], box.hi[0]), IntervalFast(box.lo[1], box.hi[1])};
+}
+
+void build_chunk(const cases::Enumeration& en, const alpha::AlphaBox& box, bool check_degenerate, const std::vector<int>& reps, int begin,
+                 int end, Chunk& out) {
   std::unordered_map<Key, int, KeyHash> seen_d, seen_p;
   RoundingScope up;
+  const AlphaValues<IntervalFast> alpha = alpha_interval(box);
   for (int ri = begin; ri < end; ++ri) {
     const int ci = reps[ri];
     const cases::TetCase& c = en.cases[ci];
-    // Never coplanar? The triple product is multilinear in the four parameters: check the
-    // 16 combinations of segment ends, each enclosed in outward-rounded arithmetic.
-    std::array<std::array<Vec3<IntervalFast>, 2>, 4> ends_at;
-    for (int k = 0; k < 4; ++k)
-      for (int e = 0; e < 2; ++e) ends_at[k][e] = segment_end<IntervalFast>(c.v[k].seg, e, row);
-    bool degenerate = false;
+    // Never coplanar? (Not asked when the caller decides degeneracy per α itself.)
     std::array<int, 4> bad{};
-    for (int code = 0; code < 16 && !degenerate; ++code) {
-      std::array<int, 4> ends;
-      bool skip = false;
-      for (int k = 0; k < 4; ++k) {
-        ends[k] = code >> k & 1;
-        skip |= ends[k] == 1 && c.v[k].seg.is_point();
-      }
-      if (skip) continue;
-      const IntervalFast t = orient6(ends_at[0][ends[0]], ends_at[1][ends[1]], ends_at[2][ends[2]], ends_at[3][ends[3]]);
-      if (!(t.lower() > 0)) {
-        degenerate = true;
-        bad = ends;
-      }
-    }
+    const bool degenerate = check_degenerate && may_flatten(c, alpha, &bad);
     if (degenerate) {
       out.degenerate.push_back({ci, bad});
     } else {
-      for (const auto& e : kTetEdges) {
-        const auto& sc = c.v[e[2]].seg;
-        const auto& sd = c.v[e[3]].seg;
-        for (int ec = 0; ec < (sc.is_point() ? 1 : 2); ++ec)
-          for (int ed = 0; ed < (sd.is_point() ? 1 : 2); ++ed) {
-            AngleProblem pr;
-            pr.kind = AngleKind::Dihedral;
-            pr.seg = {c.v[e[0]].seg, c.v[e[1]].seg, end_point(sc, ec), end_point(sd, ed)};
-            pr.case_index = ci;
-            for (int k = 0; k < 4; ++k) pr.at[k] = int8_t(e[k]);
-            pr.endpoint[2] = int8_t(ec);
-            pr.endpoint[3] = int8_t(ed);
-            ++out.dihedral_raw;
-            if (seen_d.emplace(key_of(pr.kind, pr.seg.data(), 4), int(out.dihedral.size())).second) out.dihedral.push_back(pr);
-          }
+      for (const AngleProblem& pr : dihedral_subproblems(c, ci)) {
+        ++out.dihedral_raw;
+        if (seen_d.emplace(key_of(pr.kind, pr.seg.data(), 4), int(out.dihedral.size())).second) out.dihedral.push_back(pr);
       }
     }
-    for (int f = 0; f < 4; ++f) {
-      const auto& fv = kTetFaces[f];
-      const bool exposed = (c.surface_faces >> f & 1) != 0;
-      for (int corner = 0; corner < 3; ++corner) {
-        AngleProblem pr;
-        pr.kind = AngleKind::Plane;
-        const int ia = fv[corner], ib = fv[(corner + 1) % 3], ic = fv[(corner + 2) % 3];
-        pr.seg = {c.v[ia].seg, c.v[ib].seg, c.v[ic].seg, cases::Segment{}};
-        pr.at[0] = int8_t(ia), pr.at[1] = int8_t(ib), pr.at[2] = int8_t(ic), pr.at[3] = -1;
-        pr.case_index = ci;
-        pr.exposed = exposed;
-        ++out.plane_raw;
-        Key k = key_of(pr.kind, pr.seg.data(), 3);
-        k[55] = int8_t(exposed);  // exposed and interior uses are kept apart
-        if (seen_p.emplace(k, int(out.plane.size())).second) out.plane.push_back(pr);
-      }
+    for (const AngleProblem& pr : plane_subproblems(c, ci)) {
+      ++out.plane_raw;
+      Key k = key_of(pr.kind, pr.seg.data(), 3);
+      k[55] = int8_t(pr.exposed);  // exposed and interior uses are kept apart
+      if (seen_p.emplace(k, int(out.plane.size())).second) out.plane.push_back(pr);
     }
   }
 }
@@ -275,6 +307,21 @@ std::vector<BlockFirst> block_firsts(const cases::Enumeration& en, int begin, in
 }  // namespace
 
 ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row, int threads) {
+  return build_problems(en, alpha::AlphaBox::point(row.alpha_long, row.alpha_short), true, threads);
+}
+
+std::vector<DegenerateCase> degenerate_cases(const cases::Enumeration& en, const std::vector<int>& reps, const alpha::AlphaBox& box) {
+  std::vector<DegenerateCase> out;
+  RoundingScope up;
+  const AlphaValues<IntervalFast> alpha = alpha_interval(box);
+  for (int ci : reps) {
+    std::array<int, 4> bad{};
+    if (may_flatten(en.cases[ci], alpha, &bad)) out.push_back({ci, bad});
+  }
+  return out;
+}
+
+ProblemSet build_problems(const cases::Enumeration& en, const alpha::AlphaBox& box, bool check_degenerate, int threads) {
   ProblemSet out;
   // Merge congruent cases first (each class keeps its first case in enumeration order).
   // The canonical keys are most of the cost: they are computed in blocks of cases shared
@@ -296,10 +343,13 @@ ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& ro
         if (seen.emplace(f.key, f.case_index).second) reps.push_back(f.case_index);
   }
   out.case_classes = int64_t(reps.size());
+  out.case_representatives = reps;
   const int n = int(reps.size());
   const int chunks = std::max(1, std::min(64, n / 200));
   std::vector<Chunk> parts(static_cast<size_t>(chunks));
-  parallel::for_each_index(chunks, threads, [&](int64_t c) { build_chunk(en, row, reps, int(int64_t(n) * c / chunks), int(int64_t(n) * (c + 1) / chunks), parts[c]); });
+  parallel::for_each_index(chunks, threads, [&](int64_t c) {
+    build_chunk(en, box, check_degenerate, reps, int(int64_t(n) * c / chunks), int(int64_t(n) * (c + 1) / chunks), parts[c]);
+  });
   for (auto& c : parts) {
     out.dihedral.insert(out.dihedral.end(), c.dihedral.begin(), c.dihedral.end());
     out.plane.insert(out.plane.end(), c.plane.begin(), c.plane.end());
@@ -310,14 +360,7 @@ ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& ro
   // Merge congruent subproblems (each class keeps its first member, in enumeration order).
   const auto merge = [threads](std::vector<AngleProblem>& list, bool split_exposed, std::vector<AngleProblem>* exposed_out) {
     std::vector<Key> keys(list.size());
-    parallel::for_each_index(int64_t(list.size()), threads, [&](int64_t i) {
-      const AngleProblem& p = list[i];
-      if (p.kind == AngleKind::Dihedral) {
-        keys[i] = congruence_key(p.kind, {p.seg, {p.seg[1], p.seg[0], p.seg[3], p.seg[2]}}, 4);
-      } else {
-        keys[i] = congruence_key(p.kind, {p.seg, {p.seg[0], p.seg[2], p.seg[1], p.seg[3]}}, 3);
-      }
-    });
+    parallel::for_each_index(int64_t(list.size()), threads, [&](int64_t i) { keys[i] = subproblem_congruence_key(list[i]); });
     std::unordered_map<Key, int, KeyHash> cls, cls_exposed;
     std::vector<AngleProblem> kept;
     for (size_t i = 0; i < list.size(); ++i) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cases/enumerator.hpp"
+#include "verifier/alpha/alpha_box.hpp"
 
 namespace certimesh::verifier {
 
@@ -46,11 +47,37 @@ struct ProblemSet {
   std::vector<AngleProblem> dihedral, plane, exposed;
   std::vector<DegenerateCase> degenerate;
   int64_t case_classes = 0;  // cases left after merging congruent ones
+  std::vector<int> case_representatives;  // the first case of each class (enumeration order)
   int64_t dihedral_before_merge = 0, plane_before_merge = 0;
 };
 
 // On `threads` threads (0: all cores); the case classes are shared over the ranks too
 // (parallel/map_indexed.hpp).
 ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row, int threads = 0);
+
+// The same for every α of a box (of the enumeration's regime): a case is degenerate when
+// its triple product is not proven positive for every α in the box. check_degenerate =
+// false keeps every case's dihedral subproblems and lists no degenerate case: the
+// structural set, for callers that decide degeneracy per α with degenerate_cases(). Where
+// that finds none at α, the structural set is exactly build_problems(en, α)'s.
+ProblemSet build_problems(const cases::Enumeration& en, const alpha::AlphaBox& box, bool check_degenerate = true, int threads = 0);
+
+// The case classes (by representative) whose four vertices are not proven never coplanar
+// for every α in the box.
+std::vector<DegenerateCase> degenerate_cases(const cases::Enumeration& en, const std::vector<int>& case_representatives, const alpha::AlphaBox& box);
+
+// The subproblems of one case, in the order build_problems makes them (before any merge):
+// dihedral: for each edge of kTetEdges, c and d at each end of their segments; plane: for
+// each face of kTetFaces, each corner as the apex (exposed: the face can be exposed).
+std::vector<AngleProblem> dihedral_subproblems(const cases::TetCase& c, int case_index);
+std::vector<AngleProblem> plane_subproblems(const cases::TetCase& c, int case_index);
+
+// The congruence-class keys build_problems merges by: equal keys, congruent cases
+// (subproblems) with the same angle ranges. Exposed for the certificate writer, which
+// records each member's class and the transform onto the class's representative.
+using CaseKey = std::array<int8_t, 4 * 12 + 1>;
+using SubproblemKey = std::array<int8_t, 56>;
+CaseKey case_congruence_key(const cases::TetCase& c);
+SubproblemKey subproblem_congruence_key(const AngleProblem& p);
 
 }  // namespace certimesh::verifier

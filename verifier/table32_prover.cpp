@@ -8,8 +8,10 @@
 #include <variant>
 
 #include "geometry/tet_measures.hpp"
-#include "verifier/interval/mpfr_interval.hpp"
 #include "parallel/map_indexed.hpp"
+#include "verifier/bnb/leaf_tape.hpp"
+#include "verifier/certificate/angle_proof_recorder.hpp"
+#include "verifier/interval/mpfr_interval.hpp"
 #include "verifier/interval/rounding.hpp"
 #include "verifier/segment_eval.hpp"
 
@@ -27,6 +29,21 @@ static void decode(parallel::ByteReader& rd, SafetyResult& r) {
   parallel::decode(rd, r.approaches_degenerate);
   parallel::decode(rd, r.witness);
   parallel::decode(rd, r.checked);
+}
+
+// A subproblem's branch and bound as it travels between ranks: its result and, when a
+// certificate is recorded, its leaves in the order they closed (verifier/bnb/leaf_tape.hpp).
+struct SolvedSubproblem {
+  BnbResult result;
+  std::vector<bnb::StoredLeaf<3>> leaves;
+};
+static void encode(parallel::ByteWriter& w, const SolvedSubproblem& s) {
+  parallel::encode(w, s.result);
+  parallel::encode(w, s.leaves);
+}
+static void decode(parallel::ByteReader& rd, SolvedSubproblem& s) {
+  parallel::decode(rd, s.result);
+  parallel::decode(rd, s.leaves);
 }
 
 namespace {
@@ -186,7 +203,11 @@ constexpr int kOrientations = 12;
 // subproblem's branch and bound and every orientation's decision are the items of one
 // round shared over the threads and ranks (their costs differ by orders of magnitude; one
 // round rather than seven, so that the ranks meet twice per row, not eight times).
-RowResult prove_columns(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o, bool safety) {
+// With a recorder (certificate), every rank records each subproblem's leaves on a tape that
+// travels with its result; the recorder then sees them replayed in index order, on every
+// rank, the same calls for every rank and thread count.
+RowResult prove_columns(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o, bool safety,
+                        const cases::GradedSpec* graded) {
   RowResult r;
   r.row = row_number;
   r.spec = spec;
@@ -198,6 +219,7 @@ RowResult prove_columns(int row_number, const cases::RowSpec& spec, const cases:
   r.dihedral_problems = int64_t(ps.dihedral.size());
   r.plane_problems = int64_t(ps.plane.size());
   r.degenerate_cases = int64_t(ps.degenerate.size());
+  if (o.recorder) o.recorder->begin(row_number, spec, en, ps, graded, o.tolerance_deg);
   std::vector<const AngleProblem*> dih, pla, exp;
   for (const auto& p : ps.dihedral) dih.push_back(&p);
   for (const auto& p : ps.plane) pla.push_back(&p);
@@ -225,14 +247,19 @@ RowResult prove_columns(int row_number, const cases::RowSpec& spec, const cases:
   round.label = label + (safety ? " columns and safety" : " columns");
   if (o.progress)
     round.progress = [&](int64_t done) { std::fprintf(stderr, "\r  %-8s %9lld / %lld subproblems", label.c_str(), (long long)done, (long long)items); };
-  using Item = std::variant<BnbResult, SafetyResult>;
+  const bool record = o.recorder != nullptr;
+  using Item = std::variant<SolvedSubproblem, SafetyResult>;
   std::vector<Item> done = parallel::map_indexed<Item>(
       items,
       [&](int64_t k) -> Item {
         if (k >= first[kColumns]) return orientation_safety(int(k - first[kColumns]), spec);
         const int c = int(std::upper_bound(first.begin(), first.end(), k) - first.begin()) - 1;
         MpfrInterval::PrecisionScope prec(o.mpfr_precision);
-        return solve_angle(*plan[c].probs[k - first[c]], spec, plan[c].minimize, plan[c].seed, st, o.backend);
+        bnb::LeafTape<3> tape;
+        SolvedSubproblem s;
+        s.result = solve_angle(*plan[c].probs[k - first[c]], spec, plan[c].minimize, plan[c].seed, st, o.backend, record ? &tape : nullptr);
+        s.leaves = std::move(tape.leaves);
+        return s;
       },
       round);
   if (o.progress) std::fprintf(stderr, "\r%80s\r", "");
@@ -240,7 +267,14 @@ RowResult prove_columns(int row_number, const cases::RowSpec& spec, const cases:
   for (int c = 0; c < kColumns; ++c) {
     std::vector<BnbResult> res;
     res.reserve(plan[c].probs.size());
-    for (int64_t k = first[c]; k < first[c + 1]; ++k) res.push_back(std::get<BnbResult>(done[k]));
+    for (int64_t k = first[c]; k < first[c + 1]; ++k) {
+      SolvedSubproblem& s = std::get<SolvedSubproblem>(done[k]);
+      res.push_back(s.result);
+      if (!record) continue;
+      bnb::LeafTape<3> tape;
+      tape.leaves = std::move(s.leaves);
+      tape.replay(*o.recorder->leaf_observer(Column(c), k - first[c]));
+    }
     r.column[c] = finish_column(plan[c], res, en, spec, o);
   }
   if (!ps.degenerate.empty()) {
@@ -261,6 +295,7 @@ RowResult prove_columns(int row_number, const cases::RowSpec& spec, const cases:
     for (int64_t k = first[kColumns]; k < items; ++k) parts.push_back(std::get<SafetyResult>(done[k]));
     r.safety = combine_safety(parts);
   }
+  if (o.recorder) o.recorder->end(r);
   return r;
 }
 
@@ -273,16 +308,23 @@ SafetyResult decide_safety(const cases::RowSpec& spec, int threads) {
   return combine_safety(parallel::map_indexed<SafetyResult>(kOrientations, [&](int64_t o) { return orientation_safety(int(o), spec); }, round));
 }
 
-RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o) {
+SafetyResult decide_safety_on_this_thread(const cases::RowSpec& spec) {
+  std::vector<SafetyResult> parts;
+  for (int o = 0; o < kOrientations; ++o) parts.push_back(orientation_safety(o, spec));
+  return combine_safety(parts);
+}
+
+RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o,
+                            const cases::GradedSpec* graded) {
   const auto t0 = std::chrono::steady_clock::now();
-  RowResult r = prove_columns(row_number, spec, en, o, false);
+  RowResult r = prove_columns(row_number, spec, en, o, false, graded);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
 RowResult prove_row(int row_number, const cases::RowSpec& spec, const stuffing::StencilTable& table, const ProveOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  RowResult r = prove_columns(row_number, spec, cases::enumerate_cases(table, spec, o.count_rules), o, true);
+  RowResult r = prove_columns(row_number, spec, cases::enumerate_cases(table, spec, o.count_rules), o, true, nullptr);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

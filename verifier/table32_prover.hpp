@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cases/enumerator.hpp"
+#include "cases/graded_cases.hpp"
 #include "verifier/angle_bnb.hpp"
 
 namespace certimesh::verifier {
@@ -46,6 +47,8 @@ struct RowResult {
   double seconds = 0;
 };
 
+class AngleProofRecorder;  // verifier/certificate/angle_proof_recorder.hpp
+
 struct ProveOptions {
   double tolerance_deg = 1e-4;
   Backend backend = Backend::Double;
@@ -54,18 +57,24 @@ struct ProveOptions {
   bool progress = false;         // progress line on stderr
   bool count_rules = true;
   int64_t max_boxes_per_subproblem = 4'000'000;  // beyond, boxes are bounded as they are (tolerance_met = false)
+  AngleProofRecorder* recorder = nullptr;        // receives the proof for a certificate (null: nothing recorded)
 };
 
 // Proves one row of Table 3.1 (its α, ordering and sidedness) against `table`.
 RowResult prove_row(int row_number, const cases::RowSpec& spec, const stuffing::StencilTable& table, const ProveOptions& o);
 
-// The six columns over an arbitrary enumeration (no safety decision).
-RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o);
+// The six columns over an arbitrary enumeration (no safety decision). graded: the rules of a
+// graded extension's enumeration, for the recorder only (null: the uniform enumeration).
+RowResult prove_enumeration(int row_number, const cases::RowSpec& spec, const cases::Enumeration& en, const ProveOptions& o,
+                            const cases::GradedSpec* graded = nullptr);
 
 // Is any BCC tetrahedron invertible for these α (any signs, any vertices warped)? Decided
 // exactly: the triple product is multilinear, its extremes are at segment ends, and each
 // corner value is evaluated exactly. The 12 orientations are shared over `threads`
 // threads (0: all cores) and the ranks (parallel/map_indexed.hpp).
 SafetyResult decide_safety(const cases::RowSpec& spec, int threads = 0);
+// The same decision on the calling thread alone, for callers inside a work item of a round
+// (a round must not start another: parallel/map_indexed.hpp).
+SafetyResult decide_safety_on_this_thread(const cases::RowSpec& spec);
 
 }  // namespace certimesh::verifier

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/exact_orientation.hpp"
+#include "meshers/domains/evaluation_threads.hpp"
+
 namespace certimesh {
 namespace {
 
@@ -36,8 +39,26 @@ bool segment_meets_box(const Vec3d& a, const Vec3d& d, const Vec3d& lo, const Ve
 }
 
 double norm(const Vec3d& v) { return std::sqrt(dot(v, v)); }
+double max_abs(const Vec3d& v) { return std::max(std::fabs(v.x), std::max(std::fabs(v.y), std::fabs(v.z))); }
+
+// Does the box [lo, hi] meet the box [qlo, qhi]? Exact comparisons.
+bool boxes_meet(const Vec3d& lo, const Vec3d& hi, const Vec3d& qlo, const Vec3d& qhi) {
+  return lo.x <= qhi.x && qlo.x <= hi.x && lo.y <= qhi.y && qlo.y <= hi.y && lo.z <= qhi.z && qlo.z <= hi.z;
+}
 
 }  // namespace
+
+bool clear_of_triangle(const Vec3d& p, const std::array<Vec3d, 3>& c, double r) {
+  for (int a = 0; a < 3; ++a)
+    if (p[a] + r < std::min(c[0][a], std::min(c[1][a], c[2][a])) || p[a] - r > std::max(c[0][a], std::max(c[1][a], c[2][a]))) return true;
+  // The plane estimate h = n·(p − c0) is off by a few ulps of |e1||e2||p − c0|, that is by
+  // about 1e-12 of the coordinates once sin θ ≥ 1e-3 (|n|² ≥ 1e-6 |e1|²|e2|²): r is 1e-10.
+  const Vec3d e1 = c[1] - c[0], e2 = c[2] - c[0], n = cross(e1, e2);
+  const double nn = dot(n, n);
+  if (!(nn >= 1e-6 * dot(e1, e1) * dot(e2, e2))) return false;
+  const double h = dot(n, p - c[0]);
+  return h * h > 4 * r * r * nn;
+}
 
 Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
   const Vec3d ab = b - a, ac = c - a, ap = p - a;
@@ -77,56 +98,90 @@ Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, 
 
 TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<std::array<int32_t, 3>>& triangles) {
   const int32_t n = int32_t(triangles.size());
-  std::vector<Vec3d> centroids(triangles.size());
+  std::vector<BuildItem> items(static_cast<size_t>(n));
   for (int32_t i = 0; i < n; ++i) {
     const auto& t = triangles[i];
-    centroids[i] = (1.0 / 3.0) * (vertices[t[0]] + vertices[t[1]] + vertices[t[2]]);
-  }
-  order_.resize(size_t(n));
-  for (int32_t i = 0; i < n; ++i) order_[i] = i;
-  corners_.resize(size_t(n));
-  for (int32_t i = 0; i < n; ++i) {
-    const auto& t = triangles[i];
-    corners_[i] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
+    items[i] = {(1.0 / 3.0) * (vertices[t[0]] + vertices[t[1]] + vertices[t[2]]), i};
+    for (int32_t v : t) scale_ = std::max(scale_, max_abs(vertices[v]));
   }
   if (n == 0) return;
   nodes_.reserve(size_t(2 * (n / kLeafSize + 1)));
-  build(0, n, centroids);
-  std::vector<std::array<Vec3d, 3>> sorted(corners_.size());
-  for (int32_t k = 0; k < n; ++k) sorted[k] = corners_[order_[k]];
-  corners_.swap(sorted);
+  build(nodes_, 0, n, items, evaluation_threads());
+  order_.resize(size_t(n));
+  corners_.resize(size_t(n));
+  for (int32_t k = 0; k < n; ++k) {
+    const auto& t = triangles[items[k].id];
+    order_[k] = items[k].id;
+    corners_[k] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
+  }
+  planes_.resize(size_t(n));
+  for (int32_t k = 0; k < n; ++k) {
+    const auto& c = corners_[k];
+    const Vec3d nrm = cross(c[1] - c[0], c[2] - c[0]);
+    planes_[k] = {nrm, norm(nrm), norm(c[1] - c[0]), norm(c[2] - c[0])};
+  }
+  // Boxes bottom-up (children follow their parent): a leaf's from its corners, an inner
+  // node's from its children's, the same numbers as from all its corners (min and max).
+  for (int32_t i = int32_t(nodes_.size()) - 1; i >= 0; --i) {
+    Node& nd = nodes_[i];
+    if (nd.leaf()) {
+      nd.lo = nd.hi = corners_[nd.first][0];
+      for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
+        for (const Vec3d& v : corners_[k])
+          for (int a = 0; a < 3; ++a) nd.lo[a] = std::min(nd.lo[a], v[a]), nd.hi[a] = std::max(nd.hi[a], v[a]);
+    } else {
+      const Node &l = nodes_[i + 1], &r = nodes_[nd.first];
+      for (int a = 0; a < 3; ++a) nd.lo[a] = std::min(l.lo[a], r.lo[a]), nd.hi[a] = std::max(l.hi[a], r.hi[a]);
+    }
+  }
+  const Node& root = nodes_[0];
+  extent_ = std::fabs(root.hi.x - root.lo.x) + std::fabs(root.hi.y - root.lo.y) + std::fabs(root.hi.z - root.lo.z);
 }
 
-int32_t TriangleBvh::build(int32_t begin, int32_t end, const std::vector<Vec3d>& centroids) {
-  const int32_t id = int32_t(nodes_.size());
-  nodes_.push_back({});
-  Vec3d lo{DBL_MAX, DBL_MAX, DBL_MAX}, hi{-DBL_MAX, -DBL_MAX, -DBL_MAX}, clo = lo, chi = hi;
-  for (int32_t k = begin; k < end; ++k) {
-    for (const Vec3d& v : corners_[order_[k]])
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
-    const Vec3d& c = centroids[order_[k]];
-    for (int a = 0; a < 3; ++a) clo[a] = std::min(clo[a], c[a]), chi[a] = std::max(chi[a], c[a]);
-  }
-  nodes_[id].lo = lo;
-  nodes_[id].hi = hi;
+void TriangleBvh::build(std::vector<Node>& out, int32_t begin, int32_t end, std::vector<BuildItem>& items, int threads) {
+  const int32_t id = int32_t(out.size());
+  out.push_back({});
   if (end - begin <= kLeafSize) {
-    nodes_[id].first = begin;
-    nodes_[id].count = end - begin;
-    return id;
+    out[id].first = begin;
+    out[id].count = end - begin;
+    return;
+  }
+  Vec3d clo = items[begin].c, chi = clo;
+  for (int32_t k = begin + 1; k < end; ++k) {
+    const Vec3d& c = items[k].c;
+    clo = {std::min(clo.x, c.x), std::min(clo.y, c.y), std::min(clo.z, c.z)};
+    chi = {std::max(chi.x, c.x), std::max(chi.y, c.y), std::max(chi.z, c.z)};
   }
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (chi[a] - clo[a] > chi[axis] - clo[axis]) axis = a;
   const int32_t mid = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end, [&](int32_t x, int32_t y) {
-    const double cx = centroids[x][axis], cy = centroids[y][axis];
-    return cx < cy || (cx == cy && x < y);
+  const auto key = [axis](const BuildItem& x) { return axis == 0 ? x.c.x : (axis == 1 ? x.c.y : x.c.z); };
+  std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end, [&](const BuildItem& x, const BuildItem& y) {
+    const double cx = key(x), cy = key(y);
+    return cx < cy || (cx == cy && x.id < y.id);
   });
-  build(begin, mid, centroids);
-  const int32_t right = build(mid, end, centroids);
-  nodes_[id].first = right;
-  nodes_[id].count = 0;
-  return id;
+  if (threads < 2 || end - begin < 8192) {
+    build(out, begin, mid, items, 1);
+    out[id].first = int32_t(out.size());
+    build(out, mid, end, items, 1);
+    return;
+  }
+  // The two halves on their own threads, then in place: the left subtree follows its
+  // parent, the right follows the left (a subtree's inner nodes point at their right child).
+  std::vector<Node> half[2];
+  parallel_chunks(2, 2, 1, [&](int64_t h, int64_t) {
+    if (h == 0) build(half[0], begin, mid, items, threads / 2);
+    else build(half[1], mid, end, items, threads - threads / 2);
+  });
+  for (const std::vector<Node>& part : half) {
+    const int32_t base = int32_t(out.size());
+    if (&part == &half[1]) out[id].first = base;
+    for (Node nd : part) {
+      if (!nd.leaf()) nd.first += base;
+      out.push_back(nd);
+    }
+  }
 }
 
 TriangleBvh::Closest TriangleBvh::closest(const Vec3d& p) const {
@@ -168,12 +223,81 @@ TriangleBvh::Closest TriangleBvh::closest(const Vec3d& p) const {
   return best;
 }
 
+template <class F>
+bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const {
+  if (nodes_.empty()) return true;
+  int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const int32_t i = stack[--top];
+    const Node& nd = nodes_[i];
+    if (!boxes_meet(nd.lo, nd.hi, lo, hi)) continue;
+    if (!nd.leaf()) {
+      stack[top++] = nd.first;
+      stack[top++] = i + 1;
+      continue;
+    }
+    for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
+      if (!slot(k)) return false;
+  }
+  return true;
+}
+
+TriangleBvh::HitTest TriangleBvh::test_triangle(const Vec3d& a, const Vec3d& b, const Vec3d& d, double len, int32_t k, std::vector<Hit>& hits) const {
+  constexpr double kRel = 64 * DBL_EPSILON;
+  const auto& c = corners_[k];
+  const Plane& pl = planes_[k];
+  const Vec3d& n = pl.n;
+  const double nn = pl.n_len;
+  if (nn == 0) return HitTest::kMissed;  // zero area: contributes nothing
+  const Vec3d pa = a - c[0], pb = b - c[0];
+  const double va = dot(n, pa), vb = dot(n, pb);
+  // a is off the plane when |va| > ea = kRel·|n|·(|pa| + |e1| + |e2|); the 1-norm (times
+  // 1.0001, above any rounding of the 2-norm) gives a larger ea: past it, a is off for sure.
+  const double kn = kRel * nn;
+  const auto off = [&](double v, const Vec3d& q) {
+    if (std::fabs(v) > kn * (1.0001 * (std::fabs(q.x) + std::fabs(q.y) + std::fabs(q.z)) + pl.e1_len + pl.e2_len)) return true;
+    return std::fabs(v) > kn * (norm(q) + pl.e1_len + pl.e2_len);
+  };
+  const bool a_off = off(va, pa), b_off = off(vb, pb);
+  if (a_off && b_off && (va > 0) == (vb > 0)) return HitTest::kMissed;  // both strictly on one side
+  // Which side of each edge line the segment's line passes.
+  const Vec3d qa = c[0] - a, qb = c[1] - a, qc = c[2] - a;
+  const double w0 = triple(d, qa, qb), w1 = triple(d, qb, qc), w2 = triple(d, qc, qa);
+  const double e0 = kRel * len * norm(qa) * norm(qb), e1 = kRel * len * norm(qb) * norm(qc), e2 = kRel * len * norm(qc) * norm(qa);
+  const bool all_pos = w0 > e0 && w1 > e1 && w2 > e2, all_neg = w0 < -e0 && w1 < -e1 && w2 < -e2;
+  const bool clearly_out = (w0 > e0 && w1 < -e1) || (w0 < -e0 && w1 > e1) || (w1 > e1 && w2 < -e2) || (w1 < -e1 && w2 > e2) ||
+                           (w0 > e0 && w2 < -e2) || (w0 < -e0 && w2 > e2);
+  if (clearly_out) return HitTest::kMissed;
+  if (!all_pos && !all_neg) return HitTest::kUnsure;  // grazes an edge or a vertex
+  if (!a_off || !b_off) return HitTest::kUnsure;      // an endpoint on the triangle's plane
+  hits.push_back({va / (va - vb), order_[k], va > 0});
+  return HitTest::kHit;
+}
+
 bool TriangleBvh::segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>& hits) const {
   hits.clear();
   if (nodes_.empty()) return true;
   const Vec3d d = b - a;
   const double len = norm(d);
-  constexpr double kRel = 64 * DBL_EPSILON;
+  // The answer is defined by the slab traversal below: the triangles of the leaves whose
+  // boxes, padded by 1e-9 of (segment length + box extent), the segment meets. A box
+  // farther than twice its pad (plus the coordinates' rounding) from the segment's box along
+  // an axis fails the slab test whatever its rounding, so the leaves whose boxes meet the
+  // segment's box widened by `margin` include all of those: the same hits, found by cheap
+  // comparisons. Only an unsure triangle needs the slab traversal (it may lie in a leaf
+  // that traversal never opens).
+  const Vec3d slo{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+  const Vec3d shi{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+  const double margin = 2.5e-9 * (len + extent_) + 8 * DBL_EPSILON * (scale_ + max_abs(a) + max_abs(b));
+  const auto by_hit = [](const Hit& x, const Hit& y) { return x.t < y.t || (x.t == y.t && x.triangle < y.triangle); };
+  if (every_slot_near(slo - Vec3d{margin, margin, margin}, shi + Vec3d{margin, margin, margin},
+                      [&](int32_t k) { return test_triangle(a, b, d, len, k, hits) != HitTest::kUnsure; })) {
+    std::sort(hits.begin(), hits.end(), by_hit);
+    return true;
+  }
+  hits.clear();
   int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
@@ -186,33 +310,49 @@ bool TriangleBvh::segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>&
       stack[top++] = int32_t(&nd - nodes_.data()) + 1;
       continue;
     }
-    for (int32_t k = nd.first; k < nd.first + nd.count; ++k) {
-      const auto& c = corners_[k];
-      const Vec3d n = cross(c[1] - c[0], c[2] - c[0]);
-      const double nn = norm(n);
-      if (nn == 0) continue;  // zero area: contributes nothing
-      const Vec3d pa = a - c[0], pb = b - c[0];
-      const double va = dot(n, pa), vb = dot(n, pb);
-      const double ea = kRel * nn * (norm(pa) + norm(c[1] - c[0]) + norm(c[2] - c[0]));
-      const double eb = kRel * nn * (norm(pb) + norm(c[1] - c[0]) + norm(c[2] - c[0]));
-      const bool a_off = std::fabs(va) > ea, b_off = std::fabs(vb) > eb;
-      if (a_off && b_off && (va > 0) == (vb > 0)) continue;  // both strictly on one side
-      // Which side of each edge line the segment's line passes.
-      const Vec3d qa = c[0] - a, qb = c[1] - a, qc = c[2] - a;
-      const double w0 = triple(d, qa, qb), w1 = triple(d, qb, qc), w2 = triple(d, qc, qa);
-      const double e0 = kRel * len * norm(qa) * norm(qb), e1 = kRel * len * norm(qb) * norm(qc), e2 = kRel * len * norm(qc) * norm(qa);
-      const bool all_pos = w0 > e0 && w1 > e1 && w2 > e2, all_neg = w0 < -e0 && w1 < -e1 && w2 < -e2;
-      const bool clearly_out = (w0 > e0 && w1 < -e1) || (w0 < -e0 && w1 > e1) || (w1 > e1 && w2 < -e2) || (w1 < -e1 && w2 > e2) ||
-                               (w0 > e0 && w2 < -e2) || (w0 < -e0 && w2 > e2);
-      if (clearly_out) continue;
-      if (!all_pos && !all_neg) return false;  // grazes an edge or a vertex
-      if (!a_off || !b_off) return false;      // an endpoint on the triangle's plane
-      const double t = va / (va - vb);
-      hits.push_back({t, order_[k], va > 0});
-    }
+    for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
+      if (test_triangle(a, b, d, len, k, hits) == HitTest::kUnsure) return false;
   }
-  std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.t < y.t || (x.t == y.t && x.triangle < y.triangle); });
+  std::sort(hits.begin(), hits.end(), by_hit);
   return true;
+}
+
+double TriangleBvh::clearance(const Vec3d& p) const { return 1e-10 * std::max(scale_, max_abs(p)); }
+
+bool TriangleBvh::clear_of_surface(const Vec3d& p) const {
+  const double r = clearance(p);
+  return every_slot_near(p - Vec3d{r, r, r}, p + Vec3d{r, r, r}, [&](int32_t k) { return clear_of_triangle(p, corners_[k], r); });
+}
+
+std::optional<int> TriangleBvh::certified_crossings(const Vec3d& a, const Vec3d& b) const {
+  // Every triangle within r of an endpoint is examined (their clearance), and every
+  // triangle that can meet the segment lies in a leaf whose box meets the segment's box.
+  const double ra = clearance(a), rb = clearance(b), r = std::max(ra, rb);
+  const Vec3d slo{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+  const Vec3d shi{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+  int count = 0;
+  const bool certain = every_slot_near(slo - Vec3d{r, r, r}, shi + Vec3d{r, r, r}, [&](int32_t k) {
+    const auto& c = corners_[k];
+    if (!clear_of_triangle(a, c, ra) || !clear_of_triangle(b, c, rb)) return false;
+    Vec3d tlo = c[0], thi = c[0];
+    for (int v = 1; v < 3; ++v)
+      for (int x = 0; x < 3; ++x) tlo[x] = std::min(tlo[x], c[v][x]), thi[x] = std::max(thi[x], c[v][x]);
+    if (!boxes_meet(tlo, thi, slo, shi)) return true;
+    // Which side of the triangle's plane each endpoint lies (+1: the front).
+    const int sa = orient3d_sign(c[0], c[1], c[2], a), sb = orient3d_sign(c[0], c[1], c[2], b);
+    if (sa == 0 || sb == 0) return false;  // an endpoint on the plane
+    if (sa == sb) return true;
+    // The segment crosses the plane: inside the triangle exactly when the line through it
+    // passes every edge on the same side.
+    const int e0 = orient3d_sign(a, b, c[0], c[1]), e1 = orient3d_sign(a, b, c[1], c[2]), e2 = orient3d_sign(a, b, c[2], c[0]);
+    if ((e0 > 0 && e1 > 0 && e2 > 0) || (e0 < 0 && e1 < 0 && e2 < 0)) {
+      count += sa > 0 ? 1 : -1;
+      return true;
+    }
+    return e0 * e1 < 0 || e1 * e2 < 0 || e2 * e0 < 0;  // misses; else through an edge or a vertex
+  });
+  if (!certain) return std::nullopt;
+  return count;
 }
 
 }  // namespace certimesh

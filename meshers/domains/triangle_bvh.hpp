@@ -1,10 +1,11 @@
 // TriangleBvh: a bounding-volume hierarchy over a triangle surface, for closest-point and
-// segment queries (the triangle-surface cut function) and as the node tree of the fast
-// winding number. Built by median splits on the longest axis of the centroids' box, with
+// segment queries and exactly certified crossing counts (the triangle-surface cut function)
+// and as the node tree of the fast winding number. Built by median splits on the longest axis of the centroids' box, with
 // ties broken by triangle index, so the tree is a function of the input alone.
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "geometry/vec3.hpp"
@@ -51,12 +52,60 @@ class TriangleBvh {
   // endpoint lies on a triangle.
   bool segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>& hits) const;
 
+  // Sign queries of the triangle-surface cut function (its winding number counted along
+  // lattice edges instead of summed at every point).
+  //
+  // The signed number of crossings of the closed segment [a, b] with the triangles (+1 where
+  // it passes from a triangle's front, the side its normal points to, to its back), when
+  // exact orientation predicates prove that it meets every triangle it meets transversally
+  // in the interior — no touching of an edge, a vertex or a triangle's plane at an endpoint —
+  // and both endpoints are clear of every triangle (clear_of_triangle: far enough that the
+  // closest-point distance and the winding number's nearby solid angles are computed
+  // reliably there). Otherwise nullopt.
+  std::optional<int> certified_crossings(const Vec3d& a, const Vec3d& b) const;
+  // Is p clear of every triangle, so that closest(p).distance_sq is surely positive? False
+  // when unsure (p within clearance(p) of a triangle, or near a sliver's bounding box).
+  bool clear_of_surface(const Vec3d& p) const;
+  // The margin of the two tests above: 1e-10 of the largest coordinate magnitude of the
+  // triangles and p, some 10⁵ times the rounding error of a computed closest point.
+  double clearance(const Vec3d& p) const;
+
  private:
-  int32_t build(int32_t begin, int32_t end, const std::vector<Vec3d>& centroids);
+  // A triangle while the tree is built: its centroid and id, moved by the median splits.
+  struct BuildItem {
+    Vec3d c;
+    int32_t id;
+  };
+  // Appends the subtree of items [begin, end) to out (its root first), splitting the work
+  // over `threads` threads; the same nodes for any count.
+  static void build(std::vector<Node>& out, int32_t begin, int32_t end, std::vector<BuildItem>& items, int threads);
+  // Calls slot(k) for the leaf slots of every leaf whose box meets [lo, hi] (exact
+  // comparisons) until it returns false; false when stopped.
+  template <class F>
+  bool every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const;
   std::vector<Node> nodes_;
   std::vector<int32_t> order_;
   std::vector<std::array<Vec3d, 3>> corners_;
+  // Per leaf slot, what segment_hits computes of each triangle whatever the segment: the
+  // normal n = (c1 − c0) × (c2 − c0), |n|, |c1 − c0| and |c2 − c0|.
+  struct Plane {
+    Vec3d n;
+    double n_len, e1_len, e2_len;
+  };
+  std::vector<Plane> planes_;
+  double scale_ = 0;   // the largest |coordinate| of a corner
+  double extent_ = 0;  // the root box's |Δx| + |Δy| + |Δz|, at least any node's
+  enum class HitTest { kMissed, kHit, kUnsure };
+  // segment_hits' test of the triangle in leaf slot k (d = b − a, len = |d|); a hit is
+  // appended to hits.
+  HitTest test_triangle(const Vec3d& a, const Vec3d& b, const Vec3d& d, double len, int32_t k, std::vector<Hit>& hits) const;
 };
+
+// Is p farther than 2r from triangle c — outside its bounding box widened by r, or farther
+// than 2r from its plane by a floating-point estimate accurate to far better than r — so
+// that a closest point computed on c (within rounding of c) cannot be p? A sliver (sine of
+// its angle at c[0] below 1e-3) has no reliable plane estimate: only the box decides.
+bool clear_of_triangle(const Vec3d& p, const std::array<Vec3d, 3>& c, double r);
 
 // The point of triangle (a, b, c) nearest to p (Ericson, Real-Time Collision Detection §5.1.5).
 Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c);

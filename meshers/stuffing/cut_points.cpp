@@ -13,6 +13,7 @@ namespace {
 // f(a + lo(b−a)) of a's sign and f(a + hi(b−a)) of b's, until its width times the edge
 // length is at most `tolerance`·H; the cut is the bracket's midpoint, so it lies within
 // tolerance·H/2 of a true sign change of f along the edge (of a zero, if f is continuous).
+// It reads only signs (f.sign(), cheaper than f's value for a triangle surface).
 // Pure (f is a function of the point): safe on any thread; *evaluations counts the calls.
 double bisect(const CutFunction& f, const Vec3d& a, const Vec3d& b, double fa, double width_limit, int64_t* evaluations) {
   double lo = 0, hi = 1;
@@ -21,7 +22,7 @@ double bisect(const CutFunction& f, const Vec3d& a, const Vec3d& b, double fa, d
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;  // no double between: as tight as it gets
     ++*evaluations;
-    const double v = Evaluator::checked(f, lerp(a, b, mid));
+    const double v = Evaluator::checked_sign(f, lerp(a, b, mid));
     if (v == 0) return mid;
     if ((v > 0) == a_positive) lo = mid;
     else hi = mid;
@@ -33,7 +34,7 @@ double bisect(const CutFunction& f, const Vec3d& a, const Vec3d& b, double fa, d
 struct PendingCut {
   int64_t i, j, e;
   double limit;     // bisection width limit
-  double* slot;     // cache entry to fill, or null
+  int32_t slot;     // cache entry to fill, or −1
   double t;
   bool known;       // t came from the cache
 };
@@ -54,11 +55,16 @@ void cut_points_on(PointState& s, const G& g, Evaluator& f, bool linear, double 
       if (!owner) continue;
       const int64_t j = g.neighbor_at(i, k);
       if (!s.in_p(j) || !s.has_cut(i, j)) continue;
-      PendingCut c{i, j, e, tolerance * g.h() / g.length_at(i, k), nullptr, 0, false};
+      PendingCut c{i, j, e, tolerance * g.h() / g.length_at(i, k), -1, 0, false};
       if constexpr (kCache) {
-        const auto [it, fresh] = cache->t.try_emplace({g.coords(i), g.coords(j)}, 0.0);
-        if (fresh) c.slot = &it->second;
-        else c.t = it->second, c.known = true;
+        const auto [id, fresh] = cache->edges.insert(g.coords(i) + g.coords(j));
+        if (fresh) {
+          c.slot = id;
+          cache->t.push_back(0);
+        } else {
+          c.t = cache->t[size_t(id)];
+          c.known = true;
+        }
       }
       pending.push_back(c);
     }
@@ -81,7 +87,7 @@ void cut_points_on(PointState& s, const G& g, Evaluator& f, bool linear, double 
   });
   f.add_count(evaluations);
   for (const PendingCut& c : pending) {
-    if (c.slot) *c.slot = c.t;
+    if (c.slot >= 0) cache->t[size_t(c.slot)] = c.t;
     s.edge_cut[c.e] = int32_t(s.cuts.size());
     s.cuts.push_back({c.e, c.t, lerp(g.world(c.i), g.world(c.j), c.t)});
   }

@@ -5,12 +5,12 @@
 #include <array>
 #include <cstdint>
 #include <stdexcept>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "geometry/errors.hpp"
 #include "meshers/domains/cut_function.hpp"
+#include "meshers/stuffing/graded_point_index.hpp"
 #include "meshers/stuffing/lattice_grid.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
 #include "meshers/stuffing/warping_rule.hpp"
@@ -31,7 +31,7 @@ struct CutPoint {
 // Per point and per edge of a lattice topology (LatticeGrid or SparseLattice, indexed as
 // the topology indexes them).
 struct PointState {
-  std::vector<double> value;     // f at lattice points; NaN where not in P
+  std::vector<double> value;     // f at lattice points (or only its sign: find_domain); NaN where not in P
   std::vector<uint8_t> digit;    // sign digit after warping (warped points become 1)
   std::vector<int32_t> edge_cut; // per edge: index into cuts, or −1
   std::vector<CutPoint> cuts;
@@ -108,8 +108,11 @@ class Evaluator {
     return checked(f_, p);
   }
   // f(p), or InputError if it is NaN; thread-safe (no counting).
-  static double checked(const CutFunction& f, const Vec3d& p) {
-    const double v = f.value(p);
+  static double checked(const CutFunction& f, const Vec3d& p) { return not_nan(f, p, f.value(p)); }
+  // f.sign(p) (a number with f's sign), or InputError if it is NaN; thread-safe.
+  static double checked_sign(const CutFunction& f, const Vec3d& p) { return not_nan(f, p, f.sign(p)); }
+  // v, or InputError if v (f's value or sign at p) is NaN.
+  static double not_nan(const CutFunction& f, const Vec3d& p, double v) {
     if (std::isnan(v)) throw InputError("cut function " + f.describe() + " returned NaN at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
     return v;
   }
@@ -126,18 +129,23 @@ class Evaluator {
 // Step 1 (§3.1.1): evaluate f on P — every lattice point with f ≥ 0 and every grid
 // neighbour of one — by continuation from the function's seeds, or by scanning the region.
 // Returns how the domain was found ("continuation", or "scan" with the reason).
-std::string find_domain(LatticeState& s, Evaluator& f, bool scan);
+// signs_only: s.value holds f.sign() instead of f's value (for meshers that read only the
+// signs: every cut method but linear interpolation), continued along lattice edges by
+// f.sign_along() where the function can.
+std::string find_domain(LatticeState& s, Evaluator& f, bool scan, bool signs_only = false);
 
 // Step 2 (§3.1.2): a cut point on every edge with a + and a − endpoint (both in P).
 // One implementation for both topologies (cut_points.cpp).
 void compute_cut_points(LatticeState& s, Evaluator& f, bool linear, double tolerance);
-// Cut fractions already computed, keyed by (owner, other endpoint) in doubled coordinates:
-// the graded mesher computes its leaf cuts once for the extra-octant rule and reuses them.
+// Cut fractions already computed, from the edge's owner: the graded mesher computes its
+// leaf cuts once for the extra-octant rule and reuses them. An edge is keyed by the sum of
+// its endpoints (doubled coordinates), which tells the black (one-axis, length H) and red
+// (body-diagonal) edges of the BCC lattice apart: a black edge's sum has even coordinates,
+// one of them off the others' residue mod 4 (its axis); a red edge's, odd ones whose residues
+// mod 4 give its direction. Only such edges may be cached.
 struct CutCache {
-  struct Hash {
-    size_t operator()(const std::pair<Vec3i, Vec3i>& k) const { return Vec3iHash{}(k.first) * 31 ^ Vec3iHash{}(k.second); }
-  };
-  std::unordered_map<std::pair<Vec3i, Vec3i>, double, Hash> t;
+  PointIndex edges;         // endpoint sums
+  std::vector<double> t;    // by edges id
 };
 void compute_cut_points(PointState& s, const SparseLattice& g, Evaluator& f, bool linear, double tolerance, CutCache* cache = nullptr);
 
