@@ -1,65 +1,84 @@
 #!/usr/bin/env bash
-# The speed-up of MPI ranks on the full Table 3.2 proof at 1e-5°, all measured in the same
-# run: 2 ranks × 1 thread (each schedule) and 1 rank × 2 threads, against 1 rank × 1
-# thread, and a plain process (no mpirun) for reference. The configurations take turns
-# (the order rotates every repetition) so that a change of the machine's load hits them
-# alike; each result is checked byte-identical (timings aside) to the first.
-# Prints, per configuration, the median wall and CPU time and the median of the
-# per-repetition speed-ups, with the load average seen before each run.
-# Usage: bench/mpi-speedup.sh [CERTIMESH [REPEATS [EXTRA PROVE OPTIONS...]]]
-#        (about 5 × 5 proofs; each takes 15-60 s on a shared 2-core machine)
+# The speed-up of 2 MPI ranks over 1 rank, measured in the same run, on two workloads:
+#   prove    the full Table 3.2 proof at 1e-5° (prove table-3.2 --tolerance 1e-5)
+#   search   an α search with a budget in proofs (search-alpha ... --budget N: the same
+#            boxes, screens and point proofs whatever the rank count; a budget in seconds
+#            would measure how far it got, not how fast)
+# Configurations (RANKSxTHREADS, under mpirun): 1x1 and 2x1 by default; MPI_SPEEDUP_CONFIGS
+# may add 2x1-master (CERTIMESH_MPI_SCHEDULE=master), 1x2 (one rank, 2 threads) and
+# process (no mpirun). Runs alternate: every repetition runs each workload under each
+# configuration, the order rotating, so that a change of the machine's load hits them
+# alike. Every run's JSON is checked identical to the first of its workload (timings
+# aside). Prints each run (wall, CPU of the whole job, load average before it), then per
+# workload and configuration the medians and the median of the per-repetition speed-ups
+# over 1x1 (wall time of the same repetition).
+# Usage: bench/mpi-speedup.sh [CERTIMESH [REPEATS]]   (REPEATS ≥ 3, default 3; WORKLOADS=prove
+#        or search runs one of the two; on a shared 2-core machine a repetition takes 2-4 min)
 set -euo pipefail
 cli=$(realpath "${1:-build/app/certimesh}")
-repeats=${2:-5}
-shift $(($# > 2 ? 2 : $#))
-extra=("$@")
+repeats=${2:-3}
+read -r -a names <<<"${MPI_SPEEDUP_CONFIGS:-1x1 2x1}"
+read -r -a workloads <<<"${WORKLOADS:-prove search}"
 mpirun=(mpirun --oversubscribe --allow-run-as-root)
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-names=(process 1x1 2x1-counter 2x1-master 1x2)
 command_of() {
   case $1 in
     process) echo "$cli" ;;
-    1x1) echo "${mpirun[*]} -np 1 $cli" ;;
-    2x1-counter) echo "env CERTIMESH_MPI_SCHEDULE=counter ${mpirun[*]} -np 2 $cli" ;;
+    1x1 | 1x2) echo "${mpirun[*]} -np 1 $cli" ;;
+    2x1) echo "env CERTIMESH_MPI_SCHEDULE=counter ${mpirun[*]} -np 2 $cli" ;;
     2x1-master) echo "env CERTIMESH_MPI_SCHEDULE=master ${mpirun[*]} -np 2 $cli" ;;
-    1x2) echo "${mpirun[*]} -np 1 $cli" ;;
+    *) echo "unknown configuration $1" >&2; exit 2 ;;
   esac
 }
 threads_of() { case $1 in 1x2) echo 2 ;; *) echo 1 ;; esac; }
+# Row 5's setting (safe, ordered warping) over its α ± 0.01: a budget of 8 proofs (about 13
+# screens, batches of 1, 4 and 8 boxes), then the 3 best centres proven at 1e-5°.
+search_args=(search-alpha --objective min_dihedral --safe --ordered-warping --box 0.23999,0.25999,0.41978,0.43978 --budget 8)
+args_of() {
+  case $1 in
+    prove) echo "prove table-3.2 --tolerance 1e-5" ;;
+    search) echo "${search_args[*]}" ;;
+  esac
+}
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 strip() { sed -E '/"seconds":/d' "$1"; }
 
-echo "certimesh: $cli; $(nproc) cores; prove table-3.2 --tolerance 1e-5 ${extra[*]}; $repeats repetitions"
+echo "certimesh: $cli; $(nproc) cores; $repeats repetitions of: ${workloads[*]} under ${names[*]}"
+for w in "${workloads[@]}"; do echo "  $w: certimesh $(args_of "$w")"; done
 for ((r = 0; r < repeats; ++r)); do
-  for ((k = 0; k < ${#names[@]}; ++k)); do
-    name=${names[$(((k + r) % ${#names[@]}))]}
-    load=$(cut -d' ' -f1 /proc/loadavg)
-    TIMEFORMAT='%R %U %S'
-    # shellcheck disable=SC2046
-    { time $(command_of "$name") prove table-3.2 --tolerance 1e-5 --threads "$(threads_of "$name")" "${extra[@]}" \
-        --json "$out/$name.json" >/dev/null 2>"$out/$name.err"; } 2>"$out/time" || { cat "$out/$name.err"; exit 1; }
-    read -r wall user sys <"$out/time"
-    cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN {print u + s}')
-    echo "$name $wall $cpu $load" >>"$out/runs"
-    printf '  repetition %d  %-12s wall %7.2f s  cpu %7.2f s  load %s\n' "$((r + 1))" "$name" "$wall" "$cpu" "$load"
-    if [ -e "$out/first.json" ]; then
-      cmp -s <(strip "$out/first.json") <(strip "$out/$name.json") || { echo "$name: the JSON differs from the first run's"; exit 1; }
-    else
-      cp "$out/$name.json" "$out/first.json"
-    fi
+  for w in "${workloads[@]}"; do
+    for ((k = 0; k < ${#names[@]}; ++k)); do
+      name=${names[$(((k + r) % ${#names[@]}))]}
+      load=$(cut -d' ' -f1 /proc/loadavg)
+      TIMEFORMAT='%R %U %S'
+      # shellcheck disable=SC2046
+      { time $(command_of "$name") $(args_of "$w") --threads "$(threads_of "$name")" \
+          --json "$out/$w-$name.json" >/dev/null 2>"$out/$w-$name.err"; } 2>"$out/time" || { cat "$out/$w-$name.err"; exit 1; }
+      read -r wall user sys <"$out/time"
+      cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN {print u + s}')
+      echo "$w $name $wall $cpu $load" >>"$out/runs"
+      printf '  repetition %d  %-6s %-10s wall %7.2f s  cpu %7.2f s  load %s\n' "$((r + 1))" "$w" "$name" "$wall" "$cpu" "$load"
+      if [ -e "$out/$w-first.json" ]; then
+        cmp -s <(strip "$out/$w-first.json") <(strip "$out/$w-$name.json") || { echo "$w $name: the JSON differs from the first run's"; exit 1; }
+      else
+        cp "$out/$w-$name.json" "$out/$w-first.json"
+      fi
+    done
   done
 done
 echo
-echo "| configuration | median wall (s) | median CPU (s) | speed-up over 1x1 (median of repetitions) | load averages seen |"
-echo "|---|---:|---:|---:|---|"
-for name in "${names[@]}"; do
-  walls=$(awk -v n="$name" '$1 == n {print $2}' "$out/runs")
-  base=$(awk '$1 == "1x1" {print $2}' "$out/runs")
-  ratios=$(paste <(echo "$base") <(echo "$walls") | awk '{printf "%.3f\n", $1 / $2}')
-  printf '| %s | %.2f | %.2f | %.2f× | %s |\n' "$name" "$(echo "$walls" | median)" \
-    "$(awk -v n="$name" '$1 == n {print $3}' "$out/runs" | median)" "$(echo "$ratios" | median)" \
-    "$(awk -v n="$name" '$1 == n {printf "%s ", $4}' "$out/runs")"
+echo "| workload | configuration | median wall (s) | median CPU (s) | speed-up over 1x1 (median of repetitions) | load averages seen |"
+echo "|---|---|---:|---:|---:|---|"
+for w in "${workloads[@]}"; do
+  base=$(awk -v w="$w" '$1 == w && $2 == "1x1" {print $3}' "$out/runs")
+  for name in "${names[@]}"; do
+    walls=$(awk -v w="$w" -v n="$name" '$1 == w && $2 == n {print $3}' "$out/runs")
+    ratios=$(paste <(echo "$base") <(echo "$walls") | awk '{printf "%.3f\n", $1 / $2}')
+    printf '| %s | %s | %.2f | %.2f | %.2f× | %s |\n' "$w" "$name" "$(echo "$walls" | median)" \
+      "$(awk -v w="$w" -v n="$name" '$1 == w && $2 == n {print $4}' "$out/runs" | median)" "$(echo "$ratios" | median)" \
+      "$(awk -v w="$w" -v n="$name" '$1 == w && $2 == n {printf "%s ", $5}' "$out/runs")"
+  done
 done
-echo "(every run's JSON identical to the first, timings aside)"
+echo "(every run's JSON identical to the first of its workload, timings aside)"
