@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
+#include "parallel/session.hpp"
 #include "reports/table32_graded_report.hpp"
 #include "verifier/certificate/table32_certificate.hpp"
 #include "verifier/graded_prover.hpp"
@@ -47,6 +48,9 @@ void run(const GradedArgs& a, Context& ctx) {
     results.push_back(verifier::prove_graded_row(row, cases::row_spec(row), table, o));
     if (cert) cert->add_graded_row(results.back());
   }
+  // Every rank holds the same results and certificate; the root alone writes them
+  // (parallel/session.hpp).
+  if (!parallel::is_root()) return;
   if (cert) certificate_written(a.certificate, cert->write(a.certificate), a.json == "-" || a.markdown == "-");
   const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const nlohmann::json j = reports::graded_table32_json(results, meta);

@@ -13,6 +13,7 @@
 #include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "parallel/session.hpp"
 #include "reports/table32_report.hpp"
 #include "verifier/certificate/table32_certificate.hpp"
 #include "verifier/realizer.hpp"
@@ -43,9 +44,11 @@ void run(const ProveArgs& a, Context& ctx) {
   if (!interval_self_test_passes(ctx)) return;
   verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
   const auto rows = parse_rows(a.rows);
+  // Every rank records the certificate (the proof's leaves reach every rank in index
+  // order); the root alone writes it.
   std::optional<verifier::certificate::Table32Certificate> cert;
   if (!a.certificate.empty()) o.recorder = cert.emplace(false, rows, o).recorder();
-  if (!a.witnesses.empty()) {
+  if (!a.witnesses.empty() && parallel::is_root()) {
     std::error_code ec;
     std::filesystem::create_directories(a.witnesses, ec);
     if (ec) throw InputError(a.witnesses + ": cannot create directory: " + ec.message());
@@ -57,6 +60,8 @@ void run(const ProveArgs& a, Context& ctx) {
     results.push_back(verifier::prove_row(row, cases::row_spec(row), table, o));
     if (cert) cert->add_row(results.back());
   }
+  // Every rank holds the same results; the root alone reports them (parallel/session.hpp).
+  if (!parallel::is_root()) return;
   if (cert) certificate_written(a.certificate, cert->write(a.certificate), a.json == "-" || a.markdown == "-");
   const reports::Table32Meta meta = table32_meta(a, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   nlohmann::json j = reports::table32_json(results, meta);

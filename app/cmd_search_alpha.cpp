@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
+#include "parallel/session.hpp"
 #include "reports/table32_report.hpp"
 #include "verifier/alpha/search.hpp"
 
@@ -116,13 +117,15 @@ void run(const SearchArgs& a, Context& ctx) {
   o.gap_deg = a.gap;
   o.threads = a.threads;
   parse_budget(a.budget, o);
-  if (isatty(STDERR_FILENO))
+  if (isatty(STDERR_FILENO) && parallel::is_root())
     o.progress = [](const verifier::alpha::SearchProgress& p) {
       std::fprintf(stderr, "\r%lld screens, %lld open boxes, %lld witnesses, best %s, no α beats %s, %.0f s   ", (long long)p.screens,
                    (long long)p.open_boxes, (long long)p.witnesses, p.found ? fixed4(p.best).c_str() : "-", fixed4(p.bound).c_str(), p.seconds);
     };
   const verifier::alpha::SearchResult r = verifier::alpha::search_alpha(o);
   if (o.progress) std::fprintf(stderr, "\n");
+  // Every rank holds the same result; the root alone reports it (parallel/session.hpp).
+  if (!parallel::is_root()) return;
 
   nlohmann::json j{{"setting", o.setting.str()},
                    {"objective", verifier::column_name(o.objective)},

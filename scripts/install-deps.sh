@@ -23,6 +23,7 @@ if [ "$mode" != "--demo" ]; then
     clang-14 libclang-rt-14-dev  # libFuzzer + ASan/UBSan runtimes for the reader fuzzers (fuzz/)
     libcgal-demo            # test data only: its data.tar.gz holds bunny00, elephant, fandisk, ChineseDragon-10kv
     nodejs                  # test data only: converts the npm package `bunny` (install-test-models.sh)
+    libopenmpi-dev openmpi-bin  # Open MPI: `mpirun -np K certimesh prove ...` (optional to build; the tests run 2 ranks)
   )
 fi
 # TetGen: a peer for the lattice-refinement benchmark only (bench/peers), never a test.

@@ -58,6 +58,11 @@ add_executable(certimesh-tests
   test_lattice_table41.cpp
   test_lattice_theorem14.cpp
   test_mesh_quality.cpp
+  test_parallel_codec.cpp
+  test_parallel_map_indexed.cpp
+  test_parallel_round_failure.cpp
+  test_parallel_thread_team.cpp
+  test_parallel_work_source.cpp
   test_refine_cli.cpp
   test_refine_dyadic_grid.cpp
   test_refine_exact_radicals.cpp
@@ -105,3 +110,42 @@ endif()
 # certimesh-cert-mutate: edits a real certificate for the checker's mutation tests.
 add_executable(certimesh-cert-mutate certificate_mutate.cpp)
 target_link_libraries(certimesh-cert-mutate PRIVATE certimesh_check certimesh_verifier)
+
+# With MPI (CERTIMESH_HAVE_MPI): the layer's rounds on 2 ranks, ranks that leave early
+# (the exit code every rank agrees on, no rank left waiting: TIMEOUT), the Table 3.2
+# proofs and the α search byte-identical for 1 process, 2 ranks and 2 threads, and the
+# certificate byte-identical for 1 process and 2 ranks. `--oversubscribe`: 2 ranks
+# on any machine; `--allow-run-as-root`: CI runs as root; the OMPI_MCA variables keep
+# Open MPI working in containers (no cross-memory attach; more ranks than cores).
+if(CERTIMESH_HAVE_MPI)
+  add_executable(certimesh-mpi-tests test_parallel_distributed_round.cpp)
+  target_link_libraries(certimesh-mpi-tests PRIVATE certimesh_parallel GTest::gtest)
+  set(mpirun ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root)
+  set(mpi_env OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
+  add_test(NAME mpi.rounds_on_2_ranks COMMAND ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests>)
+  add_test(NAME mpi.rounds_in_1_process COMMAND $<TARGET_FILE:certimesh-mpi-tests>)
+  set_tests_properties(mpi.rounds_on_2_ranks mpi.rounds_in_1_process PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${mpi_env}")
+  # scenario:exit code of the run
+  foreach(scenario last-rank-fails:2 root-fails:1 last-rank-returns-0:3)
+    string(REPLACE ":" ";" parts ${scenario})
+    list(GET parts 0 name)
+    list(GET parts 1 code)
+    add_test(NAME mpi.stop.${name}
+             COMMAND bash -c "\"$@\"; echo \"mpirun exit code $?\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario ${name})
+    # Every rank ends with the agreed code, and so does mpirun.
+    set_tests_properties(mpi.stop.${name} PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}"
+                         PASS_REGULAR_EXPRESSION "mpirun exit code ${code}" FAIL_REGULAR_EXPRESSION "rank [0-9]+: exit code [^${code}]")
+  endforeach()
+  add_test(NAME mpi.stop.last-rank-crashes
+           COMMAND bash -c "\"$@\"; echo \"mpirun exit code $?\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario last-rank-crashes)
+  set_tests_properties(mpi.stop.last-rank-crashes PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}" PASS_REGULAR_EXPRESSION "mpirun exit code [1-9]")
+  add_test(NAME mpi.table32_identical_for_ranks_and_threads
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_table32_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
+  set_tests_properties(mpi.table32_identical_for_ranks_and_threads PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT "${mpi_env}")
+  add_test(NAME mpi.certificate_identical_for_ranks
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_certificate_identical.sh $<TARGET_FILE:certimesh> $<TARGET_FILE:certimesh-check> ${mpirun})
+  set_tests_properties(mpi.certificate_identical_for_ranks PROPERTIES LABELS "mpi;slow" TIMEOUT 900 ENVIRONMENT "${mpi_env}")
+  add_test(NAME mpi.search_alpha_identical_for_ranks_and_threads
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_search_alpha_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
+  set_tests_properties(mpi.search_alpha_identical_for_ranks_and_threads PROPERTIES LABELS "mpi;slow" TIMEOUT 900 ENVIRONMENT "${mpi_env}")
+endif()

@@ -49,7 +49,7 @@ option(CERTIMESH_SHADOW "Check every interval endpoint against MPFR (slow; debug
 if(CERTIMESH_SHADOW)
   target_compile_definitions(certimesh_verifier PUBLIC CERTIMESH_SHADOW=1)
 endif()
-target_link_libraries(certimesh_verifier PUBLIC certimesh_cases certimesh_meshers certimesh_mesh PkgConfig::MPFR PkgConfig::GMP)
+target_link_libraries(certimesh_verifier PUBLIC certimesh_parallel certimesh_cases certimesh_meshers certimesh_mesh PkgConfig::MPFR PkgConfig::GMP)
 # The certificate writer (certificate/): zstd or zlib compression, SHA-256 from nettle; it
 # records the flags the proof was compiled with.
 target_link_libraries(certimesh_verifier PRIVATE PkgConfig::ZSTD PkgConfig::NETTLE ZLIB::ZLIB)

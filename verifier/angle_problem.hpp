@@ -51,14 +51,16 @@ struct ProblemSet {
   int64_t dihedral_before_merge = 0, plane_before_merge = 0;
 };
 
-ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row);
+// On `threads` threads (0: all cores); the case classes are shared over the ranks too
+// (parallel/map_indexed.hpp).
+ProblemSet build_problems(const cases::Enumeration& en, const cases::RowSpec& row, int threads = 0);
 
 // The same for every α of a box (of the enumeration's regime): a case is degenerate when
 // its triple product is not proven positive for every α in the box. check_degenerate =
 // false keeps every case's dihedral subproblems and lists no degenerate case: the
 // structural set, for callers that decide degeneracy per α with degenerate_cases(). Where
 // that finds none at α, the structural set is exactly build_problems(en, α)'s.
-ProblemSet build_problems(const cases::Enumeration& en, const alpha::AlphaBox& box, bool check_degenerate = true);
+ProblemSet build_problems(const cases::Enumeration& en, const alpha::AlphaBox& box, bool check_degenerate = true, int threads = 0);
 
 // The case classes (by representative) whose four vertices are not proven never coplanar
 // for every α in the box.

@@ -12,19 +12,20 @@
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
+#include "parallel/map_indexed.hpp"
+#include "verifier/alpha/column_proof_codec.hpp"
 #include "verifier/alpha/column_prover.hpp"
 #include "verifier/alpha/witness.hpp"
 #include "verifier/graded_prover.hpp"
 #include "verifier/interval/rounding.hpp"
-#include "verifier/parallel_for.hpp"
 #include "verifier/segment_eval.hpp"
 
 namespace certimesh::verifier::alpha {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Screens per batch: fixed (not the thread count), so the search is the same on any number
-// of threads.
+// Screens per batch: fixed (not the thread or rank count), so the search is the same on any
+// number of threads and ranks.
 constexpr int kBatch = 8;
 // Witnesses evaluated per box: the most promising at the box's centre (any subset of W
 // gives a valid bound).
@@ -100,6 +101,23 @@ struct Screen {
   bool feasible = false;
   double score = -kInf;  // proven (coarse) score at the centre when feasible
 };
+// A screen travels from the rank that computed it to the others (parallel/codec.hpp).
+[[maybe_unused]] void encode(parallel::ByteWriter& w, const Screen& s) {
+  using parallel::encode;
+  encode(w, s.objective);
+  encode(w, s.constraint);
+  encode(w, s.safe);
+  encode(w, s.feasible);
+  encode(w, s.score);
+}
+[[maybe_unused]] void decode(parallel::ByteReader& r, Screen& s) {
+  using parallel::decode;
+  decode(r, s.objective);
+  decode(r, s.constraint);
+  decode(r, s.safe);
+  decode(r, s.feasible);
+  decode(r, s.score);
+}
 
 std::vector<AlphaBox> regime_boxes(const AlphaBox& r) {
   std::vector<AlphaBox> out;
@@ -162,7 +180,7 @@ SearchResult search_alpha(const SearchOptions& o) {
   int64_t order = 0;
   for (const AlphaBox& b : regime_boxes(o.region)) {
     RegimeState st;
-    st.model = build_regime_model(o.setting, b.regime());
+    st.model = build_regime_model(o.setting, b.regime(), o.threads);
     st.witnesses.resize(1 + o.constraints.size());
     if (o.setting.safe)
       for (int k = 0; k < 12; ++k) st.placements.push_back(cases::warped_bcc_placements(k, st.model.reference));
@@ -183,9 +201,13 @@ SearchResult search_alpha(const SearchOptions& o) {
   bool stopped = false;
 
   const auto budget_left = [&] {
-    if (o.max_seconds > 0 && elapsed() >= o.max_seconds) return false;
     if (o.max_proofs > 0 && out.screens + out.point_proofs >= o.max_proofs) return false;
-    return true;
+    if (!(o.max_seconds > 0)) return true;
+    // Each rank has its own clock: one of them reads it and every rank goes on (or stops)
+    // with its answer, so that they keep running the same rounds.
+    parallel::RoundOptions once;
+    once.label = "α search: time budget";
+    return parallel::map_indexed<uint8_t>(1, [&](int64_t) { return uint8_t(elapsed() < o.max_seconds); }, once)[0] != 0;
   };
   const auto report = [&] {
     if (!o.progress) return;
@@ -230,22 +252,30 @@ SearchResult search_alpha(const SearchOptions& o) {
       stopped = true;
       break;
     }
-    // Screen the centres (one parallel map, results by index).
-    std::vector<Screen> screens(batch.size());
-    parallel_for(int64_t(batch.size()), o.threads, [&](int64_t i) {
-      const auto& [r, n] = batch[size_t(i)];
-      const RegimeModel& m = regimes[r].model;
-      const auto c = n.box.centre();
-      const AlphaBox at = AlphaBox::point(c[0], c[1]);
-      Screen& sc = screens[size_t(i)];
-      sc.objective = prove_column_over(m, at, o.objective, co);
-      for (const Constraint& k : o.constraints) sc.constraint.push_back(prove_column_over(m, at, k.column, co));
-      if (o.setting.safe) sc.safe = decide_safety(spec_at(o.setting, c[0], c[1])).safe;
-      sc.feasible = sc.safe && sc.objective.bounded && c[0] > 0 && c[1] > 0;
-      for (size_t k = 0; k < o.constraints.size(); ++k)
-        sc.feasible &= sc.constraint[k].bounded && o.constraints[k].holds(sc.constraint[k].bound);
-      if (sc.feasible) sc.score = sign * sc.objective.bound;
-    });
+    // Screen the centres: one round of the batch's boxes over the threads and ranks
+    // (parallel/map_indexed.hpp), results by index on every rank. Each screen runs on one
+    // thread (a work item must not start a round: decide_safety_on_this_thread).
+    parallel::RoundOptions round;
+    round.threads = o.threads;
+    round.label = "α search: screens";
+    const std::vector<Screen> screens = parallel::map_indexed<Screen>(
+        int64_t(batch.size()),
+        [&](int64_t i) {
+          const auto& [r, n] = batch[size_t(i)];
+          const RegimeModel& m = regimes[r].model;
+          const auto c = n.box.centre();
+          const AlphaBox at = AlphaBox::point(c[0], c[1]);
+          Screen sc;
+          sc.objective = prove_column_over(m, at, o.objective, co);
+          for (const Constraint& k : o.constraints) sc.constraint.push_back(prove_column_over(m, at, k.column, co));
+          if (o.setting.safe) sc.safe = decide_safety_on_this_thread(spec_at(o.setting, c[0], c[1])).safe;
+          sc.feasible = sc.safe && sc.objective.bounded && c[0] > 0 && c[1] > 0;
+          for (size_t k = 0; k < o.constraints.size(); ++k)
+            sc.feasible &= sc.constraint[k].bounded && o.constraints[k].holds(sc.constraint[k].bound);
+          if (sc.feasible) sc.score = sign * sc.objective.bound;
+          return sc;
+        },
+        round);
     out.screens += int64_t(batch.size());
     for (size_t i = 0; i < batch.size(); ++i) {
       auto& [r, n] = batch[i];

@@ -47,6 +47,17 @@
 // Boxes straddling ¼ are never proven all-unsafe (the product is 0, not < 0, at ¼), so their
 // U covers the unsafe side's limit at ¼ and shrinks to it only as they are split; the best
 // proven point is a screened centre, inside, within a box width of the boundary.
+//
+// Parallel execution (parallel/map_indexed.hpp). Each batch of box centres (a fixed number,
+// best U first) is one round shared over the threads and, under mpirun, the ranks, with
+// dynamic load balancing; the final candidates' proofs share their subproblems the same
+// way (prove_row), and so does building the regimes' models. Every rank receives every
+// result by index and runs the same search on them, so the result — and the JSON made of
+// it — is the same bytes for every rank and thread count, with or without a budget in
+// proofs (max_proofs). A budget in seconds (max_seconds) stops the search at the first
+// batch that starts after the time is up, read on one rank and followed by all: the result
+// is still proven, and the same on every rank of the run, but how far the search got
+// depends on the machine, its load and the rank and thread count.
 #pragma once
 #include <array>
 #include <functional>
@@ -84,10 +95,10 @@ struct SearchOptions {
   double gap_deg = 0.01;                // target gap X − best
   double screen_tolerance_deg = 0;      // 0: gap/4
   int64_t max_proofs = 0;               // budget in proofs (screens and point proofs); 0: none
-  double max_seconds = 0;               // budget in seconds; 0: none
+  double max_seconds = 0;               // budget in seconds; 0: none (the result then depends on the machine: see above)
   double min_width = 1e-6;              // an α box narrower than this in every dimension stays open
   int final_candidates = 3;             // best screened centres re-proven at tolerance_deg
-  int threads = 0;                      // 0: hardware concurrency
+  int threads = 0;                      // per rank (parallel/session.hpp); 0: its share of the cores
   std::function<void(const SearchProgress&)> progress;  // called after each batch of screens
 };
 

@@ -22,7 +22,7 @@ cases::RowSpec spec_at(const Setting& s, double alpha_long, double alpha_short) 
   return r;
 }
 
-RegimeModel build_regime_model(const Setting& s, Regime r) {
+RegimeModel build_regime_model(const Setting& s, Regime r, int threads) {
   RegimeModel m;
   m.setting = s;
   m.regime = r;
@@ -32,7 +32,7 @@ RegimeModel build_regime_model(const Setting& s, Regime r) {
   CasePart uniform;
   uniform.name = "uniform";
   uniform.enumeration = cases::enumerate_cases(stuffing::StencilTable::standard(), m.reference, false);
-  uniform.problems = build_problems(uniform.enumeration, at, false);
+  uniform.problems = build_problems(uniform.enumeration, at, false, threads);
   m.parts.push_back(std::move(uniform));
   if (s.graded) {
     cases::GradedSpec diagonal;
@@ -40,7 +40,7 @@ RegimeModel build_regime_model(const Setting& s, Regime r) {
     CasePart ext;
     ext.name = "graded-diagonal";
     ext.enumeration = cases::enumerate_graded_cases(m.reference, diagonal);
-    ext.problems = build_problems(ext.enumeration, at, false);
+    ext.problems = build_problems(ext.enumeration, at, false, threads);
     m.parts.push_back(std::move(ext));
   }
   return m;

@@ -42,8 +42,9 @@ struct RegimeModel {
   std::vector<CasePart> parts;
 };
 
-// The regime's model (about 1 s of CPU; cases counted without per-rule counts).
-RegimeModel build_regime_model(const Setting& s, Regime r);
+// The regime's model (about 1 s of CPU; cases counted without per-rule counts), on `threads`
+// threads (0: all cores) and, under mpirun, every rank (build_problems: angle_problem.hpp).
+RegimeModel build_regime_model(const Setting& s, Regime r, int threads = 0);
 
 // The subproblems a column ranges over in a part.
 const std::vector<AngleProblem>& column_problems(const CasePart& part, Column c);
