@@ -1,5 +1,7 @@
 // A cut function f: R³ → R; the domain is {p : f(p) ≥ 0} (positive inside).
 #pragma once
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -20,6 +22,15 @@ class CutFunction {
   virtual ~CutFunction() = default;
   // f(p). Must be a function of p (the same p always gives the same value).
   virtual double value(const Vec3d& p) const = 0;
+  // f at n points: out[k] = value(p[k]) exactly. Meshers evaluate lattice points and
+  // bisection steps in batches through this; a function with a cost per call (one that
+  // calls into Python, say) overrides it. Called from any thread, like value().
+  virtual void values(const Vec3d* p, double* out, size_t n) const {
+    for (size_t k = 0; k < n; ++k) out[k] = value(p[k]);
+  }
+  // The batch size this function would like (0: no preference, the mesher's own grain).
+  // Only timing depends on it, never the mesh.
+  virtual int64_t preferred_batch() const { return 0; }
   // A box outside of which f < 0: the mesher's lattice never needs to leave it.
   virtual Box3 bounds() const = 0;
   // Points inside the domain, at least one per connected component, for continuation

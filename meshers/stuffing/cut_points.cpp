@@ -1,6 +1,8 @@
 // Step 2 of isosurface stuffing: cut points on the grid edges with a + and a − endpoint.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "meshers/domains/evaluation_threads.hpp"
@@ -8,26 +10,6 @@
 
 namespace certimesh::stuffing {
 namespace {
-
-// Fraction from a toward b where f crosses zero. Bisection keeps the bracket [lo, hi] with
-// f(a + lo(b−a)) of a's sign and f(a + hi(b−a)) of b's, until its width times the edge
-// length is at most `tolerance`·H; the cut is the bracket's midpoint, so it lies within
-// tolerance·H/2 of a true sign change of f along the edge (of a zero, if f is continuous).
-// Pure (f is a function of the point): safe on any thread; *evaluations counts the calls.
-double bisect(const CutFunction& f, const Vec3d& a, const Vec3d& b, double fa, double width_limit, int64_t* evaluations) {
-  double lo = 0, hi = 1;
-  const bool a_positive = fa > 0;
-  while (hi - lo > width_limit) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) break;  // no double between: as tight as it gets
-    ++*evaluations;
-    const double v = Evaluator::checked(f, lerp(a, b, mid));
-    if (v == 0) return mid;
-    if ((v > 0) == a_positive) lo = mid;
-    else hi = mid;
-  }
-  return 0.5 * (lo + hi);
-}
 
 // A cut edge found by the sequential pass; its fraction is computed in parallel.
 struct PendingCut {
@@ -37,6 +19,66 @@ struct PendingCut {
   double t;
   bool known;       // t came from the cache
 };
+
+// Fractions from a toward b where f crosses zero, for the pending cuts [begin, end) that
+// need bisection, all in lock step so that f is called once per step on every bracket still
+// open (CutFunction::values). Each bracket [lo, hi] keeps f(a + lo(b−a)) of a's sign and
+// f(a + hi(b−a)) of b's, until its width times the edge length is at most `tolerance`·H;
+// the cut is the bracket's midpoint, so it lies within tolerance·H/2 of a true sign change
+// of f along the edge (of a zero, if f is continuous). Every edge sees the same midpoints
+// as if bisected alone, so the cuts do not depend on the batching. Returns the number of
+// evaluations.
+template <class G>
+int64_t bisect_all(const CutFunction& f, const G& g, const PointState& s, PendingCut* cuts, const std::vector<int64_t>& which) {
+  struct Bracket {
+    PendingCut* c;
+    Vec3d a, b;
+    double lo, hi;
+    bool a_positive;
+  };
+  std::vector<Bracket> open;
+  open.reserve(which.size());
+  for (int64_t q : which) {
+    PendingCut& c = cuts[q];
+    open.push_back({&c, g.world(c.i), g.world(c.j), 0.0, 1.0, s.value[c.i] > 0});
+  }
+  std::vector<Vec3d> mids;
+  std::vector<double> v;
+  int64_t evaluations = 0;
+  while (!open.empty()) {
+    // Close the brackets that are as tight as asked (or as tight as doubles get).
+    size_t kept = 0;
+    for (Bracket& br : open) {
+      const double mid = 0.5 * (br.lo + br.hi);
+      if (br.hi - br.lo > br.c->limit && mid > br.lo && mid < br.hi) open[kept++] = br;
+      else br.c->t = mid;
+    }
+    open.resize(kept);
+    if (open.empty()) break;
+    mids.resize(open.size());
+    v.resize(open.size());
+    for (size_t k = 0; k < open.size(); ++k) mids[k] = lerp(open[k].a, open[k].b, 0.5 * (open[k].lo + open[k].hi));
+    f.values(mids.data(), v.data(), mids.size());
+    evaluations += int64_t(mids.size());
+    kept = 0;
+    for (size_t k = 0; k < open.size(); ++k) {
+      Bracket& br = open[k];
+      const double mid = 0.5 * (br.lo + br.hi);
+      if (std::isnan(v[k]))
+        throw InputError("cut function " + f.describe() + " returned NaN at (" + std::to_string(mids[k].x) + ", " + std::to_string(mids[k].y) + ", " +
+                         std::to_string(mids[k].z) + ")");
+      if (v[k] == 0) {
+        br.c->t = mid;
+        continue;
+      }
+      if ((v[k] > 0) == br.a_positive) br.lo = mid;
+      else br.hi = mid;
+      open[kept++] = br;
+    }
+    open.resize(kept);
+  }
+  return evaluations;
+}
 
 // One implementation for every lattice topology (lattice_grid.hpp): each edge is visited
 // once, from its owner, in point-index order, so cut ids follow (owner, edge) order. The
@@ -65,17 +107,21 @@ void cut_points_on(PointState& s, const G& g, Evaluator& f, bool linear, double 
   }
   const CutFunction& fn = f.function();
   std::atomic<int64_t> evaluations{0};
-  parallel_chunks(int64_t(pending.size()), evaluation_threads(), 256, [&](int64_t begin, int64_t end) {
-    int64_t n = 0;
+  const int64_t grain = std::max<int64_t>(256, fn.preferred_batch());
+  parallel_chunks(int64_t(pending.size()), evaluation_threads(), grain, [&](int64_t begin, int64_t end) {
+    std::vector<int64_t> bisect;
     for (int64_t q = begin; q < end; ++q) {
       PendingCut& c = pending[size_t(q)];
       if (c.known) continue;
-      const Vec3d a = g.world(c.i), b = g.world(c.j);
-      if (auto exact = fn.crossing(a, b)) c.t = *exact;
+      if (auto exact = fn.crossing(g.world(c.i), g.world(c.j))) c.t = *exact;
       else if (linear) c.t = s.value[c.i] / (s.value[c.i] - s.value[c.j]);
-      else c.t = bisect(fn, a, b, s.value[c.i], c.limit, &n);
+      else bisect.push_back(q);
+    }
+    const int64_t n = bisect_all(fn, g, s, pending.data(), bisect);
+    for (int64_t q = begin; q < end; ++q) {
+      PendingCut& c = pending[size_t(q)];
       // A crossing exactly at an endpoint would be a zero there, which has no cut.
-      if (!(c.t > 0 && c.t < 1)) c.t = std::fmin(std::fmax(c.t, 0x1p-52), 1 - 0x1p-53);
+      if (!c.known && !(c.t > 0 && c.t < 1)) c.t = std::fmin(std::fmax(c.t, 0x1p-52), 1 - 0x1p-53);
     }
     evaluations += n;
   });

@@ -5,6 +5,7 @@
 // blocks. A batch is evaluated on evaluation_threads() threads; since f is a function of
 // the point and the batches themselves do not depend on timing, P and every value in it —
 // hence the mesh — are the same whatever the thread count.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -30,22 +31,23 @@ void evaluate(LatticeState& s, Evaluator& f, int64_t i) {
   s.digit[i] = digit_of(v);
 }
 
+// The batch through CutFunction::values, in chunks of the function's preferred size (at
+// least 128 points), on evaluation_threads() threads when it is large enough.
 void evaluate_batch(LatticeState& s, Evaluator& f, const std::vector<int64_t>& batch) {
-  const int threads = evaluation_threads();
-  if (threads <= 1 || batch.size() < kMinParallelBatch) {
-    for (int64_t i : batch) evaluate(s, f, i);
-    return;
-  }
   const CutFunction& fn = f.function();
   const int64_t n = int64_t(batch.size());
+  if (n == 0) return;
+  const bool parallel = evaluation_threads() > 1 && batch.size() >= kMinParallelBatch;
+  std::vector<Vec3d> w(batch.size());
   std::vector<double> v(batch.size());
-  parallel_chunks(n, threads, 128, [&](int64_t b, int64_t e) {
-    for (int64_t k = b; k < e; ++k) v[k] = fn.value(s.grid.world(batch[k]));
-  });
+  for (int64_t k = 0; k < n; ++k) w[k] = s.grid.world(batch[k]);
+  const int64_t grain = std::max<int64_t>(128, fn.preferred_batch());
+  parallel_chunks(n, parallel ? evaluation_threads() : 1, grain,
+                  [&](int64_t b, int64_t e) { fn.values(w.data() + b, v.data() + b, size_t(e - b)); });
   f.add_count(n);
-  add_batch_evaluations(n);
+  if (parallel) add_batch_evaluations(n);
   for (int64_t k = 0; k < n; ++k) {
-    if (std::isnan(v[k])) throw InputError("cut function " + fn.describe() + " returned NaN at " + where(s, batch[k]));
+    if (std::isnan(v[k])) throw InputError("cut function " + fn.describe() + " returned NaN at " + where(w[k]));
     s.value[batch[k]] = v[k];
     s.digit[batch[k]] = digit_of(v[k]);
   }
