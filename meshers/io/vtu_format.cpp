@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "geometry/errors.hpp"
+#include "geometry/tet_measures.hpp"
 #include "meshers/io/output_file.hpp"
 #include "meshers/io/text_scanner.hpp"
 
@@ -23,19 +24,26 @@ namespace {
 constexpr uint8_t kVtkTetra = 10;
 constexpr uint8_t kVtkTriangle = 5;
 
+// The smallest of a tetrahedron's six dihedral angles, in degrees: the quality field.
+double min_dihedral_deg(const TetMesh& mesh, const std::array<int32_t, 4>& t) {
+  double m = 180;
+  for (const auto& e : kTetEdges)
+    m = std::min(m, dihedral_deg(mesh.vertices[size_t(t[e[0]])], mesh.vertices[size_t(t[e[1]])], mesh.vertices[size_t(t[e[2]])],
+                                 mesh.vertices[size_t(t[e[3]])]));
+  return m;
+}
+
 }  // namespace
 
 void write_vtu(const TetMesh& mesh, const std::string& path) {
   const uint64_t nv = mesh.vertices.size(), nt = mesh.tets.size(), nb = mesh.boundary.size();
-  const bool labels = !mesh.tet_region.empty();
   // Appended blocks in order; each is a UInt64 byte count followed by the bytes.
-  const uint64_t sizes[] = {nv * 24, nt * 16, nt * 8, nt, labels ? nt * 4 : 0, nb * 12};
-  uint64_t offset[6];
+  const uint64_t sizes[] = {nv * 24, nt * 16, nt * 8, nt, nt * 4, nt * 8, nb * 12};
+  uint64_t offset[7];
   uint64_t at = 0;
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < 7; ++i) {
     offset[i] = at;
-    if (i == 4 && !labels) continue;
-    if (i == 5 && nb == 0) continue;
+    if (i == 6 && nb == 0) continue;
     at += 8 + sizes[i];
   }
 
@@ -47,7 +55,7 @@ void write_vtu(const TetMesh& mesh, const std::string& path) {
   if (nb)
     out.print("    <FieldData>\n      <DataArray type=\"Int32\" Name=\"boundary_triangles\" NumberOfTuples=\"{}\" "
               "NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n    </FieldData>\n",
-              nb, offset[5]);
+              nb, offset[6]);
   out.print("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", nv, nt);
   out.print("      <Points>\n        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" "
             "format=\"appended\" offset=\"{}\"/>\n      </Points>\n", offset[0]);
@@ -56,9 +64,9 @@ void write_vtu(const TetMesh& mesh, const std::string& path) {
   out.print("        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n", offset[2]);
   out.print("        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"{}\"/>\n", offset[3]);
   out.print("      </Cells>\n");
-  if (labels)
-    out.print("      <CellData Scalars=\"region\">\n        <DataArray type=\"Int32\" Name=\"region\" "
-              "format=\"appended\" offset=\"{}\"/>\n      </CellData>\n", offset[4]);
+  out.print("      <CellData Scalars=\"min_dihedral_deg\">\n        <DataArray type=\"Int32\" Name=\"region\" "
+            "format=\"appended\" offset=\"{}\"/>\n        <DataArray type=\"Float64\" Name=\"min_dihedral_deg\" "
+            "format=\"appended\" offset=\"{}\"/>\n      </CellData>\n", offset[4], offset[5]);
   out.print("    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _");
 
   const auto header = [&](uint64_t n) { out.write(&n, sizeof n); };
@@ -75,14 +83,19 @@ void write_vtu(const TetMesh& mesh, const std::string& path) {
     header(sizes[3]);
     out.write(types.data(), sizes[3]);
   }
-  if (labels) {
-    const std::vector<int32_t> r(mesh.tet_region.begin(), mesh.tet_region.end());
+  {
+    std::vector<int32_t> r(nt, 1);
+    if (!mesh.tet_region.empty()) r.assign(mesh.tet_region.begin(), mesh.tet_region.end());
     header(sizes[4]);
     out.write(r.data(), sizes[4]);
+    std::vector<double> q(nt);
+    for (uint64_t i = 0; i < nt; ++i) q[i] = min_dihedral_deg(mesh, mesh.tets[i]);
+    header(sizes[5]);
+    out.write(q.data(), sizes[5]);
   }
   if (nb) {
-    header(sizes[5]);
-    out.write(mesh.boundary.data(), sizes[5]);
+    header(sizes[6]);
+    out.write(mesh.boundary.data(), sizes[6]);
   }
   out.print("\n  </AppendedData>\n</VTKFile>\n");
   out.close();
@@ -371,6 +384,9 @@ TetMesh parse_vtu(std::string_view data, const std::string& path) {
     }
     prev = end;
   }
+  // Every tetrahedron in region 1 is what an empty label list means (the writer always
+  // writes the region array, for ParaView).
+  if (std::all_of(mesh.tet_region.begin(), mesh.tet_region.end(), [](int8_t r) { return r == 1; })) mesh.tet_region.clear();
   if (arrays.count("FieldData/boundary_triangles")) {
     const std::vector<double> b = decode("FieldData/boundary_triangles", -1, 3);
     if (b.size() % 3) throw InputError(fmt::format("{}: boundary_triangles length {} is not a multiple of 3", path, b.size()));

@@ -1,6 +1,8 @@
 // VTK XML UnstructuredGrid (.vtu) for ParaView. The writer uses appended raw binary
 // (UInt64 headers), so a million tetrahedra are a few memcpy-sized writes: Points
-// (Float64), tetra cells, a CellData "region" array (Int32) when the mesh has labels, and
+// (Float64), tetra cells, CellData "region" (Int32; 1 everywhere when the mesh has no
+// labels) and "min_dihedral_deg" (Float64: each tetrahedron's smallest dihedral angle, the
+// active scalar), and
 // the boundary triangles as a FieldData array "boundary_triangles" (Int32, 3 components)
 // so that a round trip keeps them exactly. ParaView shows the tetrahedra; field data
 // does not get in the way.
