@@ -23,6 +23,15 @@ if(CERTIMESH_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# The Python module is a shared object that links the static libraries: they are built as
+# position-independent code. -fno-semantic-interposition keeps GCC inlining across the
+# library's own global functions as it does without -fPIC.
+option(CERTIMESH_PIC "Build position-independent code (needed by the Python module)" ON)
+if(CERTIMESH_PIC)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # The libFuzzer targets of the readers build alone, in their own build directory (fuzz/).
 option(CERTIMESH_FUZZ "Build only the libFuzzer targets (needs clang++)" OFF)
 if(CERTIMESH_FUZZ)
@@ -52,7 +61,33 @@ add_subdirectory(meshers)
 add_subdirectory(cases)
 add_subdirectory(verifier)
 add_subdirectory(reports)
+add_subdirectory(api)
 add_subdirectory(app)
+
+# The installable package: the public headers, libcertimesh.a (certimesh::certimesh) with the
+# internal static libraries it needs at link time, the certimesh binary, and a CMake config
+# that finds the system packages they link (cmake/certimeshConfig.cmake.in).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(CERTIMESH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/certimesh)
+install(TARGETS certimesh_api certimesh_reports certimesh_verifier certimesh_cases certimesh_meshers certimesh_refinement
+                certimesh_mesh certimesh_geometry
+        EXPORT certimeshTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS certimesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/certimesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT certimeshTargets NAMESPACE certimesh:: DESTINATION ${CERTIMESH_CMAKE_DIR})
+configure_package_config_file(cmake/certimeshConfig.cmake.in ${PROJECT_BINARY_DIR}/certimeshConfig.cmake
+                              INSTALL_DESTINATION ${CERTIMESH_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/certimeshConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/certimeshConfig.cmake ${PROJECT_BINARY_DIR}/certimeshConfigVersion.cmake
+        DESTINATION ${CERTIMESH_CMAKE_DIR})
+
+# The Python module (python/): needs pybind11 and the Python headers; `pip install .` builds
+# it through this same CMake project (setup.py).
+option(CERTIMESH_PYTHON "Build the Python module (pybind11)" ON)
+if(CERTIMESH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The test suite and the benchmarks (GoogleTest, Google Benchmark). `make demo` builds without
 # them: the certimesh binary needs neither, nor their packages.
@@ -61,4 +96,5 @@ if(CERTIMESH_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(bench)
+  add_subdirectory(examples)
 endif()

@@ -9,4 +9,4 @@ add_executable(certimesh
   cmd_stuff.cpp
   main.cpp
   prove_common.cpp)
-target_link_libraries(certimesh PRIVATE certimesh_reports certimesh_verifier certimesh_meshers CLI11::CLI11)
+target_link_libraries(certimesh PRIVATE certimesh_api certimesh_reports certimesh_verifier certimesh_meshers CLI11::CLI11)

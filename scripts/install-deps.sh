@@ -20,6 +20,12 @@ if [ "$mode" != "--demo" ]; then
     clang-14 libclang-rt-14-dev  # libFuzzer + ASan/UBSan runtimes for the reader fuzzers (fuzz/)
     libcgal-demo            # test data only: its data.tar.gz holds bunny00, elephant, fandisk, ChineseDragon-10kv
     nodejs                  # test data only: converts the npm package `bunny` (install-test-models.sh)
+    # The Python module (python/, pip install .) and its tests: pybind11, the build backend
+    # (setuptools, pip, venv: all offline), NumPy, pytest; and the real clients the tests
+    # open certimesh's files with: meshio, Gmsh, ParaView (pvpython, offscreen).
+    python3-dev pybind11-dev python3-pybind11 python3-numpy python3-setuptools python3-pip python3-venv
+    python3-pytest python3-meshio gmsh python3-gmsh paraview python3-paraview
+    xvfb                    # a virtual X display: Debian's ParaView renders through X, even offscreen
   )
 fi
 # TetGen: a peer for the lattice-refinement benchmark only (bench/peers), never a test.

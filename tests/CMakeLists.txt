@@ -3,6 +3,7 @@ include(GoogleTest)
 # certimesh-tests: every GoogleTest suite (one test_*.cpp per source unit) and the tests'
 # support code (support_*), in one binary; CTest sees each test through gtest_discover_tests.
 add_executable(certimesh-tests
+  test_api_certimesh.cpp
   support_cube_grid_mesh.cpp
   test_angle_bnb.cpp
   test_bnb_branch_and_bound.cpp
@@ -48,7 +49,7 @@ add_executable(certimesh-tests
   test_triangle_surface.cpp
   test_uniform_stuffer.cpp
   test_warping_rule.cpp)
-target_link_libraries(certimesh-tests PRIVATE certimesh_reports certimesh_verifier certimesh_meshers GTest::gtest GTest::gtest_main)
+target_link_libraries(certimesh-tests PRIVATE certimesh_api certimesh_reports certimesh_verifier certimesh_meshers GTest::gtest GTest::gtest_main)
 target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CERTIMESH_CLI="$<TARGET_FILE:certimesh>")
