@@ -82,13 +82,6 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/certimeshConfigVersion.cm
 install(FILES ${PROJECT_BINARY_DIR}/certimeshConfig.cmake ${PROJECT_BINARY_DIR}/certimeshConfigVersion.cmake
         DESTINATION ${CERTIMESH_CMAKE_DIR})
 
-# The Python module (python/): needs pybind11 and the Python headers; `pip install .` builds
-# it through this same CMake project (setup.py).
-option(CERTIMESH_PYTHON "Build the Python module (pybind11)" ON)
-if(CERTIMESH_PYTHON)
-  add_subdirectory(python)
-endif()
-
 # The test suite and the benchmarks (GoogleTest, Google Benchmark). `make demo` builds without
 # them: the certimesh binary needs neither, nor their packages.
 option(CERTIMESH_TESTS "Build the test suite and the benchmarks" ON)
@@ -97,4 +90,11 @@ if(CERTIMESH_TESTS)
   add_subdirectory(tests)
   add_subdirectory(bench)
   add_subdirectory(examples)
+endif()
+
+# The Python module (python/): needs pybind11 and the Python headers; `pip install .` builds
+# it through this same CMake project (setup.py). After the tests: its pytest suite is a test.
+option(CERTIMESH_PYTHON "Build the Python module (pybind11)" ON)
+if(CERTIMESH_PYTHON)
+  add_subdirectory(python)
 endif()
