@@ -384,9 +384,6 @@ TetMesh parse_vtu(std::string_view data, const std::string& path) {
     }
     prev = end;
   }
-  // Every tetrahedron in region 1 is what an empty label list means (the writer always
-  // writes the region array, for ParaView).
-  if (std::all_of(mesh.tet_region.begin(), mesh.tet_region.end(), [](int8_t r) { return r == 1; })) mesh.tet_region.clear();
   if (arrays.count("FieldData/boundary_triangles")) {
     const std::vector<double> b = decode("FieldData/boundary_triangles", -1, 3);
     if (b.size() % 3) throw InputError(fmt::format("{}: boundary_triangles length {} is not a multiple of 3", path, b.size()));
