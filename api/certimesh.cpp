@@ -1,6 +1,8 @@
 // The public API (certimesh/certimesh.hpp): a thin facade over the library. Every internal
 // InputError leaves as certimesh::Error with the same message.
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <utility>
 
@@ -28,11 +30,15 @@ class UserCutFunction final : public CutFunction {
         throw InputError("the cut function's bounds must be a finite box with lo < hi");
   }
   double value(const Vec3d& p) const override {
-    double v;
+    double v = 0;
     values(&p, &v, 1);
     return v;
   }
-  void values(const Vec3d* p, double* out, size_t n) const override { f_.values(&p->x, n, out); }
+  // Values the callback leaves unwritten stay NaN, which the mesher reports as an error.
+  void values(const Vec3d* p, double* out, size_t n) const override {
+    std::fill(out, out + n, std::numeric_limits<double>::quiet_NaN());
+    f_.values(&p->x, n, out);
+  }
   int64_t preferred_batch() const override { return int64_t(f_.batch); }
   Box3 bounds() const override { return {{f_.lo[0], f_.lo[1], f_.lo[2]}, {f_.hi[0], f_.hi[1], f_.hi[2]}}; }
   std::vector<Vec3d> seeds() const override {
