@@ -25,7 +25,8 @@ set(certimesh_slow_tests
   "^CliProve\\."
   "^RefineCli\\."
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
-  "^GradedStuffer\\.Cli")
+  "^GradedStuffer\\.Cli"
+  "^PublicApi\\.ProveRowTwo$")
 set(certimesh_proof_tests
   "^AllRows/(Table32Row|GradedRow)\\." "^Table32Mutations\\." "^AngleBnb\\." "^CaseEnumerator\\."
   "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\.")
