@@ -3,9 +3,13 @@
 // the contract. The exact radicals (exact_radicals.*), the lattice-point choices
 // (lattice_choice.*) and the exact quality test (quality_test.*) live beside it.
 //
-// How the loop runs. A FIFO queue holds cells, named by their four vertex handles (vertices
-// are never removed, so handles stay valid; a popped cell that no longer exists is skipped
-// via Triangulation_3::is_cell). Popping a live cell:
+// How the loop runs. A FIFO queue holds cells, each as its handle and the serial number it
+// was given when first queued (CellInfo; every cell new after an insertion is incident to
+// the new vertex and numbered then). A numbered cell clears its flag in the refiner's live
+// table when CGAL destroys it, so a popped entry is live iff its serial's flag is set; a
+// destroyed cell's slot may be reused, never its serial. (A Delaunay cell destroyed by an
+// insertion never comes back — the new vertex stays in its circumsphere — so this skips
+// exactly the queued vertex quadruples that are no longer a cell.) Popping a live cell:
 //   * infinite cell (a convex-hull facet): the empty-half-space rule of §4.4.1 — if the open
 //     half-space beyond the facet meets Ω's bounding box (decided by CGAL's exact orientation
 //     predicate on the box corners; Ω ⊂ bounds() is the CutFunction contract), the facet is
@@ -34,6 +38,7 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
@@ -45,6 +50,7 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/lattices.hpp"
+#include "geometry/tet_measures.hpp"
 #include "meshers/refinement/exact_radicals.hpp"
 #include "meshers/refinement/lattice_choice.hpp"
 #include "meshers/refinement/quality_test.hpp"
@@ -58,11 +64,25 @@ struct VInfo {
   LabelKind kind = LabelKind::SC;
   int level = 0;
   VertexType type = VertexType::Size;
+  double nearest = 1e300;  // distance to the nearest adjacent vertex (filled by finish)
 };
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<VInfo, K>;
-using Cb = CGAL::Delaunay_triangulation_cell_base_3<K>;
+// The serial number of a cell (-1 until the refiner numbers it) and the refiner's live
+// table, whose flag the cell clears when it is destroyed. A copy is another cell: unnumbered.
+struct CellInfo {
+  int64_t serial = -1;
+  std::vector<uint8_t>* live = nullptr;
+  int8_t outside = -1;  // Refiner::cell_outside, once known (a cell's vertices never change)
+  CellInfo() = default;
+  CellInfo(const CellInfo&) {}
+  CellInfo& operator=(const CellInfo&) { return *this; }
+  ~CellInfo() {
+    if (live) (*live)[size_t(serial)] = 0;
+  }
+};
+using Cb = CGAL::Triangulation_cell_base_with_info_3<CellInfo, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using DT = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Point = K::Point_3;
@@ -81,12 +101,10 @@ bool is_zero(const QV& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 // ---- the refiner -----------------------------------------------------------------------------
 class Refiner {
  public:
-  Refiner(const CutFunction& f, const RefineOptions& o) : f_(f), o_(o) {
-    const bool inputs = !o.input_vertices.empty();
-    beta_ = inputs ? kBetaInput : kBetaLattice;
-    tester_.beta2_q = inputs ? Q(1368 * 1368, 1000 * 1000) : Q(5, 4);
-    tester_.beta2_d = inputs ? 1.368 * 1.368 : 1.25;
-    tester_.exact_count = &stats_.exact_fallbacks;
+  // β² exactly: (√5/2)² = 5/4 without input vertices, 1.368² = (171/125)² = 29241/15625 with.
+  Refiner(const CutFunction& f, const RefineOptions& o)
+      : f_(f), o_(o), tester_(o.input_vertices.empty() ? 5 : 29241, o.input_vertices.empty() ? 4 : 15625, &quality_counts_) {
+    beta_ = o.input_vertices.empty() ? kBetaLattice : kBetaInput;
     box_ = f.bounds();
     Vec3d ext = box_.hi - box_.lo;
     diam_ = norm(ext);
@@ -101,14 +119,32 @@ class Refiner {
  private:
   const CutFunction& f_;
   const RefineOptions& o_;
+  std::vector<uint8_t> live_;  // per serial number: the cell still exists (declared before dt_: outlives its cells)
   DT dt_;
+  CH hint_;  // the cell being refined (process_cell), where locate() starts its walk
+  QualityCounts quality_counts_;
   QualityTester tester_;
   double beta_ = kBetaLattice;
   Box3 box_;
   double diam_ = 1;
   Point corners_[8];
   std::vector<Vec3d> inputs_;
-  std::deque<std::array<VH, 4>> queue_;
+  struct Queued {
+    CH c;
+    int64_t serial;
+  };
+  std::deque<Queued> queue_;
+  std::vector<CH> new_cells_;  // reused by insert()
+  void enqueue(CH c) {
+    CellInfo& info = c->info();
+    if (info.serial < 0) {
+      info.serial = int64_t(live_.size());
+      info.live = &live_;
+      live_.push_back(1);
+    }
+    queue_.push_back({c, info.serial});
+  }
+  bool live(const Queued& q) const { return live_[size_t(q.serial)] != 0; }
   RefineStats stats_;
   bool with_inputs() const { return !inputs_.empty(); }
 
@@ -131,6 +167,11 @@ class Refiner {
     return v + o_.lipschitz * rad * (1 + 1e-9) + 1e-12 * diam_ < 0;
   }
   bool cell_outside(CH c) const {
+    int8_t& known = c->info().outside;
+    if (known < 0) known = cell_outside_uncached(c);
+    return known != 0;
+  }
+  bool cell_outside_uncached(CH c) const {
     Vec3d p[4];
     for (int i = 0; i < 4; ++i) p[i] = vd(c->vertex(i)->point());
     const Vec3d g = 0.25 * (p[0] + p[1] + p[2] + p[3]);
@@ -146,11 +187,33 @@ class Refiner {
   }
 
   // -- insertion --
-  VH insert(const Vec3d& w, LabelKind kind, int level, VertexType type, bool quality) {
-    const auto n0 = dt_.number_of_vertices();
-    VH v = dt_.insert(Point(w.x, w.y, w.z));
-    if (dt_.number_of_vertices() == n0) throw std::logic_error("lattice refinement: the chosen lattice point is already a vertex");
-    v->info() = VInfo{kind, level, type};
+  // Where a point is: the cell holding it, found by a walk from the cell being refined
+  // (hint_, which holds the new point in its circumsphere). Only a point strictly inside a
+  // cell has one answer; for a point on a facet, edge or vertex, or outside the hull, the
+  // cell a walk ends in — and with it the order of the cells the insertion creates, hence the
+  // queue order and the mesh — depends on where it starts, so those are located from
+  // CGAL's default start, exactly as an unhinted insert would.
+  struct Located {
+    Point p;
+    DT::Locate_type lt = DT::OUTSIDE_AFFINE_HULL;
+    int li = 0, lj = 0;
+    CH c;
+  };
+  Located locate(const Vec3d& w) const {
+    Located l;
+    l.p = Point(w.x, w.y, w.z);
+    if (hint_ != CH() && dt_.dimension() == 3) {
+      l.c = dt_.locate(l.p, l.lt, l.li, l.lj, hint_);
+      if (l.lt == DT::CELL) return l;
+    }
+    l.c = dt_.locate(l.p, l.lt, l.li, l.lj);
+    return l;
+  }
+  VH insert(const Vec3d& w, LabelKind kind, int level, VertexType type, bool quality) { return insert(locate(w), kind, level, type, quality); }
+  VH insert(const Located& l, LabelKind kind, int level, VertexType type, bool quality) {
+    if (l.lt == DT::VERTEX) throw std::logic_error("lattice refinement: the chosen lattice point is already a vertex");
+    VH v = dt_.insert(l.p, l.lt, l.c, l.li, l.lj);
+    v->info().kind = kind, v->info().level = level, v->info().type = type;
     ++stats_.lattice_vertices;
     if (quality) ++stats_.insertions_quality; else ++stats_.insertions_size;
     const int slot = type == VertexType::Size ? 0 : type == VertexType::Type1 ? 1 : type == VertexType::Type2 ? 2 : type == VertexType::Type3 ? 3 : type == VertexType::Type11 ? 4 : 5;
@@ -158,15 +221,14 @@ class Refiner {
     stats_.finest_level = std::min(stats_.finest_level, level);
     stats_.coarsest_level = std::max(stats_.coarsest_level, level);
     if (dt_.dimension() == 3) {
-      std::vector<CH> cells;
-      dt_.incident_cells(v, std::back_inserter(cells));
-      for (CH c : cells) queue_.push_back({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)});
+      new_cells_.clear();
+      dt_.incident_cells(v, std::back_inserter(new_cells_));
+      for (CH c : new_cells_) enqueue(c);
     }
     return v;
   }
-  void insert_choice(const Choice& c, VertexType type, bool quality) {
-    insert(c.w, c.L.kind == lat::LatticeKind::SC ? LabelKind::SC : LabelKind::BCC, c.L.level, type, quality);
-  }
+  static LabelKind label_kind(const lat::Lattice& L) { return L.kind == lat::LatticeKind::SC ? LabelKind::SC : LabelKind::BCC; }
+  void insert_choice(const Choice& c, VertexType type, bool quality) { insert(c.w, label_kind(c.L), c.L.level, type, quality); }
 
   // -- forbidden regions (Definition 8) --
   std::optional<Vec3d> forbidden_input(const Vec3d& w, int k) const {
@@ -352,7 +414,7 @@ class Refiner {
 
   // Size enforcement: refine the empty closed ball (c, s).
   bool enforce_size(const Vec3d& c, double s) {
-    const Choice ch = algorithm2(vq(c), Q(s) * Q(s), with_inputs());
+    const Choice ch = algorithm2(c, s, with_inputs());
     if (with_inputs()) {
       const int k = ch.L.kind == lat::LatticeKind::SC ? ch.L.level : ch.L.level - 1;
       if (forbidden_input(ch.w, k)) {
@@ -361,15 +423,13 @@ class Refiner {
         return false;
       }
     }
-    if (dt_.number_of_vertices() > 0) {
-      const VH nv = dt_.nearest_vertex(Point(ch.w.x, ch.w.y, ch.w.z));
-      if (vd(nv->point()) == ch.w) {
-        note_once("size enforcement: chosen point already a vertex (rounded centre); skipped");
-        ++stats_.skipped_choices;
-        return false;
-      }
+    const Located l = locate(ch.w);
+    if (l.lt == DT::VERTEX) {
+      note_once("size enforcement: chosen point already a vertex (rounded centre); skipped");
+      ++stats_.skipped_choices;
+      return false;
     }
-    insert_choice(ch, VertexType::Size, false);
+    insert(l, label_kind(ch.L), ch.L.level, VertexType::Size, false);
     return true;
   }
   void note_once(const std::string& s) {
@@ -541,7 +601,7 @@ RefineResult Refiner::run() {
     const auto n0 = dt_.number_of_vertices();
     VH v = dt_.insert(Point(p.x, p.y, p.z));
     if (dt_.number_of_vertices() == n0) throw InputError("input vertex " + std::to_string(i + 1) + " duplicates an earlier one");
-    v->info() = VInfo{LabelKind::Input, 0, VertexType::Input};
+    v->info().kind = LabelKind::Input, v->info().level = 0, v->info().type = VertexType::Input;
     inputs_.push_back(p);
   }
   stats_.input_vertices = int64_t(inputs_.size());
@@ -552,22 +612,21 @@ RefineResult Refiner::run() {
     stats_.finest_level = 1000, stats_.coarsest_level = -1000;
   }
   bootstrap();
-  for (auto c = dt_.all_cells_begin(); c != dt_.all_cells_end(); ++c) queue_.push_back({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)});
+  for (auto c = dt_.all_cells_begin(); c != dt_.all_cells_end(); ++c) enqueue(c);
   while (!queue_.empty()) {
     if (int64_t(dt_.number_of_vertices()) >= o_.max_vertices) {
       stats_.hit_vertex_limit = true;
       stats_.notes.push_back("stopped at the vertex limit; the quality guarantees do not hold");
       break;
     }
-    const auto q = queue_.front();
+    const Queued q = queue_.front();
     queue_.pop_front();
-    CH c;
-    if (!dt_.is_cell(q[0], q[1], q[2], q[3], c)) continue;
-    if (process_cell(c)) {
-      // The cell may survive (e.g. a hull insertion elsewhere): check it again later.
-      CH c2;
-      if (dt_.is_cell(q[0], q[1], q[2], q[3], c2)) queue_.push_back(q);
-    }
+    if (!live(q)) continue;
+    // The cell may survive its own refinement (e.g. a hull insertion elsewhere): check it again later.
+    hint_ = q.c;
+    const bool refined = process_cell(q.c);
+    hint_ = CH();
+    if (refined && live(q)) queue_.push_back(q);
   }
   const auto t1 = std::chrono::steady_clock::now();
   RefineResult out;
@@ -579,6 +638,9 @@ RefineResult Refiner::run() {
 }
 
 void Refiner::finish(RefineResult& out) {
+  stats_.quality_tests_integer = quality_counts_.integer;
+  stats_.quality_tests_filter = quality_counts_.filter;
+  stats_.exact_fallbacks = quality_counts_.rational;
   stats_.triangulation_vertices = int64_t(dt_.number_of_vertices());
   stats_.triangulation_cells = int64_t(dt_.number_of_finite_cells());
   std::unordered_map<const void*, int32_t> index;
@@ -606,7 +668,17 @@ void Refiner::finish(RefineResult& out) {
     stats_.max_radius_edge = std::max(stats_.max_radius_edge, R / e);
     if (fval(vd(cc)) >= 0) stats_.max_circumradius_over_sizing = std::max(stats_.max_circumradius_over_sizing, R / sizing(vd(cc)));
     // CGAL cells are positively oriented.
-    m.tets.push_back({idx(c->vertex(0)), idx(c->vertex(1)), idx(c->vertex(2)), idx(c->vertex(3))});
+    const std::array<int32_t, 4> t{idx(c->vertex(0)), idx(c->vertex(1)), idx(c->vertex(2)), idx(c->vertex(3))};
+    m.tets.push_back(t);
+    // The boundary, read off the triangulation: the facets between a kept cell and a dropped
+    // or infinite one (neighbor(k) is across the facet opposite vertex k), outward like the
+    // stuffers' boundary. The quality check compares it with the tet list's one-owner faces
+    // (boundary_mismatch), so the two derivations check each other.
+    for (int k = 0; k < 4; ++k)
+      if (const CH nb = c->neighbor(k); dt_.is_infinite(nb) || cell_outside(nb)) {
+        const auto& F = kTetFaces[size_t(k)];
+        m.boundary.push_back({t[size_t(F[0])], t[size_t(F[1])], t[size_t(F[2])]});
+      }
   }
   stats_.max_radius_edge_all_kept = stats_.max_radius_edge;
   // Input vertices not in any kept tetrahedron (outside Ω's proven-out part) still count.
@@ -615,13 +687,18 @@ void Refiner::finish(RefineResult& out) {
   // min over vertices v ∈ Ω of nn(v) / lfs(v); lfs = min(lfs_i, lfs_s), lfs_s(v) = s(v) on Ω
   // because s is 1-Lipschitz (rate ≤ 1); lfs_i(v) = distance to the second-closest input
   // vertex (brute force over the input vertices).
+  // nn(v): one pass over the finite edges (the adjacent vertices of v are its finite edges'
+  // other ends; |a − b| and |b − a| round alike).
+  for (auto e = dt_.finite_edges_begin(); e != dt_.finite_edges_end(); ++e) {
+    const VH a = e->first->vertex(e->second), b = e->first->vertex(e->third);
+    const double d = norm(vd(b->point()) - vd(a->point()));
+    a->info().nearest = std::min(a->info().nearest, d);
+    b->info().nearest = std::min(b->info().nearest, d);
+  }
   for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
     const Vec3d p = vd(v->point());
     if (fval(p) < 0) continue;
-    std::vector<VH> adj;
-    dt_.finite_adjacent_vertices(v, std::back_inserter(adj));
-    double nn = 1e300;
-    for (VH w : adj) nn = std::min(nn, norm(vd(w->point()) - p));
+    const double nn = v->info().nearest;
     double lfs = sizing(p);
     if (inputs_.size() >= 2) {
       double d1 = 1e300, d2 = 1e300;
