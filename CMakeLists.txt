@@ -32,6 +32,15 @@ if(CERTIMESH_PIC)
   add_compile_options(-fno-semantic-interposition)
 endif()
 
+# The sanitizer build (`make asan-test`, part of `make test`): the whole tree and test suite
+# with AddressSanitizer and UndefinedBehaviorSanitizer, any finding fatal. -O1 keeps it
+# affordable; it comes after CMAKE_BUILD_TYPE's -O3, so it wins.
+option(CERTIMESH_SANITIZE "Build with -fsanitize=address,undefined (-fno-sanitize-recover)" OFF)
+if(CERTIMESH_SANITIZE)
+  add_compile_options(-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The libFuzzer targets of the readers build alone, in their own build directory (fuzz/).
 option(CERTIMESH_FUZZ "Build only the libFuzzer targets (needs clang++)" OFF)
 if(CERTIMESH_FUZZ)
@@ -52,6 +61,11 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+# Proof certificates: zstd compression, SHA-256 (nettle); the checker's ball arithmetic (Arb).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+find_package(ZLIB REQUIRED)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" CMAKE_BUILD_TYPE_UPPER)
 
 include_directories(${PROJECT_SOURCE_DIR})
 
@@ -63,6 +77,7 @@ add_subdirectory(verifier)
 add_subdirectory(reports)
 add_subdirectory(api)
 add_subdirectory(app)
+add_subdirectory(checker)
 
 # The installable package: the public headers, libcertimesh.a (certimesh::certimesh) with the
 # internal static libraries it needs at link time, the certimesh binary, and a CMake config
@@ -71,7 +86,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(CERTIMESH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/certimesh)
 install(TARGETS certimesh_api certimesh_reports certimesh_verifier certimesh_cases certimesh_meshers certimesh_refinement
-                certimesh_mesh certimesh_geometry
+                certimesh_improve certimesh_mesh certimesh_geometry
         EXPORT certimeshTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS certimesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/certimesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -89,12 +104,16 @@ if(CERTIMESH_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(bench)
-  add_subdirectory(examples)
+  # The sanitizer build (`make asan-test`) builds only certimesh and certimesh-tests: the
+  # installed package and an instrumented module in an uninstrumented python3 are not its.
+  if(NOT CERTIMESH_SANITIZE)
+    add_subdirectory(examples)
+  endif()
 endif()
 
 # The Python module (python/): needs pybind11 and the Python headers; `pip install .` builds
 # it through this same CMake project (setup.py). After the tests: its pytest suite is a test.
 option(CERTIMESH_PYTHON "Build the Python module (pybind11)" ON)
-if(CERTIMESH_PYTHON)
+if(CERTIMESH_PYTHON AND NOT CERTIMESH_SANITIZE)
   add_subdirectory(python)
 endif()

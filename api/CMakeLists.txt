@@ -1,10 +1,11 @@
 # certimesh_api: the public C++ API (include/certimesh/), a thin facade over the library, and
-# the `stuff` run the CLI shares with it (stuff_run.*). Exported and installed as
-# certimesh::certimesh (cmake/certimeshConfig.cmake.in): a consumer links this target only;
+# the `stuff` run and improvement step the CLI shares with it (stuff_run.*, improve_run.*).
+# Exported and installed as certimesh::certimesh (cmake/certimeshConfig.cmake.in): a consumer links this target only;
 # the internal static libraries come along as link-only dependencies, so none of their
 # compile flags (e.g. the verifier's -frounding-math) or headers leak into the consumer.
 add_library(certimesh_api STATIC
   certimesh.cpp
+  improve_run.cpp
   stuff_run.cpp)
 target_include_directories(certimesh_api PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

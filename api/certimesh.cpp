@@ -39,6 +39,8 @@ class UserCutFunction final : public CutFunction {
     std::fill(out, out + n, std::numeric_limits<double>::quiet_NaN());
     f_.values(&p->x, n, out);
   }
+  // sign() is value() here, so signs() is values().
+  void signs(const Vec3d* p, double* out, size_t n) const override { values(p, out, n); }
   int64_t preferred_batch() const override { return int64_t(f_.batch); }
   Box3 bounds() const override { return {{f_.lo[0], f_.lo[1], f_.lo[2]}, {f_.hi[0], f_.hi[1], f_.hi[2]}}; }
   std::vector<Vec3d> seeds() const override {
@@ -94,6 +96,7 @@ Mesh stuff_function(const CutFunction& f, const StuffOptions& options, stuffing:
 Mesh stuff(const StuffOptions& options) {
   return translated([&] {
     auto o = api::stuffing_options(options);
+    api::use_threads(options);  // before the cut function: a surface's construction uses them
     const CutFunctionPtr f = api::cut_function(options);
     return stuff_function(*f, options, std::move(o));
   });
@@ -104,6 +107,7 @@ Mesh stuff(const BatchFunction& f, const StuffOptions& options) {
     if (!options.shape.empty() || !options.surface.empty() || !options.image.empty())
       throw InputError("give either a cut function or a shape, surface or image, not both");
     auto o = api::stuffing_options(options);
+    api::use_threads(options);
     const UserCutFunction fn(f);
     return stuff_function(fn, options, std::move(o));
   });

@@ -2,7 +2,10 @@
 #include "api/stuff_run.hpp"
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
+#include "api/improve_run.hpp"
 #include "geometry/errors.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/domains/image_domain.hpp"
@@ -15,8 +18,6 @@ namespace certimesh::api {
 namespace {
 
 Vec3d vec3_of(const std::vector<double>& v, size_t at) { return {v[at], v[at + 1], v[at + 2]}; }
-
-bool within(double v, double lo, double hi) { return (std::isnan(lo) || v >= lo) && (std::isnan(hi) || v <= hi); }
 
 }  // namespace
 
@@ -61,6 +62,8 @@ stuffing::StuffingOptions stuffing_options(const StuffOptions& a) {
   else if (a.extra_octants == "none") o.graded_extra_octants = ExtraOctants::None;
   else throw InputError("--extra-octants must be diagonal, thesis or none, got '" + a.extra_octants + "'");
   if (a.extra_octants != "diagonal" && !a.graded) throw InputError("--extra-octants needs --graded");
+  if (a.max_level != -1 && !a.graded) throw InputError("--max-level needs --graded");
+  o.graded_max_level = a.max_level;
   if (!a.box.empty()) {
     if (a.box.size() != 6) throw InputError("--box takes six numbers X0,Y0,Z0,X1,Y1,Z1");
     o.box = std::make_pair(vec3_of(a.box, 0), vec3_of(a.box, 3));
@@ -80,6 +83,11 @@ CutFunctionPtr cut_function(const StuffOptions& a) {
   return make_shape(a.shape.empty() ? "torus" : a.shape);
 }
 
+void use_threads(const StuffOptions& a) {
+  if (a.threads < 0) throw InputError("--threads must be at least 1");
+  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
+}
+
 StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const StuffOptions& a) {
   if (a.cells_across) {
     if (a.spacing) throw InputError("give either --spacing or --cells-across, not both");
@@ -89,10 +97,25 @@ StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const Stuf
     const Vec3d d = b.hi - b.lo;
     o.spacing = std::sqrt(dot(d, d)) / *a.cells_across;
   }
-  if (a.threads < 0) throw InputError("--threads must be at least 1");
-  set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
-  StuffRun run{o, a.graded ? stuffing::stuff_graded(f, o) : stuffing::stuff_uniform(f, o), {}, {}, true};
+  if (a.improve && a.double_sided) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
+  ImproveArgs improve_args;  // checked by run_improvement
+  improve_args.goal = a.improve_goal;
+  improve_args.max = a.improve_max.value_or(std::numeric_limits<double>::quiet_NaN());
+  improve_args.seconds = a.improve_seconds;
+  StuffRun run{o, a.graded ? stuffing::stuff_graded(f, o) : stuffing::stuff_uniform(f, o), {}, {}, true, {}};
   run.quality = measure_quality(run.result.mesh);
+  // Improvement keeps the bounds --check-bounds tests and the cut points' tolerance.
+  std::optional<ImproveRun> improved;
+  if (a.improve) {
+    const auto* bounds = !o.alpha_row ? nullptr
+                         : !a.graded  ? &stuffing::published_bounds(*o.alpha_row)
+                                      : &stuffing::graded_guaranteed_bounds(*o.alpha_row);
+    improved = run_improvement(run.result.mesh, run.quality, &f, o.bisection_tolerance * o.spacing,
+                               bounds ? limits_of(*bounds) : improve::AngleLimits{}, improve_args, evaluation_threads());
+    run.result.mesh = std::move(improved->mesh);
+    run.quality = improved->after;
+    run.improvement_line = improvement_line(*improved);
+  }
   const MeshQuality& q = run.quality;
 
   nlohmann::json& j = run.stats;
@@ -116,6 +139,7 @@ StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const Stuf
   j["stencil_fingerprint"] = st.stencil_fingerprint;
   j["notes"] = st.notes;
   j["mesher"] = a.graded ? "graded" : "uniform";
+  if (improved) j["improvement"] = improvement_json(*improved, improve_args);
   if (st.graded) {
     const auto& g = *st.graded;
     nlohmann::json bg, out;
@@ -127,19 +151,20 @@ StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const Stuf
     j["graded"] = {{"octree_depth", g.octree_depth}, {"leaves", g.leaves}, {"octants", g.octants}, {"crossing_cubes", g.crossing_cubes},
                    {"continuation_added", g.continuation_added}, {"extra_octants", g.extra_octants},
                    {"extra_octants_rule", a.extra_octants}, {"balance_added", g.balance_added},
+                   {"max_level", a.max_level < 0 ? nlohmann::json(nullptr) : nlohmann::json(a.max_level)}, {"max_level_added", g.max_level_added},
                    {"background_vertices", g.background_vertices}, {"background_tetrahedra", bg}, {"output_tetrahedra", out},
                    {"seconds_octree", g.seconds_octree}};
   }
   if (o.alpha_row) {
-    // Graded meshes: certimesh's proven graded bounds (diagonal octants); with the thesis's
-    // extra octants or none, the thesis's claims of §3.5.3 for reference (not guarantees).
-    const auto& b = !a.graded ? stuffing::published_bounds(*o.alpha_row)
-                    : a.extra_octants == "diagonal" ? stuffing::graded_guaranteed_bounds(*o.alpha_row)
-                                                    : stuffing::published_graded_bounds(*o.alpha_row);
-    run.within_bounds = within(q.dihedral_deg.min, b.min_dihedral, b.max_dihedral) && within(q.dihedral_deg.max, b.min_dihedral, b.max_dihedral) &&
-                        within(q.plane_deg.min, b.min_plane, b.max_plane) && within(q.plane_deg.max, b.min_plane, b.max_plane) &&
-                        (q.boundary_triangles == 0 || (within(q.exposed_plane_deg.min, b.min_exposed_plane, b.max_exposed_plane) &&
-                                                       within(q.exposed_plane_deg.max, b.min_exposed_plane, b.max_exposed_plane)));
+    // Graded meshes: certimesh's proven graded bounds (diagonal octants; double-sided: proven
+    // on the double-sided rows, which --check-bounds needs); with the thesis's extra octants
+    // or none, the thesis's claims of §3.5.3 for reference (not guarantees).
+    const bool alpha_row_is_double_sided = stuffing::alpha_row(*o.alpha_row).double_sided;
+    const auto& b = !a.graded                    ? stuffing::published_bounds(*o.alpha_row)
+                    : a.extra_octants != "diagonal" ? stuffing::published_graded_bounds(*o.alpha_row)
+                    : a.double_sided && alpha_row_is_double_sided ? stuffing::graded_double_sided_bounds(*o.alpha_row)
+                                                                  : stuffing::graded_guaranteed_bounds(*o.alpha_row);
+    run.within_bounds = within_bounds(q, b);
     const auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
     j["table_3_2_published"] = {{"min_dihedral", num(b.min_dihedral)}, {"max_dihedral", num(b.max_dihedral)},
                                 {"min_plane", num(b.min_plane)},       {"max_plane", num(b.max_plane)},

@@ -4,6 +4,7 @@
 // for the statistics, so the command line and the library cannot drift apart.
 #pragma once
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "certimesh/certimesh.hpp"
 #include "mesh/mesh_quality.hpp"
@@ -28,11 +29,17 @@ struct StuffRun {
   nlohmann::json stats;  // what `certimesh stuff --json` writes
   // The row's bounds (graded: the proven graded bounds) hold on the mesh; true without a row.
   bool within_bounds = true;
+  std::string improvement_line;  // the terminal table's improvement line (a.improve only)
 };
 
+// The evaluation threads from a.threads (0: all cores). Called before the cut function is
+// built: a triangle surface's construction uses them too.
+void use_threads(const StuffOptions& a);
+
 // Meshes f with options o: the spacing from a.cells_across when given (a.spacing must then
-// be absent), the evaluation threads from a.threads, uniform or graded by a.graded; then
-// quality and statistics. Throws InputError on bad input (nothing is returned then).
+// be absent), uniform or graded by a.graded, improved when a.improve (bounds kept); then
+// quality and statistics. The threads are use_threads(a)'s. Throws InputError on bad input
+// (nothing is returned then).
 StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const StuffOptions& a);
 
 }  // namespace certimesh::api

@@ -1,8 +1,10 @@
 # certimesh: the command-line program (stuff, refine, quality, prove ...).
 add_executable(certimesh
+  cmd_improve.cpp
   cmd_prove.cpp
   cmd_prove_graded.cpp
   cmd_prove_lattice.cpp
+  cmd_prove_scheme.cpp
   cmd_prove_stuffing.cpp
   cmd_quality.cpp
   cmd_refine.cpp

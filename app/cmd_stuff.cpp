@@ -35,6 +35,9 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   auto options = api::stuffing_options(a);
   if (a.graded && a.check_bounds && a.extra_octants != "diagonal")
     throw InputError("--check-bounds: graded bounds are proven here for --extra-octants diagonal; see reports/table-3.2-graded.md for the others");
+  if (a.graded && a.double_sided && a.check_bounds && options.alpha_row) stuffing::graded_double_sided_bounds(*options.alpha_row);  // InputError off rows 6-8
+  // Before loading: building a surface's winding-number expansions uses the threads too.
+  api::use_threads(a);
   CutFunctionPtr f;
   if (!a.surface.empty() && !a.lattice_config.empty()) throw InputError("--surface cannot be combined with --image or --lattice-config");
   if (!a.lattice_config.empty()) {
@@ -49,6 +52,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     f = api::cut_function(a);
   }
   if (a.image.empty() && (a.iso || a.label || a.invert)) throw InputError("--iso, --label and --invert need --image FILE");
+  if (a.improve && !a.lattice_config.empty()) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
     if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");
@@ -74,6 +78,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
                   st.graded->octree_depth, (long long)st.graded->leaves, (long long)st.graded->extra_octants, (long long)st.graded->output_tets[0],
                   (long long)st.graded->output_tets[1], (long long)st.graded->output_tets[2], (long long)st.graded->output_tets[3]);
     for (const auto& n : st.notes) std::printf("note: %s\n", n.c_str());
+    std::printf("%s", run.improvement_line.c_str());
   }
   if (a.check_bounds && (!inside_bounds || q.inverted_tetrahedra > 0 || q.faces_with_more_than_two_owners > 0)) {
     std::fprintf(stderr, "certimesh: quality check failed: the mesh leaves the row's Table 3.2 bounds or is not valid\n");
@@ -108,6 +113,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
+  c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--box", args->box, "X0,Y0,Z0,X1,Y1,Z1: lattice box (clip region)")->delimiter(',');
   c->add_option("--origin", args->origin, "X,Y,Z: world position of lattice point (0,0,0)")->delimiter(',');
   c->add_option("-o,--output", args->outputs, "Mesh file(s): .vtu .mesh .msh .node .ele, surface .obj .stl .off");
@@ -115,6 +121,10 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--histogram", args->histogram, "Write a 2-degree dihedral histogram SVG");
   c->add_flag("--check-bounds", args->check_bounds, "Exit 1 if the mesh leaves the row's Table 3.2 bounds or is invalid");
   c->add_flag("-q,--quiet", args->quiet, "No table on stdout");
+  c->add_flag("--improve", args->improve, "Improve the mesh (smoothing, flips) without leaving the row's proven bounds");
+  c->add_option("--improve-goal", args->improve_goal, "Improvement goal (degrees): every dihedral angle in [goal, --improve-max]")->capture_default_str();
+  c->add_option("--improve-max", args->improve_max, "Improvement goal for the largest dihedral angle (degrees; default 180 - 2 goal)");
+  c->add_option("--improve-seconds", args->improve_seconds, "Stop improving after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
   c->callback([args, &ctx]() { run_stuff(*args, ctx); });
 }
 

@@ -13,7 +13,9 @@ add_library(certimesh_meshers STATIC
   stuffing/cut_points.cpp
   stuffing/domain_search.cpp
   stuffing/graded_background.cpp
+  stuffing/graded_lattice.cpp
   stuffing/graded_octree.cpp
+  stuffing/graded_point_index.cpp
   stuffing/graded_stuffer.cpp
   stuffing/lattice_grid.cpp
   stuffing/quadruple_zero.cpp
@@ -44,3 +46,4 @@ add_library(certimesh_meshers STATIC
 find_package(ZLIB REQUIRED)
 target_link_libraries(certimesh_meshers PUBLIC certimesh_mesh certimesh_geometry fmt::fmt nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
 add_subdirectory(refinement)
+add_subdirectory(improve)

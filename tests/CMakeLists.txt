@@ -13,8 +13,12 @@ add_executable(certimesh-tests
   test_angle_bnb.cpp
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
+  test_certificate_check.cpp
+  test_cli_graded_inputs.cpp
   test_cli_image.cpp
   test_cli_prove.cpp
+  test_cli_improve.cpp
+  test_cli_prove_scheme.cpp
   test_cli_real_models.cpp
   test_cli_search_alpha.cpp
   test_cli_stuff.cpp
@@ -23,13 +27,24 @@ add_executable(certimesh-tests
   test_graded_background.cpp
   test_graded_octree.cpp
   test_graded_proof.cpp
+  test_graded_reference_meshes.cpp
   test_graded_stuffer.cpp
   test_image_domain.cpp
   test_image_io.cpp
+  test_improve_contraction.cpp
+  test_improve_edge_removal.cpp
+  test_improve_face_removal.cpp
+  test_improve_improver.cpp
+  test_improve_insertion.cpp
+  test_improve_smoothing.cpp
+  test_improve_tet_complex.cpp
+  test_improve_tet_quality.cpp
+  test_improve_vertex_coloring.cpp
   test_interval_atan2.cpp
   test_interval_enclosure.cpp
   test_interval_mpfr.cpp
   test_interval_rounding.cpp
+  test_interval_shadow.cpp
   test_io_histogram_svg.cpp
   test_io_malformed.cpp
   test_io_ply.cpp
@@ -49,9 +64,12 @@ add_executable(certimesh-tests
   test_refine_lattice_choice.cpp
   test_refine_lattice_refinement.cpp
   test_refine_quality_test.cpp
+  test_scheme.cpp
+  test_scheme_prover.cpp
   test_shapes.cpp
   test_stencil_table.cpp
   test_stuffing_matrix.cpp
+  test_surface_patches.cpp
   test_table32_graded.cpp
   test_table32_mutations.cpp
   test_table32_reference.cpp
@@ -61,8 +79,15 @@ add_executable(certimesh-tests
 target_link_libraries(certimesh-tests PRIVATE certimesh_api certimesh_reports certimesh_verifier certimesh_meshers GTest::gtest GTest::gtest_main)
 target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CERTIMESH_CLI="$<TARGET_FILE:certimesh>")
-add_dependencies(certimesh-tests certimesh)
+  CERTIMESH_CLI="$<TARGET_FILE:certimesh>"
+  CERTIMESH_CHECK="$<TARGET_FILE:certimesh-check>"
+  CERTIMESH_CERT_MUTATE="$<TARGET_FILE:certimesh-cert-mutate>"
+  CERTIMESH_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache")
+add_dependencies(certimesh-tests certimesh certimesh-check certimesh-cert-mutate)
 gtest_discover_tests(certimesh-tests TEST_LIST certimesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # Labels fast / slow / proof / cli by test name (ctest -L fast: the edit-test loop).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)
+
+# certimesh-cert-mutate: edits a real certificate for the checker's mutation tests.
+add_executable(certimesh-cert-mutate certificate_mutate.cpp)
+target_link_libraries(certimesh-cert-mutate PRIVATE certimesh_check certimesh_verifier)

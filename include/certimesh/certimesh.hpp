@@ -76,10 +76,17 @@ struct StuffOptions {
   std::vector<double> qz_bounds;       // six numbers, for the heuristic with custom α
   bool graded = false;                 // graded interior (§3.5)
   std::string extra_octants = "diagonal";  // graded: thesis, none
+  int max_level = -1;                  // graded: the coarsest octant level N >= 1 (-1: no limit)
   bool double_sided = false;
   std::vector<double> box;             // X0,Y0,Z0,X1,Y1,Z1
   std::vector<double> origin;          // X,Y,Z
   int threads = 0;                     // threads for cut-function evaluations (0: all cores)
+  // Improvement after stuffing (smoothing, flips), keeping the row's proven bounds
+  // (`stuff --improve`): single-sided meshes only.
+  bool improve = false;
+  double improve_goal = 30;            // degrees: every dihedral angle in [goal, improve_max]
+  std::optional<double> improve_max;   // degrees; default 180 - 2 goal
+  double improve_seconds = 0;          // stop after the pass that exceeds this (0: no limit)
 };
 
 // Isosurface stuffing of options.shape / surface / image (shape "torus" if none is given).

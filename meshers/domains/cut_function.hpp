@@ -22,14 +22,28 @@ class CutFunction {
   virtual ~CutFunction() = default;
   // f(p). Must be a function of p (the same p always gives the same value).
   virtual double value(const Vec3d& p) const = 0;
+  // A number with the sign of value(p): positive, negative, zero (of either sign) or NaN
+  // exactly where value(p) is, for meshers that read only signs (stencil digits, the
+  // bisection of cut points). Its magnitude is the function's own: the default is value(p);
+  // a triangle surface skips the closest-point distance and keeps its winding number there.
+  virtual double sign(const Vec3d& p) const { return value(p); }
+  // sign(b), derived from sign_a = sign(a) (or a previous sign_along to a) without
+  // evaluating at b, where the function can prove it — a closed triangle surface counts its
+  // crossings with the segment a→b. nullopt: call sign(b).
+  virtual std::optional<double> sign_along(const Vec3d& /*a*/, double /*sign_a*/, const Vec3d& /*b*/) const { return std::nullopt; }
   // f at n points: out[k] = value(p[k]) exactly. Meshers evaluate lattice points and
-  // bisection steps in batches through this; a function with a cost per call (one that
-  // calls into Python, say) overrides it. Called from any thread, like value().
+  // bisection steps in batches through values() or signs(); a function with a cost per call
+  // (one that calls into Python, say) overrides both. Called from any thread, like value().
   virtual void values(const Vec3d* p, double* out, size_t n) const {
     for (size_t k = 0; k < n; ++k) out[k] = value(p[k]);
   }
-  // The batch size this function would like (0: no preference, the mesher's own grain).
-  // Only timing depends on it, never the mesh.
+  // sign() at n points: out[k] = sign(p[k]) exactly.
+  virtual void signs(const Vec3d* p, double* out, size_t n) const {
+    for (size_t k = 0; k < n; ++k) out[k] = sign(p[k]);
+  }
+  // The batch size this function would like (0: none — it is called point by point, with
+  // sign_along's continuation). Positive: the domain search hands it whole chunks of that
+  // size, without continuation. Only timing depends on it, never the mesh.
   virtual int64_t preferred_batch() const { return 0; }
   // A box outside of which f < 0: the mesher's lattice never needs to leave it.
   virtual Box3 bounds() const = 0;

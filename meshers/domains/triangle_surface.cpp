@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "geometry/errors.hpp"
+#include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/io/mesh_io.hpp"
 
 namespace certimesh {
@@ -19,18 +20,23 @@ struct EdgeUse {
   bool forward;      // the triangle runs lo → hi
 };
 
-// Directed-edge uses grouped by undirected edge (sorted), and each group's range.
-std::vector<EdgeUse> edge_uses(const std::vector<std::array<int32_t, 3>>& tris) {
-  std::vector<EdgeUse> uses;
-  uses.reserve(tris.size() * 3);
+// Directed-edge uses sorted by (lo, hi, triangle), so grouped by undirected edge: counted
+// into one bucket per lo vertex (in triangle order), each bucket then sorted by (hi, triangle).
+std::vector<EdgeUse> edge_uses(const std::vector<std::array<int32_t, 3>>& tris, size_t vertices) {
+  std::vector<int32_t> start(vertices + 1, 0);
+  for (const auto& t : tris)
+    for (int e = 0; e < 3; ++e) ++start[size_t(std::min(t[e], t[(e + 1) % 3])) + 1];
+  for (size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
+  std::vector<int32_t> next(start.begin(), start.end() - 1);
+  std::vector<EdgeUse> uses(tris.size() * 3);
   for (int32_t t = 0; t < int32_t(tris.size()); ++t)
     for (int e = 0; e < 3; ++e) {
       const int32_t u = tris[t][e], v = tris[t][(e + 1) % 3];
-      uses.push_back({std::min(u, v), std::max(u, v), t, u < v});
+      uses[size_t(next[size_t(std::min(u, v))]++)] = {std::min(u, v), std::max(u, v), t, u < v};
     }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.lo != y.lo ? x.lo < y.lo : (x.hi != y.hi ? x.hi < y.hi : x.triangle < y.triangle);
-  });
+  for (size_t v = 0; v < vertices; ++v)
+    std::sort(uses.begin() + start[v], uses.begin() + start[v + 1],
+              [](const EdgeUse& x, const EdgeUse& y) { return x.hi != y.hi ? x.hi < y.hi : x.triangle < y.triangle; });
   return uses;
 }
 
@@ -101,14 +107,23 @@ void TriangleSurface::clean_and_orient() {
   triangles_.swap(kept);
   const int32_t n = int32_t(triangles_.size());
 
-  // Neighbours across manifold edges, with whether the two run the edge the same way.
-  std::vector<EdgeUse> uses = edge_uses(triangles_);
-  std::vector<std::vector<std::pair<int32_t, bool>>> nbr(static_cast<size_t>(n));
+  // Neighbours across manifold edges, with whether the two run the edge the same way:
+  // triangle t's are nbr[first[t] .. first[t + 1]), in edge order.
+  std::vector<EdgeUse> uses = edge_uses(triangles_, vertices_.size());
+  std::vector<int32_t> first(static_cast<size_t>(n) + 1, 0);
+  for_each_edge(uses, [&](size_t i, size_t j) {
+    if (j - i != 2) return;
+    ++first[size_t(uses[i].triangle) + 1];
+    ++first[size_t(uses[i + 1].triangle) + 1];
+  });
+  for (int32_t t = 0; t < n; ++t) first[t + 1] += first[t];
+  std::vector<std::pair<int32_t, bool>> nbr(static_cast<size_t>(first[n]));
+  std::vector<int32_t> fill(first.begin(), first.end() - 1);
   for_each_edge(uses, [&](size_t i, size_t j) {
     if (j - i != 2) return;
     const bool same = uses[i].forward == uses[i + 1].forward;
-    nbr[uses[i].triangle].push_back({uses[i + 1].triangle, same});
-    nbr[uses[i + 1].triangle].push_back({uses[i].triangle, same});
+    nbr[size_t(fill[uses[i].triangle]++)] = {uses[i + 1].triangle, same};
+    nbr[size_t(fill[uses[i + 1].triangle]++)] = {uses[i].triangle, same};
   });
   // Breadth-first orientation per component; keep the majority's orientation.
   std::vector<int32_t> comp(static_cast<size_t>(n), -1);
@@ -122,7 +137,8 @@ void TriangleSurface::clean_and_orient() {
     size_t flipped = 0;
     for (size_t q = 0; q < queue.size(); ++q) {
       const int32_t t = queue[q];
-      for (auto [u, same] : nbr[t]) {
+      for (int32_t k = first[t]; k < first[t + 1]; ++k) {
+        const auto [u, same] = nbr[size_t(k)];
         if (comp[u] >= 0) continue;
         comp[u] = c;
         flip[u] = uint8_t(flip[t] ^ uint8_t(same));
@@ -140,8 +156,8 @@ void TriangleSurface::clean_and_orient() {
     }
   component_.swap(comp);
 
-  // Topology after the repair.
-  uses = edge_uses(triangles_);
+  // Topology after the repair: a flip reverses all three of a triangle's directed edges.
+  for (EdgeUse& u : uses) u.forward ^= flip[u.triangle] != 0;
   for_each_edge(uses, [&](size_t i, size_t j) {
     if (j - i == 1) ++report_.boundary_edges;
     else if (j - i > 2) ++report_.nonmanifold_edges;
@@ -165,28 +181,37 @@ void TriangleSurface::clean_and_orient() {
 void TriangleSurface::find_seeds() {
   // Per component, a few of its triangles (evenly spread in index order) shoot a ray
   // inward from their centroid; the midpoint to the next hit is a candidate. The deepest
-  // candidate whose winding number is clearly inside is the component's seed.
+  // candidate whose winding number is clearly inside is the component's seed (the first
+  // of equals). Candidates are examined on the evaluation threads, chosen in order.
   const double diag = norm(box_.hi - box_.lo);
   const int32_t n = int32_t(triangles_.size());
   std::vector<std::vector<int32_t>> members(size_t(report_.components));
   for (int32_t t = 0; t < n; ++t) members[component_[t]].push_back(t);
-  std::vector<TriangleBvh::Hit> hits;
   for (const auto& m : members) {
     constexpr size_t kTries = 12;
+    const size_t tries = std::min(kTries, m.size());
+    std::vector<double> depth(tries, 0.0);
+    std::vector<Vec3d> cand(tries);
+    // Threads only for a large component (a soup of many small ones would pay more to
+    // start them than its queries cost).
+    const int threads = m.size() >= 4096 ? evaluation_threads() : 1;
+    parallel_chunks(int64_t(tries), threads, 1, [&](int64_t begin, int64_t end) {
+      std::vector<TriangleBvh::Hit> hits;
+      for (int64_t k = begin; k < end; ++k) {
+        const auto& t = triangles_[m[size_t(k) * m.size() / tries]];
+        const Vec3d a = vertices_[t[0]], b = vertices_[t[1]], c = vertices_[t[2]];
+        const Vec3d nrm = cross(b - a, c - a);
+        const Vec3d u = (1.0 / norm(nrm)) * nrm, centre = (1.0 / 3.0) * (a + b + c);
+        const Vec3d from = centre - (1e-9 * diag) * u, to = centre - (2.0 * diag) * u;
+        if (!bvh_.segment_hits(from, to, hits) || hits.empty()) continue;
+        cand[k] = lerp(centre, lerp(from, to, hits[0].t), 0.5);
+        if (winding_number(cand[k]) > 0.75) depth[k] = unsigned_distance(cand[k]);
+      }
+    });
     double best_depth = 0;
     Vec3d best{};
-    for (size_t k = 0; k < std::min(kTries, m.size()); ++k) {
-      const auto& t = triangles_[m[k * m.size() / std::min(kTries, m.size())]];
-      const Vec3d a = vertices_[t[0]], b = vertices_[t[1]], c = vertices_[t[2]];
-      const Vec3d nrm = cross(b - a, c - a);
-      const Vec3d u = (1.0 / norm(nrm)) * nrm, centre = (1.0 / 3.0) * (a + b + c);
-      const Vec3d from = centre - (1e-9 * diag) * u, to = centre - (2.0 * diag) * u;
-      if (!bvh_.segment_hits(from, to, hits) || hits.empty()) continue;
-      const Vec3d cand = lerp(centre, lerp(from, to, hits[0].t), 0.5);
-      if (!(winding_number(cand) > 0.75)) continue;
-      const double depth = unsigned_distance(cand);
-      if (depth > best_depth) best_depth = depth, best = cand;
-    }
+    for (size_t k = 0; k < tries; ++k)
+      if (depth[k] > best_depth) best_depth = depth[k], best = cand[k];
     if (best_depth > 0) seeds_.push_back(best);
   }
 }
@@ -196,6 +221,21 @@ double TriangleSurface::unsigned_distance(const Vec3d& p) const { return std::sq
 double TriangleSurface::value(const Vec3d& p) const {
   const double d = unsigned_distance(p);
   return winding_number(p) >= 0.5 ? d : -d;
+}
+
+double TriangleSurface::sign(const Vec3d& p) const {
+  if (!bvh_.clear_of_surface(p) && bvh_.closest(p).distance_sq == 0) return 0;  // value(p) is ±0
+  const double w = winding_number(p);
+  if (!report_.closed) return w >= 0.5 ? 1.0 : -1.0;
+  // round(w) ≥ 1 exactly when w ≥ ½; fmax/fmin also map a NaN w to value()'s side (−).
+  return w >= 0.5 ? std::fmax(std::round(w), 1.0) - 0.5 : std::fmin(std::round(w), 0.0) - 0.5;
+}
+
+std::optional<double> TriangleSurface::sign_along(const Vec3d& a, double sign_a, const Vec3d& b) const {
+  if (!report_.closed || !(std::fabs(sign_a) >= 0.5)) return std::nullopt;
+  const std::optional<int> n = bvh_.certified_crossings(a, b);
+  if (!n) return std::nullopt;
+  return sign_a + *n;
 }
 
 Box3 TriangleSurface::bounds() const {

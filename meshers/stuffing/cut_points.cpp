@@ -15,14 +15,15 @@ namespace {
 struct PendingCut {
   int64_t i, j, e;
   double limit;     // bisection width limit
-  double* slot;     // cache entry to fill, or null
+  int32_t slot;     // cache entry to fill, or −1
   double t;
   bool known;       // t came from the cache
 };
 
 // Fractions from a toward b where f crosses zero, for the pending cuts [begin, end) that
 // need bisection, all in lock step so that f is called once per step on every bracket still
-// open (CutFunction::values). Each bracket [lo, hi] keeps f(a + lo(b−a)) of a's sign and
+// open (CutFunction::signs: only signs are read, cheaper than f's value for a triangle
+// surface). Each bracket [lo, hi] keeps f(a + lo(b−a)) of a's sign and
 // f(a + hi(b−a)) of b's, until its width times the edge length is at most `tolerance`·H;
 // the cut is the bracket's midpoint, so it lies within tolerance·H/2 of a true sign change
 // of f along the edge (of a zero, if f is continuous). Every edge sees the same midpoints
@@ -58,7 +59,7 @@ int64_t bisect_all(const CutFunction& f, const G& g, const PointState& s, Pendin
     mids.resize(open.size());
     v.resize(open.size());
     for (size_t k = 0; k < open.size(); ++k) mids[k] = lerp(open[k].a, open[k].b, 0.5 * (open[k].lo + open[k].hi));
-    f.values(mids.data(), v.data(), mids.size());
+    f.signs(mids.data(), v.data(), mids.size());
     evaluations += int64_t(mids.size());
     kept = 0;
     for (size_t k = 0; k < open.size(); ++k) {
@@ -96,11 +97,16 @@ void cut_points_on(PointState& s, const G& g, Evaluator& f, bool linear, double 
       if (!owner) continue;
       const int64_t j = g.neighbor_at(i, k);
       if (!s.in_p(j) || !s.has_cut(i, j)) continue;
-      PendingCut c{i, j, e, tolerance * g.h() / g.length_at(i, k), nullptr, 0, false};
+      PendingCut c{i, j, e, tolerance * g.h() / g.length_at(i, k), -1, 0, false};
       if constexpr (kCache) {
-        const auto [it, fresh] = cache->t.try_emplace({g.coords(i), g.coords(j)}, 0.0);
-        if (fresh) c.slot = &it->second;
-        else c.t = it->second, c.known = true;
+        const auto [id, fresh] = cache->edges.insert(g.coords(i) + g.coords(j));
+        if (fresh) {
+          c.slot = id;
+          cache->t.push_back(0);
+        } else {
+          c.t = cache->t[size_t(id)];
+          c.known = true;
+        }
       }
       pending.push_back(c);
     }
@@ -127,7 +133,7 @@ void cut_points_on(PointState& s, const G& g, Evaluator& f, bool linear, double 
   });
   f.add_count(evaluations);
   for (const PendingCut& c : pending) {
-    if (c.slot) *c.slot = c.t;
+    if (c.slot >= 0) cache->t[size_t(c.slot)] = c.t;
     s.edge_cut[c.e] = int32_t(s.cuts.size());
     s.cuts.push_back({c.e, c.t, lerp(g.world(c.i), g.world(c.j), c.t)});
   }

@@ -132,9 +132,10 @@ def stuff(shape: Optional[str] = None, *, sdf: Optional[Callable[[np.ndarray], A
           alpha_row: Optional[int] = None, alpha_long: Optional[float] = None, alpha_short: Optional[float] = None,
           ordered_warping: bool = False, cut: str = "bisection", tolerance: float = 1e-12,
           search: str = "continuation", quadruple_zero: str = "discard", qz_bounds: Optional[Sequence[float]] = None,
-          graded: bool = False, extra_octants: str = "diagonal", double_sided: bool = False,
-          box: Optional[Sequence[float]] = None, origin: Optional[Sequence[float]] = None,
-          threads: int = 0, name: str = "sdf", batch: int = 1 << 16) -> Mesh:
+          graded: bool = False, extra_octants: str = "diagonal", max_level: Optional[int] = None,
+          double_sided: bool = False, box: Optional[Sequence[float]] = None, origin: Optional[Sequence[float]] = None,
+          threads: int = 0, improve: bool = False, improve_goal: float = 30, improve_max: Optional[float] = None,
+          improve_seconds: float = 0, name: str = "sdf", batch: int = 1 << 16) -> Mesh:
     """Isosurface stuffing (thesis §3.1; graded interior §3.5 with ``graded=True``).
 
     What to mesh (exactly one; ``shape="torus"`` when none is given):
@@ -158,9 +159,13 @@ def stuff(shape: Optional[str] = None, *, sdf: Optional[Callable[[np.ndarray], A
     or ``cells_across`` N, ``alpha_row`` (Table 3.1 row 1-13, default 3) or ``alpha_long`` /
     ``alpha_short``, ``ordered_warping``, ``cut`` ('bisection' or 'linear'), ``tolerance``,
     ``search`` ('continuation' or 'scan'), ``quadruple_zero`` ('discard', 'heuristic',
-    'keep', 'detect'), ``qz_bounds``, ``graded``, ``extra_octants``, ``double_sided`` with
-    ``box`` (x0, y0, z0, x1, y1, z1), ``origin`` (x, y, z), ``threads`` (0: all cores; the
-    mesh does not depend on it).
+    'keep', 'detect'), ``qz_bounds``, ``graded``, ``extra_octants``, ``max_level`` (graded:
+    the coarsest octant level N >= 1, no tetrahedron wider than 2**N H; default no limit),
+    ``double_sided`` with ``box`` (x0, y0, z0, x1, y1, z1), ``origin`` (x, y, z), ``threads``
+    (0: all cores; the mesh does not depend on it), ``improve`` (smoothing and flips after
+    stuffing that keep the row's proven bounds; single-sided meshes) with ``improve_goal``
+    (degrees: every dihedral angle in [goal, improve_max]), ``improve_max`` (default
+    180 - 2 goal) and ``improve_seconds`` (stop after the pass that exceeds it; 0: no limit).
 
     Returns a Mesh. Raises certimesh.Error (a ValueError) with the CLI's message on bad
     options or input (NaN from ``sdf`` included), the exception ``sdf`` raised if it raises,
@@ -185,7 +190,10 @@ def stuff(shape: Optional[str] = None, *, sdf: Optional[Callable[[np.ndarray], A
     o.ordered_warping, o.cut, o.tolerance, o.search = bool(ordered_warping), cut, float(tolerance), search
     o.quadruple_zero, o.qz_bounds = quadruple_zero, list(qz_bounds or [])
     o.graded, o.extra_octants, o.double_sided = bool(graded), extra_octants, bool(double_sided)
+    o.max_level = int(max_level) if max_level is not None else -1
     o.box, o.origin, o.threads = list(box or []), list(origin or []), int(threads)
+    o.improve, o.improve_goal, o.improve_seconds = bool(improve), float(improve_goal), float(improve_seconds)
+    o.improve_max = float(improve_max) if improve_max is not None else None
     lo = hi = (0.0, 0.0, 0.0)
     seed_list: list = []
     if sdf is not None:

@@ -26,10 +26,15 @@ class StuffOptions:
     qz_bounds: List[float]
     graded: bool
     extra_octants: str
+    max_level: int
     double_sided: bool
     box: List[float]
     origin: List[float]
     threads: int
+    improve: bool
+    improve_goal: float
+    improve_max: Optional[float]
+    improve_seconds: float
     def __init__(self) -> None: ...
 
 MeshParts = Tuple[npt.NDArray[np.float64], npt.NDArray[np.int32], npt.NDArray[np.int32], npt.NDArray[np.int8], str]

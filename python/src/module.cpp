@@ -147,10 +147,15 @@ PYBIND11_MODULE(_certimesh, m) {
       .def_readwrite("qz_bounds", &certimesh::StuffOptions::qz_bounds)
       .def_readwrite("graded", &certimesh::StuffOptions::graded)
       .def_readwrite("extra_octants", &certimesh::StuffOptions::extra_octants)
+      .def_readwrite("max_level", &certimesh::StuffOptions::max_level)
       .def_readwrite("double_sided", &certimesh::StuffOptions::double_sided)
       .def_readwrite("box", &certimesh::StuffOptions::box)
       .def_readwrite("origin", &certimesh::StuffOptions::origin)
-      .def_readwrite("threads", &certimesh::StuffOptions::threads);
+      .def_readwrite("threads", &certimesh::StuffOptions::threads)
+      .def_readwrite("improve", &certimesh::StuffOptions::improve)
+      .def_readwrite("improve_goal", &certimesh::StuffOptions::improve_goal)
+      .def_readwrite("improve_max", &certimesh::StuffOptions::improve_max)
+      .def_readwrite("improve_seconds", &certimesh::StuffOptions::improve_seconds);
 
   m.def("stuff", &stuff, py::arg("options"), py::arg("sdf"), py::arg("lo"), py::arg("hi"), py::arg("seeds"), py::arg("name"), py::arg("batch"),
         "Isosurface stuffing; returns (points, tets, boundary, regions, stats_json).");
