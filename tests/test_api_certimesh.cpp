@@ -13,6 +13,7 @@
 #include "certimesh/certimesh.hpp"
 #include "meshers/domains/cut_function.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 
 namespace {
@@ -64,6 +65,33 @@ TEST(PublicApi, BatchFunctionMeshEqualsTheCutFunctionMesh) {
     EXPECT_EQ(stats["cut_function_evaluations"].get<int64_t>(), ref.stats.cut_function_evaluations);
     if (batch == (1 << 16) && threads == 1) {
       EXPECT_LT(calls * 200, ref.stats.cut_function_evaluations) << "not batched";
+    }
+  }
+}
+
+// Graded: the octree's probes come to the BatchFunction in batches too (ProbeValues' batch).
+TEST(PublicApi, GradedBatchFunctionMeshEqualsTheCutFunctionMesh) {
+  certimesh::stuffing::StuffingOptions o;
+  o.spacing = 0.08;
+  certimesh::set_evaluation_threads(1);
+  const auto ref = certimesh::stuffing::stuff_graded(TorusCut(), o);
+  for (const auto& [batch, threads] : std::vector<std::pair<size_t, int>>{{7, 2}, {1 << 16, 1}}) {
+    int64_t calls = 0;
+    certimesh::StuffOptions s;
+    s.spacing = 0.08;
+    s.threads = threads;
+    s.graded = true;
+    const certimesh::Mesh m = certimesh::stuff(batch_torus(batch, &calls), s);
+    ASSERT_EQ(m.points.size(), ref.mesh.vertices.size()) << batch << " " << threads;
+    for (size_t i = 0; i < m.points.size(); ++i) {
+      const auto& v = ref.mesh.vertices[i];
+      ASSERT_TRUE(m.points[i][0] == v.x && m.points[i][1] == v.y && m.points[i][2] == v.z) << i;
+    }
+    EXPECT_EQ(m.tets, ref.mesh.tets);
+    EXPECT_EQ(m.boundary, ref.mesh.boundary);
+    if (threads == 1) {
+      const auto stats = nlohmann::json::parse(m.stats_json);
+      EXPECT_LT(calls * 100, stats["cut_function_evaluations"].get<int64_t>()) << "not batched";
     }
   }
 }

@@ -78,8 +78,10 @@ void ProbeValues::evaluate(const std::vector<Vec3i>& points) {
   const size_t n = index_.size() - first;
   values_.resize(index_.size());
   const int threads = n < kMinParallelBatch ? 1 : evaluation_threads();
-  parallel_chunks(int64_t(n), threads, 64, [&](int64_t b, int64_t e) {
-    for (int64_t k = b; k < e; ++k) values_[first + size_t(k)] = eval_(index_[first + size_t(k)]);
+  parallel_chunks(int64_t(n), threads, grain_, [&](int64_t b, int64_t e) {
+    if (batch_) batch_(&index_[first + size_t(b)], &values_[first + size_t(b)], size_t(e - b));
+    else
+      for (int64_t k = b; k < e; ++k) values_[first + size_t(k)] = eval_(index_[first + size_t(k)]);
   });
   if (threads > 1) add_batch_evaluations(int64_t(n));
 }

@@ -48,11 +48,15 @@ using PointSet = PointIndex;
 
 // f at lattice points (doubled coordinates), memoised: each point is evaluated once.
 // `eval` must be pure and safe to call from several threads at once: evaluate() runs a
-// batch on evaluation_threads() threads. After an exception from `eval` (bad input) the
-// object is not to be used again.
+// batch on evaluation_threads() threads. `batch`, if given, is eval on n points at once
+// (out[k] = eval(p[k])): evaluate() then calls it once per chunk of `grain` points, for a
+// cut function with a cost per call (CutFunction::preferred_batch). After an exception from
+// `eval` or `batch` (bad input) the object is not to be used again.
 class ProbeValues {
  public:
-  explicit ProbeValues(std::function<double(const Vec3i&)> eval) : eval_(std::move(eval)) {}
+  using Batch = std::function<void(const Vec3i* p, double* out, size_t n)>;
+  explicit ProbeValues(std::function<double(const Vec3i&)> eval, Batch batch = {}, int64_t grain = 64)
+      : eval_(std::move(eval)), batch_(std::move(batch)), grain_(grain) {}
   double at(const Vec3i& p);
   // Evaluates every point of `points` not known yet (duplicates allowed), in parallel.
   void evaluate(const std::vector<Vec3i>& points);
@@ -63,6 +67,8 @@ class ProbeValues {
 
  private:
   std::function<double(const Vec3i&)> eval_;
+  Batch batch_;
+  int64_t grain_;
   PointIndex index_;
   std::vector<double> values_;  // by index_ id
 };

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
@@ -79,9 +80,17 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
 
   Evaluator eval(f);  // counts the cut points' evaluations; probes counts its own
   const double half = 0.5 * o.spacing;
-  ProbeValues probes([&](const Vec3i& p) {
-    return Evaluator::checked(f, Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)});
-  });
+  const auto world = [&](const Vec3i& p) { return Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)}; };
+  // A function with a cost per call gets the probes' batches whole (CutFunction::values).
+  ProbeValues::Batch batch;
+  if (f.preferred_batch() > 0)
+    batch = [&](const Vec3i* p, double* out, size_t n) {
+      std::vector<Vec3d> w(n);
+      for (size_t k = 0; k < n; ++k) w[k] = world(p[k]);
+      f.values(w.data(), out, n);
+      for (size_t k = 0; k < n; ++k) Evaluator::not_nan(f, w[k], out[k]);
+    };
+  ProbeValues probes([&](const Vec3i& p) { return Evaluator::checked(f, world(p)); }, std::move(batch), std::max<int64_t>(64, f.preferred_batch()));
   CutCache cut_cache;
   LeafLattice leaves;
   const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &cut_cache, &leaves);
