@@ -63,6 +63,39 @@ def test_python_sdf_is_called_in_batches():
     assert m.stats["shape"] == "sdf"
 
 
+def test_graded_python_sdf_is_called_in_batches():
+    calls = []
+
+    def f(p):
+        calls.append(len(p))
+        return 1.0 - np.sqrt(np.einsum("ij,ij->i", p, p))
+
+    m = certimesh.stuff(sdf=f, bounds=((-1.1,) * 3, (1.1,) * 3), seeds=[(0, 0, 0)], spacing=0.1, graded=True, alpha_row=2, threads=1)
+    assert m.stats["mesher"] == "graded"
+    # The octree's probes and the bisection steps come in batches; single points are rare.
+    assert sum(1 for n in calls if n == 1) < 100
+    assert len(calls) < sum(calls) / 100
+
+
+def test_graded_max_level_and_improve_stats_are_the_clis(cli, tmp_path):
+    def without_seconds(j):
+        j.pop("seconds")
+        if "improvement" in j:
+            j["improvement"].pop("seconds")
+        return j
+
+    for args, kwargs in ((["--graded", "--max-level", "2"], dict(graded=True, max_level=2)),
+                         (["--improve", "--improve-goal", "25"], dict(improve=True, improve_goal=25))):
+        out = tmp_path / "s.json"
+        subprocess.run([cli, "stuff", "--shape", "sphere", "--spacing", "0.15", "--alpha-row", "2", "--threads", "1",
+                        "--json", str(out), "-q"] + args, check=True)
+        m = certimesh.stuff(shape="sphere", spacing=0.15, alpha_row=2, threads=1, **kwargs)
+        assert without_seconds(dict(m.stats)) == without_seconds(json.loads(out.read_text()))
+    assert m.stats["improvement"]["after"]["mesh"]["dihedral_deg"]["min"] >= m.stats["improvement"]["before"]["mesh"]["dihedral_deg"]["min"]
+    with pytest.raises(certimesh.Error, match="--max-level needs --graded"):
+        certimesh.stuff(shape="sphere", max_level=2)
+
+
 def test_python_sdf_mesh_does_not_depend_on_threads_or_batch_size():
     f = sphere_sdf(0.8)
     box = ((-1,) * 3, (1,) * 3)
