@@ -82,6 +82,8 @@ def test_graded_max_level_and_improve_stats_are_the_clis(cli, tmp_path):
         j.pop("seconds")
         if "improvement" in j:
             j["improvement"].pop("seconds")
+        if "graded" in j:
+            j["graded"].pop("seconds_octree")
         return j
 
     for args, kwargs in ((["--graded", "--max-level", "2"], dict(graded=True, max_level=2)),
