@@ -10,7 +10,6 @@ add_executable(certimesh
   cmd_refine.cpp
   cmd_search_alpha.cpp
   cmd_stuff.cpp
-  improve_run.cpp
   main.cpp
   prove_common.cpp)
-target_link_libraries(certimesh PRIVATE certimesh_reports certimesh_verifier certimesh_meshers CLI11::CLI11)
+target_link_libraries(certimesh PRIVATE certimesh_api certimesh_reports certimesh_verifier certimesh_meshers CLI11::CLI11)

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
-#include "app/improve_run.hpp"
+#include "api/improve_run.hpp"
 #include "geometry/errors.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
@@ -17,6 +17,13 @@
 
 namespace certimesh::app {
 namespace {
+
+using api::ImproveArgs;
+using api::ImproveRun;
+using api::improvement_json;
+using api::improvement_line;
+using api::run_improvement;
+using api::within_bounds;
 
 struct Args {
   std::string file;

@@ -38,6 +38,7 @@ set(certimesh_slow_tests
   "^RefineCli\\."
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"
   "^GradedStuffer\\.Cli"
+  "^PublicApi\\.ProveRowTwo$"
   "^CertificateCheck\\.Accepts" "^CertificateCheckSlow\\."  # certimesh-check on real certificates
   "^Row13/CertificateMutation\\."
   "^ImproveImprover\\.MonotoneOnAPerturbedLatticeMesh$")

@@ -1,5 +1,7 @@
 // A cut function f: R³ → R; the domain is {p : f(p) ≥ 0} (positive inside).
 #pragma once
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -29,6 +31,20 @@ class CutFunction {
   // evaluating at b, where the function can prove it — a closed triangle surface counts its
   // crossings with the segment a→b. nullopt: call sign(b).
   virtual std::optional<double> sign_along(const Vec3d& /*a*/, double /*sign_a*/, const Vec3d& /*b*/) const { return std::nullopt; }
+  // f at n points: out[k] = value(p[k]) exactly. Meshers evaluate lattice points and
+  // bisection steps in batches through values() or signs(); a function with a cost per call
+  // (one that calls into Python, say) overrides both. Called from any thread, like value().
+  virtual void values(const Vec3d* p, double* out, size_t n) const {
+    for (size_t k = 0; k < n; ++k) out[k] = value(p[k]);
+  }
+  // sign() at n points: out[k] = sign(p[k]) exactly.
+  virtual void signs(const Vec3d* p, double* out, size_t n) const {
+    for (size_t k = 0; k < n; ++k) out[k] = sign(p[k]);
+  }
+  // The batch size this function would like (0: none — it is called point by point, with
+  // sign_along's continuation). Positive: the domain search hands it whole chunks of that
+  // size, without continuation. Only timing depends on it, never the mesh.
+  virtual int64_t preferred_batch() const { return 0; }
   // A box outside of which f < 0: the mesher's lattice never needs to leave it.
   virtual Box3 bounds() const = 0;
   // Points inside the domain, at least one per connected component, for continuation

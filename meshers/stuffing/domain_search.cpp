@@ -60,12 +60,23 @@ void store(LatticeState& s, const CutFunction& fn, int64_t i, double v) {
 }
 
 // Every value depends on its point, its `from` and the chunk boundaries alone (multiples
-// of kChunk), never on the thread count.
+// of kChunk, or of the function's preferred batch), never on the thread count. A function
+// that prefers batches (CutFunction::preferred_batch) gets one values()/signs() call per
+// chunk, without continuation; the others are evaluated point by point, continued where
+// they can.
 void evaluate_batch(LatticeState& s, Evaluator& f, const std::vector<Queued>& batch, bool signs_only) {
   const CutFunction& fn = f.function();
   const int64_t n = int64_t(batch.size());
   std::vector<double> v(batch.size());
+  const int64_t preferred = fn.preferred_batch();
   const auto chunk = [&](int64_t b, int64_t e) {
+    if (preferred > 0) {
+      std::vector<Vec3d> w(size_t(e - b));
+      for (int64_t k = b; k < e; ++k) w[size_t(k - b)] = s.grid.world(batch[k].point);
+      if (signs_only) fn.signs(w.data(), v.data() + b, w.size());
+      else fn.values(w.data(), v.data() + b, w.size());
+      return;
+    }
     for (int64_t k = b; k < e; ++k) {
       const Queued& q = batch[k];
       if (q.from == kFromPrevious) {
@@ -75,11 +86,12 @@ void evaluate_batch(LatticeState& s, Evaluator& f, const std::vector<Queued>& ba
       }
     }
   };
+  const int64_t grain = preferred > 0 ? std::max(kChunk, preferred) : kChunk;
   const int threads = evaluation_threads();
   if (threads <= 1 || batch.size() < kMinParallelBatch) {
-    for (int64_t b = 0; b < n; b += kChunk) chunk(b, std::min(n, b + kChunk));
+    for (int64_t b = 0; b < n; b += grain) chunk(b, std::min(n, b + grain));
   } else {
-    parallel_chunks(n, threads, kChunk, chunk);
+    parallel_chunks(n, threads, grain, chunk);
     add_batch_evaluations(n);
   }
   f.add_count(n);

@@ -104,19 +104,23 @@ void ProbeValues::evaluate(const std::vector<Vec3i>& points) {
   values_.resize(index_.size());
   const int threads = size_t(n) < kMinParallelBatch ? 1 : evaluation_threads();
   std::atomic<int64_t> continued{0};
-  const auto chunk = [&](int64_t b, int64_t e) {
-    int64_t c = 0;
-    for (int64_t k = b; k < e; ++k) {
-      bool from_neighbour;
-      values_[first + size_t(k)] = value_in_batch(first, b, k, &from_neighbour);
-      c += from_neighbour;
-    }
-    continued += c;
-  };
-  // Chunks of kChunk on every thread count (parallel_chunks gives one thread [0, n)).
-  parallel_chunks(n, threads, kChunk, [&](int64_t b, int64_t e) {
-    for (int64_t c = b; c < e; c += kChunk) chunk(c, std::min(e, c + kChunk));
-  });
+  if (batch_) {
+    parallel_chunks(n, threads, grain_, [&](int64_t b, int64_t e) { batch_(&index_[first + size_t(b)], &values_[first + size_t(b)], size_t(e - b)); });
+  } else {
+    const auto chunk = [&](int64_t b, int64_t e) {
+      int64_t c = 0;
+      for (int64_t k = b; k < e; ++k) {
+        bool from_neighbour;
+        values_[first + size_t(k)] = value_in_batch(first, b, k, &from_neighbour);
+        c += from_neighbour;
+      }
+      continued += c;
+    };
+    // Chunks of kChunk on every thread count (parallel_chunks gives one thread [0, n)).
+    parallel_chunks(n, threads, kChunk, [&](int64_t b, int64_t e) {
+      for (int64_t c = b; c < e; c += kChunk) chunk(c, std::min(e, c + kChunk));
+    });
+  }
   continued_ += continued;
   if (threads > 1) add_batch_evaluations(n);
 }

@@ -49,8 +49,8 @@ using PointSet = PointIndex;
 
 // f at lattice points (doubled coordinates), memoised: each point is evaluated once.
 // `eval` must be pure and safe to call from several threads at once: evaluate() runs a
-// batch on evaluation_threads() threads. After an exception from `eval` (bad input) the
-// object is not to be used again.
+// batch on evaluation_threads() threads. After an exception from `eval` or `batch` (bad
+// input) the object is not to be used again.
 //
 // `along` (optional, for functions that read only signs): along(a, f(a), b) is f(b) derived
 // from a nearby known point a without evaluating at b (CutFunction::sign_along: a closed
@@ -58,10 +58,16 @@ using PointSet = PointIndex;
 // a as the batch's previous new point when it is near, else a neighbour known before the
 // batch; the batch runs in chunks of kChunk new points whose first point never continues
 // from inside the batch, so every value is the same for every thread count.
+//
+// `batch` (optional, for a cut function with a cost per call: CutFunction::preferred_batch)
+// is eval on n points at once (out[k] = eval(p[k])): evaluate() then calls it once per chunk
+// of `grain` new points, and `along` is not used.
 class ProbeValues {
  public:
   using Along = std::function<std::optional<double>(const Vec3i& a, double value_a, const Vec3i& b)>;
-  explicit ProbeValues(std::function<double(const Vec3i&)> eval, Along along = {}) : eval_(std::move(eval)), along_(std::move(along)) {}
+  using Batch = std::function<void(const Vec3i* p, double* out, size_t n)>;
+  explicit ProbeValues(std::function<double(const Vec3i&)> eval, Along along = {}, Batch batch = {}, int64_t grain = 64)
+      : eval_(std::move(eval)), along_(std::move(along)), batch_(std::move(batch)), grain_(grain) {}
   double at(const Vec3i& p);
   // Evaluates every point of `points` not known yet (duplicates allowed), in parallel.
   void evaluate(const std::vector<Vec3i>& points);
@@ -79,6 +85,8 @@ class ProbeValues {
   double value_in_batch(size_t first, int64_t b, int64_t k, bool* continued) const;
   std::function<double(const Vec3i&)> eval_;
   Along along_;
+  Batch batch_;
+  int64_t grain_;
   int64_t continued_ = 0;
   PointIndex index_;
   std::vector<double> values_;  // by index_ id

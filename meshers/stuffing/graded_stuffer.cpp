@@ -4,6 +4,7 @@
 #include <chrono>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
@@ -93,8 +94,19 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
       if (v) Evaluator::not_nan(f, wb, *v);
       return v;
     };
+  // A function with a cost per call (a Python sdf) gets the probes' batches whole
+  // (CutFunction::signs / values), without along's continuation.
+  ProbeValues::Batch batch;
+  if (f.preferred_batch() > 0)
+    batch = [&f, world, signs_only](const Vec3i* p, double* out, size_t n) {
+      std::vector<Vec3d> w(n);
+      for (size_t k = 0; k < n; ++k) w[k] = world(p[k]);
+      if (signs_only) f.signs(w.data(), out, n);
+      else f.values(w.data(), out, n);
+      for (size_t k = 0; k < n; ++k) Evaluator::not_nan(f, w[k], out[k]);
+    };
   ProbeValues probes([&f, world, signs_only](const Vec3i& p) { return signs_only ? Evaluator::checked_sign(f, world(p)) : Evaluator::checked(f, world(p)); },
-                     std::move(along));
+                     std::move(along), std::move(batch), std::max<int64_t>(64, f.preferred_batch()));
   LeafLattice leaves;
   const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &leaves);
   const GradedOctreeStats& ts = tree.stats();

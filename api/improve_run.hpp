@@ -1,11 +1,11 @@
-// The improvement step shared by `stuff --improve` and `improve MESH`: the bounds a row
-// proves, running the improver, and the JSON block that reports it.
+// The improvement step shared by `stuff --improve`, `improve MESH` and the public API
+// (StuffOptions::improve): the bounds a row proves, running the improver, and the JSON
+// block that reports it.
 #pragma once
 #include <limits>
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "mesh/mesh_quality.hpp"
@@ -13,7 +13,7 @@
 #include "meshers/improve/improver.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 
-namespace certimesh::app {
+namespace certimesh::api {
 
 // The mesh's angle extremes within b (NaN bounds do not bind; exposed plane angles only
 // when it has a boundary): what --check-bounds tests.
@@ -51,4 +51,4 @@ nlohmann::json improvement_json(const ImproveRun& r, const ImproveArgs& a);
 // One line for the terminal table.
 std::string improvement_line(const ImproveRun& r);
 
-}  // namespace certimesh::app
+}  // namespace certimesh::api

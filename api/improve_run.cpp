@@ -1,4 +1,4 @@
-#include "app/improve_run.hpp"
+#include "api/improve_run.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 
 #include "geometry/errors.hpp"
 
-namespace certimesh::app {
+namespace certimesh::api {
 
 bool within_bounds(const MeshQuality& q, const stuffing::AngleBounds& b) {
   const auto in = [](double v, double lo, double hi) { return (std::isnan(lo) || v >= lo) && (std::isnan(hi) || v <= hi); };
@@ -95,4 +95,4 @@ std::string improvement_line(const ImproveRun& r) {
   return buf;
 }
 
-}  // namespace certimesh::app
+}  // namespace certimesh::api
