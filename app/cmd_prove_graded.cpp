@@ -45,7 +45,7 @@ std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json
 void run(const GradedArgs& a, Context& ctx) {
   if (!interval_self_test_passes(ctx)) return;
   verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
-  const auto rows = parse_rows(a.rows);
+  const auto rows = parse_rows(a.rows, stuffing::kThesisAlphaRows);  // the graded table restates the thesis's rows only
   std::optional<verifier::certificate::Table32Certificate> cert;
   if (!a.certificate.empty()) o.recorder = cert.emplace(true, rows, o).recorder();
   const auto& table = stuffing::StencilTable::standard();

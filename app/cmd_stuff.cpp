@@ -260,7 +260,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--invert", args->invert, "Image: mesh the complement ({I <= V}, or everything but label L)");
   c->add_option("--lattice-config", args->lattice_config, "Mesh a lattice configuration (JSON: points, cuts, order) instead of a shape");
   c->add_option("--spacing,-H", args->spacing, "Black-edge length H of the BCC grid")->capture_default_str()->each([args](const std::string&) { args->spacing_given = true; });
-  c->add_option("--alpha-row", args->alpha_row, "Row 1-13 of Table 3.1 (default 3)");
+  c->add_option("--alpha-row", args->alpha_row, "Row 1-13 of Table 3.1, or certimesh's row 14 (row 7's setting at the α search's better α) (default 3)");
   c->add_option("--alpha-long", args->alpha_long, "Custom alpha for black (long) edges, in (0, 0.5]");
   c->add_option("--alpha-short", args->alpha_short, "Custom alpha for red (short) edges, in (0, 0.5]");
   c->add_flag("--ordered-warping", args->ordered, "Ordered warping (§3.1.3)");

@@ -15,10 +15,10 @@
 
 namespace certimesh::app {
 
-std::vector<int> parse_rows(const std::string& s) {
+std::vector<int> parse_rows(const std::string& s, int last) {
   std::vector<int> rows;
   if (s == "all") {
-    for (int r = 1; r <= 13; ++r) rows.push_back(r);
+    for (int r = 1; r <= last; ++r) rows.push_back(r);
     return rows;
   }
   std::stringstream ss(s);
@@ -29,6 +29,7 @@ std::vector<int> parse_rows(const std::string& s) {
       const int a = std::stoi(item.substr(0, dash)), b = dash == std::string::npos ? a : std::stoi(item.substr(dash + 1));
       for (int r = a; r <= b; ++r) {
         stuffing::alpha_row(r);  // validates
+        if (r > last) throw InputError("--rows: row " + std::to_string(r) + " is certimesh's, not Table 3.1's (1.." + std::to_string(last) + " here)");
         rows.push_back(r);
       }
     } catch (const std::invalid_argument&) {

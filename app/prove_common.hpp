@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
 #include "reports/table32_report.hpp"
 #include "verifier/table32_prover.hpp"
 
@@ -52,8 +53,10 @@ const nlohmann::json* reference_row(const nlohmann::json& ref, const nlohmann::j
 // Says on stdout (stderr when stdout carries a report) where a certificate of `bytes` went.
 void certificate_written(const std::string& path, size_t bytes, bool stdout_is_report);
 
-// "all" or a list like "1,3,5-7" of Table 3.1 rows; throws InputError otherwise.
-std::vector<int> parse_rows(const std::string& s);
+// "all" or a list like "1,3,5-7" of rows 1..last of the α table (default: every row, the
+// thesis's 1–13 and certimesh's from 14; stuffing::kThesisAlphaRows for statements about the
+// thesis's rows only); throws InputError otherwise.
+std::vector<int> parse_rows(const std::string& s, int last = stuffing::kAlphaRows);
 // The whole file; throws InputError if it cannot be opened.
 std::string read_file(const std::string& path);
 // Validated options (tolerance in (0,1]°, backend double|mpfr, precision 53..4096 bits);

@@ -107,7 +107,7 @@ AngleProofReport check_angle_proof(std::string_view body, const Stencil& st, int
   rep.tolerance = r.f64();
   const std::string where = "row " + std::to_string(rep.row) + (rep.graded ? " (graded extension)" : "");
   // 1. Table 3.1.
-  if (rep.row < 1 || rep.row > 13) throw Rejection("alpha", where + ": not a row of Table 3.1");
+  if (rep.row < 1 || rep.row > kTable31Rows) throw Rejection("alpha", where + ": not a row of Table 3.1");
   const Table31Row& t31 = table31(rep.row);
   RowRules rules{rep.alpha_long, rep.alpha_short, (flags & 1) != 0, (flags & 2) != 0};
   if (rep.alpha_long != t31.alpha_long || rep.alpha_short != t31.alpha_short || rules.ordered != t31.ordered || rules.double_sided != t31.double_sided)

@@ -112,7 +112,7 @@ int run(const std::string& path, int threads) {
           const bool safe = r.u8() != 0;
           r.u8();
           r.varint();
-          if (row < 1 || row > 13) r.fail("not a row of Table 3.1");
+          if (row < 1 || row > kTable31Rows) r.fail("not a row of Table 3.1");
           const Table31Row& t = table31(row);
           const Safety mine = decide_safety(*stencil, RowRules{t.alpha_long, t.alpha_short, t.ordered, t.double_sided}, threads);
           if (mine.safe != safe)

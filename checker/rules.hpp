@@ -23,12 +23,15 @@
 
 namespace certimesh::check {
 
-// Table 3.1 of the thesis (α as the decimal printed there, ordered warping, double-sided).
+// Table 3.1 of the thesis (α as the decimal printed there, ordered warping, double-sided),
+// rows 1..13, and certimesh's row 14 (issue 13's α search: row 7's setting, safe, any order,
+// double-sided, at α = (0.225705, 0.395125)), stated here independently of meshers/.
 struct Table31Row {
   double alpha_long, alpha_short;
   bool ordered, double_sided;
 };
-const Table31Row& table31(int row);  // row 1..13
+inline constexpr int kTable31Rows = 14;
+const Table31Row& table31(int row);  // row 1..kTable31Rows
 
 inline constexpr std::array<std::array<int64_t, 3>, 7> kOwnedDirections{{{2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {1, 1, 1}, {1, 1, -1}, {1, -1, 1}, {1, -1, -1}}};
 inline constexpr std::array<std::array<int, 2>, 6> kEdgeVertices{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};

@@ -2,6 +2,7 @@
 // interface other tools depend on, and one-line errors.
 #include <gtest/gtest.h>
 
+#include "meshers/stuffing/alpha_table.hpp"
 #include "support_cli.hpp"
 
 #include <array>
@@ -79,8 +80,8 @@ TEST(CliStuff, BadInputExitsTwoWithOneClearLine) {
 }
 
 TEST(CliStuff, CheckBoundsPassesForEveryRowOnATorus) {
-  for (int row = 1; row <= 13; ++row) {
-    const std::string ordered = (row == 5 || row == 8 || row == 10 || row == 13) ? " --ordered-warping" : "";
+  for (int row = 1; row <= certimesh::stuffing::kAlphaRows; ++row) {  // the thesis's rows and certimesh's row 14
+    const std::string ordered = certimesh::stuffing::alpha_row(row).ordered_warping ? " --ordered-warping" : "";
     const CliRun r = run("stuff -q --shape torus --spacing 0.09 --check-bounds --alpha-row " + std::to_string(row) + ordered);
     EXPECT_EQ(r.code, 0) << "row " << row << ": " << r.err;
   }

@@ -33,12 +33,12 @@ std::string name_of(const Cell& c) {
 
 std::vector<Cell> cells() {
   std::vector<Cell> out;
-  for (int row = 1; row <= 13; ++row) {
+  for (int row = 1; row <= kAlphaRows; ++row) {  // the thesis's rows and certimesh's
     const bool needs_order = alpha_row(row).ordered_warping;
     for (bool ordered : {false, true}) {
       if (needs_order && !ordered) continue;
       for (QuadrupleZero q : {QuadrupleZero::Discard, QuadrupleZero::Heuristic}) out.push_back({row, ordered, q, false});
-      if (row >= 6 && row <= 8) {
+      if (alpha_row(row).double_sided) {  // rows 6-8 and 14
         out.push_back({row, ordered, QuadrupleZero::Keep, false});
         out.push_back({row, ordered, QuadrupleZero::Keep, true});
       }

@@ -84,6 +84,6 @@ TEST(Table32ReferenceGate, CatchesFullBoundAndSubproblemChanges) {
   EXPECT_NONFATAL_FAILURE(test_support::expect_column_matches_reference(fewer, col, "fewer"), "subproblem count");
 }
 
-INSTANTIATE_TEST_SUITE_P(AllRows, Table32Row, ::testing::Range(1, 14), [](const auto& i) { return "row" + std::to_string(i.param); });
+INSTANTIATE_TEST_SUITE_P(AllRows, Table32Row, ::testing::Range(1, stuffing::kAlphaRows + 1), [](const auto& i) { return "row" + std::to_string(i.param); });
 
 }  // namespace

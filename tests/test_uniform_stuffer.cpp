@@ -218,7 +218,8 @@ TEST(UniformStuffer, BadInputIsAClearInputError) {
   EXPECT_THROW(make_shape("cube"), InputError);
   EXPECT_THROW(make_shape("sphere(-1)"), InputError);
   EXPECT_THROW(make_shape("union(sphere"), InputError);
-  EXPECT_THROW(alpha_row(14), InputError);
+  EXPECT_THROW(alpha_row(kAlphaRows + 1), InputError);
+  EXPECT_THROW(graded_guaranteed_bounds(14), InputError);  // certimesh's row: no graded statement
 }
 
 TEST(UniformStuffer, DoubleSidedMeshesBothSidesCompatibly) {

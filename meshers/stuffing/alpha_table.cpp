@@ -7,8 +7,8 @@
 
 namespace certimesh::stuffing {
 
-const std::array<AlphaRow, 13>& alpha_rows() {
-  static const std::array<AlphaRow, 13> rows{{
+const std::array<AlphaRow, kAlphaRows>& alpha_rows() {
+  static const std::array<AlphaRow, kAlphaRows> rows{{
       {1, 0.26649, 0.36918, false, false, false, "maximum dihedral angle"},
       {2, 0.28511, 0.39882, false, false, false, "minimum dihedral angle"},
       {3, 0.24999, 0.40173, false, false, true, "maximum dihedral angle"},
@@ -22,18 +22,30 @@ const std::array<AlphaRow, 13>& alpha_rows() {
       {11, 0.36378, 0.33951, false, false, false, "min exposed plane angle"},
       {12, 0.24999, 0.35464, false, false, true, "min exposed plane angle"},
       {13, 0.23573, 0.5, true, false, true, "min exposed plane angle, ordered warping"},
+      // certimesh search-alpha --objective min_dihedral --safe --double-sided (issue 13): row 7's setting
+      {14, 0.225705, 0.395125, false, true, true, "min dihedral, double-sided (certimesh's α search)"},
   }};
   return rows;
 }
 
 const AlphaRow& alpha_row(int row) {
-  if (row < 1 || row > 13) throw InputError("alpha row " + std::to_string(row) + " is not a row of Table 3.1 (1..13)");
-  return alpha_rows()[row - 1];
+  if (row < 1 || row > kAlphaRows)
+    throw InputError("alpha row " + std::to_string(row) + " is not a row of the α table (1.." + std::to_string(kAlphaRows) + "; 1..13 are Table 3.1's)");
+  return alpha_rows()[size_t(row - 1)];
 }
+
+namespace {
+// The graded statements restate the thesis's rows only.
+void require_thesis_row(int row) {
+  alpha_row(row);  // validates
+  if (!is_thesis_row(row))
+    throw InputError("alpha row " + std::to_string(row) + " is certimesh's, not the thesis's: it has no graded statement (rows 1..13)");
+}
+}  // namespace
 
 const AngleBounds& published_bounds(int row) {
   constexpr double na = std::numeric_limits<double>::quiet_NaN();
-  static const std::array<AngleBounds, 13> table{{
+  static const std::array<AngleBounds, kAlphaRows> table{{
       {8.9716, 158.7403, 11.9072, 150.9944, 12.0162, 147.6786},
       {10.7843, 164.7373, 9.0454, 154.9845, 9.0454, 154.9845},
       {9.0551, 160.5331, 8.7614, 155.7053, 8.7614, 155.7053},
@@ -47,9 +59,11 @@ const AngleBounds& published_bounds(int row) {
       {na, na, 10.4741, 149.6794, 15.1285, 149.5205},
       {7.8390, 160.5447, 10.4213, 153.7863, 13.5241, 144.1259},
       {7.4904, 169.1465, 9.2685, 145.4921, 16.4299, 144.9032},
+      // Row 14 (certimesh's): `certimesh prove table-3.2 --rows 14` at 1e-5°, rounded outward.
+      {7.7070, 168.8989, 9.4080, 154.9065, 9.4080, 154.0700},
   }};
-  if (row < 1 || row > 13) throw InputError("alpha row " + std::to_string(row) + " is not a row of Table 3.2 (1..13)");
-  return table[row - 1];
+  alpha_row(row);  // validates
+  return table[size_t(row - 1)];
 }
 
 const AngleBounds& published_graded_bounds(int row) {
@@ -60,7 +74,7 @@ const AngleBounds& published_graded_bounds(int row) {
     t[12].max_plane = 147.0470;  // row 13, daggered
     return t;
   }();
-  alpha_row(row);  // validates
+  require_thesis_row(row);
   return table[size_t(row - 1)];
 }
 
@@ -73,7 +87,7 @@ const AngleBounds& graded_guaranteed_bounds(int row) {
     t[12].min_exposed_plane = 11.9767;  // row 13
     return t;
   }();
-  alpha_row(row);
+  require_thesis_row(row);
   return table[size_t(row - 1)];
 }
 
@@ -92,7 +106,7 @@ const std::array<PublishedKind, 4>& published_table33() {
 }
 
 bool published_asterisk(int row, int column) {
-  alpha_row(row);
+  alpha_row(row);  // validates (certimesh's rows carry no asterisk)
   // Table 3.2: row 1 max dihedral, row 2 min dihedral, rows 9 and 10 max exposed plane,
   // row 11 min and max exposed plane.
   return (row == 1 && column == 1) || (row == 2 && column == 0) || ((row == 9 || row == 10) && column == 5) || (row == 11 && (column == 4 || column == 5));

@@ -1,4 +1,9 @@
-// Table 3.1 (the α parameters) and the *published* Table 3.2 of the thesis.
+// Table 3.1 (the α parameters) and the *published* Table 3.2 of the thesis, extended by the
+// rows certimesh's α search found (issue 13): row 14 is row 7's setting (safe, any order,
+// double-sided, min dihedral) at the α `certimesh search-alpha` proved better (7.7070° against
+// the thesis's 7.6872°, reports/alpha-search.md). Rows 1–13 are the thesis's; a row past 13
+// has no thesis value, and its "published" bounds are certimesh's own statement, the proof's
+// bounds rounded outward to 4 decimals, gated against reports/table-3.2.json like the others.
 //
 // Table 3.2 here is reference data only: the mesher's quadruple-zero heuristic uses a row's
 // published bounds as its acceptance thresholds (as §3.1.4 prescribes) and the tests compare
@@ -11,8 +16,12 @@
 
 namespace certimesh::stuffing {
 
+// Rows of Table 3.1 (the thesis's) and of the extended table (with certimesh's rows).
+inline constexpr int kThesisAlphaRows = 13;
+inline constexpr int kAlphaRows = 14;
+
 struct AlphaRow {
-  int row;                 // 1..13
+  int row;                 // 1..kAlphaRows
   double alpha_long;       // black (axis-aligned) edges
   double alpha_short;      // red (diagonal) edges
   bool ordered_warping;    // the row's bounds need ordered warping (§3.1.3)
@@ -32,9 +41,13 @@ inline double column_bound(const AngleBounds& b, int c) {
   return v[c];
 }
 
-const std::array<AlphaRow, 13>& alpha_rows();
-const AlphaRow& alpha_row(int row);  // throws InputError outside 1..13
+const std::array<AlphaRow, kAlphaRows>& alpha_rows();
+const AlphaRow& alpha_row(int row);  // throws InputError outside 1..kAlphaRows
+inline bool is_thesis_row(int row) { return row >= 1 && row <= kThesisAlphaRows; }
+// Table 3.2 of the thesis (rows 1–13); rows past 13: certimesh's proven bounds (see above).
 const AngleBounds& published_bounds(int row);
+// The graded statements below exist for the thesis's rows 1–13 only (InputError otherwise):
+// they restate §3.5.3's claim about Table 3.2's rows; a row of certimesh's has none.
 // The thesis's bounds for graded meshes (§3.5.3): Table 3.2 with the two daggered entries
 // deteriorated (row 11 max plane 158.1918°, row 13 max plane 147.0470°). The asterisked
 // entries hold only with the extra leaf octants that protect half-pyramids.
