@@ -42,8 +42,40 @@ struct WitnessSet {
   }
 };
 
+// The flat witnesses of one regime (dihedral columns), deduplicated by what they name.
+struct FlatSet {
+  std::vector<FlatWitness> list;
+  std::set<std::string> seen;
+  void add(const FlatWitness& f) {
+    if (seen.insert(f.what).second) list.push_back(f);
+  }
+};
+
+// Is a dihedral column unbounded at every α of B? A case's four vertices at segment ends
+// whose triple product is ≤ 0 over all of B: at each α of B that case may flatten, so the
+// proof there gives no dihedral bound (prove_row's degenerate_cases: not proven > 0), and the
+// exact extreme is 0° (min) or 180° (max) — the score −0 or −180, below any incumbent.
+bool all_flat(const FlatSet& fs, const AlphaBox& box) {
+  for (const FlatWitness& f : fs.list)
+    if (orient_range(f, box)[1] <= 0) return true;
+  return false;
+}
+
+// The witness with each parameter at a segment end (0 or 1: a limit at an open end) moved
+// inward by t. Still a configuration of the case space at every α of the regime (any λ in
+// [0, 1]^k is), so still a bound; it stays non-degenerate where the original degenerates only
+// in the closure of the box (a vertex at an end of length → 0 as α → 0), at the price of an
+// angle up to O(t) worse.
+AngleWitness shifted(const AngleWitness& w, double t) {
+  AngleWitness v = w;
+  for (double& l : v.lambda) l = l <= 0 ? t : l >= 1 ? 1 - t : l;
+  return v;
+}
+
 // The score bound U(B) of `column` (sign s) over B from W's best witnesses at B's centre:
-// min over them of sup_B s·θ_w. +∞ when none applies.
+// min over them of sup_B s·θ_w. +∞ when none applies. A witness whose enclosure over B fails
+// (the configuration may be flat somewhere in B's closure, typically at α = 0) is tried again
+// shifted inward by a few t (shifted() above).
 double score_bound(const WitnessSet& ws, Column column, const AlphaBox& box) {
   const double s = score_sign(column);
   const auto c = box.centre();
@@ -57,8 +89,12 @@ double score_bound(const WitnessSet& ws, Column column, const AlphaBox& box) {
   const size_t k = std::min(kWitnessesPerBox, est.size());
   std::partial_sort(est.begin(), est.begin() + ptrdiff_t(k), est.end());
   double u = kInf;
+  const double w = std::max(box.width(0), box.width(1));
   for (size_t j = 0; j < k; ++j) {
-    const AngleRange r = angle_range(ws.list[est[j].second], box);
+    const AngleWitness& wj = ws.list[est[j].second];
+    AngleRange r = angle_range(wj, box);
+    for (double t : {w, 4 * w, 0.02})
+      if (!r.ok && t > 0 && t < 0.5) r = angle_range(shifted(wj, t), box);
     if (!r.ok) continue;
     u = std::min(u, s > 0 ? r.hi : -r.lo);
   }
@@ -155,6 +191,7 @@ SearchResult search_alpha(const SearchOptions& o) {
   struct RegimeState {
     RegimeModel model;
     std::vector<WitnessSet> witnesses;  // [0] objective, [1 + k] constraint k
+    FlatSet flats;                      // where the objective (a dihedral column) may flatten
     std::vector<std::vector<std::array<cases::Placement, 4>>> placements;
     std::priority_queue<BoxNode> open;
   };
@@ -180,6 +217,7 @@ SearchResult search_alpha(const SearchOptions& o) {
   std::vector<std::pair<double, std::array<double, 2>>> candidates;  // (screened score, α), feasible centres
   double closed_max = -kInf;  // max U over closed boxes
   double stuck_max = -kInf;  // max U over boxes left open at the resolution limit
+  std::vector<std::pair<AlphaBox, double>> stuck_boxes;
   bool stopped = false;
 
   const auto budget_left = [&] {
@@ -257,6 +295,7 @@ SearchResult search_alpha(const SearchOptions& o) {
         for (const auto& w : p.near) ws.add(w);
       };
       add(st.witnesses[0], sc.objective);
+      if (!sc.objective.bounded && sc.objective.flat) st.flats.add(*sc.objective.flat);
       for (size_t k = 0; k < o.constraints.size(); ++k) add(st.witnesses[1 + k], sc.constraint[k]);
       if (sc.feasible) {
         candidates.push_back({sc.score, n.box.centre()});
@@ -267,6 +306,7 @@ SearchResult search_alpha(const SearchOptions& o) {
       for (int d = 0; d < 2; ++d) cut[d] = n.box.width(d) > o.min_width;
       if (!cut[0] && !cut[1]) {
         stuck_max = std::max(stuck_max, n.u);  // at the resolution limit: it stays open
+        stuck_boxes.emplace_back(n.box, n.u);
         ++out.open_boxes;
         continue;
       }
@@ -300,6 +340,10 @@ SearchResult search_alpha(const SearchOptions& o) {
           ++out.infeasible_boxes;
           continue;
         }
+        if (is_dihedral_column(o.objective) && all_flat(st.flats, kb)) {  // no α of it has a dihedral bound
+          ++out.flat_boxes;
+          continue;
+        }
         const double u = std::min(n.u, score_bound(st.witnesses[0], o.objective, kb));
         if (u <= incumbent + o.gap_deg / 2) {
           closed_max = std::max(closed_max, u);
@@ -316,9 +360,15 @@ SearchResult search_alpha(const SearchOptions& o) {
   const bool stuck = out.open_boxes > 0;
   for (auto& st : regimes) {
     out.open_boxes += int64_t(st.open.size());
-    for (; !st.open.empty(); st.open.pop()) x = std::max(x, st.open.top().u);
+    for (; !st.open.empty(); st.open.pop()) {
+      x = std::max(x, st.open.top().u);
+      out.worst_open.emplace_back(st.open.top().box, st.open.top().u);
+    }
     out.witnesses += int64_t(st.witnesses[0].list.size());
   }
+  for (const auto& [b, u] : stuck_boxes) out.worst_open.emplace_back(b, u);
+  std::stable_sort(out.worst_open.begin(), out.worst_open.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (out.worst_open.size() > 12) out.worst_open.resize(12);
   out.complete = !stopped && !stuck && out.open_boxes == 0;
 
   // The best screened centres, proven as prove table-3.2 proves a row.

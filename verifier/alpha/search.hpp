@@ -16,7 +16,9 @@
 // bounds s·F(α), and so the score of every bound any proof can give, for every α in B. The
 // sup is enclosed rigorously (angle_range: interval and mean-value forms over B); any subset
 // of W still gives a valid U(B), so only the witnesses most promising at B's centre are
-// evaluated. U(B) tightens as B is split (a child's enclosure is narrower) and as W grows.
+// evaluated. A witness with a parameter at a segment end may degenerate in the closure of a
+// box (α → 0 shrinks the segment's end part to a point); the same witness with its end
+// parameters moved inward by t (any λ ∈ [0, 1]^k is a configuration) then still bounds. U(B) tightens as B is split (a child's enclosure is narrower) and as W grows.
 //
 // Branch and bound over α boxes: the region is split into its regimes (α_short < ½ as closed
 // boxes, and the line α_short = ½ with the midpoint convention, when the region reaches it);
@@ -29,6 +31,9 @@
 //                  triple product is < 0 for every α in B (it inverts: every α is unsafe);
 //   COLUMN >= X:   (min column) a witness with sup θ_w < X over B: F < X for every α;
 //   COLUMN <= X:   (max column) a witness with inf θ_w > X over B: F > X for every α.
+//   dihedral objective: a case's vertices at segment ends with triple product ≤ 0 over all of
+//                  B (the FlatWitness of a screen whose column was unbounded): at every α of
+//                  B the case may flatten and the proof gives no dihedral bound.
 // (Other constraint forms never discard a box; points are still checked.) Discarded boxes
 // contain no feasible α, so they bound nothing. At the end
 //   X = max(best proven score, max over the closed and open boxes of U(B))
@@ -107,8 +112,12 @@ struct SearchResult {
   bool complete = false;      // every box closed or discarded (no budget stop, no box at min_width)
   int64_t screens = 0, point_proofs = 0, witnesses = 0;
   int64_t closed_boxes = 0, open_boxes = 0, unsafe_boxes = 0, infeasible_boxes = 0;
+  int64_t flat_boxes = 0;  // discarded: a case may flatten at every α of them (no dihedral bound)
   double seconds = 0;
   std::vector<PointProof> proven;  // every point proven at tolerance_deg, in proof order
+  // What keeps the certificate from closing: the open boxes with the largest U (score
+  // bound, degrees as a score: s·value), at most 12, largest first; U = +∞: no witness bounds it.
+  std::vector<std::pair<AlphaBox, double>> worst_open;
 };
 
 // Throws InputError on an empty region, one outside [0, ½]², or contradictory constraints.
