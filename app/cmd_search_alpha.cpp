@@ -10,7 +10,10 @@
 #include "app/commands.hpp"
 #include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
+#include "reports/alpha_pareto_plot.hpp"
 #include "reports/table32_report.hpp"
+#include "verifier/alpha/pareto.hpp"
 #include "verifier/alpha/search.hpp"
 
 namespace certimesh::app {
@@ -21,10 +24,11 @@ using verifier::alpha::Constraint;
 
 struct SearchArgs {
   std::string objective, pareto, box = "0,0.5,0,0.5", budget, json, markdown, plot;
-  std::vector<std::string> constraints;
+  std::vector<std::string> constraints, plot_with;
   bool safe = false, ordered = false, double_sided = false, graded = false;
   double tolerance = 1e-5, gap = 0.01;
   int threads = 0;
+  int pareto_steps = 5;
 };
 
 Column parse_column(const std::string& s) {
@@ -97,10 +101,8 @@ nlohmann::json point_json(const verifier::alpha::PointProof& p) {
   return j;
 }
 
-void run(const SearchArgs& a, Context& ctx) {
-  if (!a.pareto.empty()) throw InputError("--pareto is not implemented yet (use --objective with --constraint)");
-  if (!a.plot.empty()) throw InputError("--plot needs --pareto, which is not implemented yet");
-  if (a.objective.empty()) throw InputError("--objective COLUMN is required");
+// The options shared by a single search and a front (objective and constraints aside).
+verifier::alpha::SearchOptions base_options(const SearchArgs& a) {
   if (!(a.tolerance > 0 && a.tolerance <= 1)) throw InputError("--tolerance must be in (0, 1]");
   if (!(a.gap > 0 && a.gap <= 10)) throw InputError("--gap must be in (0, 10]");
   if (a.threads < 0) throw InputError("--threads must be ≥ 0");
@@ -109,8 +111,6 @@ void run(const SearchArgs& a, Context& ctx) {
   o.setting.ordered_warping = a.ordered;
   o.setting.double_sided = a.double_sided;
   o.setting.graded = a.graded;
-  o.objective = parse_column(a.objective);
-  for (const auto& c : a.constraints) o.constraints.push_back(parse_constraint(c));
   o.region = parse_box(a.box);
   o.tolerance_deg = a.tolerance;
   o.gap_deg = a.gap;
@@ -121,6 +121,18 @@ void run(const SearchArgs& a, Context& ctx) {
       std::fprintf(stderr, "\r%lld screens, %lld open boxes, %lld witnesses, best %s, no α beats %s, %.0f s   ", (long long)p.screens,
                    (long long)p.open_boxes, (long long)p.witnesses, p.found ? fixed4(p.best).c_str() : "-", fixed4(p.bound).c_str(), p.seconds);
     };
+  return o;
+}
+
+void run_pareto(const SearchArgs& a, Context& ctx);
+
+void run(const SearchArgs& a, Context& ctx) {
+  if (!a.pareto.empty()) return run_pareto(a, ctx);
+  if (!a.plot.empty() || !a.plot_with.empty()) throw InputError("--plot and --plot-with need --pareto COLUMN,COLUMN");
+  if (a.objective.empty()) throw InputError("--objective COLUMN (or --pareto COLUMN,COLUMN) is required");
+  verifier::alpha::SearchOptions o = base_options(a);
+  o.objective = parse_column(a.objective);
+  for (const auto& c : a.constraints) o.constraints.push_back(parse_constraint(c));
   const verifier::alpha::SearchResult r = verifier::alpha::search_alpha(o);
   if (o.progress) std::fprintf(stderr, "\n");
 
@@ -145,7 +157,11 @@ void run(const SearchArgs& a, Context& ctx) {
                  {"closed_boxes", r.closed_boxes},
                  {"open_boxes", r.open_boxes},
                  {"unsafe_boxes", r.unsafe_boxes},
-                 {"infeasible_boxes", r.infeasible_boxes}};
+                 {"infeasible_boxes", r.infeasible_boxes},
+                 {"flat_boxes", r.flat_boxes}};
+  j["global"]["worst_open"] = nlohmann::json::array();  // what keeps it from closing: box and its bound U (degrees)
+  for (const auto& [box, u] : r.worst_open)
+    j["global"]["worst_open"].push_back({{"box", box.str()}, {"bound", std::isfinite(u) ? nlohmann::json(verifier::alpha::score_sign(o.objective) * u) : nlohmann::json(nullptr)}});
   j["screens"] = r.screens;
   j["point_proofs"] = r.point_proofs;
   j["witnesses"] = r.witnesses;
@@ -165,10 +181,104 @@ void run(const SearchArgs& a, Context& ctx) {
     md << "- no α of the region gives a bound " << sense << " " << fixed4(r.no_alpha_beats) << "° (gap " << fixed4(r.gap) << "°"
        << (r.complete ? "" : ", search stopped before every box was closed") << ")\n";
   md << "- " << r.screens << " screens, " << r.point_proofs << " point proofs at " << o.tolerance_deg << "°, " << r.witnesses << " witnesses, "
-     << r.closed_boxes << " boxes closed, " << r.unsafe_boxes << " unsafe, " << r.infeasible_boxes << " infeasible, " << r.open_boxes << " open\n";
+     << r.closed_boxes << " boxes closed, " << r.unsafe_boxes << " unsafe, " << r.infeasible_boxes << " infeasible, " << r.flat_boxes << " flat, " << r.open_boxes << " open\n";
   if (!a.markdown.empty()) write_text_file(a.markdown, md.str());
   if (a.json != "-" && a.markdown != "-") std::printf("%s(%.1f s)\n", md.str().c_str(), r.seconds);
   finish_proof(ctx, r.found ? ProofFailures{} : ProofFailures{"search-alpha: no feasible α was proven in the region"});
+}
+
+nlohmann::json optional_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// --pareto A,B: the proven front of A against B (verifier/alpha/pareto.hpp), the thesis's
+// rows of this setting proven at their α for comparison, and the plot.
+void run_pareto(const SearchArgs& a, Context& ctx) {
+  if (!a.objective.empty()) throw InputError("give either --objective or --pareto, not both");
+  const size_t comma = a.pareto.find(',');
+  if (comma == std::string::npos) throw InputError("--pareto takes COLUMN,COLUMN, got '" + a.pareto + "'");
+  verifier::alpha::ParetoOptions po;
+  po.first = parse_column(a.pareto.substr(0, comma));
+  po.second = parse_column(a.pareto.substr(comma + 1));
+  po.steps = a.pareto_steps;
+  for (const auto& f : a.plot_with)
+    if (f == a.plot) throw InputError("--plot-with " + f + " is the --plot file itself");
+  std::vector<nlohmann::json> overlays;  // read before the search: bad input fails fast
+  for (const auto& f : a.plot_with) {
+    try {
+      overlays.push_back(nlohmann::json::parse(read_file(f)));
+      if (!overlays.back().contains("front")) throw InputError(f + ": not the JSON of search-alpha --pareto");
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(f + ": not JSON (" + e.what() + ")");
+    }
+  }
+  po.base = base_options(a);
+  for (const auto& c : a.constraints) po.base.constraints.push_back(parse_constraint(c));
+  const verifier::alpha::ParetoResult r = verifier::alpha::pareto_front(po);
+  if (po.base.progress) std::fprintf(stderr, "\n");
+  const std::string c1 = verifier::column_name(po.first), c2 = verifier::column_name(po.second);
+  nlohmann::json j{{"pareto", {c1, c2}},
+                   {"setting", po.base.setting.str()},
+                   {"region", po.base.region.str()},
+                   {"tolerance_deg", po.base.tolerance_deg},
+                   {"gap_target_deg", po.base.gap_deg},
+                   {"budget_per_search", a.budget.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.budget)},
+                   {"point_proofs", r.point_proofs}};
+  j["front"] = nlohmann::json::array();
+  for (const auto& p : r.front)
+    j["front"].push_back({{"alpha", {p.alpha[0], p.alpha[1]}}, {"first", p.result.column[int(po.first)].bound},
+                          {"second", p.result.column[int(po.second)].bound}, {"point", point_json(p)}});
+  j["steps"] = nlohmann::json::array();
+  for (const auto& st : r.steps) {
+    const auto& sr = st.search;
+    nlohmann::json js{{"optimized", verifier::column_name(st.optimized)},
+                      {"constraint", st.constrained ? nlohmann::json({{"column", verifier::column_name(st.constraint.column)},
+                                                                      {"at_most", st.constraint.at_most},
+                                                                      {"value", st.constraint.value},
+                                                                      {"text", st.constraint.str()}})
+                                                    : nlohmann::json(nullptr)},
+                      {"found", sr.found},
+                      {"no_alpha_beats", optional_number(sr.no_alpha_beats)},
+                      {"gap", optional_number(sr.gap)},
+                      {"complete", sr.complete},
+                      {"screens", sr.screens},
+                      {"open_boxes", sr.open_boxes}};
+    if (sr.found) {
+      js["best_value"] = sr.best_value;
+      js["best_alpha"] = {sr.best.alpha[0], sr.best.alpha[1]};
+    }
+    j["steps"].push_back(js);
+  }
+  // The thesis's rows optimized under this setting (Table 3.1's flags), proven at their α.
+  j["thesis_rows"] = nlohmann::json::array();
+  for (int row = 1; row <= stuffing::kThesisAlphaRows; ++row) {
+    const auto& t = stuffing::alpha_row(row);
+    const auto& st = po.base.setting;
+    if (t.safe != st.safe || t.ordered_warping != st.ordered_warping || t.double_sided != st.double_sided) continue;
+    if (!po.base.region.contains(t.alpha_long, t.alpha_short)) continue;
+    const verifier::RowResult pr = verifier::alpha::prove_point(st, t.alpha_long, t.alpha_short, po.base.tolerance_deg, po.base.threads);
+    const auto value = [&](Column c) { return pr.column[int(c)].bounded ? nlohmann::json(pr.column[int(c)].bound) : nlohmann::json(nullptr); };
+    j["thesis_rows"].push_back({{"row", row}, {"alpha", {t.alpha_long, t.alpha_short}}, {"first", value(po.first)}, {"second", value(po.second)}});
+  }
+  if (!a.json.empty()) write_json_file(a.json, j.dump(1));
+  if (!a.plot.empty()) {
+    overlays.insert(overlays.begin(), j);
+    write_text_file(a.plot, reports::pareto_svg(overlays));
+  }
+  std::ostringstream md;
+  md << "search-alpha --pareto " << c1 << "," << c2 << ": " << po.base.setting.str() << ", region " << po.base.region.str() << "\n\n";
+  md << "| α_long | α_short | " << c1 << " | " << c2 << " |\n|---:|---:|---:|---:|\n";
+  for (const auto& p : r.front)
+    md << "| " << verifier::alpha::shortest(p.alpha[0]) << " | " << verifier::alpha::shortest(p.alpha[1]) << " | "
+       << fixed4(p.result.column[int(po.first)].bound) << " | " << fixed4(p.result.column[int(po.second)].bound) << " |\n";
+  md << "\ncertificate (no α of the region beyond):\n";
+  for (const auto& st : r.steps) {
+    md << "- " << verifier::column_name(st.optimized) << (st.constrained ? " with " + st.constraint.str() : std::string(" alone")) << ": no α beats "
+       << (std::isfinite(st.search.no_alpha_beats) ? fixed4(st.search.no_alpha_beats) : std::string("-")) << "°"
+       << (st.search.found ? ", best proven " + fixed4(st.search.best_value) + "°" : std::string(", no feasible α proven"))
+       << (st.search.complete ? "" : " (stopped before every box was closed)") << "\n";
+  }
+  if (!a.markdown.empty()) write_text_file(a.markdown, md.str());
+  if (a.json != "-" && a.markdown != "-") std::printf("%s(%.1f s)\n", md.str().c_str(), r.seconds);
+  finish_proof(ctx, r.front.empty() ? ProofFailures{"search-alpha --pareto: no feasible α was proven in the region"} : ProofFailures{});
 }
 
 }  // namespace
@@ -178,7 +288,9 @@ void add_search_alpha_command(CLI::App& app, Context& ctx) {
   CLI::App* c = app.add_subcommand("search-alpha", "Search α_long × α_short for the best proven bound, with a certificate that no α does better");
   c->add_option("--objective", a->objective, "Column to optimize: min_* maximized, max_* minimized");
   c->add_option("--constraint", a->constraints, "COLUMN<=X or COLUMN>=X on a proven bound (repeatable)");
-  c->add_option("--pareto", a->pareto, "COLUMN,COLUMN: a two-objective front (not implemented yet)");
+  c->add_option("--pareto", a->pareto,
+                "A,B: the proven front of A against B (A optimized under a sweep of constraints on B; every point proven, with a certificate)");
+  c->add_option("--pareto-steps", a->pareto_steps, "Constraint thresholds on B between the two single-objective ends (default 5)");
   c->add_flag("--safe", a->safe, "Only α for which no BCC tetrahedron can invert");
   c->add_flag("--ordered-warping", a->ordered, "Ordered warping (§3.1.3)");
   c->add_flag("--double-sided", a->double_sided, "Quadruple-zero tetrahedra are output (double-sided meshes)");
@@ -186,11 +298,12 @@ void add_search_alpha_command(CLI::App& app, Context& ctx) {
   c->add_option("--box", a->box, "L0,L1,S0,S1: the α_long × α_short region (default 0,0.5,0,0.5: all of (0, 1/2]^2)");
   c->add_option("--tolerance", a->tolerance, "Tolerance of the reported points' proofs in degrees (default 1e-5, as prove table-3.2)");
   c->add_option("--gap", a->gap, "Target gap of the certificate in degrees (default 0.01)");
-  c->add_option("--budget", a->budget, "N proofs, or Ns seconds (the certificate then covers the boxes left open)");
+  c->add_option("--budget", a->budget, "N proofs, or Ns seconds (the certificate then covers the boxes left open); with --pareto, per search");
   c->add_option("--threads", a->threads, "Threads (0: all cores)");
   c->add_option("--json", a->json, "Write the result as JSON ('-' for stdout)");
   c->add_option("--markdown", a->markdown, "Write a Markdown summary ('-' for stdout)");
-  c->add_option("--plot", a->plot, "SVG of the Pareto front (with --pareto)");
+  c->add_option("--plot", a->plot, "FILE.svg: plot the front (with --pareto)");
+  c->add_option("--plot-with", a->plot_with, "JSON of an earlier --pareto run to draw in the same plot (repeatable)");
   c->callback([a, &ctx]() { run(*a, ctx); });
 }
 

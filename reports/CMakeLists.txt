@@ -2,6 +2,7 @@
 # graded variant, Table 4.1, Lemmas 11-12 and Theorem 14); the committed reference outputs
 # live beside them. Depends on the verifier, never the other way round.
 add_library(certimesh_reports STATIC
+  alpha_pareto_plot.cpp
   lattice_report.cpp
   table32_graded_report.cpp
   table32_report.cpp

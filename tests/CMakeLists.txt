@@ -6,6 +6,8 @@ add_executable(certimesh-tests
   support_cube_grid_mesh.cpp
   test_alpha_box.cpp
   test_alpha_column_prover.cpp
+  test_alpha_pareto.cpp
+  test_alpha_pareto_plot.cpp
   test_alpha_search.cpp
   test_alpha_setting.cpp
   test_alpha_witness.cpp

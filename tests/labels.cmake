@@ -32,6 +32,8 @@ set(certimesh_slow_tests
   "^CliRealModels\\."
   "^CliProve\\."
   "^CliSearchAlpha\\.APoint"
+  "^CliSearchAlpha\\.GradedPoints"
+  "^CliSearchAlpha\\.ParetoFront"
   "^CliProveScheme\\.UniformRow"
   "^RefineCli\\."
   "^CliStuff\\.CheckBoundsPassesForEveryRowOnATorus$"

@@ -6,6 +6,7 @@
 add_library(certimesh_verifier STATIC
   alpha/alpha_box.cpp
   alpha/column_prover.cpp
+  alpha/pareto.cpp
   alpha/setting.cpp
   alpha/search.cpp
   alpha/witness.cpp
