@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 
 #include "verifier/alpha/column_prover.hpp"
 #include "verifier/alpha/search.hpp"
@@ -17,17 +18,28 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// CPU seconds of the whole process (every thread): the figure a loaded, shared machine does
+// not distort the way wall time is.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 // Candidates around row 2's α (unsafe, single-sided), each proven as a Table 3.2 row.
 void BM_CandidatesProvenPerMinute(benchmark::State& state) {
   const Setting s;
   int n = 0;
-  double secs = 0;
+  double secs = 0, cpu = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = process_cpu_seconds();
     for (int k = 0; k < 4; ++k, ++n) benchmark::DoNotOptimize(prove_point(s, 0.28511 + 1e-4 * k, 0.39882 - 1e-4 * k, 1e-5, 2));
     secs += seconds_since(t0);
+    cpu += process_cpu_seconds() - c0;
   }
-  state.counters["candidates_per_minute"] = 60.0 * n / secs;
+  state.counters["candidates_per_minute"] = 60.0 * n / secs;           // wall, 2 threads
+  state.counters["candidates_per_cpu_minute"] = 60.0 * n / cpu;        // per CPU minute (all threads)
 }
 BENCHMARK(BM_CandidatesProvenPerMinute)->Unit(benchmark::kSecond)->Iterations(1);
 
