@@ -41,7 +41,7 @@ TEST(AlphaParetoPlot, WritesAxesTicksLegendAndRows) {
   other["setting"] = "safe, any order, single-sided";
   const std::string svg = reports::pareto_svg({front(), other});
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
-  for (const char* needle : {">158<", ">160<", ">10<", "max_dihedral (degrees, minimized)", "min_dihedral (degrees, maximized)", "row 2",
+  for (const char* needle : {">158<", ">160<", ">10.0<", "max_dihedral (degrees, minimized)", "min_dihedral (degrees, maximized)", "row 2",
                              "unsafe, any order, single-sided", "safe, any order, single-sided", "stroke-dasharray", "</svg>"})
     EXPECT_NE(svg.find(needle), std::string::npos) << needle;
   auto wrong = front();

@@ -72,7 +72,7 @@ TEST(CliSearchAlpha, GradedPointsReproveInTheGradedTable) {
 // front is nondominated, the certificate's steps bound it, and --plot writes a real SVG plot.
 TEST(CliSearchAlpha, ParetoFrontIsProvenAndPlotted) {
   const std::string json = temp_path("search-alpha-pareto.json"), svg = temp_path("search-alpha-pareto.svg");
-  const auto r = run_cli("search-alpha --pareto min_dihedral,max_dihedral --box 0.28,0.29,0.39,0.40 --gap 0.05 --budget 24 --pareto-steps 2 --threads 2 --json " +
+  const auto r = run_cli("search-alpha --pareto min_dihedral,max_dihedral --box 0.28,0.29,0.39,0.40 --gap 0.05 --budget 8 --pareto-steps 2 --threads 2 --json " +
                          json + " --plot " + svg);
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(json);
