@@ -106,6 +106,16 @@ TEST(CertificateCheckSlow, AcceptsAGradedRow) {
   EXPECT_NE(r.out.find("graded (diagonal)"), std::string::npos) << r.out;
 }
 
+// Row 14 (certimesh's, issue 13): the checker's own statement of the α table has it, and its
+// whole-row certificate is accepted with the same safety and bounds.
+TEST(CertificateCheckSlow, AcceptsRow14) {
+  const CliRun r = check(certificate("table-3.2-row14.cert", "table-3.2 --rows 14"));
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("ACCEPTED"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("row 14 safety: safe"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("min dihedral 7.7070"), std::string::npos) << r.out;
+}
+
 TEST(CertificateCheckSlow, AcceptsTheorem14) {
   const CliRun r = check(certificate("theorem-14.cert", "theorem-14"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
