@@ -2,6 +2,7 @@
 // exit 2; a point region proves that α as prove table-3.2 does and writes its JSON.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -49,7 +50,8 @@ TEST(CliSearchAlpha, APointRegionIsProvenAsTheRowIs) {
 // --graded: the search's point proofs are the graded table's (prove table-3.2-graded, the
 // diagonal variant's combined bounds): at row 5's α every column equals the committed
 // reports/table-3.2-graded.json, and min exposed plane is the graded 14.3153°, not the
-// uniform 15.1645° (a search that ignored --graded would fail here).
+// uniform 15.1645° (a search that ignored --graded would fail here). The graded report's
+// combined bounds are rounded outward to 4 decimals: equal to that rounding.
 TEST(CliSearchAlpha, GradedPointsReproveInTheGradedTable) {
   const std::string json = temp_path("search-alpha-graded-row5.json");
   const auto r = run_cli("search-alpha --graded --safe --ordered-warping --objective min_exposed_plane --box 0.24999,0.24999,0.42978,0.42978 --json " + json);
@@ -63,7 +65,10 @@ TEST(CliSearchAlpha, GradedPointsReproveInTheGradedTable) {
   ASSERT_TRUE(j["found"].get<bool>());
   for (const char* c : {"min_dihedral", "max_dihedral", "min_plane", "max_plane", "min_exposed_plane", "max_exposed_plane"}) {
     ASSERT_TRUE(j["best"][c]["bounded"].get<bool>()) << c;
-    EXPECT_NEAR(j["best"][c]["bound"].get<double>(), graded[c]["diagonal"]["bound_full"].get<double>(), 1e-9) << c;
+    // The graded report keeps the combined bound rounded outward to 4 decimals.
+    const double mine = j["best"][c]["bound"].get<double>(), table = graded[c]["diagonal"]["bound_full"].get<double>();
+    EXPECT_LT(std::fabs(mine - table), 1e-4) << c;
+    EXPECT_TRUE(std::string(c).rfind("min_", 0) == 0 ? mine >= table : mine <= table) << c << ": the rounding is outward";
   }
   EXPECT_NEAR(j["best_value"].get<double>(), 14.3153, 1e-4);
 }
