@@ -52,7 +52,7 @@ TEST(CliProveScheme, DeriveWritesTheCommittedUncutScheme) {
 TEST(CliProveScheme, BadInputIsOneLineAndExitTwo) {
   const std::vector<std::string> bad = {"prove scheme /nonexistent/scheme.json", "prove scheme", "prove scheme --derive nothing",
                                         "prove scheme " + scheme("uniform-bcc.json") + " --alpha-long 0.7 --alpha-short 0.3",
-                                        "prove scheme " + scheme("uniform-bcc.json") + " --rows 14"};
+                                        "prove scheme " + scheme("uniform-bcc.json") +  " --rows 15"};  // past the α table (row 14 is certimesh's)
   for (const std::string& args : bad) {
     const auto r = run_cli(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;

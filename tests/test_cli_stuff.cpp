@@ -58,7 +58,7 @@ TEST(CliStuff, BadInputExitsTwoWithOneClearLine) {
     const char* says;
   } cases[] = {
       {"stuff --shape cube", "unknown shape"},
-      {"stuff --alpha-row 14", "alpha row 14"},
+      {"stuff --alpha-row 15", "alpha row 15"},  // 1-13 the thesis's, 14 certimesh's
       {"stuff --spacing 0", "spacing"},
       {"stuff --spacing -0.1", "spacing"},
       {"stuff --alpha-long 0.7 --alpha-short 0.3", "alpha_long"},
