@@ -79,12 +79,24 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
 
   Evaluator eval(f);  // counts the cut points' evaluations; probes counts its own
   const double half = 0.5 * o.spacing;
-  ProbeValues probes([&](const Vec3i& p) {
-    return Evaluator::checked(f, Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)});
-  });
-  CutCache cut_cache;
+  // The probes' values decide signs (octree, stencil digits, bisection) and, with --cut
+  // linear alone, the cut points' positions: every other cut method takes f.sign(), which
+  // has value()'s sign everywhere and skips a triangle surface's closest-point distance,
+  // as the uniform mesher does.
+  const bool signs_only = o.cut != CutMethod::Linear;
+  const auto world = [&o, half](const Vec3i& p) { return Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)}; };
+  ProbeValues::Along along;
+  if (signs_only)
+    along = [&f, world](const Vec3i& a, double sign_a, const Vec3i& b) -> std::optional<double> {
+      const Vec3d wb = world(b);
+      const std::optional<double> v = f.sign_along(world(a), sign_a, wb);
+      if (v) Evaluator::not_nan(f, wb, *v);
+      return v;
+    };
+  ProbeValues probes([&f, world, signs_only](const Vec3i& p) { return signs_only ? Evaluator::checked_sign(f, world(p)) : Evaluator::checked(f, world(p)); },
+                     std::move(along));
   LeafLattice leaves;
-  const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &cut_cache, &leaves);
+  const GradedOctree tree = GradedOctree::from_function(f, o, probes, eval, &leaves);
   const GradedOctreeStats& ts = tree.stats();
   st.domain_search = ts.domain_search;
   gs.octree_depth = tree.top_level();
@@ -95,6 +107,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   gs.extra_octants = ts.extra_octants;
   gs.balance_added = ts.balance_added;
   gs.max_level_added = ts.max_level_added;
+  gs.grading_added = ts.grading_added;
   gs.seconds_octree = seconds_since(t_start);
 
   // The background grid; cut points and warping on its vertices with the leaf BCC edges
@@ -105,6 +118,9 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   // The extra-octant rule's leaf lattice has these edges already.
   const SparseLattice lat = leaves.lattice.size() > 0 ? SparseLattice(leaves.lattice, bg.vertices)
                                                       : SparseLattice(bg.vertices, leaf_edges(tree.level(0), bg.leaf_points), o.origin, o.spacing);
+  const bool cuts_known = leaves.lattice.size() > 0;
+  std::vector<int32_t> known_edge_cut = std::move(leaves.edge_cut);
+  std::vector<CutPoint> known_cuts = std::move(leaves.cuts);
   leaves = {};
   gs.background_vertices = lat.size();
   const double seconds_background = seconds_since(t_bg);
@@ -176,7 +192,14 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
                      "; the leaves (spacing " + std::to_string(o.spacing) +
                      ") do not resolve the surface there: try a smaller spacing, or --search scan if the continuation from the seeds missed a part of it");
   }
-  compute_cut_points(s, lat, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, &cut_cache);
+  // lat is the extra-octant rule's leaf lattice with more points, none on an edge: its cut
+  // points are that lattice's (graded_lattice.hpp), in the same order.
+  if (cuts_known) {
+    s.edge_cut = std::move(known_edge_cut);
+    s.cuts = std::move(known_cuts);
+  } else {
+    compute_cut_points(s, lat, eval, o.cut == CutMethod::Linear, o.bisection_tolerance);
+  }
   st.cut_points = int64_t(s.cuts.size());
   st.seconds_cut_function = seconds_since(t_start) - seconds_background;
   const auto t_mesh = std::chrono::steady_clock::now();
