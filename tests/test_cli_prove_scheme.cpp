@@ -56,7 +56,7 @@ TEST(CliProveScheme, DeriveWritesTheCommittedUncutScheme) {
 TEST(CliProveScheme, BadInputIsOneLineAndExitTwo) {
   const std::vector<std::string> bad = {"prove scheme /nonexistent/scheme.json", "prove scheme", "prove scheme --derive nothing",
                                         "prove scheme " + scheme("uniform-bcc.json") + " --alpha-long 0.7 --alpha-short 0.3",
-                                        "prove scheme " + scheme("uniform-bcc.json") + " --rows 14",
+                                        "prove scheme " + scheme("uniform-bcc.json") + " --rows 15",  // past the α table (row 14 is certimesh's)
                                         "prove scheme --derive red-green --warp-limit sideways --write-scheme /dev/null",
                                         "prove scheme " + scheme("uniform-bcc.json") + " --warp-limit forbid",
                                         "prove scheme --derive kuhn-bisection-g9-s0 --write-scheme /dev/null"};

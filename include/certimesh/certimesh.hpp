@@ -66,7 +66,7 @@ struct StuffOptions {
   bool invert = false;
   std::optional<double> spacing;       // H; default 0.1
   std::optional<double> cells_across;  // H = bounding-box diagonal / N (instead of spacing)
-  int alpha_row = 0;                   // Table 3.1 row 1-13 (0: row 3, or the custom α)
+  int alpha_row = 0;                   // Table 3.1 row 1-13 or certimesh's row 14 (0: row 3, or the custom α)
   std::optional<double> alpha_long, alpha_short;
   bool ordered_warping = false;
   std::string cut = "bisection";       // or "linear"
@@ -109,7 +109,7 @@ void write(const Mesh& mesh, const std::string& path);
 Mesh read(const std::string& path);
 
 struct ProveOptions {
-  std::vector<int> rows;         // Table 3.1 rows 1-13; empty: all
+  std::vector<int> rows;         // Table 3.1 rows 1-13 and certimesh's row 14; empty: all
   double tolerance_deg = 1e-4;   // each bound within this of an attained angle
   std::string arith = "double";  // or "mpfr"
   int precision = 128;           // MPFR bits

@@ -156,7 +156,7 @@ def stuff(shape: Optional[str] = None, *, sdf: Optional[Callable[[np.ndarray], A
         batch:   the batch size it prefers (only timing depends on it).
 
     The other options are those of ``certimesh stuff`` (README): ``spacing`` H (default 0.1)
-    or ``cells_across`` N, ``alpha_row`` (Table 3.1 row 1-13, default 3) or ``alpha_long`` /
+    or ``cells_across`` N, ``alpha_row`` (Table 3.1 row 1-13 or certimesh's row 14, default 3) or ``alpha_long`` /
     ``alpha_short``, ``ordered_warping``, ``cut`` ('bisection' or 'linear'), ``tolerance``,
     ``search`` ('continuation' or 'scan'), ``quadruple_zero`` ('discard', 'heuristic',
     'keep', 'detect'), ``qz_bounds``, ``graded``, ``extra_octants``, ``max_level`` (graded:
