@@ -3,6 +3,8 @@
 // (reports/trust.md). The certificate of the row is written once per build (cached under the
 // build directory, keyed by the prover binary) and shared by the test processes.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <fstream>
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -106,16 +108,6 @@ TEST(CertificateCheckSlow, AcceptsAGradedRow) {
   EXPECT_NE(r.out.find("graded (diagonal)"), std::string::npos) << r.out;
 }
 
-// Row 14 (certimesh's, issue 13): the checker's own statement of the α table has it, and its
-// whole-row certificate is accepted with the same safety and bounds.
-TEST(CertificateCheckSlow, AcceptsRow14) {
-  const CliRun r = check(certificate("table-3.2-row14.cert", "table-3.2 --rows 14"));
-  EXPECT_EQ(r.code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("ACCEPTED"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("row 14 safety: safe"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("min dihedral 7.7070"), std::string::npos) << r.out;
-}
-
 TEST(CertificateCheckSlow, AcceptsTheorem14) {
   const CliRun r = check(certificate("theorem-14.cert", "theorem-14"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
@@ -125,15 +117,23 @@ TEST(CertificateCheckSlow, AcceptsTheorem14) {
   EXPECT_NE(r.out.find("the theorem's bounds hold"), std::string::npos) << r.out;
 }
 
-// The whole Table 3.2 (all 13 rows): CI re-checks the complete certificate on every run
-// (scripts/bench-certificates.sh stays the benchmark of the same two commands).
+// The whole Table 3.2 (rows 1-13 and certimesh's row 14): CI re-checks the complete
+// certificate on every run (scripts/bench-certificates.sh stays the benchmark of the same two
+// commands). The checker's case count must be the committed report's, row by row summed; row
+// 14 is in the checker's own statement of the α table, with its safety and bounds.
 TEST(CertificateCheckSlow, AcceptsTheWholeTable32) {
+  std::ifstream in(std::string(CERTIMESH_SOURCE_DIR) + "/reports/table-3.2.json");
+  const auto report = nlohmann::json::parse(in);
+  int64_t cases = 0;
+  for (const auto& row : report["rows"]) cases += row["case_fingerprint"]["cases"].get<int64_t>();
   const CliRun r = check(certificate("table-3.2.cert", "table-3.2"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("ACCEPTED"), std::string::npos) << r.out;
-  for (int row = 1; row <= 13; ++row)
-    EXPECT_NE(r.out.find("  row " + std::to_string(row) + ": "), std::string::npos) << "row " << row << " not checked\n" << r.out;
-  EXPECT_NE(r.out.find("checked: 829416 cases,"), std::string::npos) << r.out;
+  for (const auto& row : report["rows"])
+    EXPECT_NE(r.out.find("  row " + row["row"].dump() + ": "), std::string::npos) << "row " << row["row"] << " not checked\n" << r.out;
+  EXPECT_NE(r.out.find("checked: " + std::to_string(cases) + " cases,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("row 14 safety: safe"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("min dihedral 7.7070"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("sealed content intact"), std::string::npos) << r.out;
 }
 
