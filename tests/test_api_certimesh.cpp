@@ -164,7 +164,7 @@ TEST(PublicApi, ProveRowTwo) {
   ASSERT_EQ(j["rows"].size(), 1u);
   EXPECT_EQ(j["rows"][0]["row"], 2);
   EXPECT_TRUE(j["rows"][0]["min_dihedral"]["matches_published"].get<bool>());
-  o.rows = {14};
+  o.rows = {15};  // rows 1-13 and certimesh's row 14 exist
   EXPECT_THROW(certimesh::prove_table_3_2(o), certimesh::Error);
   o.rows = {2};
   o.arith = "quad";

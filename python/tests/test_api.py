@@ -179,7 +179,7 @@ def test_errors_are_value_errors_with_the_clis_message():
     with pytest.raises(ValueError, match=re.escape("--cut must be bisection or linear, got 'exact'")):
         certimesh.stuff(shape="sphere", cut="exact")
     with pytest.raises(certimesh.Error, match="Table 3.1"):
-        certimesh.stuff(shape="sphere", alpha_row=14)
+        certimesh.stuff(shape="sphere", alpha_row=15)  # rows 1-13 and certimesh's row 14 exist
 
 
 def test_sdf_returning_the_wrong_shape():
