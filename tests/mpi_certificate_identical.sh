@@ -12,29 +12,13 @@ shift 2
 mpirun=("$@")
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-run() {  # run NAME COMMAND...: the certificate in $out/NAME.cert
-  local name=$1
-  shift
-  if ! "$@" --certificate "$out/$name.cert" --json "$out/$name.json" >"$out/$name.out" 2>"$out/$name.err"; then
-    echo "FAILED: $*"
-    cat "$out/$name.err"
-    exit 1
-  fi
-}
+certificates=1
+source "$(dirname "${BASH_SOURCE[0]}")/mpi_runs.sh"
 run one "$cli" prove table-3.2 --rows 13 --threads 1
 run ranks "${mpirun[@]}" -np 2 "$cli" prove table-3.2 --rows 13 --threads 1
 status=0
-if cmp -s "$out/one.cert" "$out/ranks.cert"; then
-  echo "certificate: 2 ranks identical to one process ($(stat -c %s "$out/one.cert") bytes)"
-else
-  echo "certificate: 2 ranks DIFFER from one process: $(cmp "$out/one.cert" "$out/ranks.cert" || true)"
-  status=1
-fi
-lines=$(grep -c '^certificate:' "$out/ranks.out" || true)
-if [ "$lines" != 1 ]; then
-  echo "certificate: 2 ranks announced it $lines times, not once"
-  status=1
-fi
+same_as_one certificate cert ranks
+printed_once certificate '^certificate:' announcements
 if "$check" "$out/ranks.cert" --threads 2 >"$out/check.out" 2>&1; then
   echo "certimesh-check accepts the 2-rank certificate"
 else

@@ -13,33 +13,13 @@ mpirun=("$@")
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 search=(search-alpha --objective min_dihedral --safe --constraint 'max_plane<=160' --box 0.23,0.27,0.39,0.43 --budget 2)
-run() {  # run NAME COMMAND...: the JSON in $out/NAME.json
-  local name=$1
-  shift
-  if ! "$@" --json "$out/$name.json" >"$out/$name.out" 2>"$out/$name.err"; then
-    echo "FAILED: $*"
-    cat "$out/$name.err"
-    exit 1
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/mpi_runs.sh"
 run one "$cli" "${search[@]}" --threads 1
 run ranks "${mpirun[@]}" -np 2 "$cli" "${search[@]}" --threads 1
 CERTIMESH_MPI_SCHEDULE=master run master "${mpirun[@]}" -np 2 "$cli" "${search[@]}" --threads 1
 run threads "$cli" "${search[@]}" --threads 2
 status=0
 grep -q '"found": true' "$out/one.json" || { echo "search-alpha: no feasible α found (the test region should hold one)"; status=1; }
-for v in ranks master threads; do
-  if cmp -s "$out/one.json" "$out/$v.json"; then
-    echo "search-alpha: $v identical to one process"
-  else
-    echo "search-alpha: $v DIFFERS from one process:"
-    diff "$out/one.json" "$out/$v.json" | head -20
-    status=1
-  fi
-done
-reports=$(grep -c '^search-alpha:' "$out/ranks.out" || true)
-if [ "$reports" != 1 ]; then
-  echo "search-alpha: 2 ranks printed $reports reports, not 1"
-  status=1
-fi
+same_as_one search-alpha json ranks master threads
+printed_once search-alpha '^search-alpha:' reports
 exit $status

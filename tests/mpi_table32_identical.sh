@@ -9,15 +9,7 @@ shift
 mpirun=("$@")
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-run() {  # run NAME COMMAND...: the JSON in $out/NAME.json
-  local name=$1
-  shift
-  if ! "$@" --json "$out/$name.json" >"$out/$name.out" 2>"$out/$name.err"; then
-    echo "FAILED: $*"
-    cat "$out/$name.err"
-    exit 1
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/mpi_runs.sh"
 status=0
 for proof in "table-3.2 --rows 13" "table-3.2-graded --rows 13"; do
   # shellcheck disable=SC2086
@@ -30,21 +22,8 @@ for proof in "table-3.2 --rows 13" "table-3.2-graded --rows 13"; do
     run threads "$cli" prove "$@" --threads 2
     variants+=(master threads)
   fi
-  sed -E '/"seconds":/d' "$out/one.json" >"$out/one.stripped"
-  for v in "${variants[@]}"; do
-    sed -E '/"seconds":/d' "$out/$v.json" >"$out/$v.stripped"
-    if cmp -s "$out/one.stripped" "$out/$v.stripped"; then
-      echo "prove $proof: $v identical to one process"
-    else
-      echo "prove $proof: $v DIFFERS from one process:"
-      diff "$out/one.stripped" "$out/$v.stripped" | head -20
-      status=1
-    fi
-  done
-  summaries=$(grep -c '^Table 3.2' "$out/ranks.out" || true)
-  if [ "$summaries" != 1 ]; then
-    echo "prove $proof: 2 ranks printed $summaries summaries, not 1"
-    status=1
-  fi
+  for v in one "${variants[@]}"; do sed -E '/"seconds":/d' "$out/$v.json" >"$out/$v.stripped"; done
+  same_as_one "prove $proof" stripped "${variants[@]}"
+  printed_once "prove $proof" '^Table 3.2' summaries
 done
 exit $status
