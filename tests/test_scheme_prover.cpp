@@ -29,18 +29,42 @@ cases::Scheme scheme(const std::string& file) { return cases::read_scheme(std::s
 
 double bound_of(const verifier::ColumnResult& col, int c) { return std::stod(reports::outward4(col.bound, c % 2 == 0)); }
 
+// Row `row` of the committed report `report`, proven through the scheme `file` at the
+// report's tolerance.
+struct ReproducedRow {
+  verifier::SchemeRowResult result;
+  const nlohmann::json& reference;
+};
+ReproducedRow prove_like(const std::string& file, const std::string& report, int row) {
+  const auto& ref = committed(report);
+  const auto s = scheme(file);
+  verifier::ProveOptions o;
+  o.tolerance_deg = ref["tolerance_deg"].get<double>();
+  return {verifier::prove_scheme_row(s, row, cases::scheme_row_spec(s, row), o), ref["rows"][row - 1]};
+}
+
+// Column c proven as the reference entry jc says: unbounded where it is null, else the same
+// four-decimal bound attained in the same case. False when unbounded (nothing more to check).
+bool expect_column(const verifier::ColumnResult& col, const nlohmann::json& jc, int c) {
+  const char* name = verifier::column_name(verifier::Column(c));
+  if (jc["bound"].is_null()) {
+    EXPECT_FALSE(col.bounded) << name;
+    return false;
+  }
+  EXPECT_TRUE(col.bounded) << name;
+  if (!col.bounded) return false;
+  EXPECT_EQ(bound_of(col, c), jc["bound"].get<double>()) << name;
+  EXPECT_EQ(col.case_id, jc["case"].get<std::string>()) << name;
+  return true;
+}
+
 }  // namespace
 
 class SchemeRow : public ::testing::TestWithParam<int> {};
 
 TEST_P(SchemeRow, UniformBccReproducesTable32) {
   const int row = GetParam();
-  const auto& ref = committed("table-3.2.json");
-  const auto s = scheme("uniform-bcc.json");
-  verifier::ProveOptions o;
-  o.tolerance_deg = ref["tolerance_deg"].get<double>();
-  const auto r = verifier::prove_scheme_row(s, row, cases::scheme_row_spec(s, row), o);
-  const auto& jr = ref["rows"][row - 1];
+  const auto [r, jr] = prove_like("uniform-bcc.json", "table-3.2.json", row);
   ASSERT_EQ(jr["row"], row);
   ASSERT_TRUE(r.has_stuffed);
   EXPECT_EQ(r.stuffed.case_fingerprint, jr["case_fingerprint"]["hash"].get<std::string>());
@@ -48,28 +72,14 @@ TEST_P(SchemeRow, UniformBccReproducesTable32) {
   EXPECT_EQ(r.stuffed.safety.safe, jr["safe"].get<bool>());
   ASSERT_EQ(r.variants.size(), 1u);
   for (int c = 0; c < verifier::kColumns; ++c) {
-    const char* name = verifier::column_name(verifier::Column(c));
-    const auto& col = r.variants[0].combined[c];
-    const auto& jc = jr[name];
     EXPECT_FALSE(r.variants[0].from_whole[c]);
-    if (jc["bound"].is_null()) {
-      EXPECT_FALSE(col.bounded) << name;
-      continue;
-    }
-    ASSERT_TRUE(col.bounded) << name;
-    EXPECT_EQ(bound_of(col, c), jc["bound"].get<double>()) << name;
-    EXPECT_EQ(col.case_id, jc["case"].get<std::string>()) << name;
+    expect_column(r.variants[0].combined[c], jr[verifier::column_name(verifier::Column(c))], c);
   }
 }
 
 TEST_P(SchemeRow, InteriorGradedReproducesTheGradedTable) {
   const int row = GetParam();
-  const auto& ref = committed("table-3.2-graded.json");
-  const auto s = scheme("interior-graded.json");
-  verifier::ProveOptions o;
-  o.tolerance_deg = ref["tolerance_deg"].get<double>();
-  const auto r = verifier::prove_scheme_row(s, row, cases::scheme_row_spec(s, row), o);
-  const auto& jr = ref["rows"][row - 1];
+  const auto [r, jr] = prove_like("interior-graded.json", "table-3.2-graded.json", row);
   ASSERT_EQ(jr["row"], row);
   EXPECT_EQ(r.stuffed.case_fingerprint, jr["case_fingerprint"]["uniform"].get<std::string>());
   ASSERT_EQ(r.variants.size(), 3u);
@@ -81,15 +91,9 @@ TEST_P(SchemeRow, InteriorGradedReproducesTheGradedTable) {
     for (int c = 0; c < verifier::kColumns; ++c) {
       const char* name = verifier::column_name(verifier::Column(c));
       const auto& jc = jr[name][v.name];
-      const auto& col = v.combined[c];
-      if (jc["bound"].is_null()) {
-        EXPECT_FALSE(col.bounded) << name;
-        continue;
+      if (expect_column(v.combined[c], jc, c)) {
+        EXPECT_EQ(v.from_whole[c] ? v.combined[c].witness_case.class_tag : std::string("leaf BCC"), jc["attained_by"].get<std::string>()) << name;
       }
-      ASSERT_TRUE(col.bounded) << name;
-      EXPECT_EQ(bound_of(col, c), jc["bound"].get<double>()) << name;
-      EXPECT_EQ(col.case_id, jc["case"].get<std::string>()) << name;
-      EXPECT_EQ(v.from_whole[c] ? col.witness_case.class_tag : std::string("leaf BCC"), jc["attained_by"].get<std::string>()) << name;
     }
   }
 }
