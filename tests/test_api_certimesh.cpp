@@ -29,6 +29,18 @@ class TorusCut final : public certimesh::CutFunction {
   std::string describe() const override { return "torus"; }
 };
 
+// The public mesh m is the library's mesh ref: the same points bit for bit, tetrahedra and
+// boundary (a fatal failure on a different vertex count or position).
+void expect_same_mesh(const certimesh::Mesh& m, const certimesh::TetMesh& ref) {
+  ASSERT_EQ(m.points.size(), ref.vertices.size());
+  for (size_t i = 0; i < m.points.size(); ++i) {
+    const auto& v = ref.vertices[i];
+    ASSERT_TRUE(m.points[i][0] == v.x && m.points[i][1] == v.y && m.points[i][2] == v.z) << i;
+  }
+  EXPECT_EQ(m.tets, ref.tets);
+  EXPECT_EQ(m.boundary, ref.boundary);
+}
+
 certimesh::BatchFunction batch_torus(size_t batch, int64_t* calls) {
   certimesh::BatchFunction f;
   f.values = [calls](const double* p, size_t n, double* out) {
@@ -54,13 +66,11 @@ TEST(PublicApi, BatchFunctionMeshEqualsTheCutFunctionMesh) {
     s.spacing = 0.08;
     s.threads = threads;
     const certimesh::Mesh m = certimesh::stuff(batch_torus(batch, &calls), s);
-    ASSERT_EQ(m.points.size(), ref.mesh.vertices.size()) << batch << " " << threads;
-    for (size_t i = 0; i < m.points.size(); ++i) {
-      const auto& v = ref.mesh.vertices[i];
-      ASSERT_TRUE(m.points[i][0] == v.x && m.points[i][1] == v.y && m.points[i][2] == v.z) << i;
+    {
+      SCOPED_TRACE("batch " + std::to_string(batch) + ", threads " + std::to_string(threads));
+      expect_same_mesh(m, ref.mesh);
     }
-    EXPECT_EQ(m.tets, ref.mesh.tets);
-    EXPECT_EQ(m.boundary, ref.mesh.boundary);
+    if (::testing::Test::HasFatalFailure()) return;
     const auto stats = nlohmann::json::parse(m.stats_json);
     EXPECT_EQ(stats["cut_function_evaluations"].get<int64_t>(), ref.stats.cut_function_evaluations);
     if (batch == (1 << 16) && threads == 1) {
@@ -82,13 +92,11 @@ TEST(PublicApi, GradedBatchFunctionMeshEqualsTheCutFunctionMesh) {
     s.threads = threads;
     s.graded = true;
     const certimesh::Mesh m = certimesh::stuff(batch_torus(batch, &calls), s);
-    ASSERT_EQ(m.points.size(), ref.mesh.vertices.size()) << batch << " " << threads;
-    for (size_t i = 0; i < m.points.size(); ++i) {
-      const auto& v = ref.mesh.vertices[i];
-      ASSERT_TRUE(m.points[i][0] == v.x && m.points[i][1] == v.y && m.points[i][2] == v.z) << i;
+    {
+      SCOPED_TRACE("batch " + std::to_string(batch) + ", threads " + std::to_string(threads));
+      expect_same_mesh(m, ref.mesh);
     }
-    EXPECT_EQ(m.tets, ref.mesh.tets);
-    EXPECT_EQ(m.boundary, ref.mesh.boundary);
+    if (::testing::Test::HasFatalFailure()) return;
     if (threads == 1) {
       const auto stats = nlohmann::json::parse(m.stats_json);
       EXPECT_LT(calls * 100, stats["cut_function_evaluations"].get<int64_t>()) << "not batched";
