@@ -88,6 +88,9 @@ find_package(ZLIB REQUIRED)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" CMAKE_BUILD_TYPE_UPPER)
 
 include_directories(${PROJECT_SOURCE_DIR})
+# Before the subdirectories: api/ exports $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>, which
+# a fresh configure would otherwise leave empty (the cache only has it from the second run on).
+include(GNUInstallDirs)
 
 add_subdirectory(geometry)
 add_subdirectory(parallel)
@@ -103,7 +106,6 @@ add_subdirectory(checker)
 # The installable package: the public headers, libcertimesh.a (certimesh::certimesh) with the
 # internal static libraries it needs at link time, the certimesh binary, and a CMake config
 # that finds the system packages they link (cmake/certimeshConfig.cmake.in).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(CERTIMESH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/certimesh)
 install(TARGETS certimesh_api certimesh_reports certimesh_verifier certimesh_cases certimesh_meshers certimesh_refinement
