@@ -37,8 +37,8 @@ bool in_box(const Vec3i& p, const Vec3i& lo, const Vec3i& hi) {
   return true;
 }
 
-// The red (1:8) children of a BCC tetrahedron: four corner tetrahedra and the octahedron
-// split along the diagonal joining the midpoints of the two black (axis-aligned) edges.
+}  // namespace
+
 std::vector<Tet> red_children(const Tet& t) {
   std::array<std::array<Vec3i, 4>, 4> m{};
   for (int i = 0; i < 4; ++i)
@@ -69,6 +69,8 @@ std::vector<Tet> red_children(const Tet& t) {
   }
   throw std::logic_error("surface patch: no axis-aligned octahedron diagonal (not a BCC tetrahedron)");
 }
+
+namespace {
 
 int64_t volume6(const Tet& t) { return orient6(t[0], t[1], t[2], t[3]); }
 
@@ -112,6 +114,82 @@ std::vector<int64_t> class_key(const Tet& t, const std::array<std::vector<Vec3i>
 }
 
 }  // namespace
+
+std::vector<Tet> green_children(const Tet& t, const std::vector<std::pair<int, int>>& split, std::string& kind) {
+  std::vector<Tet> kids;
+  if (split.empty()) {
+    kids.push_back(t);
+    kind = "BCC L1";
+  } else if (split.size() == 1) {
+    const auto [i, j] = split[0];
+    const Vec3i m = mid(t[i], t[j]);
+    Tet a = t, b = t;
+    a[size_t(i)] = m;
+    b[size_t(j)] = m;
+    kids = {a, b};
+    kind = "green-1 L1";
+  } else if (split.size() == 3) {
+    std::set<int> vs;
+    for (const auto& [i, j] : split) vs.insert(i), vs.insert(j);
+    if (vs.size() != 3) throw std::logic_error("red-green: three split edges not on one face");
+    int d = 0;
+    while (vs.count(d)) ++d;
+    const std::vector<int> f(vs.begin(), vs.end());
+    const Vec3i m01 = mid(t[f[0]], t[f[1]]), m12 = mid(t[f[1]], t[f[2]]), m02 = mid(t[f[0]], t[f[2]]);
+    kids = {{t[d], t[f[0]], m01, m02}, {t[d], t[f[1]], m12, m01}, {t[d], t[f[2]], m02, m12}, {t[d], m01, m12, m02}};
+    kind = "green-3 L1";
+  } else if (split.size() == 2) {
+    const auto [a0, a1] = split[0];
+    const auto [b0, b1] = split[1];
+    const Vec3i ma = mid(t[a0], t[a1]), mb = mid(t[b0], t[b1]);
+    int shared = -1;
+    for (int x : {a0, a1})
+      if (x == b0 || x == b1) shared = x;
+    if (shared < 0) {  // opposite edges: four tetrahedra around the segment joining the midpoints
+      kids = {{t[a0], ma, t[b0], mb}, {t[a0], ma, mb, t[b1]}, {ma, t[a1], t[b0], mb}, {ma, t[a1], mb, t[b1]}};
+      kind = "green-2o L1";
+    } else {  // two edges of one face (a, b, c) sharing b, d opposite
+      const int b = shared, a = a0 == b ? a1 : a0, c = b0 == b ? b1 : b0;
+      int d = 0;
+      while (d == a || d == b || d == c) ++d;
+      const Vec3i mab = ma, mbc = mb;
+      kids = {{t[d], mab, t[b], mbc}};
+      // The quadrilateral (a, mab, mbc, c) is split by the diagonal from the
+      // lexicographically smaller of a and c: both tetrahedra on the face decide alike.
+      if (lex_less(t[a], t[c])) kids.insert(kids.end(), {{t[d], t[a], mab, mbc}, {t[d], t[a], mbc, t[c]}});
+      else kids.insert(kids.end(), {{t[d], t[c], mbc, mab}, {t[d], t[c], mab, t[a]}});
+      kind = "green-2f L1";
+    }
+  } else {
+    throw std::logic_error("red-green: a split pattern the plane transition should not produce (" + std::to_string(split.size()) + " edges)");
+  }
+  return kids;
+}
+
+std::vector<int64_t> whole_class_key(const WholeClass& w) {
+  // Scale: the largest power of two dividing every vertex difference and warp vector.
+  int64_t g = 0;
+  const auto add = [&g](const Vec3i& d) {
+    for (int a = 0; a < 3; ++a) g = std::gcd(g, int64_t(std::abs(d[a])));
+  };
+  for (int k = 1; k < 4; ++k) add(w.v[size_t(k)] - w.v[0]);
+  for (const auto& ws : w.warps)
+    for (const auto& wp : ws) add(wp.D);
+  int shift = 0;
+  while (g > 0 && g % 2 == 0) g /= 2, ++shift;
+  const auto down = [shift](const Vec3i& d) { return Vec3i{d.x >> shift, d.y >> shift, d.z >> shift}; };
+  Tet t;
+  std::array<std::vector<Vec3i>, 4> dirs;
+  std::array<std::vector<int>, 4> codes;
+  for (int k = 0; k < 4; ++k) {
+    t[size_t(k)] = down(w.v[size_t(k)] - w.v[0]);
+    for (const auto& wp : w.warps[size_t(k)]) {
+      dirs[size_t(k)].push_back(down(wp.D));
+      codes[size_t(k)].push_back(wp.scaled() ? 16 * wp.scale_num + wp.scale_den : 0);
+    }
+  }
+  return class_key(t, dirs, codes);
+}
 
 Patch octree_transition_patch() {
   // Leaf cubes (keys at level 0) with z-keys 4..7 over an 8 × 8 square; the root (level 3)
@@ -172,54 +250,8 @@ Patch red_green_patch() {
     std::vector<std::pair<int, int>> split;
     for (const auto& e : kTetEdges)
       if (red_vertices.count(mid(t[e[0]], t[e[1]]))) split.push_back({e[0], e[1]});
-    std::vector<Tet> kids;
     std::string kind;
-    if (split.empty()) {
-      kids.push_back(t);
-      kind = "BCC L1";
-    } else if (split.size() == 1) {
-      const auto [i, j] = split[0];
-      const Vec3i m = mid(t[i], t[j]);
-      Tet a = t, b = t;
-      a[size_t(i)] = m;
-      b[size_t(j)] = m;
-      kids = {a, b};
-      kind = "green-1 L1";
-    } else if (split.size() == 3) {
-      std::set<int> vs;
-      for (const auto& [i, j] : split) vs.insert(i), vs.insert(j);
-      if (vs.size() != 3) throw std::logic_error("red-green: three split edges not on one face");
-      int d = 0;
-      while (vs.count(d)) ++d;
-      const std::vector<int> f(vs.begin(), vs.end());
-      const Vec3i m01 = mid(t[f[0]], t[f[1]]), m12 = mid(t[f[1]], t[f[2]]), m02 = mid(t[f[0]], t[f[2]]);
-      kids = {{t[d], t[f[0]], m01, m02}, {t[d], t[f[1]], m12, m01}, {t[d], t[f[2]], m02, m12}, {t[d], m01, m12, m02}};
-      kind = "green-3 L1";
-    } else if (split.size() == 2) {
-      const auto [a0, a1] = split[0];
-      const auto [b0, b1] = split[1];
-      const Vec3i ma = mid(t[a0], t[a1]), mb = mid(t[b0], t[b1]);
-      int shared = -1;
-      for (int x : {a0, a1})
-        if (x == b0 || x == b1) shared = x;
-      if (shared < 0) {  // opposite edges: four tetrahedra around the segment joining the midpoints
-        kids = {{t[a0], ma, t[b0], mb}, {t[a0], ma, mb, t[b1]}, {ma, t[a1], t[b0], mb}, {ma, t[a1], mb, t[b1]}};
-        kind = "green-2o L1";
-      } else {  // two edges of one face (a, b, c) sharing b, d opposite
-        const int b = shared, a = a0 == b ? a1 : a0, c = b0 == b ? b1 : b0;
-        int d = 0;
-        while (d == a || d == b || d == c) ++d;
-        const Vec3i mab = ma, mbc = mb;
-        kids = {{t[d], mab, t[b], mbc}};
-        // The quadrilateral (a, mab, mbc, c) is split by the diagonal from the
-        // lexicographically smaller of a and c: both tetrahedra on the face decide alike.
-        if (lex_less(t[a], t[c])) kids.insert(kids.end(), {{t[d], t[a], mab, mbc}, {t[d], t[a], mbc, t[c]}});
-        else kids.insert(kids.end(), {{t[d], t[c], mbc, mab}, {t[d], t[c], mab, t[a]}});
-        kind = "green-2f L1";
-      }
-    } else {
-      throw std::logic_error("red-green: a split pattern the plane transition should not produce (" + std::to_string(split.size()) + " edges)");
-    }
+    std::vector<Tet> kids = green_children(t, split, kind);
     int64_t sum = 0;
     for (auto& k : kids) {
       k = oriented(k);
@@ -383,8 +415,7 @@ Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit li
         int code = 0;  // 0: unscaled; j in 1..3: 2^-j; 8 + p: p/4
         if (limit == WarpLimit::LevelScaled) code = j;
         if (limit == WarpLimit::LocalSize) {
-          int q = 4;
-          while (q > 1 && 3 * int64_t(q) * q * norm2(u - t[k]) > 64 * h) --q;
+          const int q = stuffing::local_size_quarters(norm2(u - t[k]), h);
           code = q == 4 ? 0 : 8 + q;
         }
         dirs[k].push_back(u - t[k]);

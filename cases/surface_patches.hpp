@@ -23,6 +23,7 @@
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cases/scheme.hpp"
@@ -88,6 +89,28 @@ Patch kuhn_bisection_patch(int generations, int start);
 //   Forbid      no warp along an edge with j ≥ 1: a vertex that has a shorter edge does not
 //               warp along a longer one at all.
 enum class WarpLimit { Full, LevelScaled, LocalSize, Forbid };
+
+// The red (1:8) children of a BCC tetrahedron (vertices in leaf-lattice doubled
+// coordinates, any order): its four corner tetrahedra and the octahedron split along the
+// diagonal joining the midpoints of its two black (axis-aligned) edges — eight half-size BCC
+// tetrahedra (not oriented). Throws std::logic_error on a tetrahedron that is not BCC.
+std::vector<std::array<Vec3i, 4>> red_children(const std::array<Vec3i, 4>& t);
+
+// The green closure of a tetrahedron whose edges `split` (vertex index pairs in kTetEdges
+// order) have their midpoints as grid vertices: none → t itself ("BCC L1"); one →
+// 2 ("green-1"); two opposite → 4 ("green-2o"); two of one face → 3, the quadrilateral split
+// from its lexicographically smaller corner so both tetrahedra on the face agree
+// ("green-2f"); three of one face → 4 ("green-3"). `kind` gets the name (with " L1"). The
+// children are not oriented. Any other pattern throws std::logic_error: a red-green grid
+// red-refines such tetrahedra instead. The one closure the red-green patch and the
+// surface-graded mesher (meshers/stuffing/surface_graded_grid.hpp) share.
+std::vector<std::array<Vec3i, 4>> green_children(const std::array<Vec3i, 4>& t, const std::vector<std::pair<int, int>>& split, std::string& kind);
+
+// A canonical key of a whole class (tetrahedron and warps, with their alpha_scale) up to
+// the 48 signed axis permutations, the 24 vertex orders, translation and scale by powers of
+// two: congruent classes — e.g. a red-green transition at any level — have equal keys and
+// equal case sets up to similarity. A class with no warps keys its shape alone.
+std::vector<int64_t> whole_class_key(const WholeClass& w);
 
 Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit limit = WarpLimit::Full);
 

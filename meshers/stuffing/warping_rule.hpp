@@ -68,6 +68,19 @@ struct FractionRange {
   friend bool operator==(const FractionRange&, const FractionRange&) = default;
 };
 
+// The `local-size` warp limit of a surface-graded grid (issue 17; cases::WarpLimit::LocalSize
+// models it, the surface-graded mesher applies it): a vertex v whose shortest grid edge has
+// squared length shortest2 (doubled lattice units) may warp along a grid edge of squared
+// length edge2 only within (p/4)·α of that edge, p the largest in 1..4 with
+// p·|e| ≤ 4·b(v), b(v) = (2/√3)·√shortest2 — the black edge of a BCC lattice whose red edge
+// is v's shortest: v moves at most α·b(v) whatever the edge. Exact in integers; uniform BCC
+// edges (black 4 / red 3 at shortest 3) keep p = 4, their whole α. Returns p.
+inline int local_size_quarters(int64_t edge2, int64_t shortest2) {
+  int p = 4;
+  while (p > 1 && 3 * int64_t(p) * p * edge2 > 64 * shortest2) --p;
+  return p;
+}
+
 class WarpingRule {
  public:
   // alpha_long, alpha_short ∈ (0, ½] (StuffingOptions validates them); ordered: ordered
@@ -83,6 +96,11 @@ class WarpingRule {
   bool violates(double t, bcc::EdgeColor c, bool odd_end) const {
     const double a = alpha_[int(c)];
     return t < a || (t == a && takes_alpha_[int(c)][odd_end]);
+  }
+  // 1 with the local-size limit: a cut at fraction t from v violates v iff t < (p/4)·α, or,
+  // at p = 4, exactly as violates() (p: local_size_quarters of v on the edge).
+  bool violates_quarters(double t, bcc::EdgeColor c, bool odd_end, int p) const {
+    return p == 4 ? violates(t, c, odd_end) : t < alpha_[int(c)] * double(p) / 4.0;
   }
   // Does a cut at exactly α from v violate v (the midpoint convention's end)?
   bool takes_alpha(bcc::EdgeColor c, bool odd_end) const { return takes_alpha_[int(c)][odd_end]; }
