@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "api/improve_run.hpp"
 #include "geometry/errors.hpp"
@@ -90,7 +91,7 @@ void use_threads(const StuffOptions& a) {
   set_evaluation_threads(a.threads > 0 ? a.threads : hardware_threads());
 }
 
-StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const StuffOptions& a) {
+stuffing::StuffingOptions resolve_spacing(const CutFunction& f, stuffing::StuffingOptions o, const StuffOptions& a) {
   if (a.cells_across) {
     if (a.spacing) throw InputError("give either --spacing or --cells-across, not both");
     if (!(*a.cells_across > 0) || !std::isfinite(*a.cells_across)) throw InputError("--cells-across must be a positive number");
@@ -99,6 +100,11 @@ StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const Stuf
     const Vec3d d = b.hi - b.lo;
     o.spacing = std::sqrt(dot(d, d)) / *a.cells_across;
   }
+  return o;
+}
+
+StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const StuffOptions& a) {
+  o = resolve_spacing(f, std::move(o), a);
   if (a.improve && a.double_sided) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   ImproveArgs improve_args;  // checked by run_improvement
   improve_args.goal = a.improve_goal;

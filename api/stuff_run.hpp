@@ -36,6 +36,10 @@ struct StuffRun {
 // built: a triangle surface's construction uses them too.
 void use_threads(const StuffOptions& a);
 
+// o with the spacing from a.cells_across when given (bounding-box diagonal / N; a.spacing
+// must then be absent), else o itself. InputError on a bad value.
+stuffing::StuffingOptions resolve_spacing(const CutFunction& f, stuffing::StuffingOptions o, const StuffOptions& a);
+
 // Meshes f with options o: the spacing from a.cells_across when given (a.spacing must then
 // be absent), uniform or graded by a.graded, improved when a.improve (bounds kept); then
 // quality and statistics. The threads are use_threads(a)'s. Throws InputError on bad input

@@ -1,4 +1,5 @@
 // certimesh stuff: uniform isosurface stuffing of a built-in shape.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "meshers/domains/shapes.hpp"
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
+#include "meshers/stuffing/surface_graded_stuffer.hpp"
 
 namespace certimesh::app {
 namespace {
@@ -23,12 +25,52 @@ struct StuffArgs : StuffOptions {
   bool check_bounds = false;
   std::string lattice_config;
   bool quiet = false;
+  // --graded-surface (issue 17): the surface-graded mesher and its sizing field and scheme.
+  bool graded_surface = false;
+  std::string size_field;  // EXPR or FILE (meshers/stuffing/size_field.hpp); empty: curvature
+  std::string scheme = CERTIMESH_DEFAULT_SURFACE_SCHEME;
+  int top_level = 4;  // the coarsest level: black edge 2^N·H
 };
 
 std::string fmt_g(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
+}
+
+// --graded-surface: the red-green grid, warping and the uncut part; a cut tetrahedron of a
+// class without stencils ends the run with one line on stderr and exit 1 (no mesh).
+void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::StuffingOptions options, Context& ctx) {
+  if (a.graded || a.double_sided || a.improve || !a.lattice_config.empty() || a.check_bounds)
+    throw InputError("--graded-surface cannot be combined with --graded, --double-sided, --improve, --lattice-config or --check-bounds (not implemented for it yet)");
+  if (a.top_level < 0 || a.top_level > 12) throw InputError("--top-level must be in 0..12");
+  options = api::resolve_spacing(f, options, a);
+  stuffing::SurfaceGradedOptions so;
+  so.stuffing = options;
+  so.top_level = a.top_level;
+  const double H = options.spacing;
+  const auto field = a.size_field.empty() ? stuffing::curvature_size_field(f, 1.0, H, H * double(int64_t(1) << so.top_level), 0.5 * H)
+                                          : stuffing::parse_size_field(a.size_field);
+  const cases::Scheme scheme = cases::read_scheme(a.scheme);
+  const stuffing::SurfaceGradedParts p = stuffing::stuff_surface_graded_parts(f, *field, so, scheme);
+  const MeshQuality q = measure_quality(p.uncut);
+  if (!a.quiet) {
+    int lo = 99, hi = -1;
+    for (int32_t t : p.cut_tets) lo = std::min(lo, int(p.grid.level[size_t(t)])), hi = std::max(hi, int(p.grid.level[size_t(t)]));
+    std::printf("%s, finest H = %g, top level %d, size field %s, scheme %s\n", f.describe().c_str(), H, so.top_level, field->describe().c_str(), scheme.name.c_str());
+    std::printf("grid: %zu background tetrahedra, %zu vertices (%lld size and %lld balance refinements); %lld cut points, %lld warped vertices\n",
+                p.grid.tets.size(), p.grid.vertices.size(), (long long)p.grid.size_refinements, (long long)p.grid.balance_refinements,
+                (long long)p.cut_points, (long long)p.warped);
+    std::printf("uncut part: %lld tetrahedra, dihedral [%.4f, %.4f], inverted %lld; cut: %zu tetrahedra, levels %d..%d\n", (long long)q.tetrahedra,
+                q.dihedral_deg.min, q.dihedral_deg.max, (long long)q.inverted_tetrahedra, p.cut_tets.size(), hi < 0 ? 0 : lo, hi);
+  }
+  const std::string refused = stuffing::refusal(p, scheme.name);
+  if (!refused.empty()) {
+    std::fprintf(stderr, "certimesh: %s\n", refused.c_str());
+    ctx.exit_code = 1;
+    return;
+  }
+  for (const auto& out : a.outputs) write_mesh(p.uncut, out);
 }
 
 void run_stuff(const StuffArgs& a, Context& ctx) {
@@ -52,6 +94,8 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
     f = api::cut_function(a);
   }
   if (a.image.empty() && (a.iso || a.label || a.invert)) throw InputError("--iso, --label and --invert need --image FILE");
+  if (a.graded_surface) return run_graded_surface(a, *f, options, ctx);
+  if (!a.size_field.empty() || a.top_level != 4) throw InputError("--size-field and --top-level need --graded-surface");
   if (a.improve && !a.lattice_config.empty()) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
@@ -112,6 +156,12 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--qz-bounds", args->qz_bounds, "Heuristic bounds for custom alpha: six numbers")->delimiter(',');
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
+  c->add_flag("--graded-surface", args->graded_surface,
+              "Surface-graded (issue 17): red-green BCC grid graded by --size-field, warped by the scheme's local-size limit; exits 1 on a cut tetrahedron of a class without stencils");
+  c->add_option("--size-field", args->size_field,
+                "Graded surface: sizing h(x) (const:H, point:X,Y,Z:H0:G, plane:NX,NY,NZ,D:H0:G, shell:X,Y,Z,R:H0:G, or a FILE holding one); default: curvature");
+  c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black edge 2^N H)")->capture_default_str();
+  c->add_option("--scheme", args->scheme, "Graded surface: the scheme whose classes the grid must use")->capture_default_str();
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
   c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--grading-rate", args->grading_rate,

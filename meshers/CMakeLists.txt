@@ -21,6 +21,8 @@ add_library(certimesh_meshers STATIC
   stuffing/quadruple_zero.cpp
   stuffing/stencil_table.cpp
   stuffing/stuffing_options.cpp
+  stuffing/surface_graded_edges.cpp
+  stuffing/size_field.cpp
   stuffing/uniform_stuffer.cpp
   stuffing/warping.cpp
   stuffing/warping_rule.cpp
@@ -47,3 +49,9 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(certimesh_meshers PUBLIC certimesh_mesh certimesh_geometry fmt::fmt nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
 add_subdirectory(refinement)
 add_subdirectory(improve)
+# The surface-graded mesher (issue 17) reads its background classes from a scheme
+# (cases/scheme.hpp) and the red-green closure the prover's patch uses (cases/surface_patches.hpp).
+add_library(certimesh_surface_graded STATIC
+  stuffing/surface_graded_grid.cpp
+  stuffing/surface_graded_stuffer.cpp)
+target_link_libraries(certimesh_surface_graded PUBLIC certimesh_cases certimesh_meshers)

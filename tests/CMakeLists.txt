@@ -77,6 +77,9 @@ add_executable(certimesh-tests
   test_shapes.cpp
   test_stencil_table.cpp
   test_stuffing_matrix.cpp
+  test_surface_graded_grid.cpp
+  test_surface_graded_size_field.cpp
+  test_surface_graded_stuffer.cpp
   test_surface_patches.cpp
   test_table32_graded.cpp
   test_table32_mutations.cpp
@@ -84,7 +87,7 @@ add_executable(certimesh-tests
   test_triangle_surface.cpp
   test_uniform_stuffer.cpp
   test_warping_rule.cpp)
-target_link_libraries(certimesh-tests PRIVATE certimesh_api certimesh_reports certimesh_verifier certimesh_meshers GTest::gtest GTest::gtest_main)
+target_link_libraries(certimesh-tests PRIVATE certimesh_api certimesh_reports certimesh_verifier certimesh_surface_graded certimesh_meshers GTest::gtest GTest::gtest_main)
 target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CERTIMESH_CLI="$<TARGET_FILE:certimesh>"

@@ -7,6 +7,7 @@
 
 #include "meshers/domains/evaluation_threads.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
+#include "meshers/stuffing/surface_graded_edges.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -148,6 +149,10 @@ void compute_cut_points(LatticeState& s, Evaluator& f, bool linear, double toler
 void compute_cut_points(PointState& s, const SparseLattice& g, Evaluator& f, bool linear, double tolerance, CutCache* cache) {
   if (cache) cut_points_on<SparseLattice, true>(s, g, f, linear, tolerance, cache);
   else cut_points_on<SparseLattice, false>(s, g, f, linear, tolerance, nullptr);
+}
+
+void compute_cut_points(PointState& s, const RedGreenEdges& g, Evaluator& f, bool linear, double tolerance) {
+  cut_points_on<RedGreenEdges, false>(s, g, f, linear, tolerance, nullptr);
 }
 
 }  // namespace certimesh::stuffing

@@ -1,0 +1,39 @@
+// Sizing fields of the surface-graded mesher (issue 17): h(x) > 0, the black-edge length (world
+// units) the background tetrahedra near x should not exceed. The mesher red-refines a
+// background tetrahedron while its black edge is longer than h at any of its vertices or its
+// centroid (surface_graded_grid.hpp); h below the finest spacing H means "finest".
+//
+// `--size-field EXPR|FILE` (a FILE holds one EXPR):
+//   const:H                        h = H
+//   point:X,Y,Z:H0:G               h = H0 + G·|x − (X,Y,Z)|         (fine at a point)
+//   plane:NX,NY,NZ,D:H0:G          h = H0 + G·|n·x − D| / |n|       (fine at a plane)
+//   shell:X,Y,Z,R:H0:G             h = H0 + G·| |x − (X,Y,Z)| − R |  (fine on a sphere)
+// H0 > 0, G ≥ 0. Without --size-field: curvature_size_field (below).
+#pragma once
+#include <memory>
+#include <string>
+
+#include "geometry/vec3.hpp"
+#include "meshers/domains/cut_function.hpp"
+
+namespace certimesh::stuffing {
+
+class SizeField {
+ public:
+  virtual ~SizeField() = default;
+  virtual double at(const Vec3d& x) const = 0;
+  virtual std::string describe() const = 0;
+};
+
+// EXPR, or the name of a file holding one; InputError (one line) on anything else.
+std::unique_ptr<SizeField> parse_size_field(const std::string& expr_or_file);
+
+// The sizing derived from the surface when no field is given: h(x) = c / |κ(x)|, clamped
+// to [h_min, h_max], where κ(x) = div(∇f/|∇f|) at x is the mean curvature (sum of the
+// principal curvatures) of f's level set through x, by central differences of step `step`
+// (world units); c = 1 gives, on a sphere of radius R, h = R/2. Where ∇f vanishes or κ
+// does, h = h_max. Cheap to evaluate, independent of the mesh; on a sphere it is constant
+// on the surface (no grading there, by design of a curvature sizing).
+std::unique_ptr<SizeField> curvature_size_field(const CutFunction& f, double c, double h_min, double h_max, double step);
+
+}  // namespace certimesh::stuffing

@@ -1,0 +1,208 @@
+#include "meshers/stuffing/surface_graded_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "cases/surface_patches.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/tet_measures.hpp"
+#include "meshers/stuffing/graded_point_index.hpp"
+
+namespace certimesh::stuffing {
+namespace {
+
+using Tet = std::array<Vec3i, 4>;
+
+cases::WholeClass bare(const Tet& t) {
+  cases::WholeClass w;
+  w.v = t;
+  return w;
+}
+
+bool even_mid(const Vec3i& a, const Vec3i& b) { return (a.x + b.x) % 2 == 0 && (a.y + b.y) % 2 == 0 && (a.z + b.z) % 2 == 0; }
+Vec3i mid(const Vec3i& a, const Vec3i& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2}; }
+
+Tet oriented(Tet t) {
+  const int64_t o = orient6(t[0], t[1], t[2], t[3]);
+  if (o == 0) throw std::logic_error("surface-graded grid: a flat tetrahedron");
+  if (o < 0) std::swap(t[2], t[3]);
+  return t;
+}
+
+std::string where(const Vec3i& p, const SurfaceGradedGridOptions& o) {
+  const double h = 0.5 * o.spacing;
+  return "(" + std::to_string(o.origin.x + h * double(p.x)) + ", " + std::to_string(o.origin.y + h * double(p.y)) + ", " +
+         std::to_string(o.origin.z + h * double(p.z)) + ")";
+}
+
+struct Leaf {
+  Tet t;
+  int level;
+};
+
+}  // namespace
+
+SchemeShapes::SchemeShapes(const cases::Scheme& s) : name_(s.name) {
+  for (const auto& w : s.whole) {
+    const auto key = cases::whole_class_key(bare(w.v));
+    if (by_key_.emplace(key, int(tags_.size())).second) {
+      tags_.push_back(w.tag);
+      kinds_.push_back(w.kind);
+    }
+  }
+}
+
+int SchemeShapes::classify(const std::array<Vec3i, 4>& t) const {
+  std::vector<int64_t> raw;
+  for (int k = 1; k < 4; ++k) {
+    const Vec3i d = t[size_t(k)] - t[0];
+    raw.insert(raw.end(), {d.x, d.y, d.z});
+  }
+  const auto it = by_raw_.find(raw);
+  if (it != by_raw_.end()) return it->second;
+  const auto k = by_key_.find(cases::whole_class_key(bare(t)));
+  const int shape = k == by_key_.end() ? -1 : k->second;
+  by_raw_.emplace(raw, shape);
+  return shape;
+}
+
+Vec3d SurfaceGradedGrid::world(int32_t v, const SurfaceGradedGridOptions& o) const {
+  const Vec3i& p = vertices[size_t(v)];
+  const double h = 0.5 * o.spacing;
+  return {o.origin.x + h * double(p.x), o.origin.y + h * double(p.y), o.origin.z + h * double(p.z)};
+}
+
+SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGridOptions& o, const SchemeShapes& shapes) {
+  if (!(o.spacing > 0) || o.top_level < 0 || o.top_level > 12) throw InputError("surface-graded grid: need H > 0 and a top level in 0..12");
+  const double half = 0.5 * o.spacing;
+  const auto world = [&](const Vec3i& p) { return Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)}; };
+  // Level-K BCC tetrahedra over the box: corners on E·Z³, centres on E·Z³ + E/2, E the
+  // level's black edge in doubled units; around each pair of adjacent centres, the four
+  // tetrahedra on the edges of the square face between them.
+  const int64_t E = int64_t(2) << o.top_level;
+  std::array<int64_t, 3> lo{}, hi{};
+  for (int a = 0; a < 3; ++a) {
+    const double l = ((a == 0 ? o.lo.x : a == 1 ? o.lo.y : o.lo.z) - (a == 0 ? o.origin.x : a == 1 ? o.origin.y : o.origin.z)) / half;
+    const double u = ((a == 0 ? o.hi.x : a == 1 ? o.hi.y : o.hi.z) - (a == 0 ? o.origin.x : a == 1 ? o.origin.y : o.origin.z)) / half;
+    if (!(std::abs(l) < 1e12 && std::abs(u) < 1e12) || l > u) throw InputError("surface-graded grid: the box is empty or too large for the spacing");
+    lo[size_t(a)] = int64_t(std::floor(l / double(E))) - 1;
+    hi[size_t(a)] = int64_t(std::ceil(u / double(E))) + 1;
+  }
+  if ((hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]) > 20'000'000) throw InputError("surface-graded grid: too many top-level tetrahedra; raise the top level or H");
+  std::vector<Leaf> leaves;
+  for (int64_t x = lo[0]; x < hi[0]; ++x)
+    for (int64_t y = lo[1]; y < hi[1]; ++y)
+      for (int64_t z = lo[2]; z < hi[2]; ++z) {
+        const Vec3i c{x * E + E / 2, y * E + E / 2, z * E + E / 2};
+        for (int a = 0; a < 3; ++a) {
+          const int b = (a + 1) % 3, e = (a + 2) % 3;
+          Vec3i ea{0, 0, 0}, eb{0, 0, 0}, ee{0, 0, 0};
+          ea[a] = E / 2, eb[b] = E / 2, ee[e] = E / 2;
+          const Vec3i c2 = c + 2 * ea, f = c + ea;
+          const Vec3i q[4] = {f + eb + ee, f - eb + ee, f - eb - ee, f + eb - ee};
+          for (int i = 0; i < 4; ++i) leaves.push_back({oriented({c, c2, q[i], q[(i + 1) % 4]}), o.top_level});
+        }
+      }
+  SurfaceGradedGrid g;
+  PointIndex verts;
+  for (const auto& l : leaves)
+    for (const auto& v : l.t) verts.insert(v);
+  std::vector<char> alive(leaves.size(), 1);
+  const auto refine = [&](size_t i) {
+    alive[i] = 0;
+    const int lv = leaves[i].level - 1;
+    for (const Tet& c : cases::red_children(leaves[i].t)) {
+      for (const auto& v : c) verts.insert(v);
+      leaves.push_back({oriented(c), lv});
+      alive.push_back(1);
+    }
+  };
+  // Size: breadth-first over the leaves (new children are visited as they are appended).
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    const Leaf& l = leaves[i];
+    if (l.level == 0) continue;
+    const double edge = o.spacing * double(int64_t(1) << l.level);
+    Vec3d cen{0, 0, 0};
+    bool fine = false;
+    for (const auto& v : l.t) {
+      const Vec3d w = world(v);
+      cen = cen + w;
+      fine |= field.at(w) < edge;
+    }
+    fine |= field.at(Vec3d{cen.x / 4, cen.y / 4, cen.z / 4}) < edge;
+    if (fine) {
+      refine(i);
+      ++g.size_refinements;
+    }
+  }
+  // The split edges of a leaf, in kTetEdges order; false when an edge is split twice.
+  const auto split_edges = [&](const Tet& t, std::vector<std::pair<int, int>>& split) {
+    split.clear();
+    for (const auto& e : kTetEdges) {
+      const Vec3i a = t[size_t(e[0])], b = t[size_t(e[1])];
+      if (!even_mid(a, b)) continue;
+      const Vec3i m = mid(a, b);
+      if (!verts.contains(m)) continue;
+      split.push_back({e[0], e[1]});
+      if ((even_mid(a, m) && verts.contains(mid(a, m))) || (even_mid(m, b) && verts.contains(mid(m, b)))) return false;
+    }
+    return true;
+  };
+  // Can the leaf be closed green with the scheme's shapes?
+  const auto closable = [&](const Tet& t, const std::vector<std::pair<int, int>>& split) {
+    if (split.empty()) return true;
+    if (split.size() > 3) return false;
+    if (split.size() == 3) {  // only three edges of one face
+      int count[4] = {0, 0, 0, 0};
+      for (const auto& [i, j] : split) ++count[i], ++count[j];
+      for (int c : count)
+        if (c == 1 || c == 3) return false;
+    }
+    std::string kind;
+    for (const Tet& c : cases::green_children(t, split, kind))
+      if (shapes.classify(c) < 0) return false;
+    return true;
+  };
+  std::vector<std::pair<int, int>> split;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t i = 0; i < leaves.size(); ++i) {
+      if (!alive[i]) continue;
+      const Tet t = leaves[i].t;
+      if (!split_edges(t, split) || !closable(t, split)) {
+        if (leaves[i].level == 0) throw std::logic_error("surface-graded grid: a finest-level tetrahedron with a split edge");
+        refine(i);
+        ++g.balance_refinements;
+        changed = true;
+      }
+    }
+  }
+  // Green closure and classification.
+  PointIndex out_verts;
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    if (!alive[i]) continue;
+    const Tet& t = leaves[i].t;
+    split_edges(t, split);
+    std::string kind = "red";
+    std::vector<Tet> kids = split.empty() ? std::vector<Tet>{t} : cases::green_children(t, split, kind);
+    if (split.empty()) kind = "red";
+    for (Tet c : kids) {
+      c = oriented(c);
+      const int s = shapes.classify(c);
+      if (s < 0)
+        throw InputError("surface-graded grid: a level-" + std::to_string(leaves[i].level) + " " + kind + " background tetrahedron at " + where(c[0], o) +
+                         " matches no class of scheme " + shapes.scheme_name());
+      std::array<int32_t, 4> ids;
+      for (int k = 0; k < 4; ++k) ids[size_t(k)] = out_verts.insert(c[size_t(k)]).first;
+      g.tets.push_back(ids);
+      g.shape.push_back(s);
+      g.level.push_back(int8_t(leaves[i].level));
+      g.closure.push_back(kind);
+    }
+  }
+  g.vertices = out_verts.keys();
+  return g;
+}
+
+}  // namespace certimesh::stuffing

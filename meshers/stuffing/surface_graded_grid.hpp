@@ -1,0 +1,75 @@
+// The background grid of the surface-graded mesher (issue 17): a red-green refinement of the
+// BCC lattice (Molino, Bridson, Teran and Fedkiw 2003) graded by a sizing field, whose every
+// tetrahedron is one of a scheme's classes.
+//
+//   red     a BCC tetrahedron of level k (black edge 2^k·H) → its eight half-size BCC
+//           children (cases::red_children, the octahedron split along its black diagonal),
+//           so every red tetrahedron is a BCC tetrahedron of the one lattice family;
+//   size    starting from level `top_level` over the box, a red tetrahedron of level k > 0
+//           is red-refined while h < 2^k·H at one of its vertices or its centroid;
+//   balance a red tetrahedron is red-refined as well when an edge of it is split twice (a
+//           neighbour two levels finer), or its split edges form a pattern whose green
+//           closure (cases::green_children) has a child of a shape the scheme lacks —
+//           repeated until nothing changes, so only the scheme's shapes occur;
+//   green   every other red tetrahedron with split edges is closed by cases::green_children,
+//           the very closure the prover's red-green patch (cases::red_green_patch) uses.
+// Each output tetrahedron is classified by its exact integer shape against the scheme's
+// classes up to the 48 symmetries, vertex order, translation and powers of two
+// (cases::whole_class_key of the class without warps); one that matches none is an
+// InputError naming where — never meshed.
+//
+// Coordinates are the other meshers' doubled lattice coordinates at the finest level (world
+// = origin + (H/2)·p): the level-0 red tetrahedra are exactly the uniform mesher's BCC
+// tetrahedra.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cases/scheme.hpp"
+#include "geometry/vec3.hpp"
+#include "meshers/stuffing/size_field.hpp"
+
+namespace certimesh::stuffing {
+
+// The shapes of a scheme's classes.
+class SchemeShapes {
+ public:
+  explicit SchemeShapes(const cases::Scheme& s);
+  // The shape index of t (any order and orientation, doubled coordinates), or −1.
+  int classify(const std::array<Vec3i, 4>& t) const;
+  // The first class tag of the shape, its kind, how many shapes.
+  const std::string& tag(int shape) const { return tags_[size_t(shape)]; }
+  const std::string& kind(int shape) const { return kinds_[size_t(shape)]; }
+  int size() const { return int(tags_.size()); }
+  const std::string& scheme_name() const { return name_; }
+
+ private:
+  std::string name_;
+  std::vector<std::string> tags_, kinds_;
+  std::map<std::vector<int64_t>, int> by_key_;
+  mutable std::map<std::vector<int64_t>, int> by_raw_;  // memo: vertex differences → shape
+};
+
+struct SurfaceGradedGridOptions {
+  double spacing = 0.1;   // H: the finest black-edge length (world)
+  Vec3d origin{0, 0, 0};  // world position of lattice point (0,0,0)
+  int top_level = 4;      // the coarsest level K ≥ 0: black edge 2^K·H
+  Vec3d lo{0, 0, 0}, hi{0, 0, 0};  // world box the grid covers (the level-K tetrahedra meeting it)
+};
+
+struct SurfaceGradedGrid {
+  std::vector<Vec3i> vertices;                // doubled finest-lattice coordinates
+  std::vector<std::array<int32_t, 4>> tets;   // positively oriented
+  std::vector<int> shape;                     // per tetrahedron: its SchemeShapes index
+  std::vector<int8_t> level;                  // per tetrahedron: its red parent's level
+  std::vector<std::string> closure;           // per tetrahedron: "red" or the green kind
+  int64_t size_refinements = 0, balance_refinements = 0;
+  Vec3d world(int32_t v, const SurfaceGradedGridOptions& o) const;
+};
+
+SurfaceGradedGrid red_green_grid(const SizeField& h, const SurfaceGradedGridOptions& o, const SchemeShapes& shapes);
+
+}  // namespace certimesh::stuffing

@@ -1,0 +1,134 @@
+// The surface-graded mesher (meshers/stuffing/surface_graded_stuffer.hpp): its uncut part on
+// graded spheres and bunny00, the coverage of its warps by the scheme's case model, the
+// local-size warp limit, and the refusal of cut tetrahedra without stencils.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "cases/surface_patches.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/tet_measures.hpp"
+#include "mesh/mesh_quality.hpp"
+#include "meshers/domains/shapes.hpp"
+#include "meshers/domains/triangle_surface.hpp"
+#include "meshers/stuffing/surface_graded_stuffer.hpp"
+#include "support_cli.hpp"
+#include "support_models.hpp"
+#include "support_surface_graded.hpp"
+
+namespace certimesh::stuffing {
+namespace {
+
+using test_support::red_green_scheme;
+using test_support::with_green_two_shapes;
+
+SurfaceGradedOptions options(double H, int top) {
+  SurfaceGradedOptions o;
+  o.stuffing.spacing = H;
+  o.top_level = top;
+  return o;
+}
+
+// What every run must show: the uncut part is valid (no inverted tetrahedron, no face of
+// three), every warped vertex moved within its local-size limit along a grid edge, and
+// every warped uncut tetrahedron's class with stars is a whole class of the scheme.
+void expect_sound_parts(const SurfaceGradedParts& p, const SurfaceGradedOptions& o) {
+  const MeshQuality q = measure_quality(p.uncut);
+  EXPECT_EQ(q.inverted_tetrahedra, 0);
+  EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+  EXPECT_TRUE(p.uncovered_tets.empty()) << p.uncovered_tets.size() << " warped uncut tetrahedra outside the case model";
+  const WarpingRule rule = warping_rule(o.stuffing);
+  const RedGreenEdges e(p.grid.vertices, p.grid.tets, o.stuffing.origin, o.stuffing.spacing);
+  int64_t warped = 0;
+  for (int64_t v = 0; v < e.size(); ++v) {
+    const int32_t u = p.warped_along[size_t(v)];
+    if (u < 0) continue;
+    ++warped;
+    ASSERT_EQ(p.digit[size_t(v)], 1);
+    const Vec3i d = e.coords(u) - e.coords(v);
+    const int quarters = local_size_quarters(d.x * d.x + d.y * d.y + d.z * d.z, e.shortest2(v));
+    ASSERT_EQ(p.warp_quarters[size_t(v)], quarters);
+    const bool red = std::abs(d.x) == std::abs(d.y) && std::abs(d.y) == std::abs(d.z);
+    const double alpha = rule.alpha(red ? bcc::EdgeColor::Red : bcc::EdgeColor::Black) * quarters / 4.0;
+    const Vec3d a = e.world(v), b = e.world(u), m = p.position[size_t(v)];
+    const Vec3d ab = b - a, am = m - a;
+    const double t = dot(am, ab) / dot(ab, ab);
+    ASSERT_GT(t, 0);
+    ASSERT_LE(t, alpha + 1e-12);
+    ASSERT_NEAR(std::sqrt(dot(am - t * ab, am - t * ab)), 0, 1e-9);  // on the edge
+  }
+  EXPECT_EQ(warped, p.warped);
+}
+
+TEST(SurfaceGradedStuffer, InteriorGradedSphereUncutPartAndRefusal) {
+  // Fine on the unit sphere, coarse inside: every cut tetrahedron is a finest-level red
+  // (BCC) one, and every warp is in the scheme's case model.
+  const auto f = make_shape("sphere");
+  const auto h = parse_size_field("shell:0,0,0,1:0.2:1");
+  const SurfaceGradedOptions o = options(0.2, 2);
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, red_green_scheme());
+  ASSERT_FALSE(p.cut_tets.empty());
+  for (int32_t t : p.cut_tets) {
+    ASSERT_EQ(p.grid.level[size_t(t)], 0);
+    ASSERT_EQ(p.grid.closure[size_t(t)], "red");
+  }
+  EXPECT_GT(p.warped, 0);
+  expect_sound_parts(p, o);
+  try {
+    stuff_surface_graded(*f, *h, o, red_green_scheme());
+    FAIL() << "a cut tetrahedron without stencils was meshed";
+  } catch (const UnstenciledCut& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("without stencils in scheme " + red_green_scheme().name + ": red-BCC-L0."), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos);
+    EXPECT_EQ(m.find("outside the scheme's case model"), std::string::npos) << m;
+  }
+}
+
+TEST(SurfaceGradedStuffer, SurfaceGradedSphereWarpsOutsideTheCaseModelAreRefused) {
+  // Fine at one point of the sphere, coarser along the surface away from it: the surface
+  // crosses transitions at several levels. The warped uncut tetrahedra there have stars
+  // that the planar-transition scheme does not model; the mesher finds them.
+  const auto f = make_shape("sphere");
+  const auto h = parse_size_field("point:1,0,0:0.1:1");
+  const SurfaceGradedOptions o = options(0.1, 3);
+  const cases::Scheme s = with_green_two_shapes();
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, s);
+  std::set<int> cut_levels;
+  for (int32_t t : p.cut_tets) cut_levels.insert(p.grid.level[size_t(t)]);
+  EXPECT_GE(cut_levels.size(), 3u);
+  EXPECT_EQ(*cut_levels.begin(), 0);
+  EXPECT_FALSE(p.uncovered_tets.empty());
+  EXPECT_NE(refusal(p, s.name).find("warped uncut tetrahedra outside the scheme's case model"), std::string::npos);
+  EXPECT_EQ(measure_quality(p.uncut).inverted_tetrahedra, 0);
+}
+
+TEST(SurfaceGradedStuffer, Bunny00SurfaceGraded) {
+  const std::string path = test_support::cgal_model("bunny00.off");
+  if (path.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  const auto f = load_triangle_surface(path);
+  const Box3 b = f->bounds();
+  const Vec3d d = b.hi - b.lo;
+  const double H = std::sqrt(dot(d, d)) / 30;
+  const Vec3d c = b.hi;  // fine at a corner of the box, coarse away from it
+  const auto h = parse_size_field("point:" + std::to_string(c.x) + "," + std::to_string(c.y) + "," + std::to_string(c.z) + ":" + std::to_string(H) + ":0.5");
+  const SurfaceGradedOptions o = options(H, 2);
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, red_green_scheme());
+  EXPECT_FALSE(p.cut_tets.empty());
+  expect_sound_parts(p, o);
+}
+
+TEST(SurfaceGradedStuffer, CliRefusesCutTetrahedraWithOneLine) {
+  const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field shell:0,0,0,1:0.2:1 --top-level 2 -q");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("cut background tetrahedra of classes without stencils in scheme red-green-local-size-uncut"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const auto bad = test_support::run_cli("stuff --shape sphere --graded-surface --size-field blob:1");
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  const auto alone = test_support::run_cli("stuff --shape sphere --size-field const:1");
+  EXPECT_EQ(alone.code, 2) << alone.err;
+}
+
+}  // namespace
+}  // namespace certimesh::stuffing
