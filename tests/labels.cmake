@@ -13,6 +13,8 @@ set(certimesh_slow_tests
   "^Rows/GradedMatrix\\."
   "^Table32Mutations\\."
   "^SurfaceGradedUncut\\."       # two rows of the red-green local-size uncut scheme
+  "^SurfaceGradedGrid\\.PointGradingCascadesWithoutGreenTwoClasses$"
+  "^SurfaceGradedStuffer\\."     # the surface-graded mesher on spheres and bunny00 (the grid over-refines)
   "^AngleBnb\\."
   "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
   "^AlphaColumnProver\\."

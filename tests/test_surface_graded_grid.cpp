@@ -29,10 +29,10 @@ SurfaceGradedGridOptions box_options(int top) {
 }
 
 TEST(SurfaceGradedGrid, ConformingFilledAndGradedByTheField) {
-  const SchemeShapes shapes(red_green_scheme());
+  // With the green-2 shapes: the committed scheme alone over-refines (next test).
+  const SchemeShapes shapes(test_support::with_green_two_shapes());
   const SurfaceGradedGridOptions o = box_options(3);
-  // Graded away from a plane: planar level transitions, the red-green patch's kind.
-  const auto field = parse_size_field("plane:0,0,1,0.1:0.25:1");
+  const auto field = parse_size_field("point:0.3,0.1,-0.2:0.25:1");
   const SurfaceGradedGrid g = red_green_grid(*field, o, shapes);
   EXPECT_LT(g.balance_refinements, g.size_refinements);
   ASSERT_FALSE(g.tets.empty());
@@ -87,9 +87,10 @@ TEST(SurfaceGradedGrid, ConformingFilledAndGradedByTheField) {
 }
 
 // The scheme's red-green classes come from one planar transition (green-1 and green-3
-// closures only). Around a point the refined region has corners, where a coarse tetrahedron
-// has two split edges; without a green-2 class the grid must red-refine it, and that
-// cascades: balance refines (nearly) everything to the finest level. With the shapes of the
+// closures only). Around a point (and even along a plane, where the refined region is the
+// tetrahedra *touching* the fine zone, the patch's complement) a coarse tetrahedron gets
+// two split edges; without a green-2 class the grid must red-refine it, and that cascades:
+// balance refines (nearly) everything to the finest level. With the shapes of the
 // green-2 closures added, balance stays local. (A measured limitation of the scheme, here
 // so that it shows when the scheme gains those classes.)
 TEST(SurfaceGradedGrid, PointGradingCascadesWithoutGreenTwoClasses) {
@@ -97,6 +98,8 @@ TEST(SurfaceGradedGrid, PointGradingCascadesWithoutGreenTwoClasses) {
   const auto field = parse_size_field("point:0.3,0.1,-0.2:0.25:1");
   const SurfaceGradedGrid g = red_green_grid(*field, o, SchemeShapes(red_green_scheme()));
   EXPECT_GT(g.balance_refinements, 10 * g.size_refinements);
+  const SurfaceGradedGrid plane = red_green_grid(*parse_size_field("plane:0,0,1,0.1:0.25:1"), o, SchemeShapes(red_green_scheme()));
+  EXPECT_GT(plane.balance_refinements, plane.size_refinements);
   for (size_t t = 0; t < g.tets.size(); ++t) ASSERT_NE(g.closure[t], "green-2o L1");
   const cases::Scheme with_green2 = test_support::with_green_two_shapes();
   const SurfaceGradedGrid local = red_green_grid(*field, o, SchemeShapes(with_green2));
@@ -138,7 +141,7 @@ TEST(SurfaceGradedGrid, ATetrahedronOfNoSchemeClassIsAnError) {
     red_green_grid(*field, box_options(2), shapes);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("matches no class of scheme red-green-local-size-uncut"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("matches no class of scheme " + only_green.name), std::string::npos) << e.what();
   }
 }
 
