@@ -80,7 +80,7 @@ TEST(SurfaceGradedStuffer, InteriorGradedSphereUncutPartAndRefusal) {
     FAIL() << "a cut tetrahedron without stencils was meshed";
   } catch (const UnstenciledCut& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("without stencils in scheme " + red_green_scheme().name + ": red-BCC-L0."), std::string::npos) << m;
+    EXPECT_NE(m.find("without stencils in the mesher (scheme " + red_green_scheme().name + "): red-BCC-L0."), std::string::npos) << m;
     EXPECT_EQ(m.find('\n'), std::string::npos);
     EXPECT_EQ(m.find("outside the scheme's case model"), std::string::npos) << m;
   }
@@ -122,7 +122,7 @@ TEST(SurfaceGradedStuffer, Bunny00SurfaceGraded) {
 TEST(SurfaceGradedStuffer, CliRefusesCutTetrahedraWithOneLine) {
   const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field shell:0,0,0,1:0.2:1 --top-level 2 -q");
   EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_NE(r.err.find("cut background tetrahedra of classes without stencils in scheme " + red_green_scheme().name + ": red-BCC-L0."), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cut background tetrahedra of classes without stencils in the mesher (scheme " + red_green_scheme().name + "): red-BCC-L0."), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   const auto bad = test_support::run_cli("stuff --shape sphere --graded-surface --size-field blob:1");
   EXPECT_EQ(bad.code, 2) << bad.err;

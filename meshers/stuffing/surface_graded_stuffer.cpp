@@ -49,7 +49,7 @@ std::string refusal(const SurfaceGradedParts& p, const std::string& scheme_name)
   if (!p.cut_tets.empty()) {
     std::string classes;
     for (const auto& [tag, n] : p.cut_by_class) classes += (classes.empty() ? "" : ", ") + tag + " (" + std::to_string(n) + ")";
-    line = std::to_string(p.cut_tets.size()) + " cut background tetrahedra of classes without stencils in scheme " + scheme_name + ": " + classes;
+    line = std::to_string(p.cut_tets.size()) + " cut background tetrahedra of classes without stencils in the mesher (scheme " + scheme_name + "): " + classes;
   }
   if (!p.uncovered_tets.empty())
     line += (line.empty() ? "" : "; ") + std::to_string(p.uncovered_tets.size()) + " warped uncut tetrahedra outside the scheme's case model (first: grid tetrahedron " +

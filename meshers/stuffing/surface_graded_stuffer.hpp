@@ -14,8 +14,9 @@
 //
 // After warping, a background tetrahedron with a + vertex and no − vertex is output whole
 // (its warped vertices where they landed); one with + and − vertices is cut and needs its
-// class's stencils. The scheme format has stencils only for the uniform BCC lattice (its
-// `stuffed` part), none for a red-green class, so every cut tetrahedron is refused:
+// class's stencils. The mesher reads none for a red-green class (the scheme format it was
+// written against has stencils only for the uniform BCC lattice, its `stuffed` part; a
+// scheme's cut-class stencils are not applied yet), so every cut tetrahedron is refused:
 // stuff_surface_graded throws UnstenciledCut naming the classes (exit 1), never writing a
 // mesh without them. stuff_surface_graded_parts returns the uncut part and the refused cut
 // tetrahedra for tests and measurements — not a mesh of the domain.
