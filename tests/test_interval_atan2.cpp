@@ -1,12 +1,17 @@
 // atan2_bounds (verifier/interval/atan2_bounds.hpp): corner selection against dense
-// sampling, exact values, rejection of y0 <= 0, the threshold conversions, and the libm trap.
+// sampling, exact values, rejection of y0 <= 0, the threshold conversions, the libm trap, and
+// no MPFR memory left behind by a thread that computed arctangents.
+#include <gmp.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cfenv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "verifier/interval/atan2_bounds.hpp"
 #include "verifier/interval/mpfr_interval.hpp"
@@ -224,6 +229,45 @@ TEST(IntervalAtan2, LibmIgnoresRoundingModeMeasured) {
   std::printf("[ measured ] glibc atan2 in FE_DOWNWARD above the true value in %ld of %d cases, in FE_UPWARD below it "
               "in %ld; same result in both modes in %ld\n", libm_wrong_down, kN, libm_wrong_up, libm_same);
   EXPECT_EQ(std::fegetround(), FE_TONEAREST);
+}
+
+// GMP's memory functions (MPFR allocates through them), counting the bytes held.
+std::atomic<long> gmp_bytes_held{0};
+void* counting_alloc(size_t n) {
+  gmp_bytes_held += long(n);
+  return std::malloc(n);
+}
+void* counting_realloc(void* p, size_t old_n, size_t new_n) {
+  gmp_bytes_held += long(new_n) - long(old_n);
+  return std::realloc(p, new_n);
+}
+void counting_free(void* p, size_t n) {
+  gmp_bytes_held -= long(n);
+  std::free(p);
+}
+
+// MPFR keeps per-thread caches (mpfr_atan's tables, π, its pool of mpz_t) that only the
+// thread itself can free; a proof's worker threads compute arctangents and then exit. The
+// LeakSanitizer finding behind this test: those caches, never freed, at every proof's exit.
+TEST(IntervalAtan2, AThreadThatComputedArctangentsLeavesNoMpfrMemory) {
+  void* (*saved_alloc)(size_t);
+  void* (*saved_realloc)(void*, size_t, size_t);
+  void (*saved_free)(void*, size_t);
+  mp_get_memory_functions(&saved_alloc, &saved_realloc, &saved_free);
+  mp_set_memory_functions(counting_alloc, counting_realloc, counting_free);
+  gmp_bytes_held = 0;
+  AngleRangeDeg r;
+  double exact = 0;
+  std::thread worker([&] {
+    r = atan2_bounds(1.0, 1.5, -0.25, 2.0);
+    exact = atan2_deg_mpfr(1.0, 1.0, 300);
+  });
+  worker.join();
+  const long held = gmp_bytes_held;
+  mp_set_memory_functions(saved_alloc, saved_realloc, saved_free);
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(exact, 45.0);
+  EXPECT_EQ(held, 0) << "bytes MPFR allocated in the thread and did not free by its exit";
 }
 
 }  // namespace

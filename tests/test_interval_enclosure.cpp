@@ -27,6 +27,7 @@
 #include "verifier/interval/atan2_bounds.hpp"
 #include "verifier/interval/mpfr_interval.hpp"
 #include "verifier/interval/mpfr_real.hpp"
+#include "verifier/interval/mpfr_thread_caches.hpp"
 #include "verifier/interval/rounding.hpp"
 
 namespace {
@@ -138,6 +139,7 @@ std::string describe(const BoxCase& c) {
 
 // -1 / 0 / +1: the 256-bit atan2 of the point (degrees) is below / inside / above [lo, hi].
 int point_angle_cmp(const Atan2Args<MpfrReal>& a, double lo, double hi) {
+  free_mpfr_caches_at_thread_exit();  // this runs in the test's worker threads
   mpfr_t t;
   mpfr_init2(t, 256);
   mpfr_atan2u(t, a.y.get(), a.x.get(), 360, MPFR_RNDN);

@@ -25,6 +25,7 @@ add_library(certimesh_verifier STATIC
   interval/atan2_bounds.cpp
   interval/mpfr_interval.cpp
   interval/mpfr_real.cpp
+  interval/mpfr_thread_caches.cpp
   interval/oracle.cpp
   interval/self_test.cpp
   interval/shadow.cpp

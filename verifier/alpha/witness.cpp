@@ -6,6 +6,7 @@
 
 #include "verifier/dual.hpp"
 #include "verifier/interval/atan2_bounds.hpp"
+#include "verifier/interval/mpfr_thread_caches.hpp"
 #include "verifier/interval/rounding.hpp"
 #include "verifier/problem_args.hpp"
 #include "verifier/segment_eval.hpp"
@@ -19,6 +20,7 @@ using D = Dual<I, 2>;
 // 180/π, enclosed (MPFR, once).
 std::array<double, 2> degrees_per_radian() {
   static const std::array<double, 2> k = [] {
+    free_mpfr_caches_at_thread_exit();  // π is cached in the thread that computes it
     mpfr_t pi, r;
     mpfr_init2(pi, 128);
     mpfr_init2(r, 128);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "verifier/interval/mpfr_thread_caches.hpp"
+
 namespace certimesh::verifier {
 
 namespace {
@@ -48,7 +50,10 @@ class Mp {
   mpfr_t v_;
 };
 
+// mpfr_atan2u fills the calling thread's MPFR caches (π, the arctangent tables, the mpz_t
+// pool); a proof's worker thread must free them when it ends.
 double atan2_deg_rounded_nolock(mpfr_srcptr y, mpfr_srcptr x, mpfr_rnd_t rnd) {
+  free_mpfr_caches_at_thread_exit();
   Mp r(Bits{53});
   mpfr_atan2u(r, y, x, 360, rnd);
   return mpfr_get_d(r, rnd);
@@ -100,6 +105,7 @@ double atan2_deg_rounded(double y, double x, mpfr_rnd_t rnd) {
 
 double atan2_deg_mpfr(mpfr_srcptr y, mpfr_srcptr x, mpfr_prec_t bits) {
   NearestScope nearest;
+  free_mpfr_caches_at_thread_exit();
   Mp r(Bits{bits});
   mpfr_atan2u(r, y, x, 360, MPFR_RNDN);
   return mpfr_get_d(r, MPFR_RNDN);

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "verifier/interval/mpfr_thread_caches.hpp"
+
 namespace certimesh::verifier::lattice {
 
 namespace {
@@ -84,6 +86,7 @@ Decimal enclosure_decimal(const void* lo_p, const void* hi_p, int decimals, Deci
 
 Decimal angle_deg_decimal(const ExactCos& c, int decimals, DecimalRounding mode) {
   // θ = atan2(√(d − x²), x); x is exact, the square root is enclosed.
+  free_mpfr_caches_at_thread_exit();  // mpfr_atan2u caches per thread
   Mp y2, ylo, yhi, x, tlo, thi;
   set_i128(y2.v, c.d - c.x * c.x);
   mpfr_sqrt(ylo.v, y2.v, MPFR_RNDD);
