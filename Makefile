@@ -11,17 +11,24 @@ FUZZ_SECONDS ?= 15
 FUZZ_RUNS ?= 100000
 FUZZ_CXX ?= clang++-14
 
-# The sanitizer build: the whole test suite built with ASan + UBSan (-O1, -Werror, every
-# finding fatal) in its own build directory. The runtime options (exit code 99 on any finding,
-# leak check, the suppressions of tests/sanitizer.supp) are CTest properties set by
-# tests/CMakeLists.txt, so `ctest` in $(ASAN_BUILD) needs nothing from here.
+# The sanitizer build: the whole tree and test suite built with ASan + UBSan (ASAN_OPT,
+# -Werror, every finding fatal) in its own build directory. The runtime options (exit code 99
+# on any finding, leak check, the suppressions of tests/sanitizer.supp) are CTest properties
+# set by tests/CMakeLists.txt, so `ctest` in $(ASAN_BUILD) needs nothing from here. -O2: it
+# compiles at the same CPU cost an object as -O1 (measured) and inlines the interval templates
+# the proofs spend their time in (at -O1 a Table 3.2 row proof costs about 6x its Release CPU).
 ASAN_BUILD ?= build-asan
+ASAN_OPT ?= -O2
+# What test-sanitized builds in Release ($(BUILD)): the CLI and the Python module of the two
+# tests that cannot run sanitized (release-test), nothing else.
+RELEASE_TARGETS ?= certimesh _certimesh
+RELEASE_TESTS ?= ^(python|examples)\.
 # The shadow build (verifier/interval/shadow.hpp): every interval endpoint checked against
 # MPFR, on one row of Table 3.2 against the committed reference.
 SHADOW_BUILD ?= build-shadow
 SHADOW_ROW ?= 13
 
-.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke asan-build asan-test shadow-build shadow-test
+.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke asan-build asan-test release-build release-test test-sanitized shadow-build shadow-test
 
 deps:
 	bash scripts/install-deps.sh
@@ -41,21 +48,38 @@ demo: deps-demo
 	cmake --build $(BUILD) -j $(JOBS) --target certimesh
 	bash scripts/demo.sh $(BUILD)/app/certimesh
 
-# The Release suite. The sanitized suite (asan-test) is not in it yet: at -O1 its proof
-# tests cost about 6x their Release CPU time, so the whole of it does not fit the 45-minute
-# budget beside this one (measured figures in README.md, "Tests").
+# What CI runs (.ci/run): the Release suite (every target, -Werror), the fuzzers, the shadow
+# row. The whole suite sanitized is `asan-test`; test-sanitized below is the sequence that
+# would replace this one, not yet made `test` because its predicted fresh-clone time on 2
+# cores does not fit the 45-minute budget with margin (README.md, "Tests").
 test: build fuzz-smoke shadow-test
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# certimesh-tests depends on every program the tests run (certimesh, certimesh-check,
-# certimesh-cert-mutate); certimesh-bench is only compiled (-Werror), never run here.
-asan-build: deps
-	cmake -S . -B $(ASAN_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SANITIZE=ON -DCERTIMESH_TESTS=ON
-	cmake --build $(ASAN_BUILD) -j $(JOBS) --target certimesh-tests certimesh-bench
+# Every test once: the whole suite sanitized (asan-test: every GoogleTest test and the MPI
+# tests), and in Release only the two tests the sanitizer build cannot hold (release-test: the
+# Python suite, whose module Debian's uninstrumented python3 loads, and the example built
+# against the installed package); then the fuzzers and the shadow row. The sanitized build
+# carries -Werror, so the tree, the tests and the benchmarks are still compiled warning-free.
+test-sanitized: asan-test release-test fuzz-smoke shadow-test
 
-# Every test of the suite, sanitized (the same tests as `build`, nothing reduced).
+# The whole tree sanitized (`all`: the CLI, the checker, the test programs, the benchmarks;
+# certimesh-bench is only compiled, never run here).
+asan-build: deps
+	cmake -S . -B $(ASAN_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SANITIZE=ON -DCERTIMESH_SANITIZE_OPT=$(ASAN_OPT) -DCERTIMESH_TESTS=ON
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+
+# Every test of the suite, sanitized (the same tests as `build`, nothing reduced; the sanitizer
+# build has no Python module and no installed-package example: release-test runs those).
 asan-test: asan-build
 	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Release: only RELEASE_TARGETS (certimesh-tests and the benchmarks are not built here).
+release-build: deps
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DCERTIMESH_TESTS=ON
+	cmake --build $(BUILD) -j $(JOBS) --target $(RELEASE_TARGETS)
+
+release-test: release-build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -R '$(RELEASE_TESTS)'
 
 shadow-build: deps
 	cmake -S . -B $(SHADOW_BUILD) -DCMAKE_BUILD_TYPE=Release -DCERTIMESH_WERROR=ON -DCERTIMESH_SHADOW=ON -DCERTIMESH_TESTS=OFF
