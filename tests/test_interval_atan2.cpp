@@ -11,10 +11,12 @@
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <string>
 #include <thread>
 
 #include "verifier/interval/atan2_bounds.hpp"
 #include "verifier/interval/mpfr_interval.hpp"
+#include "verifier/interval/mpfr_real.hpp"
 #include "verifier/interval/rounding.hpp"
 
 namespace {
@@ -246,28 +248,46 @@ void counting_free(void* p, size_t n) {
   std::free(p);
 }
 
-// MPFR keeps per-thread caches (mpfr_atan's tables, π, its pool of mpz_t) that only the
-// thread itself can free; a proof's worker threads compute arctangents and then exit. The
-// LeakSanitizer finding behind this test: those caches, never freed, at every proof's exit.
-TEST(IntervalAtan2, AThreadThatComputedArctangentsLeavesNoMpfrMemory) {
+// The GMP bytes a thread running f still holds once it has exited (MPFR allocates through
+// GMP's memory functions).
+template <class F>
+long bytes_left_by_thread(F f) {
   void* (*saved_alloc)(size_t);
   void* (*saved_realloc)(void*, size_t, size_t);
   void (*saved_free)(void*, size_t);
   mp_get_memory_functions(&saved_alloc, &saved_realloc, &saved_free);
   mp_set_memory_functions(counting_alloc, counting_realloc, counting_free);
   gmp_bytes_held = 0;
-  AngleRangeDeg r;
-  double exact = 0;
-  std::thread worker([&] {
-    r = atan2_bounds(1.0, 1.5, -0.25, 2.0);
-    exact = atan2_deg_mpfr(1.0, 1.0, 300);
-  });
+  std::thread worker(f);
   worker.join();
   const long held = gmp_bytes_held;
   mp_set_memory_functions(saved_alloc, saved_realloc, saved_free);
+  return held;
+}
+
+// MPFR keeps per-thread caches (mpfr_atan's tables, π, the sine and cosine caches, its pool of
+// mpz_t) that only the thread itself can free; a proof's worker threads compute arctangents
+// and then exit. The LeakSanitizer finding behind this test: those caches, never freed, at
+// every proof's exit. Each function of atan2_bounds.hpp that calls MPFR, and the MPFR types'
+// to_string (mpfr_snprintf keeps an mpz_t), alone in a thread.
+TEST(IntervalAtan2, AThreadLeavesNoMpfrCacheBehind) {
+  AngleRangeDeg r;
+  double exact = 0, rounded = 0;
+  DoubleEnclosure cot{0, 0}, cosine{0, 0};
+  std::string text;
+  EXPECT_EQ(bytes_left_by_thread([&] { r = atan2_bounds(1.0, 1.5, -0.25, 2.0); }), 0) << "atan2_bounds";
+  EXPECT_EQ(bytes_left_by_thread([&] { exact = atan2_deg_mpfr(1.0, 1.0, 300); }), 0) << "atan2_deg_mpfr";
+  EXPECT_EQ(bytes_left_by_thread([&] { rounded = atan2_deg_rounded(1.0, 1.0, MPFR_RNDU); }), 0) << "atan2_deg_rounded";
+  EXPECT_EQ(bytes_left_by_thread([&] { cot = cot_deg_enclosure(45.0); }), 0) << "cot_deg_enclosure";
+  EXPECT_EQ(bytes_left_by_thread([&] { cosine = cos_deg_enclosure(60.0); }), 0) << "cos_deg_enclosure";
+  EXPECT_EQ(bytes_left_by_thread([&] { text = MpfrInterval(0.1).to_string(); }), 0) << "MpfrInterval::to_string";
+  EXPECT_EQ(bytes_left_by_thread([&] { text += MpfrReal(0.1).to_string(); }), 0) << "MpfrReal::to_string";
   ASSERT_TRUE(r.ok);
   EXPECT_EQ(exact, 45.0);
-  EXPECT_EQ(held, 0) << "bytes MPFR allocated in the thread and did not free by its exit";
+  EXPECT_EQ(rounded, 45.0);
+  EXPECT_TRUE(cot.lo <= 1.0 && 1.0 <= cot.hi);
+  EXPECT_TRUE(cosine.lo <= 0.5 && 0.5 <= cosine.hi);
+  EXPECT_FALSE(text.empty());
 }
 
 }  // namespace

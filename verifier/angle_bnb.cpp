@@ -14,6 +14,7 @@
 #include "verifier/dual.hpp"
 #include "verifier/interval/atan2_bounds.hpp"
 #include "verifier/interval/mpfr_interval.hpp"
+#include "verifier/interval/mpfr_thread_caches.hpp"
 #include "verifier/interval/rounding.hpp"
 #include "verifier/problem_args.hpp"
 #include "verifier/segment_eval.hpp"
@@ -60,6 +61,7 @@ struct SinCos {
 SinCos sincos_enclosure_uncached(double deg) {
   const int saved = std::fegetround();
   std::fesetround(FE_TONEAREST);
+  free_mpfr_caches_at_thread_exit();  // mpfr_sinu/mpfr_cosu cache per (worker) thread
   mpfr_t x, r;
   mpfr_init2(x, 53);
   mpfr_init2(r, 53);

@@ -120,6 +120,7 @@ DoubleEnclosure cot_deg_enclosure(double deg) {
   if (!(deg > 0 && deg < 180)) throw std::domain_error("cot_deg_enclosure: degrees must be in (0, 180)");
   if (deg == 90) return {0.0, 0.0};
   NearestScope nearest;
+  free_mpfr_caches_at_thread_exit();  // mpfr_tanu caches per thread
   Mp d(deg), tlo(Bits{128}), thi(Bits{128}), clo(Bits{128}), chi(Bits{128});
   mpfr_tanu(tlo, d, 360, MPFR_RNDD);
   mpfr_tanu(thi, d, 360, MPFR_RNDU);
@@ -133,6 +134,7 @@ DoubleEnclosure cot_deg_enclosure(double deg) {
 DoubleEnclosure cos_deg_enclosure(double deg) {
   if (!std::isfinite(deg)) throw std::domain_error("cos_deg_enclosure: non-finite degrees");
   NearestScope nearest;
+  free_mpfr_caches_at_thread_exit();  // mpfr_cosu caches per thread
   Mp d(deg), lo(Bits{53}), hi(Bits{53});
   mpfr_cosu(lo, d, 360, MPFR_RNDD);
   mpfr_cosu(hi, d, 360, MPFR_RNDU);

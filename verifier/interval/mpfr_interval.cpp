@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "verifier/interval/mpfr_thread_caches.hpp"
+
 namespace certimesh::verifier {
 
 namespace {
@@ -216,6 +218,7 @@ std::string MpfrInterval::to_string(int digits) const {
   if (digits < 1) digits = 1;
   if (digits > 200) digits = 200;
   char buf[2 * 230 + 8];
+  free_mpfr_caches_at_thread_exit();  // mpfr_snprintf keeps an mpz_t per thread
   mpfr_snprintf(buf, sizeof buf, "[%.*RDg, %.*RUg]", digits, lo_.get(), digits, hi_.get());
   return buf;
 }

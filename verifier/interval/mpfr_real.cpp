@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "verifier/interval/mpfr_thread_caches.hpp"
+
 namespace certimesh::verifier {
 
 namespace {
@@ -25,6 +27,7 @@ std::string MpfrReal::to_string(int digits) const {
   if (digits < 1) digits = 1;
   if (digits > 200) digits = 200;
   char buf[240];
+  free_mpfr_caches_at_thread_exit();  // mpfr_snprintf keeps an mpz_t per thread
   mpfr_snprintf(buf, sizeof buf, "%.*Rg", digits, v_.get());
   return buf;
 }
