@@ -14,9 +14,9 @@ FUZZ_CXX ?= clang++-14
 # The sanitizer build: the whole tree and test suite built with ASan + UBSan (ASAN_OPT,
 # -Werror, every finding fatal) in its own build directory. The runtime options (exit code 99
 # on any finding, leak check, the suppressions of tests/sanitizer.supp) are CTest properties
-# set by tests/CMakeLists.txt, so `ctest` in $(ASAN_BUILD) needs nothing from here. -O2: it
-# compiles at the same CPU cost an object as -O1 (measured) and inlines the interval templates
-# the proofs spend their time in (at -O1 a Table 3.2 row proof costs about 6x its Release CPU).
+# set by tests/CMakeLists.txt, so `ctest` in $(ASAN_BUILD) needs nothing from here. -O2: the
+# sanitized checker runs 15% faster than at -O1 (measured, README.md "Tests"), for about 20%
+# more compile time an object; at -O1 a Table 3.2 row proof costs about 6x its Release CPU.
 ASAN_BUILD ?= build-asan
 ASAN_OPT ?= -O2
 # What test-sanitized builds in Release ($(BUILD)): the CLI and the Python module of the two
