@@ -25,7 +25,7 @@ using verifier::alpha::Constraint;
 
 struct SearchArgs {
   std::string objective, pareto, box = "0,0.5,0,0.5", budget, json, markdown, plot;
-  std::vector<std::string> constraints, plot_with;
+  std::vector<std::string> constraints, plot_with, seeds;
   bool safe = false, ordered = false, double_sided = false, graded = false;
   double tolerance = 1e-5, gap = 0.01;
   int threads = 0;
@@ -215,6 +215,22 @@ void run_pareto(const SearchArgs& a, Context& ctx) {
   }
   po.base = base_options(a);
   for (const auto& c : a.constraints) po.base.constraints.push_back(parse_constraint(c));
+  // Seeds: the thesis's rows optimized under this setting (Table 3.1's flags) whose α lies in
+  // the region, then --seed's; the rows are reported from their seed proofs.
+  std::vector<int> rows;
+  for (int row = 1; row <= stuffing::kThesisAlphaRows; ++row) {
+    const auto& t = stuffing::alpha_row(row);
+    const auto& st = po.base.setting;
+    if (t.safe != st.safe || t.ordered_warping != st.ordered_warping || t.double_sided != st.double_sided) continue;
+    if (!po.base.region.contains(t.alpha_long, t.alpha_short)) continue;
+    rows.push_back(row);
+    po.seeds.push_back({t.alpha_long, t.alpha_short});
+  }
+  for (const auto& sd : a.seeds) {
+    const size_t at = sd.find(',');
+    if (at == std::string::npos) throw InputError("--seed takes L,S (α_long,α_short), got '" + sd + "'");
+    po.seeds.push_back({parse_number(sd.substr(0, at), "--seed " + sd), parse_number(sd.substr(at + 1), "--seed " + sd)});
+  }
   const verifier::alpha::ParetoResult r = verifier::alpha::pareto_front(po);
   if (po.base.progress) std::fprintf(stderr, "\n");
   const std::string c1 = verifier::column_name(po.first), c2 = verifier::column_name(po.second);
@@ -224,7 +240,12 @@ void run_pareto(const SearchArgs& a, Context& ctx) {
                    {"tolerance_deg", po.base.tolerance_deg},
                    {"gap_target_deg", po.base.gap_deg},
                    {"budget_per_search", a.budget.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.budget)},
-                   {"point_proofs", r.point_proofs}};
+                   {"point_proofs", r.point_proofs},
+                   {"screens", r.screens},
+                   {"reused_screens", r.reused_screens},
+                   {"reused_point_proofs", r.reused_point_proofs}};
+  j["seeds"] = nlohmann::json::array();
+  for (const auto& p : r.seeds) j["seeds"].push_back(point_json(p));
   j["front"] = nlohmann::json::array();
   for (const auto& p : r.front)
     j["front"].push_back({{"alpha", {p.alpha[0], p.alpha[1]}}, {"first", p.result.column[int(po.first)].bound},
@@ -250,16 +271,12 @@ void run_pareto(const SearchArgs& a, Context& ctx) {
     }
     j["steps"].push_back(js);
   }
-  // The thesis's rows optimized under this setting (Table 3.1's flags), proven at their α.
+  // The thesis's rows optimized under this setting, proven at their α (the first seeds).
   j["thesis_rows"] = nlohmann::json::array();
-  for (int row = 1; row <= stuffing::kThesisAlphaRows; ++row) {
-    const auto& t = stuffing::alpha_row(row);
-    const auto& st = po.base.setting;
-    if (t.safe != st.safe || t.ordered_warping != st.ordered_warping || t.double_sided != st.double_sided) continue;
-    if (!po.base.region.contains(t.alpha_long, t.alpha_short)) continue;
-    const verifier::RowResult pr = verifier::alpha::prove_point(st, t.alpha_long, t.alpha_short, po.base.tolerance_deg, po.base.threads);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const verifier::RowResult& pr = r.seeds[i].result;
     const auto value = [&](Column c) { return pr.column[int(c)].bounded ? nlohmann::json(pr.column[int(c)].bound) : nlohmann::json(nullptr); };
-    j["thesis_rows"].push_back({{"row", row}, {"alpha", {t.alpha_long, t.alpha_short}}, {"first", value(po.first)}, {"second", value(po.second)}});
+    j["thesis_rows"].push_back({{"row", rows[i]}, {"alpha", {r.seeds[i].alpha[0], r.seeds[i].alpha[1]}}, {"first", value(po.first)}, {"second", value(po.second)}});
   }
   if (!a.json.empty()) write_json_file(a.json, j.dump(1));
   if (!a.plot.empty()) {
@@ -294,6 +311,8 @@ void add_search_alpha_command(CLI::App& app, Context& ctx) {
   c->add_option("--pareto", a->pareto,
                 "A,B: the proven front of A against B (A optimized under a sweep of constraints on B; every point proven, with a certificate)");
   c->add_option("--pareto-steps", a->pareto_steps, "Constraint thresholds on B between the two single-objective ends (default 5)");
+  c->add_option("--seed", a->seeds,
+                "L,S: an α every search of the front screens first (repeatable; the thesis's rows of the setting in the box are always seeds)");
   c->add_flag("--safe", a->safe, "Only α for which no BCC tetrahedron can invert");
   c->add_flag("--ordered-warping", a->ordered, "Ordered warping (§3.1.3)");
   c->add_flag("--double-sided", a->double_sided, "Quadruple-zero tetrahedra are output (double-sided meshes)");

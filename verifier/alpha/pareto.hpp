@@ -19,6 +19,15 @@
 //     alone, whose X bounds every α whatever its second column).
 //   The gap between the front and the staircase is what the budget left open; it is reported
 //   per step, not hidden.
+//   * Seeds (known α, e.g. Table 3.1's rows of the setting): each is proven at the tolerance
+//     like any point and joins the front's candidates, and every search screens it first
+//     (SearchOptions::seeds: it sets the incumbent, so boxes close sooner). A seed whose
+//     proven second-column bound b lies strictly between the ends adds the step with t =
+//     b ± the screening tolerance (the seed's screen meets it: screened and final bounds are
+//     within that tolerance of the true extreme), so the staircase has a step at each seed.
+//     Seeds change what is searched first, never what a point or a step proves.
+//   * Reuse. The steps share one ProofCache (search.hpp): a regime model, a screen or a point
+//     proof needed again by a later step is read from it, not run again.
 #pragma once
 #include <vector>
 
@@ -30,6 +39,7 @@ struct ParetoOptions {
   SearchOptions base;  // setting, region, tolerances, gap; its budget applies to each search
   Column first = Column::MinDihedral, second = Column::MaxDihedral;
   int steps = 5;       // constraint thresholds strictly between the two single-objective ends
+  std::vector<std::array<double, 2>> seeds;  // known α (see above); base.seeds is ignored
 };
 
 struct FrontStep {
@@ -42,11 +52,14 @@ struct FrontStep {
 struct ParetoResult {
   std::vector<FrontStep> steps;   // second alone, the constrained steps by t_k, first alone
   std::vector<PointProof> front;  // nondominated proven points, by the second column's score
-  int64_t point_proofs = 0;
+  std::vector<PointProof> seeds;  // the seeds in the region, proven, in the order given
+  int64_t point_proofs = 0;       // proofs run at the tolerance (the cache's reuses aside)
+  int64_t screens = 0, reused_screens = 0, reused_point_proofs = 0;
   double seconds = 0;
 };
 
-// Throws InputError on two equal columns or steps outside 0..50 (and what search_alpha throws).
+// Throws InputError on two equal columns, steps outside 0..50 or a seed outside (0, ½]² (and
+// what search_alpha throws).
 ParetoResult pareto_front(const ParetoOptions& o);
 
 // The nondominated points among `points` (feasible and bounded in both columns), sorted by

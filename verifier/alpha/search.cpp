@@ -176,6 +176,7 @@ void validate(const SearchOptions& o) {
     if (lo > hi) throw InputError(std::string("contradictory constraints on ") + column_name(Column(c)));
   }
   if (!(o.gap_deg > 0) || !(o.tolerance_deg > 0)) throw InputError("the gap and the tolerance must be > 0");
+  if (o.cache && !(o.cache->setting == o.setting)) throw InputError("a proof cache of " + o.cache->setting.str() + " given to a search of " + o.setting.str());
 }
 
 }  // namespace
@@ -201,13 +202,13 @@ SearchResult search_alpha(const SearchOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const double sign = score_sign(o.objective);
-  const double screen_tol = o.screen_tolerance_deg > 0 ? o.screen_tolerance_deg : o.gap_deg / 4;
+  const double screen_tol = o.screen_tolerance();
   SearchResult out;
 
   // Per regime: the case model, the witness sets (objective, then each constraint), and the
   // safety placements.
   struct RegimeState {
-    RegimeModel model;
+    std::shared_ptr<const RegimeModel> model;
     std::vector<WitnessSet> witnesses;  // [0] objective, [1 + k] constraint k
     FlatSet flats;                      // where the objective (a dihedral column) may flatten
     std::vector<std::vector<std::array<cases::Placement, 4>>> placements;
@@ -217,10 +218,15 @@ SearchResult search_alpha(const SearchOptions& o) {
   int64_t order = 0;
   for (const AlphaBox& b : regime_boxes(o.region)) {
     RegimeState st;
-    st.model = build_regime_model(o.setting, b.regime(), o.threads);
+    if (o.cache && o.cache->models.contains(b.regime())) {
+      st.model = o.cache->models.at(b.regime());
+    } else {
+      st.model = std::make_shared<const RegimeModel>(build_regime_model(o.setting, b.regime(), o.threads));
+      if (o.cache) o.cache->models.emplace(b.regime(), st.model);
+    }
     st.witnesses.resize(1 + o.constraints.size());
     if (o.setting.safe)
-      for (int k = 0; k < 12; ++k) st.placements.push_back(cases::warped_bcc_placements(k, st.model.reference));
+      for (int k = 0; k < 12; ++k) st.placements.push_back(cases::warped_bcc_placements(k, st.model->reference));
     st.open.push({b, kInf, order++});
     regimes.push_back(std::move(st));
   }
@@ -265,6 +271,96 @@ SearchResult search_alpha(const SearchOptions& o) {
     o.progress(p);
   };
 
+  // Screens of points (regime, α), by index: each is the objective's and every constraint's
+  // column proof at the point (coarse tolerance) and, with --safe, its safety. Those the
+  // cache holds in full are read from it; the rest are one round over the threads and, under
+  // mpirun, the ranks (parallel/map_indexed.hpp), results by index on every rank, then
+  // cached. Each screen runs on one thread (a work item must not start a round:
+  // decide_safety_on_this_thread); during the round the cache is only read.
+  const auto column_key = [&](const std::array<double, 2>& c, Column col) { return std::make_tuple(c[0], c[1], int(col), screen_tol); };
+  const auto cached = [&](const std::array<double, 2>& c) {
+    if (!o.cache) return false;
+    if (!o.cache->screens.contains(column_key(c, o.objective))) return false;
+    for (const Constraint& k : o.constraints)
+      if (!o.cache->screens.contains(column_key(c, k.column))) return false;
+    return !o.setting.safe || o.cache->safe.contains(c);
+  };
+  const auto screen_at = [&](int r, const std::array<double, 2>& c) {
+    const RegimeModel& m = *regimes[r].model;
+    const AlphaBox at = AlphaBox::point(c[0], c[1]);
+    const auto column = [&](Column col) {
+      if (o.cache)
+        if (auto it = o.cache->screens.find(column_key(c, col)); it != o.cache->screens.end()) return it->second;
+      return prove_column_over(m, at, col, co);
+    };
+    Screen sc;
+    sc.objective = column(o.objective);
+    for (const Constraint& k : o.constraints) sc.constraint.push_back(column(k.column));
+    if (o.setting.safe) {
+      const bool known = o.cache && o.cache->safe.contains(c);
+      sc.safe = known ? o.cache->safe.at(c) : decide_safety_on_this_thread(spec_at(o.setting, c[0], c[1])).safe;
+    }
+    sc.feasible = sc.safe && sc.objective.bounded && c[0] > 0 && c[1] > 0;
+    for (size_t k = 0; k < o.constraints.size(); ++k)
+      sc.feasible &= sc.constraint[k].bounded && o.constraints[k].holds(sc.constraint[k].bound);
+    if (sc.feasible) sc.score = sign * sc.objective.bound;
+    return sc;
+  };
+  const auto screen_all = [&](const std::vector<std::pair<int, std::array<double, 2>>>& at) {
+    std::vector<Screen> out_screens(at.size());
+    std::vector<size_t> run;  // the points not (fully) in the cache
+    for (size_t i = 0; i < at.size(); ++i) {
+      if (cached(at[i].second)) out_screens[i] = screen_at(at[i].first, at[i].second);
+      else run.push_back(i);
+    }
+    parallel::RoundOptions round;
+    round.threads = o.threads;
+    round.label = "α search: screens";
+    const std::vector<Screen> fresh = parallel::map_indexed<Screen>(
+        int64_t(run.size()), [&](int64_t j) { return screen_at(at[run[size_t(j)]].first, at[run[size_t(j)]].second); }, round);
+    for (size_t j = 0; j < run.size(); ++j) {
+      const auto& c = at[run[j]].second;
+      out_screens[run[j]] = fresh[j];
+      if (!o.cache) continue;
+      o.cache->screens.emplace(column_key(c, o.objective), fresh[j].objective);
+      for (size_t k = 0; k < o.constraints.size(); ++k) o.cache->screens.emplace(column_key(c, o.constraints[k].column), fresh[j].constraint[k]);
+      if (o.setting.safe) o.cache->safe.emplace(c, fresh[j].safe);
+    }
+    out.screens += int64_t(run.size());
+    out.reused_screens += int64_t(at.size() - run.size());
+    return out_screens;
+  };
+  // A screen's witnesses join W; a feasible point is a candidate and may raise the incumbent.
+  const auto absorb = [&](int r, const Screen& sc, const std::array<double, 2>& c) {
+    RegimeState& st = regimes[r];
+    const auto add = [&](WitnessSet& ws, const ColumnProof& p) {
+      if (!p.bounded) return;
+      ws.add(p.witness);
+      for (const auto& w : p.near) ws.add(w);
+    };
+    add(st.witnesses[0], sc.objective);
+    if (!sc.objective.bounded && sc.objective.flat) st.flats.add(*sc.objective.flat);
+    for (size_t k = 0; k < o.constraints.size(); ++k) add(st.witnesses[1 + k], sc.constraint[k]);
+    if (sc.feasible) {
+      candidates.push_back({sc.score, c});
+      incumbent = std::max(incumbent, sc.score);
+    }
+  };
+
+  // The seeds first, each with the model of its regime.
+  {
+    std::vector<std::pair<int, std::array<double, 2>>> at;
+    for (const auto& a : o.seeds) {
+      if (!o.region.contains(a[0], a[1]) || !(a[0] > 0 && a[1] > 0)) continue;
+      for (int r = 0; r < int(regimes.size()); ++r)
+        if (regimes[r].model->regime == regime_of(a[1])) at.emplace_back(r, a);
+    }
+    if (!at.empty()) {
+      const std::vector<Screen> screens = screen_all(at);
+      for (size_t i = 0; i < at.size(); ++i) absorb(at[i].first, screens[i], at[i].second);
+    }
+  }
+
   while (true) {
     // The batch: the best open boxes of all regimes (by U, then age).
     std::vector<std::pair<int, BoxNode>> batch;
@@ -290,47 +386,13 @@ SearchResult search_alpha(const SearchOptions& o) {
       stopped = true;
       break;
     }
-    // Screen the centres: one round of the batch's boxes over the threads and ranks
-    // (parallel/map_indexed.hpp), results by index on every rank. Each screen runs on one
-    // thread (a work item must not start a round: decide_safety_on_this_thread).
-    parallel::RoundOptions round;
-    round.threads = o.threads;
-    round.label = "α search: screens";
-    const std::vector<Screen> screens = parallel::map_indexed<Screen>(
-        int64_t(batch.size()),
-        [&](int64_t i) {
-          const auto& [r, n] = batch[size_t(i)];
-          const RegimeModel& m = regimes[r].model;
-          const auto c = n.box.centre();
-          const AlphaBox at = AlphaBox::point(c[0], c[1]);
-          Screen sc;
-          sc.objective = prove_column_over(m, at, o.objective, co);
-          for (const Constraint& k : o.constraints) sc.constraint.push_back(prove_column_over(m, at, k.column, co));
-          if (o.setting.safe) sc.safe = decide_safety_on_this_thread(spec_at(o.setting, c[0], c[1])).safe;
-          sc.feasible = sc.safe && sc.objective.bounded && c[0] > 0 && c[1] > 0;
-          for (size_t k = 0; k < o.constraints.size(); ++k)
-            sc.feasible &= sc.constraint[k].bounded && o.constraints[k].holds(sc.constraint[k].bound);
-          if (sc.feasible) sc.score = sign * sc.objective.bound;
-          return sc;
-        },
-        round);
-    out.screens += int64_t(batch.size());
+    std::vector<std::pair<int, std::array<double, 2>>> at;
+    for (const auto& [r, n] : batch) at.emplace_back(r, n.box.centre());
+    const std::vector<Screen> screens = screen_all(at);
     for (size_t i = 0; i < batch.size(); ++i) {
       auto& [r, n] = batch[i];
       RegimeState& st = regimes[r];
-      const Screen& sc = screens[i];
-      const auto add = [&](WitnessSet& ws, const ColumnProof& p) {
-        if (!p.bounded) return;
-        ws.add(p.witness);
-        for (const auto& w : p.near) ws.add(w);
-      };
-      add(st.witnesses[0], sc.objective);
-      if (!sc.objective.bounded && sc.objective.flat) st.flats.add(*sc.objective.flat);
-      for (size_t k = 0; k < o.constraints.size(); ++k) add(st.witnesses[1 + k], sc.constraint[k]);
-      if (sc.feasible) {
-        candidates.push_back({sc.score, n.box.centre()});
-        incumbent = std::max(incumbent, sc.score);
-      }
+      absorb(r, screens[i], n.box.centre());
       // Split in four (two on the midpoint line) and bound the children.
       std::array<bool, 2> cut{};
       for (int d = 0; d < 2; ++d) cut[d] = n.box.width(d) > o.min_width;
@@ -403,11 +465,20 @@ SearchResult search_alpha(const SearchOptions& o) {
 
   // The best screened centres, proven as prove table-3.2 proves a row.
   std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (size_t i = 0; i < candidates.size() && int(i) < o.final_candidates; ++i) {
+  std::set<std::array<double, 2>> tried;  // a seed may also be a box's centre: prove it once
+  for (size_t i = 0; i < candidates.size() && int(tried.size()) < o.final_candidates; ++i) {
+    if (!tried.insert(candidates[i].second).second) continue;
     PointProof p;
     p.alpha = candidates[i].second;
-    p.result = prove_point(o.setting, p.alpha[0], p.alpha[1], o.tolerance_deg, o.threads);
-    ++out.point_proofs;
+    const auto key = std::make_tuple(p.alpha[0], p.alpha[1], o.tolerance_deg);
+    if (o.cache && o.cache->points.contains(key)) {
+      p.result = o.cache->points.at(key);
+      ++out.reused_point_proofs;
+    } else {
+      p.result = prove_point(o.setting, p.alpha[0], p.alpha[1], o.tolerance_deg, o.threads);
+      ++out.point_proofs;
+      if (o.cache) o.cache->points.emplace(key, p.result);
+    }
     const ColumnResult& obj = p.result.column[int(o.objective)];
     p.feasible = obj.bounded && (!o.setting.safe || p.result.safety.safe);
     for (const Constraint& k : o.constraints) p.feasible &= p.result.column[int(k.column)].bounded && k.holds(p.result.column[int(k.column)].bound);

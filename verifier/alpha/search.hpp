@@ -66,10 +66,14 @@
 #pragma once
 #include <array>
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "verifier/alpha/alpha_box.hpp"
+#include "verifier/alpha/column_prover.hpp"
 #include "verifier/alpha/setting.hpp"
 #include "verifier/table32_prover.hpp"
 
@@ -91,6 +95,22 @@ struct SearchProgress {
   double seconds = 0;
 };
 
+// Proofs shared by several searches of one setting, so that none runs twice (pareto.cpp: the
+// ε-constraint steps build the same regime models and screen and prove many of the same α).
+// Each entry is the result of the proof that ran for exactly these inputs: a regime's model;
+// a screen's column proof at a point α (column, screening tolerance; the screen's other
+// options are fixed); a point's safety decision; a point's row proof (final tolerance). A
+// result read from it is the same proof as a fresh one, so the search goes the same way on
+// it; every rank holds the same cache (every rank receives every result). Proofs read from
+// it do not count against a budget in proofs (max_proofs counts the proofs run).
+struct ProofCache {
+  Setting setting;  // the setting every entry is of; search_alpha throws InputError on another
+  std::map<Regime, std::shared_ptr<const RegimeModel>> models;
+  std::map<std::tuple<double, double, int, double>, ColumnProof> screens;  // (α_long, α_short, column, tolerance)
+  std::map<std::array<double, 2>, bool> safe;                              // α → decide_safety's verdict
+  std::map<std::tuple<double, double, double>, RowResult> points;          // (α_long, α_short, tolerance)
+};
+
 struct SearchOptions {
   Setting setting;
   Column objective = Column::MinDihedral;
@@ -104,7 +124,14 @@ struct SearchOptions {
   double min_width = 1e-6;              // an α box narrower than this in every dimension stays open
   int final_candidates = 3;             // best screened centres re-proven at tolerance_deg
   int threads = 0;                      // per rank (parallel/session.hpp); 0: its share of the cores
+  // α screened before any box (known good α, e.g. Table 3.1's rows): a feasible one sets the
+  // incumbent, so boxes that cannot beat it close sooner, and is a candidate for the final
+  // proofs like a screened centre. Seeds outside the region are ignored (the certificate is
+  // over the region). They count against the budget as screens.
+  std::vector<std::array<double, 2>> seeds;
+  ProofCache* cache = nullptr;          // shared proofs (see ProofCache); null: none
   std::function<void(const SearchProgress&)> progress;  // called after each batch of screens
+  double screen_tolerance() const { return screen_tolerance_deg > 0 ? screen_tolerance_deg : gap_deg / 4; }
 };
 
 // A point of α proven as `prove table-3.2` proves a row.
@@ -121,7 +148,8 @@ struct SearchResult {
   double no_alpha_beats = 0;  // X (degrees): no α of the region gives a better bound
   double gap = 0;             // |X − best_value|
   bool complete = false;      // every box closed or discarded (no budget stop, no box at min_width)
-  int64_t screens = 0, point_proofs = 0, witnesses = 0;
+  int64_t screens = 0, point_proofs = 0, witnesses = 0;  // proofs run (not read from the cache)
+  int64_t reused_screens = 0, reused_point_proofs = 0;   // read from the cache
   int64_t closed_boxes = 0, open_boxes = 0, unsafe_boxes = 0, infeasible_boxes = 0;
   int64_t flat_boxes = 0;  // discarded: a case may flatten at every α of them (no dihedral bound)
   double seconds = 0;
@@ -131,7 +159,8 @@ struct SearchResult {
   std::vector<std::pair<AlphaBox, double>> worst_open;
 };
 
-// Throws InputError on an empty region, one outside [0, ½]², or contradictory constraints.
+// Throws InputError on an empty region, one outside [0, ½]², contradictory constraints, or
+// a cache of another setting.
 SearchResult search_alpha(const SearchOptions& o);
 
 // Proves one α under a setting exactly as `prove table-3.2` does (graded: the diagonal
