@@ -49,13 +49,16 @@ void BM_ScreensPerMinute(benchmark::State& state) {
   ColumnProofOptions o;
   o.tolerance_deg = 0.0025;
   int n = 0;
-  double secs = 0;
+  double secs = 0, cpu = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = process_cpu_seconds();
     for (int k = 0; k < 4; ++k, ++n) benchmark::DoNotOptimize(prove_column_over(m, AlphaBox::point(0.28 + 1e-3 * k, 0.4), Column::MinDihedral, o));
     secs += seconds_since(t0);
+    cpu += process_cpu_seconds() - c0;
   }
   state.counters["screens_per_minute_1_thread"] = 60.0 * n / secs;
+  state.counters["screens_per_cpu_minute"] = 60.0 * n / cpu;
 }
 BENCHMARK(BM_ScreensPerMinute)->Unit(benchmark::kSecond)->Iterations(1);
 

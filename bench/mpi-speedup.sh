@@ -20,22 +20,26 @@ repeats=${2:-3}
 read -r -a names <<<"${MPI_SPEEDUP_CONFIGS:-1x1 2x1}"
 read -r -a workloads <<<"${WORKLOADS:-prove search}"
 mpirun=(mpirun --oversubscribe --allow-run-as-root)
+cap=(prlimit --as=6000000000 --)  # every process under a 6 GB address-space cap (the machine is shared)
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 command_of() {
   case $1 in
-    process) echo "$cli" ;;
-    1x1 | 1x2) echo "${mpirun[*]} -np 1 $cli" ;;
-    2x1) echo "env CERTIMESH_MPI_SCHEDULE=counter ${mpirun[*]} -np 2 $cli" ;;
-    2x1-master) echo "env CERTIMESH_MPI_SCHEDULE=master ${mpirun[*]} -np 2 $cli" ;;
+    process) echo "${cap[*]} $cli" ;;
+    1x1 | 1x2) echo "${cap[*]} ${mpirun[*]} -np 1 $cli" ;;
+    2x1) echo "env CERTIMESH_MPI_SCHEDULE=counter ${cap[*]} ${mpirun[*]} -np 2 $cli" ;;
+    2x1-master) echo "env CERTIMESH_MPI_SCHEDULE=master ${cap[*]} ${mpirun[*]} -np 2 $cli" ;;
     *) echo "unknown configuration $1" >&2; exit 2 ;;
   esac
 }
 threads_of() { case $1 in 1x2) echo 2 ;; *) echo 1 ;; esac; }
-# Row 5's setting (safe, ordered warping) over its α ± 0.01: a budget of 8 proofs (about 13
-# screens, batches of 1, 4 and 8 boxes), then the 3 best centres proven at 1e-5°.
-search_args=(search-alpha --objective min_dihedral --safe --ordered-warping --box 0.23999,0.25999,0.41978,0.43978 --budget 8)
+# Row 5's setting (safe, ordered warping) over its α ± 0.01: a budget of 45 proofs (batches of
+# 1, 4 and then five of 8 boxes: 45 screens, so that after the first two batches every round
+# holds 4 screens per rank), then the 3 best centres proven at 1e-5° (their subproblems
+# shared over the ranks). At a budget of 8 (13 screens in batches of 1, 4, 8) a rank was idle
+# for a third of the screening rounds and the final proofs dominated.
+search_args=(search-alpha --objective min_dihedral --safe --ordered-warping --box 0.23999,0.25999,0.41978,0.43978 --budget 45)
 args_of() {
   case $1 in
     prove) echo "prove table-3.2 --tolerance 1e-5" ;;
