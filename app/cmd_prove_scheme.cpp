@@ -10,6 +10,7 @@
 #include "geometry/errors.hpp"
 #include "reports/table32_report.hpp"
 #include "verifier/scheme_prover.hpp"
+#include "verifier/stencil_search.hpp"
 
 namespace certimesh::app {
 namespace {
@@ -18,6 +19,9 @@ struct SchemeArgs {
   std::string file, rows, json, check_against;
   std::string derive, write_scheme;  // derive the uncut scheme of a surface-graded grid patch
   std::string warp_limit = "full";   // with --derive: cases::WarpLimit
+  std::string stencils;              // with --derive: a full scheme, cut part by this cases::DiagonalRule
+  bool clamp = false;                // with --stencils: clamped class edges
+  std::string search_stencils;       // write the scheme with searched stencils here, then prove it
   double tolerance = 1e-4;
   std::string arith = "double";
   int precision = 128, threads = 0;
@@ -121,12 +125,31 @@ std::string limit_note(cases::WarpLimit l) {
   return "";
 }
 
-cases::Scheme derive_scheme(const std::string& name, const std::string& limit_name) {
+const char* const kCutDescription =
+    "A full surface-graded scheme on the red-green refinement of the BCC lattice (cases/surface_patches.hpp, format 3): the uniform "
+    "BCC region with the meshers' Parity-Rule table, and every class of the transition patch's core whole (each vertex warped along "
+    "every grid edge at it) and cut (every sign pattern with a + and a - vertex, its stencil's triangulations, cases/class_stencils.hpp).";
+
+cases::DiagonalRule parse_diagonal_rule(const std::string& s) {
+  if (s == "any") return cases::DiagonalRule::Any;
+  if (s == "longer-cut-edge") return cases::DiagonalRule::LongerCutEdge;
+  throw InputError("--stencils must be any or longer-cut-edge, got '" + s + "'");
+}
+
+cases::Scheme derive_scheme(const std::string& name, const std::string& limit_name, const std::string& stencils, bool clamp) {
   const cases::WarpLimit limit = parse_warp_limit(limit_name);
   cases::Scheme s;
   int g = 0, st = 0;
   char tail = 0;
-  if (name == "octree-transition") {
+  if (!stencils.empty()) {
+    if (name != "red-green") throw InputError("--stencils: only --derive red-green has a cut part");
+    if (limit != cases::WarpLimit::Full && limit != cases::WarpLimit::LocalSize) throw InputError("--stencils needs --warp-limit full or local-size");
+    s = cases::cut_scheme(cases::red_green_patch(),
+                          kCutDescription + limit_note(limit) + " Diagonal rule: " + stencils + "." +
+                              (clamp ? " Clamped edges: a cut closer than alpha to an end that does not warp is moved to alpha." : ""),
+                          limit, parse_diagonal_rule(stencils), clamp);
+    if (clamp) s.name += "-clamped";
+  } else if (name == "octree-transition") {
     s = cases::uncut_scheme(cases::octree_transition_patch(), kUncutDescription[0] + limit_note(limit), limit);
   } else if (name == "red-green") {
     s = cases::uncut_scheme(cases::red_green_patch(), kUncutDescription[1] + limit_note(limit), limit);
@@ -143,13 +166,16 @@ void run(const SchemeArgs& a, Context& ctx) {
   if (a.file.empty() == a.derive.empty()) throw InputError("give a scheme FILE or --derive NAME (one of them)");
   if (!a.write_scheme.empty() && a.derive.empty()) throw InputError("--write-scheme needs --derive");
   if (a.warp_limit != "full" && a.derive.empty()) throw InputError("--warp-limit needs --derive");
-  const cases::Scheme scheme = a.derive.empty() ? cases::read_scheme(a.file) : derive_scheme(a.derive, a.warp_limit);
+  if (!a.stencils.empty() && a.derive.empty()) throw InputError("--stencils needs --derive");
+  if (a.clamp && a.stencils.empty()) throw InputError("--clamp needs --stencils");
+  const cases::Scheme scheme = a.derive.empty() ? cases::read_scheme(a.file) : derive_scheme(a.derive, a.warp_limit, a.stencils, a.clamp);
   if (!a.write_scheme.empty()) {
     write_json_file(a.write_scheme, cases::scheme_json(scheme).dump(1));
     return;
   }
   if (!interval_self_test_passes(ctx)) return;
   const verifier::ProveOptions o = prove_options(a.tolerance, a.arith, a.precision, a.threads);
+  cases::Scheme searched;  // with --search-stencils: the scheme proven below
   std::vector<std::pair<int, cases::RowSpec>> rows;
   if (a.alpha_long != 0 || a.alpha_short != 0) {
     if (!a.rows.empty()) throw InputError("give either --rows or --alpha-long/--alpha-short, not both");
@@ -165,8 +191,19 @@ void run(const SchemeArgs& a, Context& ctx) {
     for (int r : a.rows.empty() ? scheme.rows : parse_rows(a.rows)) rows.push_back({r, cases::scheme_row_spec(scheme, r)});
   }
   const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json search_log = nullptr;
+  if (!a.search_stencils.empty()) {
+    std::vector<verifier::StencilSearchEntry> log;
+    searched = verifier::search_stencils(scheme, rows, o, &log);
+    write_json_file(a.search_stencils, cases::scheme_json(searched).dump(1));
+    search_log = nlohmann::json::array();
+    for (const auto& e : log)
+      search_log.push_back({{"class", e.tag}, {"pattern", e.pattern}, {"alternatives", e.alternatives}, {"kept", e.kept}, {"worst_kept_score", e.worst_kept}});
+  }
+  const cases::Scheme& proven = a.search_stencils.empty() ? scheme : searched;
   nlohmann::json j;
   j["generated_by"] = "certimesh prove scheme";
+  if (!search_log.is_null()) j["stencil_search"] = search_log;
   j["scheme"] = scheme.name;
   j["description"] = scheme.description;
   j["tolerance_deg"] = o.tolerance_deg;
@@ -177,7 +214,7 @@ void run(const SchemeArgs& a, Context& ctx) {
   j["rows"] = nlohmann::json::array();
   int gaps = 0;
   for (const auto& [n, spec] : rows) {
-    const auto r = verifier::prove_scheme_row(scheme, n, spec, o);
+    const auto r = verifier::prove_scheme_row(proven, n, spec, o);
     j["rows"].push_back(row_json(r));
     for (const auto& [name, v] : j["rows"].back()["variants"].items())
       for (const auto& [cn, col] : v["columns"].items()) gaps += witness_gap(col, a.tolerance);
@@ -215,11 +252,18 @@ void run(const SchemeArgs& a, Context& ctx) {
 void add_scheme_prove_command(CLI::App& prove, Context& ctx) {
   auto a = std::make_shared<SchemeArgs>();
   CLI::App* c = prove.add_subcommand("scheme", "Prove the angle bounds of a cut-and-warp scheme (cases/schemes/*.json)");
-  c->add_option("file", a->file, "The scheme (JSON, format certimesh-scheme/1 or /2)");
+  c->add_option("file", a->file, "The scheme (JSON, format certimesh-scheme/1, /2 or /3)");
   c->add_option("--derive", a->derive, "Instead of FILE: the uncut scheme of a surface-graded grid patch (octree-transition, red-green)");
   c->add_option("--warp-limit", a->warp_limit, "With --derive: full, level-scaled, local-size (format 2 alpha_scale) or forbid (cases::WarpLimit)")
       ->capture_default_str();
+  c->add_option("--stencils", a->stencils,
+                 "With --derive red-green: the full scheme with its cut part, diagonals by this rule: any or longer-cut-edge "
+                 "(cases/class_stencils.hpp)");
   c->add_option("--write-scheme", a->write_scheme, "With --derive: write the derived scheme as JSON and stop");
+  c->add_flag("--clamp", a->clamp, "With --stencils: clamped class edges (cuts on [alpha, 1 - alpha], cases/scheme.hpp)");
+  c->add_option("--search-stencils", a->search_stencils,
+                 "Choose each cut class's stencils with the prover in the loop (verifier/stencil_search.hpp) for the rows proven, write "
+                 "that scheme here, then prove it");
   c->add_option("--rows", a->rows, "Rows of Table 3.1 (default: the scheme's rows): all, or a list like 1,3,5-7");
   c->add_option("--alpha-long", a->alpha_long, "Prove this α_long (with --alpha-short) instead of Table 3.1 rows");
   c->add_option("--alpha-short", a->alpha_short, "Prove this α_short (with --alpha-long)");

@@ -1,6 +1,7 @@
 # certimesh_cases: the case enumerator — every background tetrahedron class, stencil
 # tetrahedron and vertex placement of a scheme, read from the mesher's own tables.
 add_library(certimesh_cases STATIC
+  class_stencils.cpp
   enumerator.cpp
   graded_cases.cpp
   placement.cpp

@@ -253,7 +253,10 @@ std::vector<Rule> all_rules() {
 
 std::string TetCase::id() const {
   if (graded_class >= 0 || !class_tag.empty()) {
-    std::string s = (graded_class >= 0 ? graded_classes()[size_t(graded_class)].tag : class_tag) + ":";
+    std::string s = graded_class >= 0 ? graded_classes()[size_t(graded_class)].tag : class_tag;
+    if (graded_class < 0 && orientation >= 0)  // a cut case of a scheme class (cases/scheme.hpp)
+      s += ".p" + std::to_string(pattern) + ".a" + std::to_string(orientation) + ".t" + std::to_string(tet);
+    s += ":";
     for (int k = 0; k < 4; ++k) s += (k ? "," : "") + v[k].label();
     return s;
   }

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <numeric>
 #include <fstream>
+#include <map>
+#include <tuple>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -74,8 +76,82 @@ uint32_t parse_rules(const Reader& r, const json& list, const std::string& path)
   return rules;
 }
 
+std::pair<int, int> parse_alpha_scale(const Reader& r, const json& sc, const std::string& p) {
+  if (!sc.is_array() || sc.size() != 2) r.fail(p + " must be [p, q]");
+  int num = int(r.integer(sc[0], p + "[0]", 1, 8)), den = int(r.integer(sc[1], p + "[1]", 1, 8));
+  if (num > den) r.fail(p + " must be at most 1 (p <= q)");
+  const int g = std::gcd(num, den);
+  return {num / g, den / g};
+}
+
+bcc::EdgeColor parse_color(const Reader& r, const json& obj, const std::string& p) {
+  const std::string cls = r.string(obj, "class", p);
+  if (cls != "black" && cls != "red") r.fail(p + ".class must be \"black\" or \"red\" (the α classes of format 1)");
+  return cls == "black" ? bcc::EdgeColor::Black : bcc::EdgeColor::Red;
+}
+
+int parse_signs(const Reader& r, const json& v, const std::string& p) {
+  if (!v.is_string() || v.get<std::string>().size() != 4) r.fail(p + " must be four of '+', '0', '-'");
+  const std::string t = v.get<std::string>();
+  int pattern = 0, scale = 1;
+  for (char ch : t) {
+    if (ch != '+' && ch != '0' && ch != '-') r.fail(p + " must be four of '+', '0', '-'");
+    pattern += (ch == '-' ? 0 : ch == '0' ? 1 : 2) * scale;
+    scale *= 3;
+  }
+  return pattern;
+}
+
+// Format 3: a class's "edges" and "stencils" (cases/scheme.hpp).
+void parse_cut_part(const Reader& r, const json& c, const std::string& path, WholeClass& w) {
+  const json& es = r.at(c, "edges", path);
+  if (!es.is_array() || es.size() != 6) r.fail(path + ".edges must list the six tetrahedron edges");
+  for (int e = 0; e < 6; ++e) {
+    const std::string p = path + ".edges[" + std::to_string(e) + "]";
+    r.only_keys(es[e], {"class", "alpha_scale", "clamp"}, p);
+    w.edges[e].color = parse_color(r, es[e], p);
+    if (es[e].contains("clamp")) w.edges[e].clamp = r.boolean(es[e], "clamp", p);
+    const json& sc = r.at(es[e], "alpha_scale", p);
+    if (!sc.is_array() || sc.size() != 2) r.fail(p + ".alpha_scale must be [[p0, q0], [p1, q1]]");
+    for (int i = 0; i < 2; ++i) std::tie(w.edges[e].num[i], w.edges[e].den[i]) = parse_alpha_scale(r, sc[i], p + ".alpha_scale[" + std::to_string(i) + "]");
+  }
+  const json& ss = r.at(c, "stencils", path);
+  if (!ss.is_array()) r.fail(path + ".stencils must be a list");
+  std::map<int, ClassStencil> by_pattern;
+  for (size_t i = 0; i < ss.size(); ++i) {
+    const std::string p = path + ".stencils[" + std::to_string(i) + "]";
+    r.only_keys(ss[i], {"signs", "triangulations"}, p);
+    ClassStencil st;
+    st.pattern = parse_signs(r, r.at(ss[i], "signs", p), p + ".signs");
+    const json& ts = r.at(ss[i], "triangulations", p);
+    if (!ts.is_array() || ts.empty()) r.fail(p + ".triangulations must be a non-empty list");
+    for (size_t a = 0; a < ts.size(); ++a) {
+      const std::string pa = p + ".triangulations[" + std::to_string(a) + "]";
+      if (!ts[a].is_array()) r.fail(pa + " must be a list of tetrahedra");
+      StencilTets t;
+      for (const auto& x : ts[a]) {
+        if (!x.is_array() || x.size() != 4) r.fail(pa + ": a tetrahedron is four refs");
+        std::array<uint8_t, 4> refs{};
+        for (int k = 0; k < 4; ++k) refs[k] = uint8_t(r.integer(x[k], pa, 0, 9));
+        t.push_back(refs);
+      }
+      const std::string why = triangulation_error(w.v, st.pattern, t);
+      if (!why.empty()) r.fail(pa + ": not a triangulation of the kept region (" + why + ")");
+      st.triangulations.push_back(t);
+    }
+    if (!by_pattern.emplace(st.pattern, st).second) r.fail(p + ": pattern " + ss[i]["signs"].get<std::string>() + " listed twice");
+  }
+  for (int pat : cut_patterns()) {
+    if (!by_pattern.count(pat)) r.fail(path + ".stencils: a cut sign pattern has no stencil (every pattern with a + and a - vertex needs one)");
+    w.stencils.push_back(by_pattern.at(pat));
+  }
+  if (by_pattern.size() != w.stencils.size()) r.fail(path + ".stencils: a pattern without both a + and a - vertex (those are output whole)");
+  w.cut = true;
+}
+
 WholeClass parse_class(const Reader& r, const json& c, const std::string& path, int format) {
-  r.only_keys(c, {"tag", "kind", "level", "vertices", "warp_directions", "protected_face", "diagonal"}, path);
+  if (format >= 3) r.only_keys(c, {"tag", "kind", "level", "vertices", "warp_directions", "protected_face", "diagonal", "edges", "stencils"}, path);
+  else r.only_keys(c, {"tag", "kind", "level", "vertices", "warp_directions", "protected_face", "diagonal"}, path);
   WholeClass w;
   w.tag = r.string(c, "tag", path);
   if (w.tag.empty() || w.tag.find_first_of(":, ") != std::string::npos) r.fail(path + ".tag must be non-empty without ':', ',' or spaces");
@@ -96,20 +172,10 @@ WholeClass parse_class(const Reader& r, const json& c, const std::string& path, 
         if (format >= 2) r.only_keys(d, {"d", "class", "odd_end", "alpha_scale"}, p);
         else r.only_keys(d, {"d", "class", "odd_end"}, p);
         wp.D = r.vec(r.at(d, "d", p), p + ".d");
-        const std::string cls = r.string(d, "class", p);
-        if (cls != "black" && cls != "red") r.fail(p + ".class must be \"black\" or \"red\" (the α classes of format 1)");
-        wp.color = cls == "black" ? bcc::EdgeColor::Black : bcc::EdgeColor::Red;
+        wp.color = parse_color(r, d, p);
         wp.odd_end = r.boolean(d, "odd_end", p);
         if (wp.D == Vec3i{0, 0, 0}) r.fail(p + ": a zero warp direction");
-        if (d.contains("alpha_scale")) {
-          const json& sc = d["alpha_scale"];
-          if (!sc.is_array() || sc.size() != 2) r.fail(p + ".alpha_scale must be [p, q]");
-          wp.scale_num = int(r.integer(sc[0], p + ".alpha_scale[0]", 1, 8));
-          wp.scale_den = int(r.integer(sc[1], p + ".alpha_scale[1]", 1, 8));
-          if (wp.scale_num > wp.scale_den) r.fail(p + ".alpha_scale must be at most 1 (p <= q)");
-          const int g = std::gcd(wp.scale_num, wp.scale_den);
-          wp.scale_num /= g, wp.scale_den /= g;
-        }
+        if (d.contains("alpha_scale")) std::tie(wp.scale_num, wp.scale_den) = parse_alpha_scale(r, d["alpha_scale"], p + ".alpha_scale");
       } else {
         wp.D = r.vec(d, p);
         wp.leaf_direction = bcc::direction_index(wp.D);
@@ -125,6 +191,7 @@ WholeClass parse_class(const Reader& r, const json& c, const std::string& path, 
       w.warps[k].push_back(wp);
     }
   }
+  if (c.contains("edges") || c.contains("stencils")) parse_cut_part(r, c, path, w);
   const int sc = w.scale();
   for (int k = 0; k < 4; ++k) {
     for (int a = 0; a < 3; ++a)
@@ -152,9 +219,10 @@ Scheme parse_scheme(const std::string& text, const std::string& where) {
   if (!j.is_object()) r.fail("a scheme is a JSON object");
   r.only_keys(j, {"format", "name", "description", "rows", "stuffed", "whole_classes", "variants"}, "scheme");
   const std::string format = r.string(j, "format", "scheme");
-  if (format != "certimesh-scheme/1" && format != "certimesh-scheme/2") r.fail("format must be \"certimesh-scheme/1\" or \"certimesh-scheme/2\"");
+  if (format != "certimesh-scheme/1" && format != "certimesh-scheme/2" && format != "certimesh-scheme/3")
+    r.fail("format must be \"certimesh-scheme/1\", \"certimesh-scheme/2\" or \"certimesh-scheme/3\"");
   Scheme s;
-  s.format = format == "certimesh-scheme/1" ? 1 : 2;
+  s.format = format.back() - '0';
   s.name = r.string(j, "name", "scheme");
   s.description = r.string(j, "description", "scheme");
   const json& rows = r.at(j, "rows", "scheme");
@@ -214,6 +282,8 @@ int WholeClass::scale() const {
   int l = 1;
   for (const auto& ws : warps)
     for (const Warp& w : ws) l = std::lcm(l, w.scale_den);
+  if (cut)
+    for (const CutEdge& e : edges) l = std::lcm(l, std::lcm(e.den[0], e.den[1]));
   return l;
 }
 

@@ -50,14 +50,48 @@
 // is never a leaf-lattice asterisk line (its landing comes from WarpingRule::landing of its
 // class), and a class with one cannot be under red-target-neighbours-warp (parse_scheme
 // rejects it). Version 1 files read exactly as before.
-// What neither version can express: stencil tables for non-BCC classes (a surface-graded
-// scheme's cut part). parse_scheme rejects such input with a clear message.
+// Format version 3 ("certimesh-scheme/3") is version 2 plus the CUT part of a class — what
+// a surface-graded mesher does with a background tetrahedron of the class that the
+// isosurface crosses. A class may carry, both or neither (neither: it is only ever output
+// whole, as in versions 1 and 2):
+//   "edges": [EDGE ×6], its six tetrahedron edges in bcc::kTetEdgeVertices order
+//            ((0,1), (0,2), (0,3), (1,2), (1,3), (2,3)), each
+//            {"class": "black"|"red", "alpha_scale": [[p0, q0], [p1, q1]]}: the edge's α class
+//            and each end's violation threshold on it, (p0/q0)·α at the edge's first vertex
+//            and (p1/q1)·α at its second (1 ≤ p ≤ q ≤ 8; [1, 1]: the whole α). For the
+//            mesher this is the warp limit on the class's own edges: a cut at fraction t from
+//            end i violates end i iff t < (p_i/q_i)·α, so a cut survives on [(p0/q0)α, 1 − (p1/q1)α]
+//            and a violated end lands within (p_i/q_i)·α of the edge, as for "warp_directions".
+//            Optional "clamp": true (a clamped edge): a cut at t ∈ [(p_i/q_i)·α, α) from end i
+//            does not violate i (i does not warp: its warp stays within its local size) but
+//            is moved along the edge to t = α, so every surviving cut lies on [α, 1 − α] as on
+//            a uniform BCC edge; the cost is a surface vertex up to (1 − p_i/q_i)·α of the
+//            edge off the isosurface;
+//   "stencils": one entry per sign pattern with at least one + and one − vertex (all 50;
+//            parse_scheme requires each), {"signs": "+0-+" (vertex 0's label first),
+//            "triangulations": [[[r, r, r, r], ...], ...]}: the kept region of the class
+//            under that labelling — the hull of its + and 0 vertices and of the cut points of
+//            its +/− edges — as one or more alternative triangulations, each a list of
+//            positively oriented output tetrahedra whose refs are stuffing::StencilTable's
+//            (0..3 the class's vertices, 4..9 the cut point on tetrahedron edge ref − 4).
+//            EVERY listed triangulation is proven: the mesher may output any one of them,
+//            and must choose, on each class face labelled (+, +, −), the same diagonal as the
+//            tetrahedron across it (cases/class_stencils.hpp: the scheme's diagonal rule and
+//            where it leaves the tie-break to the mesher). parse_scheme checks every
+//            triangulation exactly (cases/class_stencils.hpp: orientation, faces, volume).
+// The cut cases of such a class (enumerate_whole_cases): each cut pattern, each listed
+// triangulation, each output tetrahedron; + vertices fixed, − vertices not output, each cut
+// point anywhere on its surviving range, each 0 vertex at its lattice point or warped along
+// any of its "warp_directions" or along a class edge toward a − vertex (that edge's
+// threshold at it). A pattern with four 0 vertices is never cut; tetrahedra with only + and
+// 0 labels are the class's whole cases, as before.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "cases/class_stencils.hpp"
 #include "cases/enumerator.hpp"
 
 namespace certimesh::cases {
@@ -73,6 +107,20 @@ struct Warp {
   friend bool operator==(const Warp&, const Warp&) = default;
 };
 
+// Format 3: one tetrahedron edge of a cut class (kTetEdgeVertices order).
+struct CutEdge {
+  bcc::EdgeColor color = bcc::EdgeColor::Black;  // whose α
+  std::array<int, 2> num{1, 1}, den{1, 1};       // threshold (num/den)·α at the edge's first, second vertex
+  bool clamp = false;                            // cuts survive on [α, 1 − α] whatever the thresholds
+  friend bool operator==(const CutEdge&, const CutEdge&) = default;
+};
+
+// Format 3: the stencil of one cut sign pattern of a class.
+struct ClassStencil {
+  int pattern = 0;                          // stuffing::pattern_of order of signs
+  std::vector<StencilTets> triangulations;  // alternatives, every one proven
+};
+
 struct WholeClass {
   std::string tag;   // unique within the scheme; the prefix of its case ids ("hp0:...")
   std::string kind;  // descriptive ("half-pyramid", "bisected", ...)
@@ -81,7 +129,11 @@ struct WholeClass {
   std::array<std::vector<Warp>, 4> warps;      // in file order
   int protected_mask = 0;                      // vertex bits of the protected face (0: none)
   int diagonal_mask = 0;                       // vertex bits of the diagonal (0: none)
-  // The lcm of the warps' scale denominators: the factor the enumerator scales the class by.
+  bool cut = false;                            // format 3: the class has a cut part
+  std::array<CutEdge, 6> edges{};              // with cut: its edges' α classes and end thresholds
+  std::vector<ClassStencil> stencils;          // with cut: one per cut pattern, by pattern
+  // The lcm of the warps' (and cut edges') scale denominators: the factor the enumerator
+  // scales the class by.
   int scale() const;
 };
 
@@ -97,7 +149,7 @@ struct SchemeVariant {
 };
 
 struct Scheme {
-  int format = 1;  // 1 or 2 (cases/scheme.hpp's header); scheme_json writes the lowest that fits
+  int format = 1;  // 1, 2 or 3 (cases/scheme.hpp's header); scheme_json writes the lowest that fits
   std::string name, description;
   bool has_stuffed = true;             // version 1: the BCC Parity-Rule table
   uint32_t stuffed_rules = kAllRules;  // enumerator rules in force for the stuffed part
@@ -125,7 +177,16 @@ Placement warp_placement(const stuffing::WarpingRule& rule, const Vec3i& P, cons
 // set of warped vertices (not all four: a kept tetrahedron has a positive vertex) that the
 // rules allow, each combination of warp directions. A face is a surface face when its three
 // vertices are warped. Case ids are "TAG:placements"; per_class keys "TAG N warped";
-// removed_by_rule counts what flipping each rule changes.
+// removed_by_rule counts what flipping each rule changes. Then, for each class with a cut
+// part (format 3), its cut cases (above; the whole-class rules do not apply to them): ids
+// "TAG.pPATTERN.aALT.tTET:placements" (ALT the triangulation's index in its stencil),
+// per_class keys "TAG cut".
+// A cut case's TetCase has class_tag, pattern, tet and orientation = ALT (≥ 0; whole cases
+// have −1).
 Enumeration enumerate_whole_cases(const Scheme& s, const RowSpec& row, const WholeRules& rules);
+
+// The cut cases of one triangulation of one stencil of a cut class (for the stencil search:
+// the same cases enumerate_whole_cases lists for it).
+Enumeration enumerate_alternative_cases(const WholeClass& wc, const RowSpec& row, size_t stencil, size_t alt);
 
 }  // namespace certimesh::cases

@@ -1,5 +1,6 @@
 // The case enumeration of a scheme's whole classes (cases/scheme.hpp).
 #include <bit>
+#include <numeric>
 
 #include "cases/scheme.hpp"
 #include "geometry/tet_measures.hpp"
@@ -21,6 +22,96 @@ bool red_target_neighbours_warped(const WholeClass& wc, const TetCase& c) {
     }
   }
   return true;
+}
+
+// The warp of class vertex k along its class edge toward vertex u, at k's threshold.
+Warp edge_warp(const WholeClass& wc, int k, int u) {
+  const int e = bcc::tet_edge_index(k, u);
+  const int end = bcc::kTetEdgeVertices[e][0] == k ? 0 : 1;
+  Warp w;
+  w.D = wc.v[u] - wc.v[k];
+  w.color = wc.edges[e].color;
+  w.odd_end = bcc::parity(wc.v[k]) == 1;
+  w.scale_num = wc.edges[e].num[end];
+  w.scale_den = wc.edges[e].den[end];
+  w.leaf_direction = w.scaled() ? -1 : bcc::direction_index(w.D);
+  return w;
+}
+
+// The cut point on class edge e (between a + and a − vertex): anywhere it survives, from
+// (num0/den0)·α of the edge at its first vertex to (num1/den1)·α before its second (a
+// clamped edge: from α to 1 − α)
+// (closed ends: a superset of the mesher's, which opens an end only at a midpoint
+// convention). With m = lcm(den0, den1) the segment is scale·v_i + s·(scale/m)·(v_j − v_i),
+// s ∈ [m·num0/den0·α, m − m·num1/den1·α].
+Placement cut_point(const WholeClass& wc, int e, int scale) {
+  const CutEdge& ce = wc.edges[e];
+  const auto [i, j] = bcc::kTetEdgeVertices[e];
+  const int m = std::lcm(ce.den[0], ce.den[1]);
+  Placement p;
+  p.kind = PlacementKind::Cut;
+  p.seg.P = scale * wc.v[i];
+  p.seg.D = (scale / m) * (wc.v[j] - wc.v[i]);
+  p.seg.color = ce.color;
+  p.seg.lo = {0, int8_t(ce.clamp ? m : m / ce.den[0] * ce.num[0])};
+  p.seg.hi = {int8_t(m), int8_t(-(ce.clamp ? m : m / ce.den[1] * ce.num[1]))};
+  return p;
+}
+
+// The cut cases of one stencil alternative of a class (cases/scheme.hpp, format 3).
+void enumerate_alternative_into(const WholeClass& wc, const stuffing::WarpingRule& rule, size_t stencil, size_t alt, std::vector<TetCase>* out,
+                                std::map<std::string, int64_t>* per_class, int64_t* count) {
+  const int sc = wc.scale();
+  const ClassStencil& st = wc.stencils[stencil];
+  // Each vertex's placements under this pattern (the − ones are never output).
+  std::array<std::vector<Placement>, 4> vertex;
+  for (int k = 0; k < 4; ++k) {
+    const stuffing::Sign sg = stuffing::pattern_sign(st.pattern, k);
+    if (sg == stuffing::Sign::Plus) {
+      Placement p;
+      p.kind = PlacementKind::Plus;
+      p.seg.P = sc * wc.v[k];
+      vertex[k].push_back(p);
+    } else if (sg == stuffing::Sign::Zero) {
+      for (const Warp& d : wc.warps[k]) vertex[k].push_back(warp_placement(rule, wc.v[k], d, sc));
+      for (int u = 0; u < 4; ++u)
+        if (stuffing::pattern_sign(st.pattern, u) == stuffing::Sign::Minus) vertex[k].push_back(warp_placement(rule, wc.v[k], edge_warp(wc, k, u), sc));
+      if (vertex[k].empty()) {  // nowhere to warp: an exact zero at its lattice point
+        Placement p;
+        p.kind = PlacementKind::Zero;
+        p.seg.P = sc * wc.v[k];
+        vertex[k].push_back(p);
+      }
+    }
+  }
+  for (size_t t = 0; t < st.triangulations[alt].size(); ++t) {
+    const auto& refs = st.triangulations[alt][t];
+    std::array<std::vector<Placement>, 4> lists;
+    for (int k = 0; k < 4; ++k)
+      lists[k] = stuffing::is_cut_ref(refs[k]) ? std::vector<Placement>{cut_point(wc, refs[k] - stuffing::kCutRef0, sc)} : vertex[refs[k]];
+    std::array<size_t, 4> idx{};
+    for (;;) {
+      TetCase c;
+      c.class_tag = wc.tag;
+      c.orientation = int(alt);
+      c.pattern = st.pattern;
+      c.tet = int(t);
+      c.surface_faces = surface_faces(st.pattern, refs);
+      for (int k = 0; k < 4; ++k) c.v[k] = lists[k][idx[k]];
+      if (per_class) ++(*per_class)[wc.tag + " cut"];
+      if (count) ++*count;
+      if (out) out->push_back(std::move(c));
+      int k = 0;
+      while (k < 4 && ++idx[k] == lists[k].size()) idx[k++] = 0;
+      if (k == 4) break;
+    }
+  }
+}
+
+void enumerate_cut_into(const WholeClass& wc, const stuffing::WarpingRule& rule, std::vector<TetCase>* out, std::map<std::string, int64_t>* per_class,
+                        int64_t* count) {
+  for (size_t i = 0; i < wc.stencils.size(); ++i)
+    for (size_t a = 0; a < wc.stencils[i].triangulations.size(); ++a) enumerate_alternative_into(wc, rule, i, a, out, per_class, count);
 }
 
 void enumerate_into(const Scheme& s, const RowSpec& row, const WholeRules& rules, std::vector<TetCase>* out,
@@ -73,6 +164,7 @@ void enumerate_into(const Scheme& s, const RowSpec& row, const WholeRules& rules
         if (k == 4) break;
       }
     }
+    if (wc.cut) enumerate_cut_into(wc, rule, out, per_class, count);
   }
 }
 
@@ -91,6 +183,12 @@ Placement warp_placement(const stuffing::WarpingRule& rule, const Vec3i& P, cons
   p.seg.hi = {land.hi.one, land.hi.alpha};
   p.seg.hi_closed = land.hi.closed;
   return p;
+}
+
+Enumeration enumerate_alternative_cases(const WholeClass& wc, const RowSpec& row, size_t stencil, size_t alt) {
+  Enumeration en;
+  enumerate_alternative_into(wc, warping_rule(row), stencil, alt, &en.cases, &en.per_class, nullptr);
+  return en;
 }
 
 Enumeration enumerate_whole_cases(const Scheme& s, const RowSpec& row, const WholeRules& rules) {

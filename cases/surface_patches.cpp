@@ -8,6 +8,7 @@
 
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/graded_background.hpp"
+#include "meshers/stuffing/stencil_table.hpp"
 
 namespace certimesh::cases {
 namespace {
@@ -346,7 +347,17 @@ Patch kuhn_bisection_patch(int generations, int start) {
   return p;
 }
 
-Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit limit) {
+namespace {
+
+// The local-size threshold at a vertex with shortest squared edge h on an edge of squared
+// length n: p/4 with p the largest in 1..4 such that 3·p²·n ≤ 64·h (WarpLimit::LocalSize).
+int local_size_quarters(int64_t n, int64_t h) {
+  int q = 4;
+  while (q > 1 && 3 * int64_t(q) * q * n > 64 * h) --q;
+  return q;
+}
+
+Scheme build_scheme(const Patch& p, const std::string& description, WarpLimit limit, const DiagonalRule* cut_rule, bool clamp) {
   std::map<Vec3i, std::set<Vec3i, VecLess>, VecLess> star;
   for (const auto& t : p.tets)
     for (const auto& e : kTetEdges) {
@@ -369,12 +380,14 @@ Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit li
     Tet t = oriented(pt.v);
     std::array<std::vector<Vec3i>, 4> dirs;
     std::array<std::vector<int>, 4> levels;  // the warp's α scale, as 8 + quarters (WarpLimit)
+    std::array<int64_t, 4> hs{};
     for (int k = 0; k < 4; ++k) {
       int64_t h = -1;
       for (const auto& u : star[t[k]]) {
         const int64_t n = norm2(u - t[k]);
         if (h < 0 || n < h) h = n;
       }
+      hs[k] = h;
       for (const auto& u : star[t[k]]) {
         if (std::find(t.begin(), t.end(), u) != t.end()) continue;
         int j = 0;
@@ -383,8 +396,7 @@ Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit li
         int code = 0;  // 0: unscaled; j in 1..3: 2^-j; 8 + p: p/4
         if (limit == WarpLimit::LevelScaled) code = j;
         if (limit == WarpLimit::LocalSize) {
-          int q = 4;
-          while (q > 1 && 3 * int64_t(q) * q * norm2(u - t[k]) > 64 * h) --q;
+          const int q = local_size_quarters(norm2(u - t[k]), h);
           code = q == 4 ? 0 : 8 + q;
         }
         dirs[k].push_back(u - t[k]);
@@ -440,8 +452,41 @@ Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit li
         if (wp.scaled()) wp.leaf_direction = -1;
         w.warps[k].push_back(wp);
       }
+    if (cut_rule) {
+      for (int e = 0; e < 6; ++e) {
+        const auto [i, j] = bcc::kTetEdgeVertices[e];
+        const Vec3i D = t[size_t(j)] - t[size_t(i)];
+        CutEdge& ce = w.edges[e];
+        ce.clamp = clamp;
+        ce.color = std::abs(D.x) == std::abs(D.y) && std::abs(D.y) == std::abs(D.z) ? bcc::EdgeColor::Red : bcc::EdgeColor::Black;
+        const int ends[2] = {i, j};
+        for (int end = 0; end < 2; ++end) {
+          const int q = limit == WarpLimit::LocalSize ? local_size_quarters(norm2(D), hs[size_t(ends[end])]) : 4;
+          const int g = std::gcd(q, 4);
+          ce.num[end] = q / g;
+          ce.den[end] = 4 / g;
+        }
+      }
+      for (int pat : cut_patterns()) w.stencils.push_back({pat, allowed_triangulations(w.v, pat, *cut_rule)});
+      w.cut = true;
+    }
     s.whole.push_back(w);
   }
+  return s;
+}
+
+}  // namespace
+
+Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit limit) { return build_scheme(p, description, limit, nullptr, false); }
+
+Scheme cut_scheme(const Patch& p, const std::string& description, WarpLimit limit, DiagonalRule rule, bool clamp) {
+  if (limit != WarpLimit::Full && limit != WarpLimit::LocalSize) throw std::logic_error("cut_scheme: warp limit full or local-size only");
+  Scheme s = build_scheme(p, description, limit, &rule, clamp);
+  s.name = p.name + "-cut";
+  s.format = 3;
+  s.variants = {{"cut", WholeRules{false, false, false}}};
+  s.has_stuffed = true;  // the uniform BCC region at every level: the meshers' Parity-Rule table
+  s.stuffed_rules = kAllRules;
   return s;
 }
 
@@ -450,7 +495,9 @@ nlohmann::ordered_json scheme_json(const Scheme& s) {
   J j;
   bool scaled = false;
   for (const auto& w : s.whole) scaled |= w.scale() != 1;
-  j["format"] = scaled || s.format == 2 ? "certimesh-scheme/2" : "certimesh-scheme/1";
+  bool cut = false;
+  for (const auto& w : s.whole) cut |= w.cut;
+  j["format"] = cut || s.format == 3 ? "certimesh-scheme/3" : scaled || s.format == 2 ? "certimesh-scheme/2" : "certimesh-scheme/1";
   j["name"] = s.name;
   j["description"] = s.description;
   J rows = J::array();
@@ -493,6 +540,27 @@ nlohmann::ordered_json scheme_json(const Scheme& s) {
     };
     if (w.protected_mask) c["protected_face"] = mask_list(w.protected_mask);
     if (w.diagonal_mask) c["diagonal"] = mask_list(w.diagonal_mask);
+    if (w.cut) {
+      for (const CutEdge& e : w.edges) {
+        J x = {{"class", e.color == bcc::EdgeColor::Red ? "red" : "black"}, {"alpha_scale", {{e.num[0], e.den[0]}, {e.num[1], e.den[1]}}}};
+        if (e.clamp) x["clamp"] = true;
+        c["edges"].push_back(x);
+      }
+      for (const ClassStencil& st : w.stencils) {
+        std::string signs;
+        for (int k = 0; k < 4; ++k) {
+          const stuffing::Sign g = stuffing::pattern_sign(st.pattern, k);
+          signs += g == stuffing::Sign::Plus ? '+' : g == stuffing::Sign::Zero ? '0' : '-';
+        }
+        J tr = J::array();
+        for (const auto& t : st.triangulations) {
+          J l = J::array();
+          for (const auto& x : t) l.push_back({x[0], x[1], x[2], x[3]});
+          tr.push_back(l);
+        }
+        c["stencils"].push_back({{"signs", signs}, {"triangulations", tr}});
+      }
+    }
     j["whole_classes"].push_back(c);
   }
   j["variants"] = J::array();

@@ -91,7 +91,15 @@ enum class WarpLimit { Full, LevelScaled, LocalSize, Forbid };
 
 Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit limit = WarpLimit::Full);
 
-// The scheme as a certimesh-scheme/1 JSON document (parse_scheme reads it back).
+// The same classes with their cut part (format 3, cases/scheme.hpp): each class edge's α
+// class and end thresholds under `limit` (full or local-size: the rule the warps use, applied
+// to the class's own edges) and, per cut pattern, every triangulation `rule` allows
+// (cases/class_stencils.hpp). Whole and cut cases of every class, and as the stuffed part
+// the uniform BCC region at every level (the meshers' Parity-Rule table, all enumerator
+// rules): a full surface-graded scheme. `clamp`: every class edge clamped (cases/scheme.hpp).
+Scheme cut_scheme(const Patch& p, const std::string& description, WarpLimit limit, DiagonalRule rule, bool clamp);
+
+// The scheme as a certimesh-scheme/1, /2 or /3 JSON document (the lowest that fits) (parse_scheme reads it back).
 nlohmann::ordered_json scheme_json(const Scheme& s);
 
 }  // namespace certimesh::cases

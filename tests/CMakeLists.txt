@@ -16,6 +16,7 @@ add_executable(certimesh-tests
   test_bnb_branch_and_bound.cpp
   test_case_enumerator.cpp
   test_certificate_check.cpp
+  test_class_stencils.cpp
   test_cli_graded_inputs.cpp
   test_cli_image.cpp
   test_cli_prove.cpp

@@ -149,7 +149,7 @@ TEST(SchemeFile, BadInputIsRejectedWithWhereAndWhat) {
     edit(k);
     return k.dump();
   };
-  rejects(with([](auto& k) { k["format"] = "certimesh-scheme/3"; }), "format");
+  rejects(with([](auto& k) { k["format"] = "certimesh-scheme/4"; }), "format");
   rejects(with([](auto& k) { k["whole_classes"][0]["warp_directions"][0].push_back({{"d", {4, 0, 0}}, {"class", "black"}, {"odd_end", false}, {"alpha_scale", {1, 2}}}); }),
           "unknown key \"alpha_scale\"");
   rejects(with([](auto& k) { k["extra"] = 1; }), "unknown key \"extra\"");

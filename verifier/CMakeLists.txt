@@ -20,6 +20,7 @@ add_library(certimesh_verifier STATIC
   graded_prover.cpp
   realizer.cpp
   scheme_prover.cpp
+  stencil_search.cpp
   table32_prover.cpp
   table33.cpp
   interval/atan2_bounds.cpp
