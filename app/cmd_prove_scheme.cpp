@@ -198,7 +198,7 @@ void run(const SchemeArgs& a, Context& ctx) {
     write_json_file(a.search_stencils, cases::scheme_json(searched).dump(1));
     search_log = nlohmann::json::array();
     for (const auto& e : log)
-      search_log.push_back({{"class", e.tag}, {"pattern", e.pattern}, {"alternatives", e.alternatives}, {"kept", e.kept}, {"worst_kept_score", e.worst_kept}});
+      search_log.push_back({{"class", e.tag}, {"pattern", e.pattern}, {"alternatives", e.alternatives}, {"kept", e.kept}, {"worst_kept_score", e.worst_kept}, {"best_score", e.best}});
   }
   const cases::Scheme& proven = a.search_stencils.empty() ? scheme : searched;
   nlohmann::json j;

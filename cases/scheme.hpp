@@ -79,11 +79,30 @@
 //            tetrahedron across it (cases/class_stencils.hpp: the scheme's diagonal rule and
 //            where it leaves the tie-break to the mesher). parse_scheme checks every
 //            triangulation exactly (cases/class_stencils.hpp: orientation, faces, volume).
+// What a format 3 class means for a mesher (stuff --graded-surface reads the same file):
+//   * which background tetrahedra it stands for: every tetrahedron of the grid congruent to
+//     its "vertices" together with its vertices' grid stars — congruent by a translation, one
+//     of the 48 signed axis permutations and a vertex order (cases/surface_patches.cpp,
+//     class_key): the mesher maps its tetrahedron onto the class by that congruence and maps
+//     vertex k of the class to its own vertex; cut ref 4 + e is then the cut point on the
+//     edge between the images of kTetEdgeVertices[e] (under a reflection the listed
+//     tetrahedra come out negatively oriented: swap two vertices);
+//   * its warp limit: a vertex of the class violated by a cut at fraction t of an edge
+//     warps only if t < (p/q)·α on that edge ("warp_directions" for the edges leaving the
+//     class, "edges" for its own); both ends of an edge see the same cut, each with its own
+//     threshold; with "clamp" a non-violating cut closer than α to an end is moved to α;
+//   * its stencils: for the labels after warping, output one of the listed triangulations,
+//     the one whose diagonals on the class's (+, +, −) faces agree with the neighbours'
+//     (every listed one is proven; cases/class_stencils.hpp says which faces are the
+//     mesher's to break ties on; every combination of those has a triangulation);
+//   * labels with no − vertex: the class whole, as in versions 1 and 2.
 // The cut cases of such a class (enumerate_whole_cases): each cut pattern, each listed
 // triangulation, each output tetrahedron; + vertices fixed, − vertices not output, each cut
 // point anywhere on its surviving range, each 0 vertex at its lattice point or warped along
 // any of its "warp_directions" or along a class edge toward a − vertex (that edge's
-// threshold at it). A pattern with four 0 vertices is never cut; tetrahedra with only + and
+// threshold at it) — and, where the row's warping lets a warp aim at a point that warps
+// later (unordered warping), toward another 0 vertex; the whole cases of a cut class get
+// those edge warps too. A pattern with four 0 vertices is never cut; tetrahedra with only + and
 // 0 labels are the class's whole cases, as before.
 #pragma once
 #include <array>

@@ -74,8 +74,13 @@ void enumerate_alternative_into(const WholeClass& wc, const stuffing::WarpingRul
       vertex[k].push_back(p);
     } else if (sg == stuffing::Sign::Zero) {
       for (const Warp& d : wc.warps[k]) vertex[k].push_back(warp_placement(rule, wc.v[k], d, sc));
-      for (int u = 0; u < 4; ++u)
-        if (stuffing::pattern_sign(st.pattern, u) == stuffing::Sign::Minus) vertex[k].push_back(warp_placement(rule, wc.v[k], edge_warp(wc, k, u), sc));
+      // Along a class edge toward a − vertex, or — where warps may aim at points that warp
+      // later (unordered warping) — toward a 0 vertex that was − then.
+      for (int u = 0; u < 4; ++u) {
+        const stuffing::Sign su = stuffing::pattern_sign(st.pattern, u);
+        if (u != k && (su == stuffing::Sign::Minus || (su == stuffing::Sign::Zero && rule.warps_toward_warping_points())))
+          vertex[k].push_back(warp_placement(rule, wc.v[k], edge_warp(wc, k, u), sc));
+      }
       if (vertex[k].empty()) {  // nowhere to warp: an exact zero at its lattice point
         Placement p;
         p.kind = PlacementKind::Zero;
@@ -136,6 +141,11 @@ void enumerate_into(const Scheme& s, const RowSpec& row, const WholeRules& rules
           continue;
         }
         for (const Warp& d : wc.warps[k]) lists[k].push_back(warp_placement(rule, wc.v[k], d, sc));
+        // A cut class (format 3) knows its own edges' thresholds: under unordered warping a
+        // warped vertex may have warped toward another warped one, then still negative.
+        if (wc.cut && rule.warps_toward_warping_points())
+          for (int u = 0; u < 4; ++u)
+            if (u != k && (w >> u & 1)) lists[k].push_back(warp_placement(rule, wc.v[k], edge_warp(wc, k, u), sc));
       }
       bool empty = false;
       for (const auto& l : lists) empty |= l.empty();

@@ -13,6 +13,7 @@ set(certimesh_slow_tests
   "^Rows/GradedMatrix\\."
   "^Table32Mutations\\."
   "^SurfaceGradedUncut\\."       # two rows of the red-green local-size uncut scheme
+  "^SurfaceGradedCut\\."         # row 9 of the full surface-graded scheme (stuffed and cut parts)
   "^AngleBnb\\."
   "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
   "^AlphaColumnProver\\."

@@ -155,3 +155,27 @@ TEST(SurfaceGradedUncut, RedGreenLocalSizeClearsFiveDegreesAtRows6And9) {
     EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind("green-3", 0), 0u) << v.combined[0].case_id;
   }
 }
+
+// reports/surface-grading.md's row 9 figures for surface-graded.json (tolerance 0.01°).
+constexpr double kSurfaceGradedRow9[2] = {1.4339, 173.7683};
+
+// The committed full surface-graded scheme (cases/schemes/surface-graded.json: uniform BCC
+// stuffed part, red-green transition classes whole and cut), proven here at row 9: safe,
+// bounded, and at least as good as the figures reports/surface-grading.md gives for it (at
+// this tolerance), limited by a cut green class.
+TEST(SurfaceGradedCut, CommittedSchemeIsProvenAtRow9) {
+  const auto s = scheme("surface-graded.json");
+  verifier::ProveOptions o;
+  o.tolerance_deg = 1e-2;
+  o.threads = 1;
+  const auto r = verifier::prove_scheme_row(s, 9, cases::scheme_row_spec(s, 9), o);
+  ASSERT_EQ(r.variants.size(), 1u);
+  const auto& v = r.variants[0];
+  EXPECT_TRUE(v.safe);
+  ASSERT_TRUE(v.combined[0].bounded && v.combined[1].bounded);
+  EXPECT_GE(v.combined[0].bound, kSurfaceGradedRow9[0] - 1e-2);
+  EXPECT_LE(v.combined[1].bound, kSurfaceGradedRow9[1] + 1e-2);
+  EXPECT_TRUE(v.from_whole[0]);
+  EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind("green", 0), 0u) << v.combined[0].case_id;
+  EXPECT_GE(v.combined[0].witness_case.orientation, 0) << "a cut case: " << v.combined[0].case_id;
+}

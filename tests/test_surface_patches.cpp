@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cases/surface_patches.hpp"
+#include "meshers/stuffing/stencil_table.hpp"
 #include "geometry/tet_measures.hpp"
 
 using namespace certimesh;
@@ -204,6 +205,63 @@ TEST(SurfacePatches, WarpLimitsScaleOrDropLongWarpsOnly) {
         EXPECT_EQ(back.whole[i].v, s.whole[i].v);
         EXPECT_EQ(back.whole[i].warps, s.whole[i].warps);
       }
+    }
+  }
+}
+
+// The committed surface-graded scheme is the derived red-green local-size scheme with clamped
+// edges whose stencils the search thinned: same classes, thresholds and warps; every kept
+// triangulation one the longer-cut-edge rule allows; and for every pattern each combination of
+// the tie faces' diagonals (the mesher's tie-break) still has a triangulation.
+TEST(SurfacePatches, SurfaceGradedSchemeIsTheDerivedOneWithSearchedStencils) {
+  const auto d = cases::cut_scheme(cases::red_green_patch(), "x", cases::WarpLimit::LocalSize, cases::DiagonalRule::LongerCutEdge, true);
+  const auto c = cases::parse_scheme(committed("surface-graded.json"), "surface-graded.json");
+  EXPECT_EQ(c.format, 3);
+  EXPECT_TRUE(c.has_stuffed);
+  ASSERT_EQ(c.whole.size(), d.whole.size());
+  const auto canon = [](const cases::StencilTets& t) {  // the set of each tetrahedron's refs
+    std::multiset<int> m;
+    for (const auto& x : t) m.insert(1 << x[0] | 1 << x[1] | 1 << x[2] | 1 << x[3]);
+    return m;
+  };
+  for (size_t i = 0; i < d.whole.size(); ++i) {
+    const auto &cw = c.whole[i], &dw = d.whole[i];
+    SCOPED_TRACE(dw.tag);
+    EXPECT_EQ(cw.tag, dw.tag);
+    EXPECT_EQ(cw.v, dw.v);
+    EXPECT_EQ(cw.warps, dw.warps);
+    EXPECT_EQ(cw.edges, dw.edges);
+    ASSERT_TRUE(cw.cut);
+    ASSERT_EQ(cw.stencils.size(), dw.stencils.size());
+    for (size_t k = 0; k < dw.stencils.size(); ++k) {
+      EXPECT_EQ(cw.stencils[k].pattern, dw.stencils[k].pattern);
+      const auto group = [](int pattern, const cases::StencilTets& t) {
+        const auto d = cases::face_diagonals(pattern, t);
+        return std::string(d.begin(), d.end());
+      };
+      std::set<std::string> groups_derived, groups_kept;
+      for (const auto& t : dw.stencils[k].triangulations) groups_derived.insert(group(dw.stencils[k].pattern, t));
+      for (const auto& t : cw.stencils[k].triangulations) {
+        groups_kept.insert(group(cw.stencils[k].pattern, t));
+        bool allowed = false;
+        for (const auto& u : dw.stencils[k].triangulations) allowed |= canon(u) == canon(t);
+        EXPECT_TRUE(allowed) << "pattern " << cw.stencils[k].pattern;
+      }
+      EXPECT_EQ(groups_kept, groups_derived) << "pattern " << cw.stencils[k].pattern;
+      // Tie faces: (+, +, −) faces whose two cut edges are equally long.
+      int ties = 0;
+      for (const auto& f : kTetFaces) {
+        std::vector<int> plus, minus;
+        for (int q = 0; q < 3; ++q) {
+          const auto sg = stuffing::pattern_sign(dw.stencils[k].pattern, f[size_t(q)]);
+          if (sg == stuffing::Sign::Plus) plus.push_back(f[size_t(q)]);
+          if (sg == stuffing::Sign::Minus) minus.push_back(f[size_t(q)]);
+        }
+        if (plus.size() != 2 || minus.size() != 1) continue;
+        const Vec3i a = dw.v[size_t(plus[0])] - dw.v[size_t(minus[0])], b = dw.v[size_t(plus[1])] - dw.v[size_t(minus[0])];
+        ties += a.x * a.x + a.y * a.y + a.z * a.z == b.x * b.x + b.y * b.y + b.z * b.z;
+      }
+      EXPECT_EQ(groups_derived.size(), size_t(1) << ties) << "pattern " << dw.stencils[k].pattern;
     }
   }
 }

@@ -29,12 +29,13 @@ cases::Scheme search_stencils(const cases::Scheme& s, const std::vector<std::pai
     if (!wc.cut) continue;
     for (size_t i = 0; i < wc.stencils.size(); ++i) {
       auto& st = wc.stencils[i];
-      StencilSearchEntry e{wc.tag, st.pattern, int(st.triangulations.size()), 0, 180};
+      StencilSearchEntry e{wc.tag, st.pattern, int(st.triangulations.size()), 0, 180, -1};
       std::map<std::string, std::pair<double, size_t>> best;  // diagonal group (one char a face) → (score, alternative)
       for (size_t a = 0; a < st.triangulations.size(); ++a) {
         const auto d = cases::face_diagonals(st.pattern, st.triangulations[a]);
         const std::string key(d.begin(), d.end());
         const double sc = st.triangulations.size() == 1 ? 180 : score(wc, i, a, rows, o);
+        e.best = std::max(e.best, sc);
         const auto it = best.find(key);
         if (it == best.end() || sc > it->second.first) best[key] = {sc, a};
       }

@@ -27,6 +27,7 @@ struct StencilSearchEntry {
   int alternatives = 0;  // before the search
   int kept = 0;          // after it (one per diagonal group)
   double worst_kept = 0;  // the worst score among the kept ones
+  double best = 0;        // the best score of any alternative (what no diagonal rule can beat)
 };
 
 // `rows`: (Table 3.1 row number or 0, spec) pairs. `log`: one entry per stencil, if given.
