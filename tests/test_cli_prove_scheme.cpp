@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "cases/scheme.hpp"
 #include "support_cli.hpp"
 
 using certimesh::test_support::run_cli;
@@ -50,6 +51,11 @@ TEST(CliProveScheme, DeriveWritesTheCommittedUncutScheme) {
   ASSERT_EQ(run_cli("prove scheme --derive red-green --warp-limit local-size --write-scheme " + out).code, 0);
   std::ifstream c(out), d(scheme("red-green-local-size-uncut.json"));
   EXPECT_EQ(nlohmann::json::parse(c), nlohmann::json::parse(d)) << "regenerate cases/schemes/red-green-local-size-uncut.json";
+  // Format 3, the full scheme before the stencil search: it reads back.
+  ASSERT_EQ(run_cli("prove scheme --derive red-green --warp-limit local-size --stencils longer-cut-edge --clamp --write-scheme " + out).code, 0);
+  std::ifstream e(out);
+  EXPECT_EQ(nlohmann::json::parse(e)["format"], "certimesh-scheme/3");
+  EXPECT_NO_THROW(certimesh::cases::read_scheme(out));
   std::filesystem::remove(out);
 }
 
@@ -59,7 +65,11 @@ TEST(CliProveScheme, BadInputIsOneLineAndExitTwo) {
                                         "prove scheme " + scheme("uniform-bcc.json") + " --rows 15",  // past the α table (row 14 is certimesh's)
                                         "prove scheme --derive red-green --warp-limit sideways --write-scheme /dev/null",
                                         "prove scheme " + scheme("uniform-bcc.json") + " --warp-limit forbid",
-                                        "prove scheme --derive kuhn-bisection-g9-s0 --write-scheme /dev/null"};
+                                        "prove scheme --derive kuhn-bisection-g9-s0 --write-scheme /dev/null",
+                                        "prove scheme --derive red-green --clamp --write-scheme /dev/null",  // --clamp needs --stencils
+                                        "prove scheme --derive octree-transition --stencils any --write-scheme /dev/null",
+                                        "prove scheme --derive red-green --stencils diagonal --write-scheme /dev/null",
+                                        "prove scheme --derive red-green --warp-limit forbid --stencils any --write-scheme /dev/null"};
   for (const std::string& args : bad) {
     const auto r = run_cli(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
