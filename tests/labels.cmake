@@ -14,6 +14,8 @@ set(certimesh_slow_tests
   "^Table32Mutations\\."
   "^SurfaceGradedUncut\\."       # two rows of the red-green local-size uncut scheme
   "^SurfaceGradedCut\\."         # row 9 of the full surface-graded scheme (stuffed and cut parts)
+  "^SurfaceGradedGrid\\.PointGradingCascadesWithoutGreenTwoClasses$"
+  "^SurfaceGradedStuffer\\."     # the surface-graded mesher on spheres and bunny00 (the grid over-refines)
   "^AngleBnb\\."
   "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
   "^AlphaColumnProver\\."
