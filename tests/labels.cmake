@@ -13,6 +13,7 @@ set(certimesh_slow_tests
   "^Rows/GradedMatrix\\."
   "^Table32Mutations\\."
   "^SurfaceGradedUncut\\."       # two rows of the red-green local-size uncut scheme
+  "^SurfaceGradedCut\\."         # row 9 of the full surface-graded scheme (stuffed and cut parts)
   "^SurfaceGradedGrid\\.PointGradingCascadesWithoutGreenTwoClasses$"
   "^SurfaceGradedStuffer\\."     # the surface-graded mesher on spheres and bunny00 (the grid over-refines)
   "^AngleBnb\\."
