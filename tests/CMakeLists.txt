@@ -28,6 +28,7 @@ add_executable(certimesh-tests
   test_fnv1a.cpp
   test_graded_background.cpp
   test_graded_octree.cpp
+  test_graded_point_index.cpp
   test_graded_proof.cpp
   test_graded_reference_meshes.cpp
   test_graded_stuffer.cpp
