@@ -65,6 +65,23 @@ TEST(PointIndex, WideKeysKeepIds) {
   EXPECT_EQ(index.insert({1, 2, 3}).first, 0);
 }
 
+// Dense blocks of keys (each 4×4×4 block fills a run of 64 slots) and their neighbours.
+TEST(PointIndex, DenseBlocks) {
+  PointIndex index;
+  int32_t id = 0;
+  for (int64_t z = -20; z < 20; ++z)
+    for (int64_t y = -20; y < 20; ++y)
+      for (int64_t x = -20; x < 20; ++x) EXPECT_EQ(index.insert({x, y, z}).first, id++);
+  id = 0;
+  for (int64_t z = -20; z < 20; ++z)
+    for (int64_t y = -20; y < 20; ++y)
+      for (int64_t x = -20; x < 20; ++x) EXPECT_EQ(index.find({x, y, z}), id++);
+  for (int64_t k = -21; k <= 20; ++k) {
+    EXPECT_EQ(index.find({k, k, 20}), -1);
+    EXPECT_EQ(index.find({-21, k, 0}), -1);
+  }
+}
+
 // insert_all is insert() of each key in order.
 TEST(PointIndex, InsertAllIsInsertInOrder) {
   std::vector<Vec3i> keys;

@@ -15,8 +15,7 @@ int32_t PointIndex::append(const Vec3i& p, uint64_t w, uint64_t slot) {
 void PointIndex::insert_all(const std::vector<Vec3i>& keys) {
   constexpr size_t kAhead = 8;
   for (size_t k = 0; k < keys.size(); ++k) {
-    uint64_t w = 0;
-    if (k + kAhead < keys.size() && !slots_.empty() && word(keys[k + kAhead], &w)) __builtin_prefetch(&slots_[w * kMul >> shift_]);
+    if (k + kAhead < keys.size()) prefetch(keys[k + kAhead]);
     insert(keys[k]);
   }
 }
@@ -43,7 +42,7 @@ void PointIndex::grow(size_t capacity) {
   for (size_t id = 0; id < keys_.size(); ++id) {
     uint64_t w = 0;
     word(keys_[id], &w);
-    uint64_t i = w * kMul >> shift_;
+    uint64_t i = home(w);
     while (slots_[i].id1 != 0) i = (i + 1) & mask_;
     slots_[i] = {w, uint32_t(id + 1)};
   }

@@ -36,13 +36,19 @@ class PointIndex {
     if (slots_.empty()) return -1;
     uint64_t w = 0;
     if (!word(p, &w)) return -1;  // packed table: every key packs, p does not
-    for (uint64_t i = w * kMul >> shift_;; i = (i + 1) & mask_) {
+    for (uint64_t i = home(w);; i = (i + 1) & mask_) {
       const Slot& s = slots_[i];
       if (s.id1 == 0) return -1;
       if (s.word == w && (packed_ || keys_[s.id1 - 1] == p)) return int32_t(s.id1 - 1);
     }
   }
   bool contains(const Vec3i& p) const { return find(p) >= 0; }
+  // Starts loading the table slot find(p) reads first: a caller with several independent
+  // look-ups prefetches them all, then finds, so their cache misses overlap.
+  void prefetch(const Vec3i& p) const {
+    uint64_t w = 0;
+    if (!slots_.empty() && word(p, &w)) __builtin_prefetch(&slots_[home(w)]);
+  }
   size_t count(const Vec3i& p) const { return contains(p) ? 1 : 0; }
   // (id of p, whether p was new).
   std::pair<int32_t, bool> insert(const Vec3i& p) {
@@ -52,7 +58,7 @@ class PointIndex {
       unpack();
       word(p, &w);
     }
-    uint64_t i = w * kMul >> shift_;
+    uint64_t i = home(w);
     for (;; i = (i + 1) & mask_) {
       const Slot& s = slots_[i];
       if (s.id1 == 0) break;
@@ -97,6 +103,15 @@ class PointIndex {
     if (!packs(p.x) || !packs(p.y) || !packs(p.z)) return false;
     *w = uint64_t(p.x + kPackHalf) | uint64_t(p.y + kPackHalf) << 21 | uint64_t(p.z + kPackHalf) << 42;
     return true;
+  }
+  // The first slot to probe for word w. Packed: the 4×4×4 block of keys around the key
+  // shares a run of 64 slots (its place in the block after a hashed start), so keys that
+  // are near in space are near in the table and a pass in spatial order stays in cache.
+  uint64_t home(uint64_t w) const {
+    if (!packed_) return w * kMul >> shift_;
+    constexpr uint64_t kLow = 3 | 3 << 21 | uint64_t(3) << 42;
+    const uint64_t local = (w & 3) | (w >> 19 & 12) | (w >> 38 & 48);
+    return (((w & ~kLow) * kMul >> shift_) + local) & mask_;
   }
   int32_t append(const Vec3i& p, uint64_t w, uint64_t slot);
   void grow(size_t capacity);
