@@ -58,21 +58,30 @@ struct Emitter {
     };
     // At level 0 no edge midpoint or face centre is a vertex (neither is a lattice point).
     const auto find = [&](const Vec3i& p) { return L == 0 ? -1 : vertices.find(p); };
+    // The midpoint vertex of the edge between corners k1 and k2, looked up once per edge
+    // (each edge bounds two faces); −2: not looked up yet.
+    int32_t mid[8][8];
+    for (auto& row : mid)
+      for (int32_t& x : row) x = -2;
     for (int a = 0; a < 3; ++a) {
       const int b = (a + 1) % 3, e = (a + 2) % 3;
       for (int t = 0; t < 2; ++t) {
-        V q[4], m[4];
-        for (int i = 0; i < 4; ++i) {
-          const int k = (t << a) | (bc[i][0] << b) | (bc[i][1] << e);
-          q[i] = {ids[size_t(k)], GradedOctree::vertex(L, K, k)};
-        }
-        for (int i = 0; i < 4; ++i) {
-          m[i].p = midpoint(q[i].p, q[(i + 1) % 4].p);
-          m[i].id = find(m[i].p);
-        }
         V d{-1, P + axis_vector(a, t * W) + axis_vector(b, half) + axis_vector(e, half)};
         d.id = find(d.p);
         const int32_t id2 = tree.level(L).find(K + axis_vector(a, t ? 1 : -1));
+        if (d.id < 0 && id2 >= 0 && t == 0) continue;  // created by the octant on the lower side
+        V q[4], m[4];
+        int qk[4];
+        for (int i = 0; i < 4; ++i) {
+          qk[i] = (t << a) | (bc[i][0] << b) | (bc[i][1] << e);
+          q[i] = {ids[size_t(qk[i])], GradedOctree::vertex(L, K, qk[i])};
+        }
+        for (int i = 0; i < 4; ++i) {
+          const int k1 = qk[i], k2 = qk[(i + 1) % 4];
+          m[i].p = midpoint(q[i].p, q[(i + 1) % 4].p);
+          if (mid[k1][k2] == -2) mid[k1][k2] = mid[k2][k1] = find(m[i].p);
+          m[i].id = mid[k1][k2];
+        }
         bool centred = d.id >= 0;
         if (!centred && id2 < 0) {
           // s lies on a larger octant or on the boundary. With the Weak Balance Condition an
@@ -87,7 +96,6 @@ struct Emitter {
         }
         if (!centred) {
           if (id2 >= 0) {
-            if (t == 0) continue;  // created by the octant on the lower side
             const V c2{octant[size_t(L)][size_t(id2)][8], c.p + axis_vector(a, W)};
             for (int i = 0; i < 4; ++i) {
               const V &p0 = q[i], &p1 = q[(i + 1) % 4];
