@@ -31,6 +31,9 @@ class CutFunction {
   // evaluating at b, where the function can prove it — a closed triangle surface counts its
   // crossings with the segment a→b. nullopt: call sign(b).
   virtual std::optional<double> sign_along(const Vec3d& /*a*/, double /*sign_a*/, const Vec3d& /*b*/) const { return std::nullopt; }
+  // Whether sign_along can ever give a value (false: it is always nullopt, and a caller
+  // skips looking for a known neighbour to continue from).
+  virtual bool has_sign_along() const { return false; }
   // f at n points: out[k] = value(p[k]) exactly. Meshers evaluate lattice points and
   // bisection steps in batches through values() or signs(); a function with a cost per call
   // (one that calls into Python, say) overrides both. Called from any thread, like value().

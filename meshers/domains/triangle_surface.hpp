@@ -53,6 +53,7 @@ class TriangleSurface final : public CutFunction {
   // point on the surface (sign_a = 0). Wherever the hierarchical w(b) is within ½ of the
   // integer it approximates — its escalation keeps it far closer — this is sign(b) exactly.
   std::optional<double> sign_along(const Vec3d& a, double sign_a, const Vec3d& b) const override;
+  bool has_sign_along() const override { return true; }
   Box3 bounds() const override;
   std::vector<Vec3d> seeds() const override { return seeds_; }
   std::optional<double> crossing(const Vec3d& a, const Vec3d& b) const override;

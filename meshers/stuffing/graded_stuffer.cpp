@@ -87,7 +87,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   const bool signs_only = o.cut != CutMethod::Linear;
   const auto world = [&o, half](const Vec3i& p) { return Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)}; };
   ProbeValues::Along along;
-  if (signs_only)
+  if (signs_only && f.has_sign_along())
     along = [&f, world](const Vec3i& a, double sign_a, const Vec3i& b) -> std::optional<double> {
       const Vec3d wb = world(b);
       const std::optional<double> v = f.sign_along(world(a), sign_a, wb);
