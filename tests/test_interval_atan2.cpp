@@ -1,15 +1,22 @@
 // atan2_bounds (verifier/interval/atan2_bounds.hpp): corner selection against dense
-// sampling, exact values, rejection of y0 <= 0, the threshold conversions, and the libm trap.
+// sampling, exact values, rejection of y0 <= 0, the threshold conversions, the libm trap, and
+// no MPFR memory left behind by a thread that computed arctangents.
+#include <gmp.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cfenv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <random>
+#include <string>
+#include <thread>
 
 #include "verifier/interval/atan2_bounds.hpp"
 #include "verifier/interval/mpfr_interval.hpp"
+#include "verifier/interval/mpfr_real.hpp"
 #include "verifier/interval/rounding.hpp"
 
 namespace {
@@ -224,6 +231,63 @@ TEST(IntervalAtan2, LibmIgnoresRoundingModeMeasured) {
   std::printf("[ measured ] glibc atan2 in FE_DOWNWARD above the true value in %ld of %d cases, in FE_UPWARD below it "
               "in %ld; same result in both modes in %ld\n", libm_wrong_down, kN, libm_wrong_up, libm_same);
   EXPECT_EQ(std::fegetround(), FE_TONEAREST);
+}
+
+// GMP's memory functions (MPFR allocates through them), counting the bytes held.
+std::atomic<long> gmp_bytes_held{0};
+void* counting_alloc(size_t n) {
+  gmp_bytes_held += long(n);
+  return std::malloc(n);
+}
+void* counting_realloc(void* p, size_t old_n, size_t new_n) {
+  gmp_bytes_held += long(new_n) - long(old_n);
+  return std::realloc(p, new_n);
+}
+void counting_free(void* p, size_t n) {
+  gmp_bytes_held -= long(n);
+  std::free(p);
+}
+
+// The GMP bytes a thread running f still holds once it has exited (MPFR allocates through
+// GMP's memory functions).
+template <class F>
+long bytes_left_by_thread(F f) {
+  void* (*saved_alloc)(size_t);
+  void* (*saved_realloc)(void*, size_t, size_t);
+  void (*saved_free)(void*, size_t);
+  mp_get_memory_functions(&saved_alloc, &saved_realloc, &saved_free);
+  mp_set_memory_functions(counting_alloc, counting_realloc, counting_free);
+  gmp_bytes_held = 0;
+  std::thread worker(f);
+  worker.join();
+  const long held = gmp_bytes_held;
+  mp_set_memory_functions(saved_alloc, saved_realloc, saved_free);
+  return held;
+}
+
+// MPFR keeps per-thread caches (mpfr_atan's tables, π, the sine and cosine caches, its pool of
+// mpz_t) that only the thread itself can free; a proof's worker threads compute arctangents
+// and then exit. The LeakSanitizer finding behind this test: those caches, never freed, at
+// every proof's exit. Each function of atan2_bounds.hpp that calls MPFR, and the MPFR types'
+// to_string (mpfr_snprintf keeps an mpz_t), alone in a thread.
+TEST(IntervalAtan2, AThreadLeavesNoMpfrCacheBehind) {
+  AngleRangeDeg r;
+  double exact = 0, rounded = 0;
+  DoubleEnclosure cot{0, 0}, cosine{0, 0};
+  std::string text;
+  EXPECT_EQ(bytes_left_by_thread([&] { r = atan2_bounds(1.0, 1.5, -0.25, 2.0); }), 0) << "atan2_bounds";
+  EXPECT_EQ(bytes_left_by_thread([&] { exact = atan2_deg_mpfr(1.0, 1.0, 300); }), 0) << "atan2_deg_mpfr";
+  EXPECT_EQ(bytes_left_by_thread([&] { rounded = atan2_deg_rounded(1.0, 1.0, MPFR_RNDU); }), 0) << "atan2_deg_rounded";
+  EXPECT_EQ(bytes_left_by_thread([&] { cot = cot_deg_enclosure(45.0); }), 0) << "cot_deg_enclosure";
+  EXPECT_EQ(bytes_left_by_thread([&] { cosine = cos_deg_enclosure(60.0); }), 0) << "cos_deg_enclosure";
+  EXPECT_EQ(bytes_left_by_thread([&] { text = MpfrInterval(0.1).to_string(); }), 0) << "MpfrInterval::to_string";
+  EXPECT_EQ(bytes_left_by_thread([&] { text += MpfrReal(0.1).to_string(); }), 0) << "MpfrReal::to_string";
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(exact, 45.0);
+  EXPECT_EQ(rounded, 45.0);
+  EXPECT_TRUE(cot.lo <= 1.0 && 1.0 <= cot.hi);
+  EXPECT_TRUE(cosine.lo <= 0.5 && 0.5 <= cosine.hi);
+  EXPECT_FALSE(text.empty());
 }
 
 }  // namespace
