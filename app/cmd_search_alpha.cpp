@@ -161,7 +161,8 @@ void run(const SearchArgs& a, Context& ctx) {
                  {"open_boxes", r.open_boxes},
                  {"unsafe_boxes", r.unsafe_boxes},
                  {"infeasible_boxes", r.infeasible_boxes},
-                 {"flat_boxes", r.flat_boxes}};
+                 {"flat_boxes", r.flat_boxes},
+                 {"witness_splits", r.witness_splits}};
   j["global"]["worst_open"] = nlohmann::json::array();  // what keeps it from closing: box and its bound U (degrees)
   for (const auto& [box, u] : r.worst_open)
     j["global"]["worst_open"].push_back({{"box", box.str()}, {"bound", std::isfinite(u) ? nlohmann::json(verifier::alpha::score_sign(o.objective) * u) : nlohmann::json(nullptr)}});
@@ -184,7 +185,7 @@ void run(const SearchArgs& a, Context& ctx) {
     md << "- no α of the region gives a bound " << sense << " " << fixed4(r.no_alpha_beats) << "° (gap " << fixed4(r.gap) << "°"
        << (r.complete ? "" : ", search stopped before every box was closed") << ")\n";
   md << "- " << r.screens << " screens, " << r.point_proofs << " point proofs at " << o.tolerance_deg << "°, " << r.witnesses << " witnesses, "
-     << r.closed_boxes << " boxes closed, " << r.unsafe_boxes << " unsafe, " << r.infeasible_boxes << " infeasible, " << r.flat_boxes << " flat, " << r.open_boxes << " open\n";
+     << r.closed_boxes << " boxes closed, " << r.unsafe_boxes << " unsafe, " << r.infeasible_boxes << " infeasible, " << r.flat_boxes << " flat, " << r.open_boxes << " open, " << r.witness_splits << " split by witnesses alone\n";
   if (!a.markdown.empty()) write_text_file(a.markdown, md.str());
   if (a.json != "-" && a.markdown != "-") std::printf("%s(%.1f s)\n", md.str().c_str(), r.seconds);
   finish_proof(ctx, r.found ? ProofFailures{} : ProofFailures{"search-alpha: no feasible α was proven in the region"});

@@ -17,6 +17,7 @@ set(certimesh_slow_tests
   "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
   "^AlphaColumnProver\\."
   "^AlphaSearch\\.ACertificate"
+  "^AlphaWitness\\.(RangeOverABox|BoxesTouchingAlphaZero)"   # screens at poor α and thousands of MPFR angles
   "^IntervalEnclosure\\.MillionBoxesTetMeasures$"
   "^IntervalAtan2\\.CornersMatchDenseSampling$"
   "^GradedCases\\.MesherWarpsStayInsideTheCaseModel$"

@@ -30,6 +30,9 @@ constexpr int kBatch = 8;
 // Witnesses evaluated per box: the most promising at the box's centre (any subset of W
 // gives a valid bound).
 constexpr size_t kWitnessesPerBox = 24;
+// Open α boxes beyond which a box is screened rather than split by its witnesses alone
+// (a split by witnesses adds up to three boxes and no proof: this bounds the heap).
+constexpr int64_t kMaxOpenBoxes = 1 << 20;
 
 // The witnesses of one regime and column, deduplicated by (part, subproblem, λ).
 struct WitnessSet {
@@ -74,9 +77,9 @@ AngleWitness shifted(const AngleWitness& w, double t) {
 }
 
 // The score bound U(B) of `column` (sign s) over B from W's best witnesses at B's centre:
-// min over them of sup_B s·θ_w. +∞ when none applies. A witness whose enclosure over B fails
-// (the configuration may be flat somewhere in B's closure, typically at α = 0) is tried again
-// shifted inward by a few t (shifted() above).
+// min over them of sup_B s·θ_w. +∞ when none applies. A witness that may be flat somewhere in
+// B's closure (typically at α = 0) gives its one-sided range (AngleRange::flat) and is tried
+// again shifted inward by a few t (shifted() above); every one of them bounds.
 double score_bound(const WitnessSet& ws, Column column, const AlphaBox& box) {
   const double s = score_sign(column);
   const auto c = box.centre();
@@ -93,11 +96,14 @@ double score_bound(const WitnessSet& ws, Column column, const AlphaBox& box) {
   const double w = std::max(box.width(0), box.width(1));
   for (size_t j = 0; j < k; ++j) {
     const AngleWitness& wj = ws.list[est[j].second];
-    AngleRange r = angle_range(wj, box);
-    for (double t : {w, 4 * w, 0.02})
-      if (!r.ok && t > 0 && t < 0.5) r = angle_range(shifted(wj, t), box);
-    if (!r.ok) continue;
-    u = std::min(u, s > 0 ? r.hi : -r.lo);
+    const AngleRange r = angle_range(wj, box);
+    if (r.ok) u = std::min(u, s > 0 ? r.hi : -r.lo);
+    if (r.ok && !r.flat) continue;
+    for (double t : {w, 4 * w, 0.02}) {  // each a valid bound: keep the best
+      if (!(t > 0 && t < 0.5)) continue;
+      const AngleRange rt = angle_range(shifted(wj, t), box);
+      if (rt.ok) u = std::min(u, s > 0 ? rt.hi : -rt.lo);
+    }
   }
   return u;
 }
@@ -265,6 +271,92 @@ SearchResult search_alpha(const SearchOptions& o) {
     o.progress(p);
   };
 
+  // The children of a box: split in four (two on the midpoint line), each discarded when
+  // proven unsafe, infeasible or flat at every α of it, else bounded by the witnesses (U of
+  // a child ≤ U of its parent: the same witnesses over a smaller box). Empty: the box is at
+  // the resolution limit.
+  struct Child {
+    AlphaBox box;
+    double u = kInf;
+    enum { Kept, Unsafe, Infeasible, Flat } fate = Kept;
+  };
+  const auto children = [&](const RegimeState& st, const BoxNode& n) {
+    std::vector<Child> out_kids;
+    std::array<bool, 2> cut{};
+    for (int d = 0; d < 2; ++d) cut[d] = n.box.width(d) > o.min_width;
+    if (!cut[0] && !cut[1]) return out_kids;
+    std::vector<AlphaBox> kids{n.box};
+    for (int d = 0; d < 2; ++d) {
+      if (!cut[d]) continue;
+      std::vector<AlphaBox> next;
+      for (const AlphaBox& b : kids) {
+        const double mid = 0.5 * (b.lo[d] + b.hi[d]);
+        AlphaBox lo = b, hi = b;
+        lo.hi[d] = mid;
+        hi.lo[d] = mid;
+        next.push_back(lo);
+        next.push_back(hi);
+      }
+      kids = next;
+    }
+    for (const AlphaBox& kb : kids) {
+      Child ch{kb};
+      if (o.setting.safe && all_unsafe(st.placements, kb)) {
+        ch.fate = Child::Unsafe;
+      } else {
+        bool infeasible = false;
+        for (size_t k = 0; k < o.constraints.size() && !infeasible; ++k) {
+          const Constraint& c = o.constraints[k];
+          if (is_min_column(c.column) == c.at_most) continue;  // only F ≥ X (min) and G ≤ X (max) can be refuted by witnesses
+          const double u = score_bound(st.witnesses[1 + k], c.column, kb);  // sup s·F over kb
+          infeasible = score_sign(c.column) > 0 ? u < c.value : -u > c.value;
+        }
+        if (infeasible) ch.fate = Child::Infeasible;
+        else if (is_dihedral_column(o.objective) && all_flat(st.flats, kb)) ch.fate = Child::Flat;  // no α of it has a dihedral bound
+        else ch.u = std::min(n.u, score_bound(st.witnesses[0], o.objective, kb));
+      }
+      out_kids.push_back(ch);
+    }
+    return out_kids;
+  };
+  // Splits box n of regime r into its children and files them (discarded, closed or open).
+  // Unless `always`, only when the witnesses alone tighten the bound enough to be worth
+  // it: every kept child's excess U − incumbent at most 3/4 of the parent's, and the open
+  // boxes below kMaxOpenBoxes. Such a split costs no proof (screens are seconds, witness
+  // enclosures microseconds): where a box's U is loose because the box is wide (the
+  // mean-value form's slack, proportional to the width), splitting tightens it; where it
+  // is loose because no witness yet limits near it, only a screen helps. Returns false
+  // when nothing was filed (resolution limit, or not worth it).
+  const auto split = [&](int r, const BoxNode& n, bool always) {
+    RegimeState& st = regimes[r];
+    const std::vector<Child> kids = children(st, n);
+    if (kids.empty()) return false;
+    if (!always) {
+      if (!(incumbent > -kInf) || !std::isfinite(n.u)) return false;
+      int64_t open_now = 0;
+      for (const auto& s2 : regimes) open_now += int64_t(s2.open.size());
+      if (open_now + 4 > kMaxOpenBoxes) return false;
+      const double excess = n.u - incumbent;
+      for (const Child& ch : kids)
+        if (ch.fate == Child::Kept && ch.u - incumbent > 0.75 * excess) return false;
+    }
+    for (const Child& ch : kids) {
+      switch (ch.fate) {
+        case Child::Unsafe: ++out.unsafe_boxes; break;
+        case Child::Infeasible: ++out.infeasible_boxes; break;
+        case Child::Flat: ++out.flat_boxes; break;
+        case Child::Kept:
+          if (ch.u <= incumbent + o.gap_deg / 2) {
+            closed_max = std::max(closed_max, ch.u);
+            ++out.closed_boxes;
+          } else {
+            st.open.push({ch.box, ch.u, order++});
+          }
+      }
+    }
+    return true;
+  };
+
   while (true) {
     // The batch: the best open boxes of all regimes (by U, then age).
     std::vector<std::pair<int, BoxNode>> batch;
@@ -280,6 +372,10 @@ SearchResult search_alpha(const SearchOptions& o) {
       if (n.u <= incumbent + o.gap_deg / 2) {
         closed_max = std::max(closed_max, n.u);
         ++out.closed_boxes;
+        continue;
+      }
+      if (split(pick, n, false)) {  // the witnesses alone tighten it: no proof needed yet
+        ++out.witness_splits;
         continue;
       }
       batch.emplace_back(pick, n);
@@ -331,56 +427,10 @@ SearchResult search_alpha(const SearchOptions& o) {
         candidates.push_back({sc.score, n.box.centre()});
         incumbent = std::max(incumbent, sc.score);
       }
-      // Split in four (two on the midpoint line) and bound the children.
-      std::array<bool, 2> cut{};
-      for (int d = 0; d < 2; ++d) cut[d] = n.box.width(d) > o.min_width;
-      if (!cut[0] && !cut[1]) {
+      if (!split(r, n, true)) {
         stuck_max = std::max(stuck_max, n.u);  // at the resolution limit: it stays open
         stuck_boxes.emplace_back(n.box, n.u);
         ++out.open_boxes;
-        continue;
-      }
-      std::vector<AlphaBox> kids{n.box};
-      for (int d = 0; d < 2; ++d) {
-        if (!cut[d]) continue;
-        std::vector<AlphaBox> next;
-        for (const AlphaBox& b : kids) {
-          const double mid = 0.5 * (b.lo[d] + b.hi[d]);
-          AlphaBox lo = b, hi = b;
-          lo.hi[d] = mid;
-          hi.lo[d] = mid;
-          next.push_back(lo);
-          next.push_back(hi);
-        }
-        kids = next;
-      }
-      for (const AlphaBox& kb : kids) {
-        if (o.setting.safe && all_unsafe(st.placements, kb)) {
-          ++out.unsafe_boxes;
-          continue;
-        }
-        bool infeasible = false;
-        for (size_t k = 0; k < o.constraints.size() && !infeasible; ++k) {
-          const Constraint& c = o.constraints[k];
-          if (is_min_column(c.column) == c.at_most) continue;  // only F ≥ X (min) and G ≤ X (max) can be refuted by witnesses
-          const double u = score_bound(st.witnesses[1 + k], c.column, kb);  // sup s·F over kb
-          infeasible = score_sign(c.column) > 0 ? u < c.value : -u > c.value;
-        }
-        if (infeasible) {
-          ++out.infeasible_boxes;
-          continue;
-        }
-        if (is_dihedral_column(o.objective) && all_flat(st.flats, kb)) {  // no α of it has a dihedral bound
-          ++out.flat_boxes;
-          continue;
-        }
-        const double u = std::min(n.u, score_bound(st.witnesses[0], o.objective, kb));
-        if (u <= incumbent + o.gap_deg / 2) {
-          closed_max = std::max(closed_max, u);
-          ++out.closed_boxes;
-        } else {
-          st.open.push({kb, u, order++});
-        }
       }
     }
     report();

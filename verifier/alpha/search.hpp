@@ -34,6 +34,13 @@
 //   dihedral objective: a case's vertices at segment ends with triple product ≤ 0 over all of
 //                  B (the FlatWitness of a screen whose column was unbounded): at every α of
 //                  B the case may flatten and the proof gives no dihedral bound.
+// Refinement by witnesses alone. Before a box is screened it is split without a proof when its
+// witnesses already tighten its children: every kept child's U − incumbent at most 3/4 of
+// the box's (a wide box's U is loose by the mean-value form's slack, proportional to its
+// width; a proof at its centre would not tighten that). Its children are bounded, closed or
+// discarded exactly as a screened box's are; only boxes whose witnesses no longer tighten by
+// splitting are screened. Never while no feasible α is known, and never beyond 2^20 open
+// boxes (the heap's bound; past it every box is screened, which adds at most 3 per proof).
 // (Other constraint forms never discard a box; points are still checked.) Discarded boxes
 // contain no feasible α, so they bound nothing. At the end
 //   X = max(best proven score, max over the closed and open boxes of U(B))
@@ -124,6 +131,7 @@ struct SearchResult {
   int64_t screens = 0, point_proofs = 0, witnesses = 0;
   int64_t closed_boxes = 0, open_boxes = 0, unsafe_boxes = 0, infeasible_boxes = 0;
   int64_t flat_boxes = 0;  // discarded: a case may flatten at every α of them (no dihedral bound)
+  int64_t witness_splits = 0;  // boxes split by their witnesses alone, with no screen (search.hpp: Refinement)
   double seconds = 0;
   std::vector<PointProof> proven;  // every point proven at tolerance_deg, in proof order
   // What keeps the certificate from closing: the open boxes with the largest U (score

@@ -47,6 +47,24 @@ std::array<Vec3<T>, 4> vertices(const AngleWitness& w, const AlphaValues<T>& alp
   return v;
 }
 
+// The range where y's enclosure reaches 0 (the configuration may be flat or inverted in
+// the box): where y > 0, θ = atan2(y, x) with y ∈ (0, y1] and x ∈ [x0, x1] lies between
+// atan2(y1, x1) (if x1 < 0, else 0°) and atan2(y1, x0) (if x0 > 0, else 180°): for y > 0 θ
+// decreases in x, and toward y → 0 it tends to 0° (x > 0) or 180° (x < 0). Where y ≤ 0 the
+// configuration is flat or inverted, the verifier proves no dihedral bound at that α
+// (min 0°, max 180°), and a plane angle (y = ‖u × v‖) is 0° or 180°: inside the range too
+// for the side that matters (0° ≤ hi, 180° ≥ lo). See witness.hpp (AngleRange::flat).
+AngleRange flat_somewhere_range(const I& y, const I& x) {
+  AngleRange out;
+  const double y1 = y.upper(), x0 = x.lower(), x1 = x.upper();
+  if (!(y1 > 0) || !std::isfinite(y1) || std::isnan(x0) || std::isnan(x1)) return out;
+  out.ok = true;
+  out.flat = true;
+  if (x1 < 0) out.lo = atan2_bounds(y1, y1, x1, x1).lo_deg;
+  if (x0 > 0) out.hi = atan2_bounds(y1, y1, x0, x0).hi_deg;
+  return out;
+}
+
 }  // namespace
 
 bool witness_bounds(const AngleWitness& w, Column c) {
@@ -69,7 +87,7 @@ AngleRange angle_range(const AngleWitness& w, const AlphaBox& box) {
   } catch (const std::domain_error&) {
     return out;
   }
-  if (!(g.y.v.lower() > 0)) return out;
+  if (!(g.y.v.lower() > 0)) return flat_somewhere_range(g.y.v, g.x.v);
   const AngleRangeDeg naive = atan2_bounds(g.y.v, g.x.v);
   if (!naive.ok) return out;
   out.ok = true;

@@ -35,11 +35,19 @@ struct AngleWitness {
 bool witness_bounds(const AngleWitness& w, Column c);
 
 struct AngleRange {
-  bool ok = false;  // false: the configuration may be flat or inverted somewhere in the box
+  bool ok = false;  // false: nothing is known (y ≤ 0 on the whole box, or NaN)
+  // true: y's enclosure reaches 0, the configuration may be flat or inverted at some α of
+  // the box. [lo, hi] then encloses θ_w at every α where it is not, and at the others the
+  // verifier's bound is no dihedral bound (0° for a min column, 180° for a max column) or
+  // a flat plane angle (0° or 180°): a min column's F(α) ≤ hi and a max column's G(α) ≥ lo
+  // still hold at every α of the box, which is all a score bound needs.
+  bool flat = false;
   double lo = 0, hi = 180;  // degrees, lo rounded down, hi rounded up
 };
 // Encloses θ_w(α) for every α in the box: the atan2 arguments (Dual in α) give the naive
-// range, intersected with the mean-value form around the box's centre.
+// range, intersected with the mean-value form around the box's centre; where y may reach 0
+// (typically a box touching α = 0, whose segment end parts shrink to points) the one-sided
+// range of AngleRange::flat.
 AngleRange angle_range(const AngleWitness& w, const AlphaBox& box);
 // θ_w at one α in double arithmetic (an estimate: for ranking witnesses, never a bound).
 double angle_estimate(const AngleWitness& w, double alpha_long, double alpha_short);
