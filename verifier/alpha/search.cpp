@@ -129,6 +129,17 @@ bool all_unsafe(const std::vector<std::vector<std::array<cases::Placement, 4>>>&
   return false;
 }
 
+// The α a box is screened at: its centre, except that with --safe a box reaching across
+// the safe boundary α_long = 1/4 is screened on it (every α_long > 1/4 is unsafe, and the
+// safe optimum of the objectives that improve toward it sits at 1/4 itself: search.hpp).
+// Any α of the box would do for soundness (a screen only supplies witnesses and a proven
+// incumbent); the boundary keeps the incumbent from waiting for boxes of width → 0 there.
+std::array<double, 2> screen_point(const AlphaBox& box, const Setting& s) {
+  auto c = box.centre();
+  if (s.safe && box.lo[0] <= 0.25 && 0.25 < c[0]) c[0] = 0.25;
+  return c;
+}
+
 struct BoxNode {
   AlphaBox box;
   double u = kInf;  // score bound
@@ -397,7 +408,7 @@ SearchResult search_alpha(const SearchOptions& o) {
         [&](int64_t i) {
           const auto& [r, n] = batch[size_t(i)];
           const RegimeModel& m = regimes[r].model;
-          const auto c = n.box.centre();
+          const auto c = screen_point(n.box, o.setting);
           const AlphaBox at = AlphaBox::point(c[0], c[1]);
           Screen sc;
           sc.objective = prove_column_over(m, at, o.objective, co);
@@ -424,7 +435,7 @@ SearchResult search_alpha(const SearchOptions& o) {
       if (!sc.objective.bounded && sc.objective.flat) st.flats.add(*sc.objective.flat);
       for (size_t k = 0; k < o.constraints.size(); ++k) add(st.witnesses[1 + k], sc.constraint[k]);
       if (sc.feasible) {
-        candidates.push_back({sc.score, n.box.centre()});
+        candidates.push_back({sc.score, screen_point(n.box, o.setting)});
         incumbent = std::max(incumbent, sc.score);
       }
       if (!split(r, n, true)) {

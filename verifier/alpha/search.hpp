@@ -22,7 +22,8 @@
 //
 // Branch and bound over α boxes: the region is split into its regimes (α_short < ½ as closed
 // boxes, and the line α_short = ½ with the midpoint convention, when the region reaches it);
-// best-first by U, each box's centre is screened with a cheap proof (column_prover.hpp at a
+// best-first by U, each box's centre (with --safe, its point on α_long = ¼ when it reaches
+// across: every α_long > ¼ is unsafe) is screened with a cheap proof (column_prover.hpp at a
 // coarse tolerance: a valid bracket, proven bound ≤ F ≤ witness), its limiting and near-
 // limiting witnesses join W (every witness that ever limited is kept), and the box is split
 // in four. A box is closed when U(B) ≤ incumbent + gap/2 (the incumbent: the best score
