@@ -90,7 +90,13 @@ md = ["# α search: the best proven α per row of Table 3.1, with a certificate"
       "witnesses are kept, the box is split; it is closed when U(B) ≤ best + gap/2, discarded when a lone BCC "
       "tetrahedron's triple product is proven < 0 at every α of it (--safe) or a witness proves a constraint violated at "
       "every α of it. No α of the region beats X = max(best, max U over the closed and open boxes). The best few screened "
-      "centres are proven again by prove_row at 1e-5°, the reported α is the best feasible one.", "",
+      "centres are proven again by prove_row at 1e-5°, the reported α is the best feasible one. "
+      "Two refinements make the whole region converge: where a witness may be flat somewhere in a box (boxes touching "
+      "α = 0, whose segment end parts shrink to points) its range is one-sided — where the configuration is not flat "
+      "θ_w ≤ atan2(y_max, x_min), and where it is the verifier proves no dihedral bound — instead of no bound at all; and "
+      "before a box is screened it is split by its witnesses alone when that tightens every child's excess over the "
+      "incumbent by a quarter (no proof; at most 2^20 open boxes). With --safe a box reaching across α_long = 1/4 is "
+      "screened on that line (every α_long > 1/4 is unsafe).", "",
       "Safe rows and α_long = 0.24999: at α_long = 1/4 exactly a lone BCC tetrahedron's triple product reaches 0 only in "
       "the limit at an open segment end (prove_row's safety: safe, approaches_degenerate), so 1/4 is still safe (row 4's "
       "α_short with α_long = 1/4 proves 9.3175° against 9.3171° at 0.24999); beyond 1/4 it inverts, and boxes with "
@@ -119,5 +125,14 @@ if glob:
     for e in glob:
         w = e["global"].get("worst_open", [])
         md.append(f"- row {e['row']}: " + ("none (complete)" if not w else "; ".join(f"{o['box']}: U = {f(o['bound'])}" for o in w)))
-pathlib.Path("reports/alpha-search.md").write_text("\n".join(md) + "\n")
+# Sections this script does not generate (the MPI benchmark's, written by hand from
+# bench/mpi-speedup.sh) are kept as they are, after the generated ones.
+mdpath = pathlib.Path("reports/alpha-search.md")
+kept = []
+if mdpath.exists():
+    text = mdpath.read_text()
+    at = text.find("\n## Benchmark")
+    if at >= 0:
+        kept = ["", text[at + 1:].rstrip("\n")]
+mdpath.write_text("\n".join(md + kept) + "\n")
 EOF2
