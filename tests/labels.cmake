@@ -21,6 +21,7 @@ set(certimesh_slow_tests
   "^AlphaColumnProver\\."
   "^AlphaSearch\\.ACertificate"
   "^AlphaParetoSlow\\."
+  "^AlphaWitness\\.(RangeOverABox|BoxesTouchingAlphaZero)"   # screens at poor α and thousands of MPFR angles
   "^IntervalEnclosure\\.MillionBoxesTetMeasures$"
   "^IntervalAtan2\\.CornersMatchDenseSampling$"
   "^GradedCases\\.MesherWarpsStayInsideTheCaseModel$"

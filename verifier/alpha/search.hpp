@@ -22,7 +22,8 @@
 //
 // Branch and bound over α boxes: the region is split into its regimes (α_short < ½ as closed
 // boxes, and the line α_short = ½ with the midpoint convention, when the region reaches it);
-// best-first by U, each box's centre is screened with a cheap proof (column_prover.hpp at a
+// best-first by U, each box's centre (with --safe, its point on α_long = ¼ when it reaches
+// across: every α_long > ¼ is unsafe) is screened with a cheap proof (column_prover.hpp at a
 // coarse tolerance: a valid bracket, proven bound ≤ F ≤ witness), its limiting and near-
 // limiting witnesses join W (every witness that ever limited is kept), and the box is split
 // in four. A box is closed when U(B) ≤ incumbent + gap/2 (the incumbent: the best score
@@ -34,6 +35,13 @@
 //   dihedral objective: a case's vertices at segment ends with triple product ≤ 0 over all of
 //                  B (the FlatWitness of a screen whose column was unbounded): at every α of
 //                  B the case may flatten and the proof gives no dihedral bound.
+// Refinement by witnesses alone. Before a box is screened it is split without a proof when its
+// witnesses already tighten its children: every kept child's U − incumbent at most 3/4 of
+// the box's (a wide box's U is loose by the mean-value form's slack, proportional to its
+// width; a proof at its centre would not tighten that). Its children are bounded, closed or
+// discarded exactly as a screened box's are; only boxes whose witnesses no longer tighten by
+// splitting are screened. Never while no feasible α is known, and never beyond 2^20 open
+// boxes (the heap's bound; past it every box is screened, which adds at most 3 per proof).
 // (Other constraint forms never discard a box; points are still checked.) Discarded boxes
 // contain no feasible α, so they bound nothing. At the end
 //   X = max(best proven score, max over the closed and open boxes of U(B))
@@ -152,6 +160,7 @@ struct SearchResult {
   int64_t reused_screens = 0, reused_point_proofs = 0;   // read from the cache
   int64_t closed_boxes = 0, open_boxes = 0, unsafe_boxes = 0, infeasible_boxes = 0;
   int64_t flat_boxes = 0;  // discarded: a case may flatten at every α of them (no dihedral bound)
+  int64_t witness_splits = 0;  // boxes split by their witnesses alone, with no screen (search.hpp: Refinement)
   double seconds = 0;
   std::vector<PointProof> proven;  // every point proven at tolerance_deg, in proof order
   // What keeps the certificate from closing: the open boxes with the largest U (score
