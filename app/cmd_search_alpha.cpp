@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/prove_common.hpp"
 #include "geometry/errors.hpp"
+#include "geometry/parse_number.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "reports/alpha_pareto_plot.hpp"
 #include "parallel/session.hpp"
@@ -39,15 +40,9 @@ Column parse_column(const std::string& s) {
 }
 
 double parse_number(const std::string& s, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size() || !std::isfinite(v)) throw InputError("bad number '" + s + "' in " + what);
-  return v;
+  const std::optional<double> v = parse_double(s);
+  if (!v || !std::isfinite(*v)) throw InputError("bad number '" + s + "' in " + what);
+  return *v;
 }
 
 Constraint parse_constraint(const std::string& s) {

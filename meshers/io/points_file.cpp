@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "geometry/errors.hpp"
+#include "geometry/parse_number.hpp"
 
 namespace certimesh {
 
@@ -27,16 +28,10 @@ std::vector<Vec3d> read_points_file(const std::string& path) {
     if (n != 3) throw InputError(path + ":" + std::to_string(no) + ": expected three coordinates 'x y z'");
     Vec3d p;
     for (int a = 0; a < 3; ++a) {
-      size_t used = 0;
-      double v;
-      try {
-        v = std::stod(tok[a], &used);
-      } catch (const std::exception&) {
-        throw InputError(path + ":" + std::to_string(no) + ": '" + tok[a] + "' is not a number");
-      }
-      if (used != tok[a].size()) throw InputError(path + ":" + std::to_string(no) + ": '" + tok[a] + "' is not a number");
-      if (!std::isfinite(v)) throw InputError(path + ":" + std::to_string(no) + ": coordinate '" + tok[a] + "' is not finite");
-      p[a] = v;
+      const std::optional<double> v = parse_double(tok[a]);
+      if (!v) throw InputError(path + ":" + std::to_string(no) + ": '" + tok[a] + "' is not a number");
+      if (!std::isfinite(*v)) throw InputError(path + ":" + std::to_string(no) + ": coordinate '" + tok[a] + "' is not finite");
+      p[a] = *v;
     }
     pts.push_back(p);
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/errors.hpp"
+#include "geometry/parse_number.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -21,15 +22,9 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 double number(const std::string& s, const std::string& expr) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size() || !std::isfinite(v)) throw InputError("--size-field " + expr + ": '" + s + "' is not a number");
-  return v;
+  const std::optional<double> v = parse_double(s);
+  if (!v || !std::isfinite(*v)) throw InputError("--size-field " + expr + ": '" + s + "' is not a number");
+  return *v;
 }
 
 std::vector<double> numbers(const std::string& s, size_t n, const std::string& expr) {
