@@ -34,6 +34,9 @@ class ByteReader {
   // encoded as: an internal error).
   void bytes(void* to, size_t n) {
     if (size_t(end_ - p_) < n) throw std::runtime_error("parallel: a result is shorter than its type");
+    // n == 0: an empty vector or string, whose data() may be null, and memcpy of null is
+    // undefined even for 0 bytes (UBSan, nonnull-attribute).
+    if (n == 0) return;
     std::memcpy(to, p_, n);
     p_ += n;
   }
