@@ -97,6 +97,12 @@ target_compile_definitions(certimesh-tests PRIVATE
   CERTIMESH_CERT_MUTATE="$<TARGET_FILE:certimesh-cert-mutate>"
   CERTIMESH_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache")
 add_dependencies(certimesh-tests certimesh certimesh-check certimesh-cert-mutate)
+# Sanitized, the test sources (not the libraries they test) compile at CERTIMESH_SANITIZE_TESTS_OPT:
+# they are most of the build's objects and little of its run time (README.md, "Tests").
+set(CERTIMESH_SANITIZE_TESTS_OPT "-O1" CACHE STRING "Optimisation flag of the test sources in the CERTIMESH_SANITIZE build")
+if(CERTIMESH_SANITIZE)
+  target_compile_options(certimesh-tests PRIVATE ${CERTIMESH_SANITIZE_TESTS_OPT})
+endif()
 gtest_discover_tests(certimesh-tests TEST_LIST certimesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # Labels fast / slow / proof / cli by test name (ctest -L fast: the edit-test loop).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)
@@ -106,8 +112,9 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE
 # "proof failed" code the rejection tests assert); leaks are checked, with only the
 # library-internal ones of sanitizer.supp suppressed; UBSan prints the stack.
 if(CERTIMESH_SANITIZE)
+  set(certimesh_asan_options "detect_leaks=1:halt_on_error=1:exitcode=99:abort_on_error=0:strict_string_checks=1:check_initialization_order=1")
   set(certimesh_sanitizer_env
-    "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=99:abort_on_error=0:strict_string_checks=1:check_initialization_order=1"
+    "ASAN_OPTIONS=${certimesh_asan_options}"
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer.supp:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.cmake
@@ -130,6 +137,16 @@ if(CERTIMESH_HAVE_MPI)
   target_link_libraries(certimesh-mpi-tests PRIVATE certimesh_parallel GTest::gtest)
   set(mpirun ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root)
   set(mpi_env OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
+  # Sanitized, every rank runs with the sanitizer options: the MPI tests carry them like the
+  # others, and mpirun exports them to its ranks by name (-x), on every node. Open MPI leaves
+  # its own allocations at exit (sanitizer.supp names its libraries); fast_unwind_on_malloc=0
+  # so that a leak's stack reaches those libraries' frames (the frame-pointer unwinder stops in
+  # the first library built without frame pointers) and the suppression can see them.
+  if(CERTIMESH_SANITIZE)
+    list(APPEND mpi_env ${certimesh_sanitizer_env})
+    list(TRANSFORM mpi_env REPLACE "^ASAN_OPTIONS=.*" "ASAN_OPTIONS=${certimesh_asan_options}:fast_unwind_on_malloc=0")
+    list(APPEND mpirun -x ASAN_OPTIONS -x LSAN_OPTIONS -x UBSAN_OPTIONS)
+  endif()
   add_test(NAME mpi.rounds_on_2_ranks COMMAND ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests>)
   add_test(NAME mpi.rounds_in_1_process COMMAND $<TARGET_FILE:certimesh-mpi-tests>)
   set_tests_properties(mpi.rounds_on_2_ranks mpi.rounds_in_1_process PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${mpi_env}")
@@ -147,6 +164,14 @@ if(CERTIMESH_HAVE_MPI)
   add_test(NAME mpi.stop.last-rank-crashes
            COMMAND bash -c "\"$@\"; echo \"mpirun exit code $?\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario last-rank-crashes)
   set_tests_properties(mpi.stop.last-rank-crashes PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}" PASS_REGULAR_EXPRESSION "mpirun exit code [1-9]")
+  # A sanitizer finding in a rank reaches mpirun's exit code: 99 is ASAN_OPTIONS' code, so
+  # this fails if the options did not reach the rank (ASan's own code is 1) or mpirun lost it.
+  if(CERTIMESH_SANITIZE)
+    add_test(NAME mpi.stop.last-rank-sanitizer-finding
+             COMMAND bash -c "out=$(\"$@\" 2>&1); code=$?; echo \"$out\"; grep -q 'ERROR: AddressSanitizer: heap-buffer-overflow' <<<\"$out\" && found=yes; echo \"overflow reported: \${found:-no}, mpirun exit code $code\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario last-rank-sanitizer-finding)
+    set_tests_properties(mpi.stop.last-rank-sanitizer-finding PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}"
+                         PASS_REGULAR_EXPRESSION "overflow reported: yes, mpirun exit code 99")
+  endif()
   add_test(NAME mpi.table32_identical_for_ranks_and_threads
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_table32_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
   set_tests_properties(mpi.table32_identical_for_ranks_and_threads PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT "${mpi_env}")

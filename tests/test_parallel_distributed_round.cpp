@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstddef>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -160,6 +161,27 @@ int play_scenario(Session& session, const std::string& name) {
       return int(i);
     }, o);
     return session.finish(0).exit_code;
+  } else if (name == "last-rank-sanitizer-finding") {
+    // The sanitizer build's test that a rank runs with the sanitizer options: the last rank
+    // reads past a heap block in a round, which only ASan stops (with the exit code 99 of
+    // ASAN_OPTIONS, not its default 1); mpirun must end with that code.
+#if defined(__SANITIZE_ADDRESS__)
+    RoundOptions o;
+    o.label = "sanitizer finding";
+    map_indexed<int>(100, [](int64_t i) {
+      if (rank() == ranks() - 1 && i > 10) {
+        std::vector<int> block(4, 1);
+        volatile std::size_t past_the_end = block.size();  // volatile: no compile-time warning
+        return block.data()[past_the_end];
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      return int(i);
+    }, o);
+    return session.finish(0).exit_code;
+#else
+    std::fprintf(stderr, "scenario %s needs the sanitizer build\n", name.c_str());
+    return session.finish(2).exit_code;
+#endif
   } else {
     std::fprintf(stderr, "unknown scenario %s\n", name.c_str());
     return session.finish(2).exit_code;
