@@ -71,5 +71,11 @@ foreach(test IN LISTS certimesh_tests)
       endif()
     endforeach()
   endforeach()
-  set_tests_properties("${test}" PROPERTIES LABELS "${labels}")
+  # COST: `ctest -j` starts the slow tests first when it has no timings yet (a fresh clone,
+  # CI), so that no long test starts last and runs alone on one core.
+  if(labels MATCHES "^slow")
+    set_tests_properties("${test}" PROPERTIES LABELS "${labels}" COST 100)
+  else()
+    set_tests_properties("${test}" PROPERTIES LABELS "${labels}")
+  endif()
 endforeach()
