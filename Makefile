@@ -17,18 +17,22 @@ FUZZ_CXX ?= clang++-14
 # set by tests/CMakeLists.txt, so `ctest` in $(ASAN_BUILD) needs nothing from here. -O2: the
 # sanitized checker runs 15% faster than at -O1 (measured, README.md "Tests"), for about 20%
 # more compile time an object; at -O1 a Table 3.2 row proof costs about 6x its Release CPU.
+# The test sources compile at ASAN_TESTS_OPT (-O1: a third less compile CPU than -O2).
 ASAN_BUILD ?= build-asan
 ASAN_OPT ?= -O2
-# What test-sanitized builds in Release ($(BUILD)): the CLI and the Python module of the two
-# tests that cannot run sanitized (release-test), nothing else.
-RELEASE_TARGETS ?= certimesh _certimesh
-RELEASE_TESTS ?= ^(python|examples)\.
-# The shadow build (verifier/interval/shadow.hpp): every interval endpoint checked against
-# MPFR, on one row of Table 3.2 against the committed reference.
+ASAN_TESTS_OPT ?= -O1
+# The shadow build (verifier/interval/shadow.hpp): Release with every interval endpoint
+# checked against MPFR. It proves one row of Table 3.2 against the committed reference
+# (shadow-test); in test-sanitized it also runs the two tests the sanitizer build cannot hold
+# (release-test: the Python suite, whose module Debian's uninstrumented python3 loads, and the
+# example built against the installed package), so that one Release build serves both. It
+# builds only SHADOW_TARGETS (release-test adds the module).
 SHADOW_BUILD ?= build-shadow
 SHADOW_ROW ?= 13
+SHADOW_TARGETS ?= certimesh
+RELEASE_TESTS ?= ^(python|examples)\.
 
-.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke asan-build asan-test release-build release-test test-sanitized shadow-build shadow-test
+.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke asan-build asan-test release-test test-sanitized shadow-build shadow-test
 
 deps:
 	bash scripts/install-deps.sh
@@ -36,7 +40,8 @@ deps:
 deps-demo:
 	bash scripts/install-deps.sh --demo
 
-# The whole tree: CERTIMESH_TESTS on (GoogleTest suite and benchmarks).
+# The whole tree in Release: CERTIMESH_TESTS on (GoogleTest suite and benchmarks); `ctest` in
+# $(BUILD) runs the suite unsanitized (the edit-test loop: `ctest -L fast`).
 build: deps
 	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DCERTIMESH_TESTS=ON
 	cmake --build $(BUILD) -j $(JOBS)
@@ -50,22 +55,23 @@ demo: deps-demo
 
 # What CI runs (.ci/run): the Release suite (every target, -Werror), the fuzzers, the shadow
 # row. The whole suite sanitized is `asan-test`; test-sanitized below is the sequence that
-# would replace this one, not yet made `test` because its predicted fresh-clone time on 2
-# cores does not fit the 45-minute budget with margin (README.md, "Tests").
+# would replace this one, not made `test` because its measured CPU on 2 cores does not fit the
+# 45-minute budget (README.md, "Tests": the sanitized build alone is ~60 CPU-min).
 test: build fuzz-smoke shadow-test
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # Every test once: the whole suite sanitized (asan-test: every GoogleTest test and the MPI
-# tests), and in Release only the two tests the sanitizer build cannot hold (release-test: the
-# Python suite, whose module Debian's uninstrumented python3 loads, and the example built
-# against the installed package); then the fuzzers and the shadow row. The sanitized build
-# carries -Werror, so the tree, the tests and the benchmarks are still compiled warning-free.
-test-sanitized: asan-test release-test fuzz-smoke shadow-test
+# tests); the shadow build runs the two tests the sanitizer build cannot hold (release-test)
+# and the shadow row; then the fuzzers. The sanitized build carries -Werror, so the tree, the
+# tests and the benchmarks are compiled warning-free; the shadow build compiles the libraries,
+# the CLI and the module at -O3 -Werror.
+test-sanitized: SHADOW_TARGETS = certimesh _certimesh
+test-sanitized: asan-test release-test shadow-test fuzz-smoke
 
 # The whole tree sanitized (`all`: the CLI, the checker, the test programs, the benchmarks;
 # certimesh-bench is only compiled, never run here).
 asan-build: deps
-	cmake -S . -B $(ASAN_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SANITIZE=ON -DCERTIMESH_SANITIZE_OPT=$(ASAN_OPT) -DCERTIMESH_TESTS=ON
+	cmake -S . -B $(ASAN_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SANITIZE=ON -DCERTIMESH_SANITIZE_OPT=$(ASAN_OPT) -DCERTIMESH_SANITIZE_TESTS_OPT=$(ASAN_TESTS_OPT) -DCERTIMESH_TESTS=ON
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 
 # Every test of the suite, sanitized (the same tests as `build`, nothing reduced; the sanitizer
@@ -73,17 +79,14 @@ asan-build: deps
 asan-test: asan-build
 	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# Release: only RELEASE_TARGETS (certimesh-tests and the benchmarks are not built here).
-release-build: deps
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DCERTIMESH_TESTS=ON
-	cmake --build $(BUILD) -j $(JOBS) --target $(RELEASE_TARGETS)
-
-release-test: release-build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -R '$(RELEASE_TESTS)'
-
+# CERTIMESH_TESTS on for the two tests' definitions; only SHADOW_TARGETS are built.
 shadow-build: deps
-	cmake -S . -B $(SHADOW_BUILD) -DCMAKE_BUILD_TYPE=Release -DCERTIMESH_WERROR=ON -DCERTIMESH_SHADOW=ON -DCERTIMESH_TESTS=OFF
-	cmake --build $(SHADOW_BUILD) -j $(JOBS) --target certimesh
+	cmake -S . -B $(SHADOW_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SHADOW=ON -DCERTIMESH_TESTS=ON
+	cmake --build $(SHADOW_BUILD) -j $(JOBS) --target $(SHADOW_TARGETS)
+
+release-test: SHADOW_TARGETS = certimesh _certimesh
+release-test: shadow-build
+	cd $(SHADOW_BUILD) && ctest --output-on-failure -j $(JOBS) -R '$(RELEASE_TESTS)'
 
 shadow-test: shadow-build
 	$(SHADOW_BUILD)/app/certimesh prove table-3.2 --rows $(SHADOW_ROW) --tolerance 1e-5 --check-against reports/table-3.2.json

@@ -177,8 +177,8 @@ if(CERTIMESH_HAVE_MPI)
   set_tests_properties(mpi.table32_identical_for_ranks_and_threads PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT "${mpi_env}")
   add_test(NAME mpi.certificate_identical_for_ranks
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_certificate_identical.sh $<TARGET_FILE:certimesh> $<TARGET_FILE:certimesh-check> ${mpirun})
-  set_tests_properties(mpi.certificate_identical_for_ranks PROPERTIES LABELS "mpi;slow" TIMEOUT 900 ENVIRONMENT "${mpi_env}")
+  set_tests_properties(mpi.certificate_identical_for_ranks PROPERTIES LABELS "mpi;slow" COST 100 TIMEOUT 900 ENVIRONMENT "${mpi_env}")
   add_test(NAME mpi.search_alpha_identical_for_ranks_and_threads
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_search_alpha_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
-  set_tests_properties(mpi.search_alpha_identical_for_ranks_and_threads PROPERTIES LABELS "mpi;slow" TIMEOUT 900 ENVIRONMENT "${mpi_env}")
+  set_tests_properties(mpi.search_alpha_identical_for_ranks_and_threads PROPERTIES LABELS "mpi;slow" COST 100 TIMEOUT 900 ENVIRONMENT "${mpi_env}")
 endif()
