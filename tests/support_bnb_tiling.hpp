@@ -3,6 +3,7 @@
 #pragma once
 #include <algorithm>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "verifier/bnb/box.hpp"
@@ -13,30 +14,46 @@ namespace certimesh::test {
 // Whether `boxes` tile `root` exactly: every point of root lies in one box, and no two boxes
 // share interior points. Decided exactly (comparisons of doubles only) for tilings made by
 // recursive cuts (guillotine tilings, which bisection makes): finds a coordinate no box
-// straddles, and recurses on both sides; false for gaps, overlaps and boxes outside root.
+// straddles, and checks both sides; false for gaps, overlaps and boxes outside root. The
+// sides wait on an explicit stack, not in recursion: n boxes may need n nested cuts (one box
+// peeled off at a time), deeper than a thread's stack under ASan (stack-overflow in
+// AngleBnb.OverAnAlphaBoxLeavesTileTheBoxAndBoundsHoldAtEveryAlpha, sanitized build).
 template <int N>
 bool tiles(const verifier::bnb::Box<N>& root, std::vector<verifier::bnb::Box<N>> boxes) {
-  if (boxes.empty()) return false;
-  for (const auto& b : boxes)
-    if (!root.contains(b)) return false;
-  if (boxes.size() == 1) return boxes[0] == root;
-  for (int i = 0; i < N; ++i) {
-    std::sort(boxes.begin(), boxes.end(), [i](const auto& a, const auto& b) { return a.lo[i] < b.lo[i]; });
-    double reach = boxes[0].hi[i];
-    for (size_t k = 1; k < boxes.size(); ++k) {
-      if (boxes[k].lo[i] >= reach && boxes[k].lo[i] > root.lo[i]) {  // every box before k ends at or below the cut
-        const double cut = boxes[k].lo[i];
-        if (reach != cut) return false;  // a gap between the two sides
-        auto below = root, above = root;
-        below.hi[i] = cut;
-        above.lo[i] = cut;
-        return tiles(below, std::vector<verifier::bnb::Box<N>>(boxes.begin(), boxes.begin() + long(k))) &&
-               tiles(above, std::vector<verifier::bnb::Box<N>>(boxes.begin() + long(k), boxes.end()));
-      }
-      reach = std::max(reach, boxes[k].hi[i]);
+  std::vector<std::pair<verifier::bnb::Box<N>, std::vector<verifier::bnb::Box<N>>>> pending;
+  pending.emplace_back(root, std::move(boxes));
+  while (!pending.empty()) {
+    auto [region, part] = std::move(pending.back());
+    pending.pop_back();
+    if (part.empty()) return false;
+    for (const auto& b : part)
+      if (!region.contains(b)) return false;
+    if (part.size() == 1) {
+      if (!(part[0] == region)) return false;
+      continue;
     }
+    bool cut_found = false;
+    for (int i = 0; i < N && !cut_found; ++i) {
+      std::sort(part.begin(), part.end(), [i](const auto& a, const auto& b) { return a.lo[i] < b.lo[i]; });
+      double reach = part[0].hi[i];
+      for (size_t k = 1; k < part.size(); ++k) {
+        if (part[k].lo[i] >= reach && part[k].lo[i] > region.lo[i]) {  // every box before k ends at or below the cut
+          const double cut = part[k].lo[i];
+          if (reach != cut) return false;  // a gap between the two sides
+          auto below = region, above = region;
+          below.hi[i] = cut;
+          above.lo[i] = cut;
+          pending.emplace_back(above, std::vector<verifier::bnb::Box<N>>(part.begin() + long(k), part.end()));
+          pending.emplace_back(below, std::vector<verifier::bnb::Box<N>>(part.begin(), part.begin() + long(k)));
+          cut_found = true;
+          break;
+        }
+        reach = std::max(reach, part[k].hi[i]);
+      }
+    }
+    if (!cut_found) return false;  // no cut: boxes overlap
   }
-  return false;  // no cut: boxes overlap
+  return true;
 }
 
 // One recorded leaf (a copy of what the observer saw).
