@@ -14,4 +14,4 @@ add_executable(certimesh
   prove_common.cpp)
 target_link_libraries(certimesh PRIVATE certimesh_api certimesh_reports certimesh_verifier certimesh_surface_graded certimesh_meshers CLI11::CLI11)
 # stuff --graded-surface reads its scheme from the source tree unless --scheme names one.
-target_compile_definitions(certimesh PRIVATE CERTIMESH_DEFAULT_SURFACE_SCHEME="${PROJECT_SOURCE_DIR}/cases/schemes/red-green-local-size-uncut.json")
+target_compile_definitions(certimesh PRIVATE CERTIMESH_DEFAULT_SURFACE_SCHEME="${PROJECT_SOURCE_DIR}/cases/schemes/surface-graded.json")

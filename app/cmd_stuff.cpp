@@ -13,7 +13,9 @@
 #include "meshers/domains/shapes.hpp"
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
+#include "verifier/scheme_prover.hpp"
 
 namespace certimesh::app {
 namespace {
@@ -38,12 +40,40 @@ std::string fmt_g(double v) {
   return buf;
 }
 
-// --graded-surface: the red-green grid, warping and the uncut part; a cut tetrahedron of a
-// class without stencils ends the run with one line on stderr and exit 1 (no mesh).
+// --check-bounds with --graded-surface: the scheme's six bounds for the mesher's row, from
+// the proof this command runs (the prover's own enumeration and branch and bound, tolerance
+// 0.01°): never a copied figure. Only a single-sided unordered row the scheme lists is a
+// complete bound for this mesher (the double-sided rows leave out four-zero tetrahedra).
+std::array<verifier::ColumnResult, verifier::kColumns> proven_scheme_bounds(const cases::Scheme& scheme, int row, int threads) {
+  const stuffing::AlphaRow& r = stuffing::alpha_row(row);
+  if (r.double_sided || r.ordered_warping || std::find(scheme.rows.begin(), scheme.rows.end(), row) == scheme.rows.end())
+    throw InputError("--check-bounds --graded-surface: row " + std::to_string(row) + " is not a single-sided unordered row of scheme " + scheme.name +
+                     " (use --alpha-row 9)");
+  verifier::ProveOptions o;
+  o.tolerance_deg = 1e-2;
+  o.threads = threads;
+  const verifier::SchemeRowResult p = verifier::prove_scheme_row(scheme, row, cases::scheme_row_spec(scheme, row), o);
+  const auto& v = p.variants.at(0);
+  if (!v.safe) throw InputError("--check-bounds --graded-surface: scheme " + scheme.name + " is not safe at row " + std::to_string(row));
+  return v.combined;
+}
+
+// --graded-surface: the red-green grid, warping, the uncut tetrahedra whole and the cut ones
+// by the scheme's stencils; anything outside the scheme ends the run with one line on
+// stderr and exit 1 (no mesh).
 void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::StuffingOptions options, Context& ctx) {
-  if (a.graded || a.double_sided || a.improve || !a.lattice_config.empty() || a.check_bounds)
-    throw InputError("--graded-surface cannot be combined with --graded, --double-sided, --improve, --lattice-config or --check-bounds (not implemented for it yet)");
+  if (a.graded || a.double_sided || a.improve || !a.lattice_config.empty())
+    throw InputError("--graded-surface cannot be combined with --graded, --double-sided, --improve or --lattice-config (not implemented for it yet)");
   if (a.top_level < 0 || a.top_level > 12) throw InputError("--top-level must be in 0..12");
+  if (!a.alpha_row && !a.alpha_long && !a.alpha_short) {  // the scheme's single-sided row
+    const stuffing::AlphaRow& r = stuffing::alpha_row(9);
+    options.alpha_long = r.alpha_long;
+    options.alpha_short = r.alpha_short;
+    options.alpha_row = r.row;
+  }
+  for (const auto& out : a.outputs)
+    if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");
+  if (a.check_bounds && !options.alpha_row) throw InputError("--check-bounds --graded-surface needs a row of the scheme (--alpha-row 9), not a custom α");
   options = api::resolve_spacing(f, options, a);
   stuffing::SurfaceGradedOptions so;
   so.stuffing = options;
@@ -52,17 +82,22 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   const auto field = a.size_field.empty() ? stuffing::curvature_size_field(f, 1.0, H, H * double(int64_t(1) << so.top_level), 0.5 * H)
                                           : stuffing::parse_size_field(a.size_field);
   const cases::Scheme scheme = cases::read_scheme(a.scheme);
+  const auto bounds = a.check_bounds ? proven_scheme_bounds(scheme, *options.alpha_row, a.threads)
+                                     : std::array<verifier::ColumnResult, verifier::kColumns>{};
   const stuffing::SurfaceGradedParts p = stuffing::stuff_surface_graded_parts(f, *field, so, scheme);
-  const MeshQuality q = measure_quality(p.uncut);
+  const MeshQuality q = measure_quality(p.mesh);
   if (!a.quiet) {
     int lo = 99, hi = -1;
     for (int32_t t : p.cut_tets) lo = std::min(lo, int(p.grid.level[size_t(t)])), hi = std::max(hi, int(p.grid.level[size_t(t)]));
-    std::printf("%s, finest H = %g, top level %d, size field %s, scheme %s\n", f.describe().c_str(), H, so.top_level, field->describe().c_str(), scheme.name.c_str());
-    std::printf("grid: %zu background tetrahedra, %zu vertices (%lld size and %lld balance refinements); %lld cut points, %lld warped vertices\n",
+    std::printf("%s, finest H = %g, top level %d, size field %s, scheme %s, alpha_long = %g, alpha_short = %g%s\n", f.describe().c_str(), H, so.top_level,
+                field->describe().c_str(), scheme.name.c_str(), options.alpha_long, options.alpha_short,
+                options.alpha_row ? (" (Table 3.1 row " + std::to_string(*options.alpha_row) + ")").c_str() : "");
+    std::printf("grid: %zu background tetrahedra, %zu vertices (%lld size and %lld balance refinements); %lld cut points (%lld clamped), %lld warped vertices\n",
                 p.grid.tets.size(), p.grid.vertices.size(), (long long)p.grid.size_refinements, (long long)p.grid.balance_refinements,
-                (long long)p.cut_points, (long long)p.warped);
-    std::printf("uncut part: %lld tetrahedra, dihedral [%.4f, %.4f], inverted %lld; cut: %zu tetrahedra, levels %d..%d\n", (long long)q.tetrahedra,
-                q.dihedral_deg.min, q.dihedral_deg.max, (long long)q.inverted_tetrahedra, p.cut_tets.size(), hi < 0 ? 0 : lo, hi);
+                (long long)p.cut_points, (long long)p.clamped, (long long)p.warped);
+    std::printf("output: %zu uncut background tetrahedra whole, %zu cut ones (levels %d..%d) by stencils into %lld tetrahedra\n", p.uncut_tets.size(),
+                p.cut_tets.size(), hi < 0 ? 0 : lo, hi, (long long)p.stencil_tets);
+    std::printf("%s", quality_table(q).c_str());
   }
   const std::string refused = stuffing::refusal(p, scheme.name);
   if (!refused.empty()) {
@@ -70,7 +105,35 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     ctx.exit_code = 1;
     return;
   }
-  for (const auto& out : a.outputs) write_mesh(p.uncut, out);
+  for (const auto& out : a.outputs) write_mesh(p.mesh, out);
+  if (!a.json.empty()) {
+    nlohmann::json j = quality_to_json(q);
+    j["background_tetrahedra"] = p.grid.tets.size();
+    j["cut_background_tetrahedra"] = p.cut_tets.size();
+    j["stencil_tetrahedra"] = p.stencil_tets;
+    j["clamped_cut_points"] = p.clamped;
+    j["alpha_row"] = options.alpha_row ? nlohmann::json(*options.alpha_row) : nlohmann::json(nullptr);
+    write_json_file(a.json, j.dump(2));
+  }
+  if (a.check_bounds) {
+    // The measured angles against the proof's (1e-9° for the measurement's rounding).
+    const double m[verifier::kColumns] = {q.dihedral_deg.min, q.dihedral_deg.max, q.plane_deg.min, q.plane_deg.max, q.exposed_plane_deg.min, q.exposed_plane_deg.max};
+    std::string out;
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      const auto& b = bounds[size_t(c)];
+      const bool lower = c % 2 == 0;
+      const bool ok = b.bounded && (lower ? m[c] >= b.bound - 1e-9 : m[c] <= b.bound + 1e-9);
+      if (!a.quiet) std::printf("check-bounds: %s %.4f, proven %s %.4f (%s)%s\n", verifier::column_name(verifier::Column(c)), m[c], lower ? ">=" : "<=", b.bound,
+                                b.case_id.c_str(), ok ? "" : "  LEAVES THE BOUND");
+      if (!ok) out += std::string(out.empty() ? "" : ", ") + verifier::column_name(verifier::Column(c));
+    }
+    if (q.inverted_tetrahedra > 0 || q.faces_with_more_than_two_owners > 0 || !q.boundary_closed_manifold) out += std::string(out.empty() ? "" : ", ") + "invalid mesh";
+    if (!out.empty()) {
+      std::fprintf(stderr, "certimesh: quality check failed: the mesh leaves scheme %s's proven row %d bounds or is not valid (%s)\n", scheme.name.c_str(),
+                   *options.alpha_row, out.c_str());
+      ctx.exit_code = 1;
+    }
+  }
 }
 
 void run_stuff(const StuffArgs& a, Context& ctx) {
@@ -157,7 +220,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_flag("--graded-surface", args->graded_surface,
-              "Surface-graded (issue 17): red-green BCC grid graded by --size-field, warped by the scheme's local-size limit; exits 1 on a cut tetrahedron of a class without stencils");
+              "Surface-graded (issue 17): red-green BCC grid graded by --size-field, warped by the scheme's local-size limit, cut tetrahedra by its stencils (default row 9); exits 1 on anything outside the scheme");
   c->add_option("--size-field", args->size_field,
                 "Graded surface: sizing h(x) (const:H, point:X,Y,Z:H0:G, plane:NX,NY,NZ,D:H0:G, shell:X,Y,Z,R:H0:G, or a FILE holding one); default: curvature");
   c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black edge 2^N H)")->capture_default_str();
@@ -172,7 +235,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("-o,--output", args->outputs, "Mesh file(s): .vtu .mesh .msh .node .ele, surface .obj .stl .off");
   c->add_option("--json", args->json, "Write statistics as JSON ('-' for stdout)");
   c->add_option("--histogram", args->histogram, "Write a 2-degree dihedral histogram SVG");
-  c->add_flag("--check-bounds", args->check_bounds, "Exit 1 if the mesh leaves the row's Table 3.2 bounds or is invalid");
+  c->add_flag("--check-bounds", args->check_bounds, "Exit 1 if the mesh leaves the row's Table 3.2 bounds (--graded-surface: the scheme's, proven in the run) or is invalid");
   c->add_flag("-q,--quiet", args->quiet, "No table on stdout");
   c->add_flag("--improve", args->improve, "Improve the mesh (smoothing, flips) without leaving the row's proven bounds");
   c->add_option("--improve-goal", args->improve_goal, "Improvement goal (degrees): every dihedral angle in [goal, --improve-max]")->capture_default_str();

@@ -168,6 +168,8 @@ std::vector<StencilTets> allowed_triangulations(const std::array<Vec3i, 4>& v, i
   return out;
 }
 
+std::vector<std::array<int, 3>> quadrilateral_faces(int pattern) { return quad_faces(pattern); }
+
 std::vector<uint8_t> face_diagonals(int pattern, const StencilTets& t) {
   std::vector<uint8_t> out;
   for (const auto& [a, b, c] : quad_faces(pattern)) out.push_back(has_edge(t, uint8_t(a), cut_ref(b, c)) ? uint8_t(a) : uint8_t(b));

@@ -50,6 +50,9 @@ std::string triangulation_error(const std::array<Vec3i, 4>& v, int pattern, cons
 // Every valid triangulation (1 to 3 tetrahedra) whose (+, +, −) face diagonals `rule`
 // allows, in a fixed order (the lexicographic order of their sorted tetrahedra).
 std::vector<StencilTets> allowed_triangulations(const std::array<Vec3i, 4>& v, int pattern, DiagonalRule rule);
+// The (+, +, −) faces of a pattern, in kTetFaces order: {a, b, c}: its two + vertices (in the face's order)
+// and c its − vertex (face_diagonals' order).
+std::vector<std::array<int, 3>> quadrilateral_faces(int pattern);
 // Which diagonal `t` takes on each (+, +, −) face of the pattern (in kTetFaces order): the
 // + vertex it leaves from (the other end is the cut point on the other + vertex's edge).
 // Triangulations with equal signatures agree with every neighbour alike.

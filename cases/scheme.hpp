@@ -134,6 +134,21 @@ struct CutEdge {
   friend bool operator==(const CutEdge&, const CutEdge&) = default;
 };
 
+// Format 3: where a cut on a class edge survives — the prover's cut point range and the
+// mesher's clamp, one rule: with m = lcm(den0, den1), a cut at fraction t from the edge's
+// first vertex lies on [(lo/m)·α, 1 − (hi/m)·α] (lo = m·num0/den0, or m on a clamped edge;
+// hi likewise at the second vertex).
+struct CutRange {
+  int m = 1, lo = 1, hi = 1;
+  double lo_fraction(double alpha) const { return alpha * lo / m; }
+  double hi_fraction(double alpha) const { return 1 - alpha * hi / m; }
+};
+CutRange cut_range(const CutEdge& e);
+// The mesher's clamp on a cut that violates neither end (t from the edge's first vertex, α
+// of the edge's class): moved into cut_range's interval (a no-op on an unclamped edge, whose
+// surviving cuts are in it already).
+double clamp_cut(const CutEdge& e, double t, double alpha);
+
 // Format 3: the stencil of one cut sign pattern of a class.
 struct ClassStencil {
   int pattern = 0;                          // stuffing::pattern_of order of signs

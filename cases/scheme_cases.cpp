@@ -1,4 +1,5 @@
 // The case enumeration of a scheme's whole classes (cases/scheme.hpp).
+#include <algorithm>
 #include <bit>
 #include <numeric>
 
@@ -47,14 +48,14 @@ Warp edge_warp(const WholeClass& wc, int k, int u) {
 Placement cut_point(const WholeClass& wc, int e, int scale) {
   const CutEdge& ce = wc.edges[e];
   const auto [i, j] = bcc::kTetEdgeVertices[e];
-  const int m = std::lcm(ce.den[0], ce.den[1]);
+  const CutRange r = cut_range(ce);
   Placement p;
   p.kind = PlacementKind::Cut;
   p.seg.P = scale * wc.v[i];
-  p.seg.D = (scale / m) * (wc.v[j] - wc.v[i]);
+  p.seg.D = (scale / r.m) * (wc.v[j] - wc.v[i]);
   p.seg.color = ce.color;
-  p.seg.lo = {0, int8_t(ce.clamp ? m : m / ce.den[0] * ce.num[0])};
-  p.seg.hi = {int8_t(m), int8_t(-(ce.clamp ? m : m / ce.den[1] * ce.num[1]))};
+  p.seg.lo = {0, int8_t(r.lo)};
+  p.seg.hi = {int8_t(r.m), int8_t(-r.hi)};
   return p;
 }
 
@@ -179,6 +180,19 @@ void enumerate_into(const Scheme& s, const RowSpec& row, const WholeRules& rules
 }
 
 }  // namespace
+
+CutRange cut_range(const CutEdge& e) {
+  CutRange r;
+  r.m = std::lcm(e.den[0], e.den[1]);
+  r.lo = e.clamp ? r.m : r.m / e.den[0] * e.num[0];
+  r.hi = e.clamp ? r.m : r.m / e.den[1] * e.num[1];
+  return r;
+}
+
+double clamp_cut(const CutEdge& e, double t, double alpha) {
+  const CutRange r = cut_range(e);
+  return std::clamp(t, r.lo_fraction(alpha), r.hi_fraction(alpha));
+}
 
 Placement warp_placement(const stuffing::WarpingRule& rule, const Vec3i& P, const Warp& w, int scale) {
   if (w.leaf_direction >= 0 && !w.scaled() && scale == 1) return asterisk_line(rule, P, w.leaf_direction).plus;

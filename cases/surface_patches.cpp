@@ -77,8 +77,10 @@ int64_t volume6(const Tet& t) { return orient6(t[0], t[1], t[2], t[3]); }
 
 // The canonical key of a tetrahedron with its vertices' warp vectors, up to the 48 signed
 // axis permutations, the 24 vertex orders and translation: congruent (tetrahedron, stars)
-// have equal keys and equal case sets up to congruence.
-std::vector<int64_t> class_key(const Tet& t, const std::array<std::vector<Vec3i>, 4>& warps, const std::array<std::vector<int>, 4>& levels) {
+// have equal keys and equal case sets up to congruence. `order` (optional): the vertex order
+// the key lists them in (key vertex k is t[order[k]]).
+std::vector<int64_t> class_key(const Tet& t, const std::array<std::vector<Vec3i>, 4>& warps, const std::array<std::vector<int>, 4>& levels,
+                               std::array<int, 4>* order_out = nullptr) {
   static const int perms3[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   std::vector<int64_t> best;
   std::array<int, 4> order{0, 1, 2, 3};
@@ -108,7 +110,10 @@ std::vector<int64_t> class_key(const Tet& t, const std::array<std::vector<Vec3i>
           for (const auto& d : w)
             if (d[3]) key.push_back(d[3]);
         }
-        if (best.empty() || key < best) best = key;
+        if (best.empty() || key < best) {
+          best = key;
+          if (order_out) *order_out = o;
+        }
       }
     }
   return best;
@@ -167,7 +172,7 @@ std::vector<Tet> green_children(const Tet& t, const std::vector<std::pair<int, i
   return kids;
 }
 
-std::vector<int64_t> whole_class_key(const WholeClass& w) {
+std::vector<int64_t> whole_class_key(const WholeClass& w, std::array<int, 4>* order) {
   // Scale: the largest power of two dividing every vertex difference and warp vector.
   int64_t g = 0;
   const auto add = [&g](const Vec3i& d) {
@@ -189,7 +194,7 @@ std::vector<int64_t> whole_class_key(const WholeClass& w) {
       codes[size_t(k)].push_back(wp.scaled() ? 16 * wp.scale_num + wp.scale_den : 0);
     }
   }
-  return class_key(t, dirs, codes);
+  return class_key(t, dirs, codes, order);
 }
 
 Patch octree_transition_patch() {

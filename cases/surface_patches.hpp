@@ -109,8 +109,12 @@ std::vector<std::array<Vec3i, 4>> green_children(const std::array<Vec3i, 4>& t, 
 // A canonical key of a whole class (tetrahedron and warps, with their alpha_scale) up to
 // the 48 signed axis permutations, the 24 vertex orders, translation and scale by powers of
 // two: congruent classes — e.g. a red-green transition at any level — have equal keys and
-// equal case sets up to similarity. A class with no warps keys its shape alone.
-std::vector<int64_t> whole_class_key(const WholeClass& w);
+// equal case sets up to similarity. A class with no warps keys its shape alone. `order`
+// (optional): the vertex order the key lists w's vertices in, so two classes with equal keys
+// correspond vertex for vertex — vertex order_a[k] of one to vertex order_b[k] of the other
+// (a congruence carrying stars and alpha_scales along; the mesher maps its tetrahedra onto
+// the scheme's classes by it).
+std::vector<int64_t> whole_class_key(const WholeClass& w, std::array<int, 4>* order = nullptr);
 
 Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit limit = WarpLimit::Full);
 

@@ -52,6 +52,7 @@ add_subdirectory(improve)
 # The surface-graded mesher (issue 17) reads its background classes from a scheme
 # (cases/scheme.hpp) and the red-green closure the prover's patch uses (cases/surface_patches.hpp).
 add_library(certimesh_surface_graded STATIC
+  stuffing/surface_graded_classes.cpp
   stuffing/surface_graded_grid.cpp
   stuffing/surface_graded_stuffer.cpp)
 target_link_libraries(certimesh_surface_graded PUBLIC certimesh_cases certimesh_meshers)

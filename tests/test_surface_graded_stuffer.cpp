@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "cases/surface_patches.hpp"
@@ -12,6 +13,7 @@
 #include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/domains/triangle_surface.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
 #include "support_cli.hpp"
 #include "support_models.hpp"
@@ -34,7 +36,7 @@ SurfaceGradedOptions options(double H, int top) {
 // three), every warped vertex moved within its local-size limit along a grid edge, and
 // every warped uncut tetrahedron's class with stars is a whole class of the scheme.
 void expect_sound_parts(const SurfaceGradedParts& p, const SurfaceGradedOptions& o) {
-  const MeshQuality q = measure_quality(p.uncut);
+  const MeshQuality q = measure_quality(p.mesh);
   EXPECT_EQ(q.inverted_tetrahedra, 0);
   EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
   EXPECT_TRUE(p.uncovered_tets.empty()) << p.uncovered_tets.size() << " warped uncut tetrahedra outside the case model";
@@ -80,7 +82,7 @@ TEST(SurfaceGradedStuffer, InteriorGradedSphereUncutPartAndRefusal) {
     FAIL() << "a cut tetrahedron without stencils was meshed";
   } catch (const UnstenciledCut& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("without stencils in the mesher (scheme " + red_green_scheme().name + "): red-BCC-L0."), std::string::npos) << m;
+    EXPECT_NE(m.find("cut background tetrahedra outside the scheme " + red_green_scheme().name + " (class without stencils (red-BCC-L0."), std::string::npos) << m;
     EXPECT_EQ(m.find('\n'), std::string::npos);
     EXPECT_EQ(m.find("outside the scheme's case model"), std::string::npos) << m;
   }
@@ -101,7 +103,7 @@ TEST(SurfaceGradedStuffer, SurfaceGradedSphereWarpsOutsideTheCaseModelAreRefused
   EXPECT_EQ(*cut_levels.begin(), 0);
   EXPECT_FALSE(p.uncovered_tets.empty());
   EXPECT_NE(refusal(p, s.name).find("warped uncut tetrahedra outside the scheme's case model"), std::string::npos);
-  EXPECT_EQ(measure_quality(p.uncut).inverted_tetrahedra, 0);
+  EXPECT_EQ(measure_quality(p.mesh).inverted_tetrahedra, 0);
 }
 
 TEST(SurfaceGradedStuffer, Bunny00SurfaceGraded) {
@@ -120,14 +122,89 @@ TEST(SurfaceGradedStuffer, Bunny00SurfaceGraded) {
 }
 
 TEST(SurfaceGradedStuffer, CliRefusesCutTetrahedraWithOneLine) {
-  const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field shell:0,0,0,1:0.2:1 --top-level 2 -q");
+  const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field shell:0,0,0,1:0.2:1 --top-level 2 -q --scheme " +
+                                       std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/red-green-local-size-uncut.json");
   EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_NE(r.err.find("cut background tetrahedra of classes without stencils in the mesher (scheme " + red_green_scheme().name + "): red-BCC-L0."), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cut background tetrahedra outside the scheme " + red_green_scheme().name + " (class without stencils (red-BCC-L0."), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   const auto bad = test_support::run_cli("stuff --shape sphere --graded-surface --size-field blob:1");
   EXPECT_EQ(bad.code, 2) << bad.err;
   const auto alone = test_support::run_cli("stuff --shape sphere --size-field const:1");
   EXPECT_EQ(alone.code, 2) << alone.err;
+}
+
+const cases::Scheme& full_scheme() {
+  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/surface-graded.json");
+  return s;
+}
+
+SurfaceGradedOptions row9(double H, int top) {
+  SurfaceGradedOptions o = options(H, top);
+  const AlphaRow& r = alpha_row(9);
+  o.stuffing.alpha_long = r.alpha_long;
+  o.stuffing.alpha_short = r.alpha_short;
+  o.stuffing.alpha_row = 9;
+  return o;
+}
+
+// A mesh of the domain from the scheme's stencils: nothing refused, valid, and conforming —
+// every face of one owner (a boundary face) has no unwarped + vertex (it lies on the cut
+// surface, not inside the domain where two stencils would fail to meet).
+void expect_conforming_mesh(const SurfaceGradedParts& p) {
+  EXPECT_TRUE(p.refused_tets.empty()) << refusal(p, "surface-graded");
+  EXPECT_EQ(p.open_faces, 0);
+  EXPECT_GT(p.stencil_tets, 0);
+  const MeshQuality q = measure_quality(p.mesh);
+  EXPECT_EQ(q.inverted_tetrahedra, 0);
+  EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+  EXPECT_EQ(q.boundary_mismatch, 0);
+  EXPECT_TRUE(q.boundary_closed_manifold);
+  std::set<std::array<double, 3>> inside;
+  for (size_t v = 0; v < p.digit.size(); ++v)
+    if (p.digit[v] == 2) inside.insert({p.position[v].x, p.position[v].y, p.position[v].z});
+  std::map<std::array<int32_t, 3>, int> owners;
+  for (const auto& t : p.mesh.tets)
+    for (const auto& f : kTetFaces) {
+      std::array<int32_t, 3> k{t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]};
+      std::sort(k.begin(), k.end());
+      ++owners[k];
+    }
+  int64_t open = 0;
+  for (const auto& [k, n] : owners) {
+    if (n != 1) continue;
+    for (int32_t v : k) {
+      const Vec3d& x = p.mesh.vertices[size_t(v)];
+      if (inside.count({x.x, x.y, x.z})) ++open;
+    }
+  }
+  EXPECT_EQ(open, 0) << "boundary faces touching an interior (+) vertex: stencils that do not conform";
+}
+
+TEST(SurfaceGradedStuffer, InteriorGradedSphereMeshedByTheSchemeStencils) {
+  const auto f = make_shape("sphere");
+  const auto h = parse_size_field("shell:0,0,0,1:0.2:1");
+  const SurfaceGradedOptions o = row9(0.2, 2);
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, full_scheme());
+  expect_sound_parts(p, o);
+  expect_conforming_mesh(p);
+  EXPECT_NO_THROW(stuff_surface_graded(*f, *h, o, full_scheme()));
+}
+
+TEST(SurfaceGradedStuffer, PlaneGradedSphereCutAtSeveralLevels) {
+  // Fine at the plane z = 0, coarser away from it: planar level transitions cross the
+  // sphere's surface, so transition classes are cut (their stencils and clamp applied).
+  const auto f = make_shape("sphere");
+  const auto h = parse_size_field("plane:0,0,1,0:0.1:1");
+  const SurfaceGradedOptions o = row9(0.1, 3);
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, full_scheme());
+  std::set<int> cut_levels;
+  for (int32_t t : p.cut_tets) cut_levels.insert(p.grid.level[size_t(t)]);
+  EXPECT_GE(cut_levels.size(), 2u);
+  std::set<std::string> closures;
+  for (int32_t t : p.cut_tets) closures.insert(p.grid.closure[size_t(t)]);
+  EXPECT_GE(closures.size(), 2u) << "no green (transition) tetrahedron is cut";
+  expect_sound_parts(p, o);
+  expect_conforming_mesh(p);
 }
 
 }  // namespace

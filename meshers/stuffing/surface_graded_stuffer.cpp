@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
-#include <set>
+#include <tuple>
 
+#include "cases/class_stencils.hpp"
 #include "cases/surface_patches.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
+#include "meshers/stuffing/stencil_table.hpp"
+#include "meshers/stuffing/surface_graded_classes.hpp"
 #include "meshers/stuffing/surface_graded_edges.hpp"
 
 namespace certimesh::stuffing {
@@ -46,14 +49,15 @@ cases::WholeClass star_class(const SurfaceGradedGrid& g, const RedGreenEdges& ed
 
 std::string refusal(const SurfaceGradedParts& p, const std::string& scheme_name) {
   std::string line;
-  if (!p.cut_tets.empty()) {
-    std::string classes;
-    for (const auto& [tag, n] : p.cut_by_class) classes += (classes.empty() ? "" : ", ") + tag + " (" + std::to_string(n) + ")";
-    line = std::to_string(p.cut_tets.size()) + " cut background tetrahedra of classes without stencils in the mesher (scheme " + scheme_name + "): " + classes;
+  if (!p.refused_tets.empty()) {
+    std::string why;
+    for (const auto& [reason, n] : p.refused_by_reason) why += (why.empty() ? "" : ", ") + reason + ": " + std::to_string(n);
+    line = std::to_string(p.refused_tets.size()) + " cut background tetrahedra outside the scheme " + scheme_name + " (" + why + ")";
   }
   if (!p.uncovered_tets.empty())
     line += (line.empty() ? "" : "; ") + std::to_string(p.uncovered_tets.size()) + " warped uncut tetrahedra outside the scheme's case model (first: grid tetrahedron " +
             std::to_string(p.uncovered_tets[0]) + ")";
+  if (line.empty() && p.open_faces > 0) line = std::to_string(p.open_faces) + " boundary faces off the cut surface (stencils that do not conform)";
   return line.empty() ? line : "surface-graded stuffing: " + line + "; no mesh written";
 }
 
@@ -135,40 +139,143 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
   for (size_t i = 0; i < N; ++i) r.position[i] = s.warped_to[i] >= 0 ? s.cuts[size_t(s.warped_to[i])].pos : edges.world(int64_t(i));
   r.evaluations = eval.count();
 
-  // Output: uncut tetrahedra with a + vertex whole; cut ones refused (no stencils).
-  std::set<std::vector<int64_t>> model;
-  for (const auto& w : scheme.whole) model.insert(cases::whole_class_key(w));
+  // Output. Every output tetrahedron comes from a class of the scheme matched with its
+  // stars (SchemeClassMap): uncut ones with a + vertex whole, cut ones by their class's
+  // stencil for their labels, through the class's vertex correspondence.
+  const SchemeClassMap classes(scheme);
   std::vector<int32_t> out_id(N, -1);
+  std::vector<int32_t> cut_id(s.cuts.size(), -1);
+  std::vector<int8_t> cut_clamp(s.cuts.size(), -1);  // per cut point: the clamp flag of its classes
+  std::vector<uint8_t> on_surface;                   // per output vertex: a cut point or 0 vertex
+  TetMesh& mesh = r.mesh;
+  const auto vertex_id = [&](int32_t v) {
+    int32_t& id = out_id[size_t(v)];
+    if (id < 0) {
+      id = int32_t(mesh.vertices.size());
+      mesh.vertices.push_back(r.position[size_t(v)]);
+      on_surface.push_back(r.digit[size_t(v)] == 1);
+    }
+    return id;
+  };
+  const auto refuse = [&](int32_t t, const std::string& why) {
+    r.refused_tets.push_back(t);
+    ++r.refused_by_reason[why + " (" + shapes.tag(g.shape[size_t(t)]) + ")"];
+  };
   for (size_t t = 0; t < g.tets.size(); ++t) {
-    bool pos = false, neg = false;
-    for (int32_t v : g.tets[t]) {
+    const auto& T = g.tets[t];
+    bool pos = false, neg = false, warped = false;
+    for (int32_t v : T) {
       pos |= r.digit[size_t(v)] == 2;
       neg |= r.digit[size_t(v)] == 0;
+      warped |= r.warped_along[size_t(v)] >= 0;
     }
     if (!pos) continue;
-    if (neg) {
-      r.cut_tets.push_back(int32_t(t));
-      ++r.cut_by_class[shapes.tag(g.shape[t])];
+    if (!neg) {
+      std::array<int32_t, 4> ids;
+      for (int k = 0; k < 4; ++k) ids[size_t(k)] = vertex_id(T[size_t(k)]);
+      mesh.tets.push_back(ids);
+      r.uncut_tets.push_back(int32_t(t));
+      if (warped && classes.match(star_class(g, edges, int32_t(t))).cls < 0) r.uncovered_tets.push_back(int32_t(t));
       continue;
     }
-    std::array<int32_t, 4> ids;
-    for (int k = 0; k < 4; ++k) {
-      int32_t& id = out_id[size_t(g.tets[t][size_t(k)])];
-      if (id < 0) {
-        id = int32_t(r.uncut.vertices.size());
-        r.uncut.vertices.push_back(r.position[size_t(g.tets[t][size_t(k)])]);
-      }
-      ids[size_t(k)] = id;
+    r.cut_tets.push_back(int32_t(t));
+    ++r.cut_by_class[shapes.tag(g.shape[t])];
+    const SchemeClassMap::Match m = classes.match(star_class(g, edges, int32_t(t)));
+    if (m.cls < 0) {
+      refuse(int32_t(t), "class with stars not in the scheme");
+      continue;
     }
-    r.uncut.tets.push_back(ids);
-    r.uncut_tets.push_back(int32_t(t));
-    bool warped = false;
-    for (int32_t v : g.tets[t]) warped |= r.warped_along[size_t(v)] >= 0;
-    if (warped && !model.count(cases::whole_class_key(star_class(g, edges, int32_t(t))))) r.uncovered_tets.push_back(int32_t(t));
+    const cases::WholeClass& wc = scheme.whole[size_t(m.cls)];
+    if (!wc.cut) {
+      refuse(int32_t(t), "class without stencils");
+      continue;
+    }
+    std::array<int32_t, 4> G;  // class vertex k → grid vertex
+    for (int k = 0; k < 4; ++k) G[size_t(k)] = T[size_t(m.vertex[size_t(k)])];
+    // The class's own edges: the same α class and end thresholds the mesher warped with
+    // (one local-size rule), and each cut point moved by the class's clamp (one rule with
+    // the prover's cut range, cases::clamp_cut).
+    bool edges_agree = true;
+    std::array<int32_t, 6> cut_ref{};
+    cut_ref.fill(-1);
+    for (int e = 0; e < 6; ++e) {
+      const auto [i, j] = bcc::kTetEdgeVertices[size_t(e)];
+      const int32_t a = G[size_t(i)], b = G[size_t(j)];
+      const cases::CutEdge& ce = wc.edges[size_t(e)];
+      const Vec3i d = edges.coords(b) - edges.coords(a);
+      const int64_t len2 = d.x * d.x + d.y * d.y + d.z * d.z;
+      const int qa = local_size_quarters(len2, edges.shortest2(a)), qb = local_size_quarters(len2, edges.shortest2(b));
+      if (colour(d) != ce.color || qa * ce.den[0] != 4 * ce.num[0] || qb * ce.den[1] != 4 * ce.num[1]) edges_agree = false;
+      if (!s.has_cut(a, b)) continue;
+      const int32_t c = s.edge_cut[size_t(edges.edge_id(a, b))];
+      if (cut_clamp[size_t(c)] >= 0 && cut_clamp[size_t(c)] != int8_t(ce.clamp)) edges_agree = false;
+      if (cut_id[size_t(c)] < 0) {
+        const CutPoint& cp = s.cuts[size_t(c)];
+        const double ta = a < b ? cp.t : 1 - cp.t;
+        const double tc = cases::clamp_cut(ce, ta, rule.alpha(ce.color));
+        if (!ce.clamp && tc != ta) edges_agree = false;  // an unclamped cut outside its proven range
+        const Vec3d pa = edges.world(a), pb = edges.world(b);
+        cut_id[size_t(c)] = int32_t(mesh.vertices.size());
+        cut_clamp[size_t(c)] = int8_t(ce.clamp);
+        mesh.vertices.push_back(tc == ta ? cp.pos : pa + tc * (pb - pa));
+        on_surface.push_back(1);
+        if (tc != ta) ++r.clamped;
+      }
+      cut_ref[size_t(e)] = cut_id[size_t(c)];
+    }
+    if (!edges_agree) {
+      refuse(int32_t(t), "class edges' α or clamp differ from the mesher's");
+      continue;
+    }
+    int pattern = 0;
+    for (int k = 3; k >= 0; --k) pattern = 3 * pattern + r.digit[size_t(G[size_t(k)])];
+    const cases::ClassStencil* st = nullptr;
+    for (const auto& c : wc.stencils)
+      if (c.pattern == pattern) st = &c;
+    if (!st) {
+      refuse(int32_t(t), "sign pattern without a stencil");
+      continue;
+    }
+    // The diagonal on each (+, +, −) face, decided by the face alone so the tetrahedron
+    // across it decides alike: the one adjoining the cut point of the longer cut edge
+    // (the scheme's longer-cut-edge rule), on equal lengths the one leaving the + vertex
+    // with the lexicographically smaller lattice point.
+    const auto quads = cases::quadrilateral_faces(pattern);
+    std::vector<uint8_t> want;
+    for (const auto& [a, b, c] : quads) {
+      const Vec3i pa = edges.coords(G[size_t(a)]), pb = edges.coords(G[size_t(b)]), pc = edges.coords(G[size_t(c)]);
+      const Vec3i da = pc - pa, db = pc - pb;
+      const int64_t la = da.x * da.x + da.y * da.y + da.z * da.z, lb = db.x * db.x + db.y * db.y + db.z * db.z;
+      const bool from_a = lb != la ? lb > la : std::tie(pa.x, pa.y, pa.z) < std::tie(pb.x, pb.y, pb.z);
+      want.push_back(uint8_t(from_a ? a : b));
+    }
+    const cases::StencilTets* chosen = nullptr;
+    for (const auto& tri : st->triangulations)
+      if (cases::face_diagonals(pattern, tri) == want) {
+        chosen = &tri;
+        break;
+      }
+    if (!chosen) {
+      refuse(int32_t(t), "no proven triangulation with the neighbours' diagonals");
+      continue;
+    }
+    // A reflection maps the class's positively oriented tetrahedra to negative ones.
+    const bool reflected = orient6(edges.coords(G[0]), edges.coords(G[1]), edges.coords(G[2]), edges.coords(G[3])) < 0;
+    for (const auto& refs : *chosen) {
+      std::array<int32_t, 4> ids;
+      for (int k = 0; k < 4; ++k) {
+        const uint8_t ref = refs[size_t(k)];
+        ids[size_t(k)] = is_cut_ref(ref) ? cut_ref[size_t(ref - kCutRef0)] : vertex_id(G[ref]);
+      }
+      if (reflected) std::swap(ids[2], ids[3]);
+      mesh.tets.push_back(ids);
+      ++r.stencil_tets;
+    }
   }
-  // Its boundary: the faces of one output tetrahedron (counter-clockwise from outside).
+  // Its boundary: the faces of one output tetrahedron (counter-clockwise from outside); a
+  // face of one owner with a vertex off the cut surface would be a crack between stencils.
   std::map<std::array<int32_t, 3>, std::pair<int, std::array<int32_t, 3>>> faces;
-  for (const auto& T : r.uncut.tets)
+  for (const auto& T : mesh.tets)
     for (const auto& fv : kTetFaces) {
       const std::array<int32_t, 3> tri{T[size_t(fv[0])], T[size_t(fv[1])], T[size_t(fv[2])]};
       std::array<int32_t, 3> key = tri;
@@ -178,7 +285,10 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
       e.second = tri;
     }
   for (const auto& [key, e] : faces)
-    if (e.first == 1) r.uncut.boundary.push_back(e.second);
+    if (e.first == 1) {
+      mesh.boundary.push_back(e.second);
+      if (!on_surface[size_t(key[0])] || !on_surface[size_t(key[1])] || !on_surface[size_t(key[2])]) ++r.open_faces;
+    }
   return r;
 }
 
@@ -186,7 +296,7 @@ TetMesh stuff_surface_graded(const CutFunction& f, const SizeField& h, const Sur
   SurfaceGradedParts p = stuff_surface_graded_parts(f, h, o, scheme);
   const std::string line = refusal(p, scheme.name);
   if (!line.empty()) throw UnstenciledCut(line);
-  return std::move(p.uncut);
+  return std::move(p.mesh);
 }
 
 }  // namespace certimesh::stuffing

@@ -12,14 +12,20 @@
 // rule). An edge is red (α_short) when its three coordinate differences have one magnitude,
 // else black (α_long), as in the scheme.
 //
-// After warping, a background tetrahedron with a + vertex and no − vertex is output whole
-// (its warped vertices where they landed); one with + and − vertices is cut and needs its
-// class's stencils. The mesher reads none for a red-green class (the scheme format it was
-// written against has stencils only for the uniform BCC lattice, its `stuffed` part; a
-// scheme's cut-class stencils are not applied yet), so every cut tetrahedron is refused:
-// stuff_surface_graded throws UnstenciledCut naming the classes (exit 1), never writing a
-// mesh without them. stuff_surface_graded_parts returns the uncut part and the refused cut
-// tetrahedra for tests and measurements — not a mesh of the domain.
+// After warping, every background tetrahedron with a + vertex is matched with its vertices'
+// stars to a whole class of the scheme (surface_graded_classes.hpp, the congruence format 3
+// defines). One with no − vertex is output whole (its warped vertices where they landed);
+// one with + and − vertices is cut: its class's stencil for its labels (read from the
+// scheme, through the class's vertex correspondence), its cut points moved by the class
+// edges' clamp (cases::clamp_cut, the prover's cut range), and among the stencil's proven
+// triangulations the one whose diagonal on each (+, +, −) face is the one the face alone
+// decides (longer cut edge; on a tie, from the lexicographically smaller + vertex), so the
+// tetrahedra on both sides of a face agree. What is outside the scheme — a class with stars
+// not in it, a class without stencils, class edges whose α or clamp differ from the
+// mesher's, no triangulation with the required diagonals, a warped uncut tetrahedron not in
+// the case model — is refused: stuff_surface_graded throws UnstenciledCut with one line
+// (exit 1), never writing a mesh. stuff_surface_graded_parts returns the mesh and what was
+// refused, for tests and measurements.
 #pragma once
 #include <map>
 #include <stdexcept>
@@ -48,10 +54,15 @@ struct SurfaceGradedParts {
   std::vector<Vec3d> position;      // per grid vertex after warping
   std::vector<int32_t> warped_along;  // per grid vertex: the neighbour whose edge it warped along, or −1
   std::vector<int8_t> warp_quarters;  // per grid vertex: that edge's local_size_quarters (0: not warped)
-  TetMesh uncut;                    // the uncut tetrahedra with a + vertex, whole, warped
-  std::vector<int32_t> uncut_tets;  // their grid tetrahedron ids (uncut.tets order)
+  TetMesh mesh;                     // the output: uncut tetrahedra whole, cut ones by stencils
+  std::vector<int32_t> uncut_tets;  // grid tetrahedra output whole
   std::vector<int32_t> cut_tets;    // grid tetrahedra with a + and a − vertex after warping
-  std::map<std::string, int64_t> cut_by_class;  // cut tetrahedra per class tag
+  std::map<std::string, int64_t> cut_by_class;  // cut tetrahedra per shape tag
+  std::vector<int32_t> refused_tets;            // cut tetrahedra outside the scheme (not output)
+  std::map<std::string, int64_t> refused_by_reason;
+  int64_t stencil_tets = 0;  // output tetrahedra from stencils
+  int64_t clamped = 0;       // cut points the clamp moved
+  int64_t open_faces = 0;    // boundary faces with a vertex off the cut surface (0: conforming)
   // Uncut output tetrahedra with a warped vertex whose class with its vertices' stars (every
   // grid edge leaving it, with its local-size alpha_scale: cases::whole_class_key) is not a
   // whole class of the scheme: their warps are outside the proven case model.
@@ -59,7 +70,7 @@ struct SurfaceGradedParts {
   int64_t cut_points = 0, warped = 0, evaluations = 0;
 };
 
-// The cut-class refusal (exit 1): what() is one line naming the classes and counts.
+// The refusal (exit 1): what() is one line naming the reasons and counts.
 struct UnstenciledCut : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -72,11 +83,10 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
 // under the local-size limit (for coverage checks against a scheme's whole classes).
 cases::WholeClass star_class(const SurfaceGradedGrid& g, const RedGreenEdges& edges, int32_t t);
 
-// The one-line refusal for parts with cut or uncovered tetrahedra ("" when there are none).
+// The one-line refusal for parts with refused, uncovered tetrahedra or open faces ("" when none).
 std::string refusal(const SurfaceGradedParts& p, const std::string& scheme_name);
 
-// The mesh, or UnstenciledCut when a tetrahedron is cut (always, until the scheme format has
-// stencils for red-green classes).
+// The mesh, or UnstenciledCut when anything is outside the scheme.
 TetMesh stuff_surface_graded(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme);
 
 }  // namespace certimesh::stuffing
