@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -205,6 +207,23 @@ TEST(SurfaceGradedStuffer, PlaneGradedSphereCutAtSeveralLevels) {
   EXPECT_GE(closures.size(), 2u) << "no green (transition) tetrahedron is cut";
   expect_sound_parts(p, o);
   expect_conforming_mesh(p);
+}
+
+TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
+  // End to end: mesh written, valid, and --check-bounds against the scheme's row 9 proof that
+  // the command runs; a row the scheme does not prove for this mesher is an input error.
+  const std::string out = test_support::temp_path("surface-graded-sphere.vtu");
+  std::remove(out.c_str());
+  const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field shell:0,0,0,1:0.2:1 --top-level 2 --check-bounds --threads 1 -o " + out);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("check-bounds: min_dihedral"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("LEAVES THE BOUND"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("boundary closed 2-manifold       yes"), std::string::npos) << r.out;
+  std::ifstream written(out);
+  EXPECT_TRUE(written.good());
+  const auto row3 = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field const:0.2 --top-level 0 --check-bounds --alpha-row 3 -q");
+  EXPECT_EQ(row3.code, 2) << row3.err;
+  EXPECT_NE(row3.err.find("is not a single-sided unordered row of scheme surface-graded"), std::string::npos) << row3.err;
 }
 
 }  // namespace
