@@ -192,21 +192,24 @@ TEST(SurfaceGradedStuffer, InteriorGradedSphereMeshedByTheSchemeStencils) {
   EXPECT_NO_THROW(stuff_surface_graded(*f, *h, o, full_scheme()));
 }
 
-TEST(SurfaceGradedStuffer, PlaneGradedSphereCutAtSeveralLevels) {
-  // Fine at the plane z = 0, coarser away from it: planar level transitions cross the
-  // sphere's surface, so transition classes are cut (their stencils and clamp applied).
+TEST(SurfaceGradedStuffer, PlaneGradedSphereTransitionsOutsideTheSchemeAreRefused) {
+  // Fine at the plane z = 0, coarser away from it: the grid cuts level-1 tetrahedra, and
+  // some cut ones have stars the scheme's one planar transition does not model (the grid's
+  // refined region is the tetrahedra touching the fine zone, not the patch's): refused with
+  // one line, no mesh — measured 138 at this setting (reports/surface-grading.md, session 4).
   const auto f = make_shape("sphere");
-  const auto h = parse_size_field("plane:0,0,1,0:0.1:1");
+  const auto h = parse_size_field("plane:0,0,1,0:0.1:0.5");
   const SurfaceGradedOptions o = row9(0.1, 3);
   const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, full_scheme());
   std::set<int> cut_levels;
   for (int32_t t : p.cut_tets) cut_levels.insert(p.grid.level[size_t(t)]);
   EXPECT_GE(cut_levels.size(), 2u);
-  std::set<std::string> closures;
-  for (int32_t t : p.cut_tets) closures.insert(p.grid.closure[size_t(t)]);
-  EXPECT_GE(closures.size(), 2u) << "no green (transition) tetrahedron is cut";
-  expect_sound_parts(p, o);
-  expect_conforming_mesh(p);
+  EXPECT_FALSE(p.refused_tets.empty());
+  const std::string line = refusal(p, full_scheme().name);
+  EXPECT_NE(line.find("class with stars not in the scheme"), std::string::npos) << line;
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  EXPECT_EQ(measure_quality(p.mesh).inverted_tetrahedra, 0);
+  EXPECT_THROW(stuff_surface_graded(*f, *h, o, full_scheme()), UnstenciledCut);
 }
 
 TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
