@@ -1,5 +1,6 @@
 #include "parallel/mpi_master.hpp"
 
+#include <algorithm>
 #include <array>
 #include <thread>
 
@@ -64,10 +65,14 @@ bool MasterDispatcher::serve(TeamState& team) {
     }
   }
   if (arrived) {
+    idle_polls_ = 0;
     if (released_ < w.size - 1) post();
     return false;
   }
-  std::this_thread::sleep_for(std::chrono::microseconds(20));
+  // 20 µs for the first 50 idle polls, then doubling every 10 up to 1 ms.
+  const int backoff = idle_polls_ < 50 ? 0 : std::min(6, (idle_polls_ - 50) / 10);
+  ++idle_polls_;
+  std::this_thread::sleep_for(std::chrono::microseconds(std::min(1000, 20 << backoff)));
   return false;
 }
 

@@ -1,7 +1,9 @@
 // MPI only: the master schedule. Rank 0 holds the round's counter (a LocalCounter its own
 // workers take from directly); every other rank asks it for its next range with a message
-// and waits for the answer. Rank 0's calling thread answers (serve), polling every few
-// tens of microseconds; a rank whose request is answered with an empty range asks no more.
+// and waits for the answer. Rank 0's calling thread answers (serve), polling every 20 µs
+// after a request and backing off to 1 ms while none comes (so that it leaves its core to
+// the workers: on 2 cores a 20 µs poll cost a worker's share); a rank whose request is
+// answered with an empty range asks no more.
 #pragma once
 #include "parallel/mpi_world.hpp"
 #include "parallel/thread_team.hpp"
@@ -34,6 +36,7 @@ class MasterDispatcher {
   MPI_Request request_ = MPI_REQUEST_NULL;
   int64_t incoming_ = 0;
   int released_ = 0;  // ranks answered with an empty range
+  int idle_polls_ = 0;  // polls since the last request
 };
 
 }  // namespace certimesh::parallel::mpi

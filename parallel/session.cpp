@@ -1,5 +1,7 @@
 #include "parallel/session.hpp"
 
+#include "parallel/on_this_process.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +18,7 @@ namespace certimesh::parallel {
 namespace {
 
 Schedule g_schedule = Schedule::SharedCounter;
+thread_local int t_on_this_process = 0;  // OnThisProcess scopes alive on this thread
 
 // Set by the launchers of Open MPI (mpirun), PMIx (srun --mpi=pmix) and PMI (MPICH's
 // Hydra, srun --mpi=pmi2). Without them the run is one process and MPI is not started.
@@ -111,11 +114,14 @@ int rank() {
 
 int ranks() {
 #if CERTIMESH_HAVE_MPI
-  return mpi::world().size;
+  return t_on_this_process > 0 ? 1 : mpi::world().size;
 #else
   return 1;
 #endif
 }
+
+OnThisProcess::OnThisProcess() { ++t_on_this_process; }
+OnThisProcess::~OnThisProcess() { --t_on_this_process; }
 
 int default_threads() {
   int host_ranks = 1;

@@ -3,9 +3,11 @@
 // proves a row, and no point proof inside the region beats its certificate X.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "geometry/errors.hpp"
+#include "verifier/alpha/box_rules.hpp"
 #include "verifier/alpha/search.hpp"
 
 using namespace certimesh;
@@ -64,4 +66,78 @@ TEST(AlphaSearch, ACertificateAroundRow4) {
       EXPECT_LE(p.column[0].bound, r.no_alpha_beats) << al << ", " << as;
     }
   }
+}
+
+// The screen point (verifier/alpha/box_rules.hpp): the centre, except that under --safe a
+// box reaching across α_long = 1/4 is screened on that line.
+TEST(AlphaSearch, SafeBoxesAcrossAQuarterAreScreenedOnIt) {
+  Setting safe, unsafe;
+  safe.safe = true;
+  const AlphaBox across{{0.2495, 0.41}, {0.252, 0.414}};  // centre α_long 0.25075 > 1/4
+  EXPECT_EQ(screen_point(across, safe), (std::array<double, 2>{0.25, 0.412}));
+  EXPECT_EQ(screen_point(across, unsafe), across.centre());
+  const AlphaBox below{{0.247, 0.41}, {0.2495, 0.414}};  // entirely below 1/4: its centre
+  EXPECT_EQ(screen_point(below, safe), below.centre());
+  const AlphaBox centred_below{{0.24, 0.41}, {0.255, 0.414}};  // reaches across, centre 0.2475 < 1/4
+  EXPECT_EQ(screen_point(centred_below, safe), centred_below.centre());
+  const AlphaBox above{{0.2501, 0.41}, {0.252, 0.414}};  // every α unsafe (discarded before any screen)
+  EXPECT_EQ(screen_point(above, safe), above.centre());
+}
+
+// The same rule inside a search: with --safe, a region reaching across 1/4 has screens on the
+// line α_long = 1/4 itself and none beyond it; without --safe, the screens are box centres
+// and reach beyond. (Every screened α is a key of the proof cache.)
+TEST(AlphaSearch, TheSafeSearchScreensTheQuarterLine) {
+  for (const bool is_safe : {true, false}) {
+    SearchOptions o;
+    o.setting.safe = is_safe;
+    o.objective = Column::MinDihedral;
+    o.region = {{0.247, 0.410}, {0.252, 0.414}};  // centre α_long 0.2495; its right children reach across 1/4
+    o.max_proofs = 5;  // the region's screen, then its four children's
+    o.final_candidates = 0;
+    ProofCache cache;
+    cache.setting = o.setting;
+    o.cache = &cache;
+    const SearchResult r = search_alpha(o);
+    EXPECT_GE(r.screens, 5);
+    int on_quarter = 0, beyond = 0;
+    for (const auto& [key, proof] : cache.screens) {
+      on_quarter += std::get<0>(key) == 0.25;
+      beyond += std::get<0>(key) > 0.25;
+    }
+    if (is_safe) {
+      EXPECT_GE(on_quarter, 1);
+      EXPECT_EQ(beyond, 0);
+    } else {
+      EXPECT_EQ(on_quarter, 0);
+      EXPECT_GE(beyond, 1);
+    }
+  }
+}
+
+// Witness-only splits (box_rules.hpp): only with an incumbent and a finite bound, and only
+// when every kept child's excess over the incumbent is at most 3/4 of the parent's.
+TEST(AlphaSearch, AWitnessSplitNeedsEveryChildToShrinkToThreeQuarters) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(worth_a_witness_split(14.0, 10.0, {13.0, 12.0, 11.0, 10.5}));  // excesses 3, 2, 1, 0.5 ≤ 3
+  EXPECT_FALSE(worth_a_witness_split(14.0, 10.0, {13.0, 13.01, 11.0}));      // one child keeps 3.01 > 3
+  EXPECT_FALSE(worth_a_witness_split(14.0, 10.0, {14.0}));                   // nothing tightened
+  EXPECT_TRUE(worth_a_witness_split(14.0, 10.0, {}));                        // every child discarded
+  EXPECT_FALSE(worth_a_witness_split(14.0, -inf, {10.0}));                   // no feasible α known yet
+  EXPECT_FALSE(worth_a_witness_split(inf, 10.0, {11.0}));                    // no witness bounds the box
+}
+
+// And inside a search: around row 4 (safe, min dihedral), once an incumbent is known, wide
+// boxes are split by their witnesses alone, with no screen, and the certificate still
+// covers every point proven in the region.
+TEST(AlphaSearch, WideBoxesAreSplitByTheirWitnessesAlone) {
+  SearchOptions o = row4_region();
+  o.region = {{0.2485, 0.4105}, {0.2500, 0.4135}};
+  o.max_proofs = 14;
+  o.final_candidates = 1;
+  const SearchResult r = search_alpha(o);
+  EXPECT_GT(r.witness_splits, 0);
+  ASSERT_TRUE(r.found);
+  EXPECT_GE(r.no_alpha_beats, r.best_value);
+  EXPECT_GE(r.screens + r.point_proofs, o.max_proofs);  // the budget is checked before each batch
 }

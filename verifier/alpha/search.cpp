@@ -13,8 +13,11 @@
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
 #include "parallel/map_indexed.hpp"
+#include "parallel/on_this_process.hpp"
+#include "verifier/alpha/box_rules.hpp"
 #include "verifier/alpha/column_proof_codec.hpp"
 #include "verifier/alpha/column_prover.hpp"
+#include "verifier/alpha/row_result_codec.hpp"
 #include "verifier/alpha/witness.hpp"
 #include "verifier/graded_prover.hpp"
 #include "verifier/interval/rounding.hpp"
@@ -127,17 +130,6 @@ bool all_unsafe(const std::vector<std::vector<std::array<cases::Placement, 4>>>&
         if (!skip && orient6(p[0], p[1], p[2], p[3]).upper() < 0) return true;
       }
   return false;
-}
-
-// The α a box is screened at: its centre, except that with --safe a box reaching across
-// the safe boundary α_long = 1/4 is screened on it (every α_long > 1/4 is unsafe, and the
-// safe optimum of the objectives that improve toward it sits at 1/4 itself: search.hpp).
-// Any α of the box would do for soundness (a screen only supplies witnesses and a proven
-// incumbent); the boundary keeps the incumbent from waiting for boxes of width → 0 there.
-std::array<double, 2> screen_point(const AlphaBox& box, const Setting& s) {
-  auto c = box.centre();
-  if (s.safe && box.lo[0] <= 0.25 && 0.25 < c[0]) c[0] = 0.25;
-  return c;
 }
 
 struct BoxNode {
@@ -439,13 +431,13 @@ SearchResult search_alpha(const SearchOptions& o) {
     const std::vector<Child> kids = children(st, n);
     if (kids.empty()) return false;
     if (!always) {
-      if (!(incumbent > -kInf) || !std::isfinite(n.u)) return false;
       int64_t open_now = 0;
       for (const auto& s2 : regimes) open_now += int64_t(s2.open.size());
       if (open_now + 4 > kMaxOpenBoxes) return false;
-      const double excess = n.u - incumbent;
+      std::vector<double> kept_u;
       for (const Child& ch : kids)
-        if (ch.fate == Child::Kept && ch.u - incumbent > 0.75 * excess) return false;
+        if (ch.fate == Child::Kept) kept_u.push_back(ch.u);
+      if (!worth_a_witness_split(n.u, incumbent, kept_u)) return false;
     }
     for (const Child& ch : kids) {
       switch (ch.fate) {
@@ -525,21 +517,50 @@ SearchResult search_alpha(const SearchOptions& o) {
   if (out.worst_open.size() > 12) out.worst_open.resize(12);
   out.complete = !stopped && !stuck && out.open_boxes == 0;
 
-  // The best screened centres, proven as prove table-3.2 proves a row.
+  // The best screened centres, proven as prove table-3.2 proves a row. One process: one
+  // after the other, each shared over the threads. Several ranks: each point whole on one
+  // rank and thread (its rounds on that process alone), the points one round, results by
+  // index on every rank: a point's enumeration and the building of its subproblems are then
+  // done once, not on every rank (they are not shared by prove_row's round, and with the
+  // screens' rounds they made 2 ranks spend about 50% more CPU than 1). The proof of a point
+  // is the same bytes either way (prove_row's results do not depend on the thread count).
   std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::set<std::array<double, 2>> tried;  // a seed may also be a box's centre: prove it once
-  for (size_t i = 0; i < candidates.size() && int(tried.size()) < o.final_candidates; ++i) {
-    if (!tried.insert(candidates[i].second).second) continue;
+  std::vector<std::array<double, 2>> finals;
+  {
+    std::set<std::array<double, 2>> tried;  // a seed may also be a box's centre: prove it once
+    for (size_t i = 0; i < candidates.size() && int(finals.size()) < o.final_candidates; ++i)
+      if (tried.insert(candidates[i].second).second) finals.push_back(candidates[i].second);
+  }
+  const auto point_key = [&](const std::array<double, 2>& a) { return std::make_tuple(a[0], a[1], o.tolerance_deg); };
+  std::vector<size_t> to_prove;  // the finals the cache does not hold
+  for (size_t i = 0; i < finals.size(); ++i)
+    if (!(o.cache && o.cache->points.contains(point_key(finals[i])))) to_prove.push_back(i);
+  std::vector<RowResult> fresh;
+  if (parallel::distributed() && to_prove.size() > 1) {
+    parallel::RoundOptions round;
+    round.threads = o.threads;
+    round.label = "α search: final points";
+    fresh = parallel::map_indexed<RowResult>(
+        int64_t(to_prove.size()),
+        [&](int64_t j) {
+          const parallel::OnThisProcess here;
+          const auto& a = finals[to_prove[size_t(j)]];
+          return prove_point(o.setting, a[0], a[1], o.tolerance_deg, 1);
+        },
+        round);
+  } else {
+    for (size_t i : to_prove) fresh.push_back(prove_point(o.setting, finals[i][0], finals[i][1], o.tolerance_deg, o.threads));
+  }
+  for (size_t i = 0, j = 0; i < finals.size(); ++i) {
     PointProof p;
-    p.alpha = candidates[i].second;
-    const auto key = std::make_tuple(p.alpha[0], p.alpha[1], o.tolerance_deg);
-    if (o.cache && o.cache->points.contains(key)) {
-      p.result = o.cache->points.at(key);
-      ++out.reused_point_proofs;
-    } else {
-      p.result = prove_point(o.setting, p.alpha[0], p.alpha[1], o.tolerance_deg, o.threads);
+    p.alpha = finals[i];
+    if (j < to_prove.size() && to_prove[j] == i) {
+      p.result = std::move(fresh[j++]);
       ++out.point_proofs;
-      if (o.cache) o.cache->points.emplace(key, p.result);
+      if (o.cache) o.cache->points.emplace(point_key(p.alpha), p.result);
+    } else {
+      p.result = o.cache->points.at(point_key(p.alpha));
+      ++out.reused_point_proofs;
     }
     const ColumnResult& obj = p.result.column[int(o.objective)];
     p.feasible = obj.bounded && (!o.setting.safe || p.result.safety.safe);

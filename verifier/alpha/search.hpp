@@ -63,8 +63,10 @@
 //
 // Parallel execution (parallel/map_indexed.hpp). Each batch of box centres (a fixed number,
 // best U first) is one round shared over the threads and, under mpirun, the ranks, with
-// dynamic load balancing; the final candidates' proofs share their subproblems the same
-// way (prove_row), and so does building the regimes' models. Every rank receives every
+// dynamic load balancing; so is building the regimes' models (their case classes). The final
+// candidates' proofs: one process shares each point's subproblems over its threads
+// (prove_row); several ranks prove each point whole on one rank, the points one round (a
+// point's enumeration and subproblem building then run once, not on every rank). Every rank receives every
 // result by index and runs the same search on them, so the result — and the JSON made of
 // it — is the same bytes for every rank and thread count, with or without a budget in
 // proofs (max_proofs). A budget in seconds (max_seconds) stops the search at the first
