@@ -4,24 +4,26 @@
 #   search   an α search with a budget in proofs (search-alpha ... --budget N: the same
 #            boxes, screens and point proofs whatever the rank count; a budget in seconds
 #            would measure how far it got, not how fast)
-# Configurations (RANKSxTHREADS, under mpirun): 1x1 and 2x1 by default; MPI_SPEEDUP_CONFIGS
-# may add 2x1-master (CERTIMESH_MPI_SCHEDULE=master), 1x2 (one rank, 2 threads) and
-# process (no mpirun). Runs alternate: every repetition runs each workload under each
+# Configurations (RANKSxTHREADS, under mpirun): 1x1, 2x1 and 1x2 (one rank, 2 threads: the
+# same 2 cores without MPI's exchange) by default; MPI_SPEEDUP_CONFIGS may add 2x1-master
+# (CERTIMESH_MPI_SCHEDULE=master) and process (no mpirun). Each rank prints its rounds, time
+# computing and meeting (waiting and exchanging) and CPU (CERTIMESH_MPI_STATS), shown per run. Runs alternate: every repetition runs each workload under each
 # configuration, the order rotating, so that a change of the machine's load hits them
 # alike. Every run's JSON is checked identical to the first of its workload (timings
 # aside). Prints each run (wall, CPU of the whole job, load average before it), then per
 # workload and configuration the medians and the median of the per-repetition speed-ups
 # over 1x1 (wall time of the same repetition).
 # Usage: bench/mpi-speedup.sh [CERTIMESH [REPEATS]]   (REPEATS ≥ 3, default 3; WORKLOADS=prove
-#        or search runs one of the two; on a shared 2-core machine a repetition takes 2-4 min)
+#        or search runs one of the two; MPI_SPEEDUP_SEARCH_BUDGET=N the search's budget, default 45; on a shared 2-core machine a repetition takes 2-4 min)
 set -euo pipefail
 cli=$(realpath "${1:-build/app/certimesh}")
 repeats=${2:-3}
-read -r -a names <<<"${MPI_SPEEDUP_CONFIGS:-1x1 2x1}"
+read -r -a names <<<"${MPI_SPEEDUP_CONFIGS:-1x1 2x1 1x2}"
 read -r -a workloads <<<"${WORKLOADS:-prove search}"
 mpirun=(mpirun --oversubscribe --allow-run-as-root)
 cap=(prlimit --as=6000000000 --)  # every process under a 6 GB address-space cap (the machine is shared)
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
+export CERTIMESH_MPI_STATS=1
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 command_of() {
@@ -39,7 +41,7 @@ threads_of() { case $1 in 1x2) echo 2 ;; *) echo 1 ;; esac; }
 # holds 4 screens per rank), then the 3 best centres proven at 1e-5° (their subproblems
 # shared over the ranks). At a budget of 8 (13 screens in batches of 1, 4, 8) a rank was idle
 # for a third of the screening rounds and the final proofs dominated.
-search_args=(search-alpha --objective min_dihedral --safe --ordered-warping --box 0.23999,0.25999,0.41978,0.43978 --budget 45)
+search_args=(search-alpha --objective min_dihedral --safe --ordered-warping --box 0.23999,0.25999,0.41978,0.43978 --budget "${MPI_SPEEDUP_SEARCH_BUDGET:-45}")
 args_of() {
   case $1 in
     prove) echo "prove table-3.2 --tolerance 1e-5" ;;
@@ -64,6 +66,7 @@ for ((r = 0; r < repeats; ++r)); do
       cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN {print u + s}')
       echo "$w $name $wall $cpu $load" >>"$out/runs"
       printf '  repetition %d  %-6s %-10s wall %7.2f s  cpu %7.2f s  load %s\n' "$((r + 1))" "$w" "$name" "$wall" "$cpu" "$load"
+      sed -nE 's/^certimesh \(rank ([0-9]+) of ([0-9]+), [a-z]+ schedule\): (.*)$/      rank \1 of \2: \3/p' "$out/$w-$name.err"
       if [ -e "$out/$w-first.json" ]; then
         cmp -s <(strip "$out/$w-first.json") <(strip "$out/$w-$name.json") || { echo "$w $name: the JSON differs from the first run's"; exit 1; }
       else
