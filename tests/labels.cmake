@@ -19,7 +19,7 @@ set(certimesh_slow_tests
   "^AngleBnb\\."
   "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
   "^AlphaColumnProver\\."
-  "^AlphaSearch\\.ACertificate"
+  "^AlphaSearch\\.(ACertificate|TheSafeSearchScreens|WideBoxesAreSplit)"  # searches: a model, screens (tens of s of CPU)
   "^AlphaParetoSlow\\."
   "^AlphaWitness\\.(RangeOverABox|BoxesTouchingAlphaZero)"   # screens at poor α and thousands of MPFR angles
   "^IntervalEnclosure\\.MillionBoxesTetMeasures$"
