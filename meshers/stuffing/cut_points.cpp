@@ -22,60 +22,98 @@ struct PendingCut {
 };
 
 // Fractions from a toward b where f crosses zero, for the pending cuts [begin, end) that
-// need bisection, all in lock step so that f is called once per step on every bracket still
-// open (CutFunction::signs: only signs are read, cheaper than f's value for a triangle
-// surface). Each bracket [lo, hi] keeps f(a + lo(b−a)) of a's sign and
+// need bisection (CutFunction::signs: only signs are read, cheaper than f's value for a
+// triangle surface). Each bracket [lo, hi] keeps f(a + lo(b−a)) of a's sign and
 // f(a + hi(b−a)) of b's, until its width times the edge length is at most `tolerance`·H;
 // the cut is the bracket's midpoint, so it lies within tolerance·H/2 of a true sign change
 // of f along the edge (of a zero, if f is continuous). Every edge sees the same midpoints
 // as if bisected alone, so the cuts do not depend on the batching. Returns the number of
 // evaluations.
+struct Bracket {
+  double lo = 0, hi = 1;
+  // Whether to evaluate at the midpoint; else the cut is mid (as tight as asked, or as tight
+  // as doubles get).
+  bool open(double limit, double mid) const { return hi - lo > limit && mid > lo && mid < hi; }
+  // The midpoint's sign v: true when the bracket is done (v == 0: a zero, the cut is mid).
+  bool step(const CutFunction& f, const Vec3d& p, double v, bool a_positive, double mid) {
+    if (std::isnan(v))
+      throw InputError("cut function " + f.describe() + " returned NaN at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
+    if (v == 0) return true;
+    if ((v > 0) == a_positive) lo = mid;
+    else hi = mid;
+    return false;
+  }
+};
+
+// A function without a batch size: each edge to the end on its own, in registers (the
+// lock-step loop below spent most of its time copying brackets).
+template <class G>
+int64_t bisect_each(const CutFunction& f, const G& g, const PointState& s, PendingCut* cuts, const std::vector<int64_t>& which) {
+  int64_t evaluations = 0;
+  for (int64_t q : which) {
+    PendingCut& c = cuts[q];
+    const Vec3d a = g.world(c.i), b = g.world(c.j);
+    const bool a_positive = s.value[c.i] > 0;
+    Bracket br;
+    while (true) {
+      const double mid = 0.5 * (br.lo + br.hi);
+      if (!br.open(c.limit, mid)) {
+        c.t = mid;
+        break;
+      }
+      const Vec3d p = lerp(a, b, mid);
+      double v;
+      f.signs(&p, &v, 1);
+      ++evaluations;
+      if (br.step(f, p, v, a_positive, mid)) {
+        c.t = mid;
+        break;
+      }
+    }
+  }
+  return evaluations;
+}
+
+// A function with a batch size (a cost per call): all brackets in lock step, so that f is
+// called once per step on every bracket still open.
 template <class G>
 int64_t bisect_all(const CutFunction& f, const G& g, const PointState& s, PendingCut* cuts, const std::vector<int64_t>& which) {
-  struct Bracket {
+  if (f.preferred_batch() <= 0) return bisect_each(f, g, s, cuts, which);
+  struct Open {
     PendingCut* c;
     Vec3d a, b;
-    double lo, hi;
+    Bracket br;
     bool a_positive;
   };
-  std::vector<Bracket> open;
+  std::vector<Open> open;
   open.reserve(which.size());
   for (int64_t q : which) {
     PendingCut& c = cuts[q];
-    open.push_back({&c, g.world(c.i), g.world(c.j), 0.0, 1.0, s.value[c.i] > 0});
+    open.push_back({&c, g.world(c.i), g.world(c.j), {}, s.value[c.i] > 0});
   }
   std::vector<Vec3d> mids;
   std::vector<double> v;
   int64_t evaluations = 0;
   while (!open.empty()) {
-    // Close the brackets that are as tight as asked (or as tight as doubles get).
     size_t kept = 0;
-    for (Bracket& br : open) {
-      const double mid = 0.5 * (br.lo + br.hi);
-      if (br.hi - br.lo > br.c->limit && mid > br.lo && mid < br.hi) open[kept++] = br;
-      else br.c->t = mid;
+    for (Open& o : open) {
+      const double mid = 0.5 * (o.br.lo + o.br.hi);
+      if (o.br.open(o.c->limit, mid)) open[kept++] = o;
+      else o.c->t = mid;
     }
     open.resize(kept);
     if (open.empty()) break;
     mids.resize(open.size());
     v.resize(open.size());
-    for (size_t k = 0; k < open.size(); ++k) mids[k] = lerp(open[k].a, open[k].b, 0.5 * (open[k].lo + open[k].hi));
+    for (size_t k = 0; k < open.size(); ++k) mids[k] = lerp(open[k].a, open[k].b, 0.5 * (open[k].br.lo + open[k].br.hi));
     f.signs(mids.data(), v.data(), mids.size());
     evaluations += int64_t(mids.size());
     kept = 0;
     for (size_t k = 0; k < open.size(); ++k) {
-      Bracket& br = open[k];
-      const double mid = 0.5 * (br.lo + br.hi);
-      if (std::isnan(v[k]))
-        throw InputError("cut function " + f.describe() + " returned NaN at (" + std::to_string(mids[k].x) + ", " + std::to_string(mids[k].y) + ", " +
-                         std::to_string(mids[k].z) + ")");
-      if (v[k] == 0) {
-        br.c->t = mid;
-        continue;
-      }
-      if ((v[k] > 0) == br.a_positive) br.lo = mid;
-      else br.hi = mid;
-      open[kept++] = br;
+      Open& o = open[k];
+      const double mid = 0.5 * (o.br.lo + o.br.hi);
+      if (o.br.step(f, mids[k], v[k], o.a_positive, mid)) o.c->t = mid;
+      else open[kept++] = o;
     }
     open.resize(kept);
   }
