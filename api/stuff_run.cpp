@@ -111,7 +111,7 @@ StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const Stuf
   improve_args.max = a.improve_max.value_or(std::numeric_limits<double>::quiet_NaN());
   improve_args.seconds = a.improve_seconds;
   StuffRun run{o, a.graded ? stuffing::stuff_graded(f, o) : stuffing::stuff_uniform(f, o), {}, {}, true, {}};
-  run.quality = measure_quality(run.result.mesh);
+  run.quality = measure_quality(run.result.mesh, evaluation_threads());  // --threads 1: one core, as the mesher
   // Improvement keeps the bounds --check-bounds tests and the cut points' tolerance.
   std::optional<ImproveRun> improved;
   if (a.improve) {

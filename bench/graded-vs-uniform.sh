@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Whole-process time of graded against uniform `certimesh stuff`, in paired runs (uniform,
-# then graded, REPEATS times, one thread): the unit sphere at H = 2/80 (row 2) and CGAL's
+# Whole-process time of graded against uniform `certimesh stuff`, in paired runs (REPEATS
+# pairs, one thread, the order alternating: uniform first in odd pairs, graded first in
+# even ones, so neither mesher always runs after the other): the unit sphere at H = 2/80 (row 2) and CGAL's
 # bunny00 from its surface at 200 cells across (row 3). Prints per run the wall and CPU
 # (user + sys) seconds, the tetrahedra and the meshing rate (the meshing phase as the mesher
 # times it, wall clock), then the medians and the graded/uniform ratios of the medians.
 # On a shared machine wall time follows the load; CPU time much less: both are printed,
-# with the load average before and after.
+# with the load average before and after. `--threads 1` holds for the whole process
+# (the quality pass that --check-bounds reads included: before, that pass ran on every
+# hardware thread, two thirds of the uniform run's CPU, so the uniform's wall time rose and
+# fell with whatever else held the second core).
 # Usage: bench/graded-vs-uniform.sh [CERTIMESH_BINARY] [REPEATS]
 set -euo pipefail
 command -v /usr/bin/time >/dev/null || { echo "graded-vs-uniform: needs /usr/bin/time (Debian package time)"; exit 1; }
@@ -21,7 +25,9 @@ for input in "sphere|--shape sphere --spacing 0.025 --alpha-row 2" "bunny00|--su
   args=${input#*|}
   : >"$work/runs"
   for run in $(seq 1 "$repeats"); do
-    for mesher in uniform graded; do
+    order="uniform graded"
+    [ $((run % 2)) -eq 0 ] && order="graded uniform"
+    for mesher in $order; do
       flag=""
       [ "$mesher" = graded ] && flag="--graded"
       /usr/bin/time -f "%e %U %S" -o "$work/time" "$bin" stuff $args $flag --threads 1 --check-bounds -q --json "$work/s.json"

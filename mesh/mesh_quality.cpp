@@ -73,7 +73,7 @@ nlohmann::json num(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : 
 
 }  // namespace
 
-MeshQuality measure_quality(const TetMesh& mesh) {
+MeshQuality measure_quality(const TetMesh& mesh, int threads) {
   validate_indices(mesh, "measure_quality");
   MeshQuality q;
   q.tetrahedra = int64_t(mesh.tets.size());
@@ -90,8 +90,8 @@ MeshQuality measure_quality(const TetMesh& mesh) {
       tet_chunk(mesh, c * kChunk, std::min(mesh.tets.size(), (c + 1) * kChunk), parts[c]);
   };
   std::vector<std::thread> pool;
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  for (unsigned i = 0; i < std::min<size_t>(hw, chunks); ++i) pool.emplace_back(work);
+  const unsigned workers = threads > 0 ? unsigned(threads - 1) : std::max(1u, std::thread::hardware_concurrency());
+  for (unsigned i = 0; i < std::min<size_t>(workers, chunks); ++i) pool.emplace_back(work);
 
   FaceCensus census;
   SurfaceTopology topo;

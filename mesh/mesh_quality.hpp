@@ -39,9 +39,10 @@ struct MeshQuality {
   int64_t nonmanifold_boundary_vertices = 0;  // link not a single cycle
 };
 
-// Throws InputError if an index is out of range. Runs on all hardware threads; results do
-// not depend on the thread count (fixed chunks, summed in order).
-MeshQuality measure_quality(const TetMesh& mesh);
+// Throws InputError if an index is out of range. Runs on all hardware threads, or with
+// threads > 0 on that many (the calling thread included: `stuff --threads 1` stays on one
+// core); results do not depend on the thread count (fixed chunks, summed in order).
+MeshQuality measure_quality(const TetMesh& mesh, int threads = 0);
 
 // Keys: tetrahedra, vertices, boundary_triangles, dihedral_deg{min,max}, plane_deg{min,max},
 // exposed_plane_deg{min,max}, volume, boundary_closed_manifold, boundary_euler_characteristic,
