@@ -7,6 +7,7 @@
 
 #include "api/stuff_run.hpp"
 #include "app/commands.hpp"
+#include "app/default_scheme.hpp"
 #include "geometry/errors.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "meshers/domains/lattice_config.hpp"
@@ -30,7 +31,7 @@ struct StuffArgs : StuffOptions {
   // --graded-surface (issue 17): the surface-graded mesher and its sizing field and scheme.
   bool graded_surface = false;
   std::string size_field;  // EXPR or FILE (meshers/stuffing/size_field.hpp); empty: curvature
-  std::string scheme = CERTIMESH_DEFAULT_SURFACE_SCHEME;
+  std::string scheme = default_surface_scheme();
   int top_level = 4;  // the coarsest level: black edge 2^N·H
 };
 

@@ -1,0 +1,15 @@
+// Where `stuff --graded-surface` finds its default scheme (cases/schemes/surface-graded.json)
+// when --scheme names none: beside an installed `certimesh` (BINDIR/../share/certimesh/schemes,
+// installed by the top-level CMakeLists.txt), else in the source tree this binary was built
+// from. The source path is compiled into default_scheme.cpp alone, so that no other object of
+// the program depends on where the checkout lies.
+#pragma once
+#include <string>
+
+namespace certimesh::app {
+
+// The path of the default surface-graded scheme: the installed copy if it exists, else the
+// source tree's (which may be gone; reading it then fails with the scheme reader's one line).
+std::string default_surface_scheme();
+
+}  // namespace certimesh::app
