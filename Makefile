@@ -74,8 +74,10 @@ asan-build: deps
 	cmake -S . -B $(ASAN_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SANITIZE=ON -DCERTIMESH_SANITIZE_OPT=$(ASAN_OPT) -DCERTIMESH_SANITIZE_TESTS_OPT=$(ASAN_TESTS_OPT) -DCERTIMESH_TESTS=ON
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 
-# Every test of the suite, sanitized (the same tests as `build`, nothing reduced; the sanitizer
-# build has no Python module and no installed-package example: release-test runs those).
+# Every test of the suite, sanitized (the same tests as `build`; those that repeat the same work
+# on more data run it on less, every check kept: tests/support_sanitized_scale.hpp, each use
+# says what it still covers; the sanitizer build has no Python module and no installed-package
+# example: release-test runs those).
 asan-test: asan-build
 	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS)
 

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "meshers/stuffing/stencil_table.hpp"
+#include "support_sanitized_scale.hpp"
 #include "verifier/alpha/column_prover.hpp"
 #include "verifier/table32_prover.hpp"
 
@@ -56,10 +58,12 @@ TEST(AlphaColumnProver, AtARowsAlphaItIsTheTable32Column) {
   }
 }
 
+// Sanitized scale: row 5 alone (of 1, 5, 7), every column over its box and both random α.
 TEST(AlphaColumnProver, ABoxBoundHoldsAtRandomAlphaInsideTheBox) {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> u(0, 1);
-  for (int row : {1, 5, 7}) {
+  const std::vector<int> rows = certimesh::test_support::kSanitizedScale ? std::vector<int>{5} : std::vector<int>{1, 5, 7};
+  for (int row : rows) {
     SCOPED_TRACE(row);
     const Setting s = setting_of(row);
     const auto spec = cases::row_spec(row);

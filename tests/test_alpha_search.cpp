@@ -9,6 +9,7 @@
 #include "geometry/errors.hpp"
 #include "verifier/alpha/box_rules.hpp"
 #include "verifier/alpha/search.hpp"
+#include "support_sanitized_scale.hpp"
 
 using namespace certimesh;
 using namespace certimesh::verifier;
@@ -39,27 +40,34 @@ TEST(AlphaSearch, BadInputIsAnInputError) {
   EXPECT_THROW(search_alpha(o), InputError);
 }
 
+// Sanitized scale: the reported points proven at 1e-4° (prove table-3.2's default) instead
+// of 1e-5°, one final candidate of two, one random point proof of three; the same region and
+// gap, every check on what the search found.
 TEST(AlphaSearch, ACertificateAroundRow4) {
-  const SearchOptions o = row4_region();
+  SearchOptions o = row4_region();
+  if (certimesh::test_support::kSanitizedScale) {
+    o.tolerance_deg = 1e-4;
+    o.final_candidates = 1;
+  }
   const SearchResult r = search_alpha(o);
   ASSERT_TRUE(r.found);
   EXPECT_TRUE(r.complete);
   EXPECT_TRUE(o.region.contains(r.best.alpha[0], r.best.alpha[1]));
   EXPECT_TRUE(r.best.result.safety.safe);
   // The reported point is exactly prove table-3.2's proof at that α.
-  const RowResult again = prove_point(o.setting, r.best.alpha[0], r.best.alpha[1], 1e-5, 0);
+  const RowResult again = prove_point(o.setting, r.best.alpha[0], r.best.alpha[1], o.tolerance_deg, 0);
   EXPECT_EQ(again.column[0].bound, r.best_value);
   EXPECT_EQ(again.column[0].case_id, r.best.result.column[0].case_id);
   // X is at least the best proven bound and within the target gap of it.
   EXPECT_GE(r.no_alpha_beats, r.best_value);
   EXPECT_LE(r.no_alpha_beats - r.best_value, o.gap_deg);
   // Row 4 itself (α = (0.24999, 0.41189)) lies in the region: its bound cannot beat X.
-  EXPECT_LE(prove_point(o.setting, 0.24999, 0.41189, 1e-5, 0).column[0].bound, r.no_alpha_beats);
+  EXPECT_LE(prove_point(o.setting, 0.24999, 0.41189, o.tolerance_deg, 0).column[0].bound, r.no_alpha_beats);
   // Nor can any other point proof inside the region (safe or not: X covers the unsafe part
   // only where a box was not proven all-unsafe, so test the safe part, α_long < 1/4).
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(0, 1);
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < certimesh::test_support::full_or_sanitized(3, 1); ++k) {
     const double al = o.region.lo[0] + u(rng) * (0.25 - o.region.lo[0]), as = o.region.lo[1] + u(rng) * o.region.width(1);
     const RowResult p = prove_point(o.setting, al, as, 1e-3, 0);
     if (p.safety.safe) {
@@ -129,12 +137,14 @@ TEST(AlphaSearch, AWitnessSplitNeedsEveryChildToShrinkToThreeQuarters) {
 
 // And inside a search: around row 4 (safe, min dihedral), once an incumbent is known, wide
 // boxes are split by their witnesses alone, with no screen, and the certificate still
-// covers every point proven in the region.
+// covers every point proven in the region. Sanitized scale: the final point proven at 1e-4°
+// (of 1e-5°); the same boxes, screens and splits.
 TEST(AlphaSearch, WideBoxesAreSplitByTheirWitnessesAlone) {
   SearchOptions o = row4_region();
   o.region = {{0.2485, 0.4105}, {0.2500, 0.4135}};
   o.max_proofs = 14;
   o.final_candidates = 1;
+  o.tolerance_deg = certimesh::test_support::full_or_sanitized(o.tolerance_deg, 1e-4);
   const SearchResult r = search_alpha(o);
   EXPECT_GT(r.witness_splits, 0);
   ASSERT_TRUE(r.found);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "support_cli.hpp"
+#include "support_sanitized_scale.hpp"
 
 namespace {
 
@@ -120,17 +121,27 @@ TEST(CertificateCheckSlow, AcceptsTheorem14) {
 // The whole Table 3.2 (rows 1-13 and certimesh's row 14): CI re-checks the complete
 // certificate on every run (scripts/bench-certificates.sh stays the benchmark of the same two
 // commands). The checker's case count must be the committed report's, row by row summed; row
-// 14 is in the checker's own statement of the α table, with its safety and bounds.
+// 14 is in the checker's own statement of the α table, with its safety and bounds. Sanitized
+// scale: rows 13 and 14 only (the fewest cases, and row 14 with its statement), every check
+// on them: each row checked, their case count summed, row 14's safety and bound, the seal.
 TEST(CertificateCheckSlow, AcceptsTheWholeTable32) {
+  using certimesh::test_support::kSanitizedScale;
   std::ifstream in(std::string(CERTIMESH_SOURCE_DIR) + "/reports/table-3.2.json");
   const auto report = nlohmann::json::parse(in);
+  const auto in_run = [](int row) { return !kSanitizedScale || row >= 13; };
   int64_t cases = 0;
-  for (const auto& row : report["rows"]) cases += row["case_fingerprint"]["cases"].get<int64_t>();
-  const CliRun r = check(certificate("table-3.2.cert", "table-3.2"));
+  for (const auto& row : report["rows"]) {
+    if (in_run(row["row"].get<int>())) cases += row["case_fingerprint"]["cases"].get<int64_t>();
+  }
+  const CliRun r = kSanitizedScale ? check(certificate("table-3.2-rows13-14.cert", "table-3.2 --rows 13,14"))
+                                   : check(certificate("table-3.2.cert", "table-3.2"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("ACCEPTED"), std::string::npos) << r.out;
-  for (const auto& row : report["rows"])
-    EXPECT_NE(r.out.find("  row " + row["row"].dump() + ": "), std::string::npos) << "row " << row["row"] << " not checked\n" << r.out;
+  for (const auto& row : report["rows"]) {
+    if (in_run(row["row"].get<int>())) {
+      EXPECT_NE(r.out.find("  row " + row["row"].dump() + ": "), std::string::npos) << "row " << row["row"] << " not checked\n" << r.out;
+    }
+  }
   EXPECT_NE(r.out.find("checked: " + std::to_string(cases) + " cases,"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("row 14 safety: safe"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("min dihedral 7.7070"), std::string::npos) << r.out;

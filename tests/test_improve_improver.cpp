@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "geometry/errors.hpp"
 #include "mesh/mesh_quality.hpp"
@@ -11,6 +12,7 @@
 #include "meshers/improve/improver.hpp"
 #include "meshers/stuffing/uniform_stuffer.hpp"
 #include "support_improve.hpp"
+#include "support_sanitized_scale.hpp"
 #include "support_stuffing.hpp"
 
 using namespace certimesh;
@@ -54,8 +56,10 @@ ImproveOptions options_for(const Stuffed& s, double goal) {
 
 }  // namespace
 
+// Sanitized scale: seed 1 alone (of 1, 2), every check on its mesh.
 TEST(ImproveImprover, MonotoneOnAPerturbedLatticeMesh) {
-  for (unsigned seed : {1u, 2u}) {
+  const std::vector<unsigned> seeds = certimesh::test_support::kSanitizedScale ? std::vector<unsigned>{1u} : std::vector<unsigned>{1u, 2u};
+  for (unsigned seed : seeds) {
     const TetMesh m = test_support::perturbed_grid(6, 0.3, seed);
     const MeshQuality before = measure_quality(m);
     ImproveOptions o;

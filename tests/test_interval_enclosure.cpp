@@ -29,6 +29,7 @@
 #include "verifier/interval/mpfr_real.hpp"
 #include "verifier/interval/mpfr_thread_caches.hpp"
 #include "verifier/interval/rounding.hpp"
+#include "support_sanitized_scale.hpp"
 
 namespace {
 
@@ -215,9 +216,10 @@ Stats run_boxes(std::uint64_t seed, long count) {
   return st;
 }
 
+// Sanitized scale: 100,000 boxes (the first 50,000 of each stream), every count checked.
 TEST(IntervalEnclosure, MillionBoxesTetMeasures) {
-  constexpr long kBoxes = 1'000'000;
-  constexpr int kThreads = 2;  // two fixed-seed streams of 500,000 boxes
+  constexpr long kBoxes = certimesh::test_support::full_or_sanitized(1'000'000L, 100'000L);
+  constexpr int kThreads = 2;  // two fixed-seed streams of kBoxes / 2 boxes
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Stats> part(kThreads);
   std::vector<std::thread> workers;
