@@ -10,7 +10,6 @@
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
 #include "support_bnb_tiling.hpp"
-#include "support_sanitized_scale.hpp"
 #include "verifier/angle_bnb.hpp"
 #include "verifier/angle_problem.hpp"
 #include "verifier/dual.hpp"
@@ -94,9 +93,7 @@ TEST(AngleBnb, LeavesTileTheParameterBoxAndHoldTheirBounds) {
   EXPECT_GT(exhausted, 0);
 }
 
-// Sanitized scale: every bound of the Release run proven, each sampled at 30 points (of 300).
 TEST(AngleBnb, ProvenBoundsHoldAgainstDenseSampling) {
-  constexpr int kSamples = certimesh::test_support::full_or_sanitized(300, 30);
   const auto row = spec(2);
   std::mt19937_64 rng(5);
   int checked = 0;
@@ -108,7 +105,7 @@ TEST(AngleBnb, ProvenBoundsHoldAgainstDenseSampling) {
         st.tolerance_deg = 1e-4;
         const BnbResult r = solve_angle(p, row, minimize, minimize ? 1e9 : -1e9, st, Backend::Double);
         ASSERT_FALSE(r.degenerate);
-        for (int k = 0; k < kSamples; ++k) {
+        for (int k = 0; k < 300; ++k) {
           std::array<double, 3> lam;
           for (auto& l : lam) l = std::uniform_real_distribution<double>(0, 1)(rng);
           const auto a = angle_at(p, row, lam, 128);
@@ -118,7 +115,7 @@ TEST(AngleBnb, ProvenBoundsHoldAgainstDenseSampling) {
         }
       }
     }
-  EXPECT_GT(checked, 50000 / (300 / kSamples));
+  EXPECT_GT(checked, 50000);
 }
 
 TEST(AngleBnb, DualEnclosuresContainPointValuesAndDerivatives) {
