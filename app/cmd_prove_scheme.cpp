@@ -70,7 +70,7 @@ nlohmann::json row_json(const verifier::SchemeRowResult& r) {
 
 // What --check-against compares: per row the stuffed part's case fingerprint, and for each
 // variant of this run its whole-class case fingerprint and its six bounds.
-std::vector<std::string> compare(const nlohmann::json& now, const nlohmann::json& ref) {
+std::vector<std::string> scheme_report_differences(const nlohmann::json& now, const nlohmann::json& ref) {
   using P = nlohmann::json::json_pointer;
   return reference_differences(now, ref, {}, [](const nlohmann::json& row) {
     std::vector<ReportField> f = {{"stuffed case fingerprint", P("/stuffed/case_fingerprint/hash")}};
@@ -243,7 +243,7 @@ void run(const SchemeArgs& a, Context& ctx) {
   ProofFailures failures;
   if (gaps) failures.push_back(std::to_string(gaps) + " bound(s) farther than the tolerance from their witness");
   if (!a.check_against.empty())
-    for (const auto& d : compare(j, nlohmann::json::parse(read_file(a.check_against)))) failures.push_back(d);
+    for (const auto& d : scheme_report_differences(j, nlohmann::json::parse(read_file(a.check_against)))) failures.push_back(d);
   finish_proof(ctx, failures);
 }
 
