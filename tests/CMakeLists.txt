@@ -11,6 +11,7 @@ add_executable(certimesh-tests
   test_alpha_pareto_plot.cpp
   test_alpha_search.cpp
   test_alpha_setting.cpp
+  test_alpha_unsafe_box.cpp
   test_alpha_witness.cpp
   test_angle_bnb.cpp
   test_bnb_branch_and_bound.cpp

@@ -50,7 +50,7 @@ set(certimesh_slow_tests
   "^Row13/CertificateMutation\\."
   "^ImproveImprover\\.MonotoneOnAPerturbedLatticeMesh$")
 set(certimesh_proof_tests
-  "^AllRows/(Table32Row|GradedRow|SchemeRow)\\." "^Scheme" "^Table32Mutations\\." "^AngleBnb\\." "^Alpha(Box|ColumnProver|Search|Setting|Witness)\\."
+  "^AllRows/(Table32Row|GradedRow|SchemeRow)\\." "^Scheme" "^Table32Mutations\\." "^AngleBnb\\." "^Alpha(Box|ColumnProver|Search|Setting|UnsafeBox|Witness)\\."
   "^CaseEnumerator\\." "^GradedCases\\." "^GradedTable\\." "^Lattice" "^Interval" "^CliProve\\."
   "^CertificateCheck" "^Row13/CertificateMutation\\.")
 set(certimesh_cli_tests "^Cli" "^RefineCli\\." "\\.Cli")

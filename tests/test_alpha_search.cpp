@@ -125,6 +125,10 @@ TEST(AlphaSearch, AWitnessSplitNeedsEveryChildToShrinkToThreeQuarters) {
   EXPECT_TRUE(worth_a_witness_split(14.0, 10.0, {}));                        // every child discarded
   EXPECT_FALSE(worth_a_witness_split(14.0, -inf, {10.0}));                   // no feasible α known yet
   EXPECT_FALSE(worth_a_witness_split(inf, 10.0, {11.0}));                    // no witness bounds the box
+  // The preconditions the search asks before it classifies any child.
+  EXPECT_TRUE(witness_split_possible_at(14.0, 10.0));
+  EXPECT_FALSE(witness_split_possible_at(14.0, -inf));
+  EXPECT_FALSE(witness_split_possible_at(inf, 10.0));
 }
 
 // And inside a search: around row 4 (safe, min dihedral), once an incumbent is known, wide

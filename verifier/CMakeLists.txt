@@ -9,6 +9,7 @@ add_library(certimesh_verifier STATIC
   alpha/pareto.cpp
   alpha/setting.cpp
   alpha/search.cpp
+  alpha/unsafe_box.cpp
   alpha/witness.cpp
   angle_bnb.cpp
   angle_problem.cpp

@@ -22,13 +22,20 @@ inline std::array<double, 2> screen_point(const AlphaBox& box, const Setting& s)
   return c;
 }
 
-// Is a box worth splitting by its witnesses alone, without a screen? Only once a feasible α
-// is known (incumbent finite) and the box's bound U (parent_u) is finite, and only when every
-// kept child's excess U − incumbent is at most 3/4 of the parent's: where U is loose because
-// the box is wide (the mean-value form's slack, proportional to the width), splitting
-// tightens it; where no witness yet limits near the box, only a screen helps.
+// May a box be split by its witnesses alone, whatever its children? Only once a feasible α
+// is known (incumbent finite) and the box's bound U (parent_u) is finite. The search asks
+// this before it classifies the children (their safety is the costly part).
+inline bool witness_split_possible_at(double parent_u, double incumbent) {
+  return incumbent > -std::numeric_limits<double>::infinity() && std::isfinite(parent_u);
+}
+
+// Is a box worth splitting by its witnesses alone, without a screen? Only when it may be
+// (witness_split_possible_at), and only when every kept child's excess U − incumbent is at
+// most 3/4 of the parent's: where U is loose because the box is wide (the mean-value form's
+// slack, proportional to the width), splitting tightens it; where no witness yet limits
+// near the box, only a screen helps.
 inline bool worth_a_witness_split(double parent_u, double incumbent, const std::vector<double>& kept_child_u) {
-  if (!(incumbent > -std::numeric_limits<double>::infinity()) || !std::isfinite(parent_u)) return false;
+  if (!witness_split_possible_at(parent_u, incumbent)) return false;
   const double excess = parent_u - incumbent;
   for (double u : kept_child_u)
     if (u - incumbent > 0.75 * excess) return false;

@@ -10,7 +10,6 @@
 #include <set>
 
 #include "geometry/errors.hpp"
-#include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
 #include "parallel/map_indexed.hpp"
 #include "parallel/on_this_process.hpp"
@@ -18,10 +17,9 @@
 #include "verifier/alpha/column_proof_codec.hpp"
 #include "verifier/alpha/column_prover.hpp"
 #include "verifier/alpha/row_result_codec.hpp"
+#include "verifier/alpha/unsafe_box.hpp"
 #include "verifier/alpha/witness.hpp"
 #include "verifier/graded_prover.hpp"
-#include "verifier/interval/rounding.hpp"
-#include "verifier/segment_eval.hpp"
 
 namespace certimesh::verifier::alpha {
 namespace {
@@ -111,31 +109,11 @@ double score_bound(const WitnessSet& ws, Column column, const AlphaBox& box) {
   return u;
 }
 
-// Is every α of the box unsafe? A lone BCC tetrahedron's placement with its vertices at
-// segment ends whose triple product is < 0 over the whole box inverts at every α of it
-// (at an open end: the limit is < 0, so nearby attained placements invert too).
-bool all_unsafe(const std::vector<std::vector<std::array<cases::Placement, 4>>>& placements, const AlphaBox& box) {
-  RoundingScope up;
-  const AlphaValues<IntervalFast> a{IntervalFast(box.lo[0], box.hi[0]), IntervalFast(box.lo[1], box.hi[1])};
-  for (const auto& per_orientation : placements)
-    for (const auto& pl : per_orientation)
-      for (int code = 0; code < 16; ++code) {
-        std::array<Vec3<IntervalFast>, 4> p;
-        bool skip = false;
-        for (int k = 0; k < 4; ++k) {
-          const int end = code >> k & 1;
-          skip |= end == 1 && pl[k].seg.is_point();
-          p[k] = segment_end<IntervalFast>(pl[k].seg, end, a);
-        }
-        if (!skip && orient6(p[0], p[1], p[2], p[3]).upper() < 0) return true;
-      }
-  return false;
-}
-
 struct BoxNode {
   AlphaBox box;
   double u = kInf;  // score bound
   int64_t order = 0;
+  UnsafeBoxTest::Corners may_invert;  // --safe: the corners that may invert in the box (null: every corner)
   bool operator<(const BoxNode& o) const { return u != o.u ? u < o.u : order > o.order; }  // max-heap on u, FIFO on ties
 };
 
@@ -215,12 +193,12 @@ SearchResult search_alpha(const SearchOptions& o) {
   SearchResult out;
 
   // Per regime: the case model, the witness sets (objective, then each constraint), and the
-  // safety placements.
+  // safety test of its boxes.
   struct RegimeState {
     std::shared_ptr<const RegimeModel> model;
     std::vector<WitnessSet> witnesses;  // [0] objective, [1 + k] constraint k
     FlatSet flats;                      // where the objective (a dihedral column) may flatten
-    std::vector<std::vector<std::array<cases::Placement, 4>>> placements;
+    std::optional<UnsafeBoxTest> unsafe;  // --safe
     std::priority_queue<BoxNode> open;
   };
   std::vector<RegimeState> regimes;
@@ -234,9 +212,14 @@ SearchResult search_alpha(const SearchOptions& o) {
       if (o.cache) o.cache->models.emplace(b.regime(), st.model);
     }
     st.witnesses.resize(1 + o.constraints.size());
-    if (o.setting.safe)
-      for (int k = 0; k < 12; ++k) st.placements.push_back(cases::warped_bcc_placements(k, st.model->reference));
-    st.open.push({b, kInf, order++});
+    // The regime's box is never discarded itself (a search over an all-unsafe region still
+    // screens it), but the corners that may invert in it are all its children need test.
+    UnsafeBoxTest::Corners may_invert;
+    if (o.setting.safe) {
+      st.unsafe.emplace(st.model->reference);
+      may_invert = st.unsafe->test_shared(b, o.threads).may_invert;  // null when unsafe: every corner
+    }
+    st.open.push({b, kInf, order++, may_invert});
     regimes.push_back(std::move(st));
   }
 
@@ -370,17 +353,16 @@ SearchResult search_alpha(const SearchOptions& o) {
     }
   }
 
-  // The children of a box: split in four (two on the midpoint line), each discarded when
-  // proven unsafe, infeasible or flat at every α of it, else bounded by the witnesses (U of
-  // a child ≤ U of its parent: the same witnesses over a smaller box). Empty: the box is at
-  // the resolution limit.
-  struct Child {
+  // The children of a box: split in four (two on the midpoint line), each with the verdict
+  // whether every α of it is unsafe (--safe). The verdicts depend on the box alone, not on the
+  // witnesses, so a box's are made once: before a witness split is tried, kept for the split
+  // after its screen. Empty: the box is at the resolution limit.
+  struct Kid {
     AlphaBox box;
-    double u = kInf;
-    enum { Kept, Unsafe, Infeasible, Flat } fate = Kept;
+    UnsafeBoxTest::Verdict safety;
   };
-  const auto children = [&](const RegimeState& st, const BoxNode& n) {
-    std::vector<Child> out_kids;
+  const auto classify = [&](const RegimeState& st, const BoxNode& n) {
+    std::vector<Kid> out_kids;
     std::array<bool, 2> cut{};
     for (int d = 0; d < 2; ++d) cut[d] = n.box.width(d) > o.min_width;
     if (!cut[0] && !cut[1]) return out_kids;
@@ -398,9 +380,24 @@ SearchResult search_alpha(const SearchOptions& o) {
       }
       kids = next;
     }
-    for (const AlphaBox& kb : kids) {
-      Child ch{kb};
-      if (o.setting.safe && all_unsafe(st.placements, kb)) {
+    for (const AlphaBox& kb : kids) out_kids.push_back({kb, st.unsafe ? st.unsafe->test(kb, n.may_invert) : UnsafeBoxTest::Verdict{}});
+    return out_kids;
+  };
+  // The fates of the children: each discarded when proven unsafe, infeasible or flat at every
+  // α of it, else bounded by the witnesses (U of a child ≤ U of its parent: the same
+  // witnesses over a smaller box).
+  struct Child {
+    AlphaBox box;
+    double u = kInf;
+    enum { Kept, Unsafe, Infeasible, Flat } fate = Kept;
+    UnsafeBoxTest::Corners may_invert;
+  };
+  const auto children = [&](const RegimeState& st, const BoxNode& n, const std::vector<Kid>& kids) {
+    std::vector<Child> out_kids;
+    for (const Kid& kid : kids) {
+      const AlphaBox& kb = kid.box;
+      Child ch{kb, kInf, Child::Kept, kid.safety.may_invert};
+      if (kid.safety.unsafe) {
         ch.fate = Child::Unsafe;
       } else {
         bool infeasible = false;
@@ -418,28 +415,33 @@ SearchResult search_alpha(const SearchOptions& o) {
     }
     return out_kids;
   };
-  // Splits box n of regime r into its children and files them (discarded, closed or open).
-  // Unless `always`, only when the witnesses alone tighten the bound enough to be worth
-  // it: every kept child's excess U − incumbent at most 3/4 of the parent's, and the open
-  // boxes below kMaxOpenBoxes. Such a split costs no proof (screens are seconds, witness
-  // enclosures microseconds): where a box's U is loose because the box is wide (the
+  // May box n be split by its witnesses alone (the conditions that need no children)? The
+  // open boxes below kMaxOpenBoxes, and worth_a_witness_split's own preconditions.
+  const auto witness_split_possible = [&](const BoxNode& n) {
+    int64_t open_now = 0;
+    for (const auto& s2 : regimes) open_now += int64_t(s2.open.size());
+    return open_now + 4 <= kMaxOpenBoxes && witness_split_possible_at(n.u, incumbent);
+  };
+  // Splits box n of regime r into its children `kids` (classify) and files them (discarded,
+  // closed or open). Unless `always`, only when the witnesses alone tighten the bound enough
+  // to be worth it: every kept child's excess U − incumbent at most 3/4 of the parent's, and
+  // the open boxes below kMaxOpenBoxes. Such a split costs no proof (screens are seconds,
+  // witness enclosures microseconds): where a box's U is loose because the box is wide (the
   // mean-value form's slack, proportional to the width), splitting tightens it; where it
   // is loose because no witness yet limits near it, only a screen helps. Returns false
   // when nothing was filed (resolution limit, or not worth it).
-  const auto split = [&](int r, const BoxNode& n, bool always) {
+  const auto split = [&](int r, const BoxNode& n, const std::vector<Kid>& kids, bool always) {
     RegimeState& st = regimes[r];
-    const std::vector<Child> kids = children(st, n);
     if (kids.empty()) return false;
+    const std::vector<Child> fates = children(st, n, kids);
     if (!always) {
-      int64_t open_now = 0;
-      for (const auto& s2 : regimes) open_now += int64_t(s2.open.size());
-      if (open_now + 4 > kMaxOpenBoxes) return false;
+      if (!witness_split_possible(n)) return false;
       std::vector<double> kept_u;
-      for (const Child& ch : kids)
+      for (const Child& ch : fates)
         if (ch.fate == Child::Kept) kept_u.push_back(ch.u);
       if (!worth_a_witness_split(n.u, incumbent, kept_u)) return false;
     }
-    for (const Child& ch : kids) {
+    for (const Child& ch : fates) {
       switch (ch.fate) {
         case Child::Unsafe: ++out.unsafe_boxes; break;
         case Child::Infeasible: ++out.infeasible_boxes; break;
@@ -449,7 +451,7 @@ SearchResult search_alpha(const SearchOptions& o) {
             closed_max = std::max(closed_max, ch.u);
             ++out.closed_boxes;
           } else {
-            st.open.push({ch.box, ch.u, order++});
+            st.open.push({ch.box, ch.u, order++, ch.may_invert});
           }
       }
     }
@@ -457,8 +459,14 @@ SearchResult search_alpha(const SearchOptions& o) {
   };
 
   while (true) {
-    // The batch: the best open boxes of all regimes (by U, then age).
-    std::vector<std::pair<int, BoxNode>> batch;
+    // The batch: the best open boxes of all regimes (by U, then age), each with its children
+    // when a witness split was tried (classified once).
+    struct Picked {
+      int r;
+      BoxNode n;
+      std::optional<std::vector<Kid>> kids;
+    };
+    std::vector<Picked> batch;
     while (int(batch.size()) < kBatch) {
       int pick = -1;
       for (int r = 0; r < int(regimes.size()); ++r)
@@ -473,27 +481,32 @@ SearchResult search_alpha(const SearchOptions& o) {
         ++out.closed_boxes;
         continue;
       }
-      if (split(pick, n, false)) {  // the witnesses alone tighten it: no proof needed yet
-        ++out.witness_splits;
-        continue;
+      std::optional<std::vector<Kid>> kids;
+      if (witness_split_possible(n)) {  // else no need to classify its children yet
+        kids = classify(regimes[pick], n);
+        if (split(pick, n, *kids, false)) {  // the witnesses alone tighten it: no proof needed yet
+          ++out.witness_splits;
+          continue;
+        }
       }
-      batch.emplace_back(pick, n);
+      batch.push_back({pick, n, std::move(kids)});
     }
     if (batch.empty()) break;
     if (!budget_left()) {
-      for (auto& [r, n] : batch) regimes[r].open.push(n);
+      for (auto& p : batch) regimes[p.r].open.push(p.n);
       stopped = true;
       break;
     }
     // Screen each box at its screening point (the centre; under --safe a box reaching across
     // α_long = 1/4 on that line), then split it.
     std::vector<std::pair<int, std::array<double, 2>>> at;
-    for (const auto& [r, n] : batch) at.emplace_back(r, screen_point(n.box, o.setting));
+    for (const auto& p : batch) at.emplace_back(p.r, screen_point(p.n.box, o.setting));
     const std::vector<Screen> screens = screen_all(at);
     for (size_t i = 0; i < batch.size(); ++i) {
-      auto& [r, n] = batch[i];
+      auto& [r, n, kids] = batch[i];
       absorb(r, screens[i], at[i].second);
-      if (!split(r, n, true)) {
+      if (!kids) kids = classify(regimes[r], n);
+      if (!split(r, n, *kids, true)) {
         stuck_max = std::max(stuck_max, n.u);  // at the resolution limit: it stays open
         stuck_boxes.emplace_back(n.box, n.u);
         ++out.open_boxes;

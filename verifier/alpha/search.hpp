@@ -29,7 +29,9 @@
 // in four. A box is closed when U(B) ≤ incumbent + gap/2 (the incumbent: the best score
 // proven at a feasible screened centre); discarded when proven infeasible for every α in it:
 //   --safe:        a BCC tetrahedron's placement with its vertices at segment ends whose
-//                  triple product is < 0 for every α in B (it inverts: every α is unsafe);
+//                  triple product is < 0 for every α in B (it inverts: every α is unsafe;
+//                  unsafe_box.hpp: tested on the corners that may still invert in B's
+//                  parent, once per box);
 //   COLUMN >= X:   (min column) a witness with sup θ_w < X over B: F < X for every α;
 //   COLUMN <= X:   (max column) a witness with inf θ_w > X over B: F > X for every α.
 //   dihedral objective: a case's vertices at segment ends with triple product ≤ 0 over all of
@@ -63,7 +65,9 @@
 //
 // Parallel execution (parallel/map_indexed.hpp). Each batch of box centres (a fixed number,
 // best U first) is one round shared over the threads and, under mpirun, the ranks, with
-// dynamic load balancing; so is building the regimes' models (their case classes). The final
+// dynamic load balancing; so are building the regimes' models (their case classes) and
+// testing every corner over each regime's box (unsafe_box.hpp: after it, a box's children
+// are tested on the few corners left, microseconds, on every rank). The final
 // candidates' proofs: one process shares each point's subproblems over its threads
 // (prove_row); several ranks prove each point whole on one rank, the points one round (a
 // point's enumeration and subproblem building then run once, not on every rank). Every rank receives every
