@@ -119,6 +119,7 @@ detail::RoundBytes run_round(int64_t n, const RoundOptions& o, const std::functi
 
   const int threads = o.threads > 0 ? o.threads : default_threads();
   const auto t_compute = std::chrono::steady_clock::now();
+  const int64_t items_before = w.stats.items.load();
   Buffers& buf = buffers();
   std::vector<char>& mine = buf.mine;
   mine.clear();
@@ -185,6 +186,9 @@ detail::RoundBytes run_round(int64_t n, const RoundOptions& o, const std::functi
   w.stats.computing += seconds(t_compute, t_exchange);
   w.stats.meeting += seconds(t_meet, t_compute) + seconds(t_exchange, t_end);
   w.stats.bytes_received += total;
+  auto& label = w.stats.by_label[o.label];
+  label.first += 1;
+  label.second += w.stats.items.load() - items_before;
   if (!here) return out;
 
   // Every index exactly once.

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <mutex>
 #include <string>
 
@@ -18,6 +19,9 @@ struct RoundStats {
   double computing = 0;           // seconds between a round's start and this rank's share done
   double meeting = 0;             // seconds waiting for the others and exchanging results
   int64_t bytes_received = 0;
+  // Per round label: rounds, and items computed on this rank (which rounds a run shared, and
+  // whether this rank took part in them).
+  std::map<std::string, std::pair<int64_t, int64_t>> by_label;
 };
 
 struct World {

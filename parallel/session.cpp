@@ -94,6 +94,9 @@ Finish Session::finish(int exit_code) {
     std::fprintf(stderr, "certimesh (rank %d of %d, %s schedule): %lld rounds, %lld items computed here, %.2f s computing, %.2f s meeting, %.1f MB received, CPU %.2f s\n",
                  w.rank, w.size, schedule_name(g_schedule), (long long)w.stats.rounds, (long long)w.stats.items.load(), w.stats.computing,
                  w.stats.meeting, double(w.stats.bytes_received) / 1e6, cpu);
+    for (const auto& [label, n] : w.stats.by_label)
+      std::fprintf(stderr, "certimesh (rank %d of %d) round '%s': %lld rounds, %lld items computed here\n", w.rank, w.size, label.c_str(),
+                   (long long)n.first, (long long)n.second);
   }
   std::set_terminate(nullptr);
   MPI_Win_free(&w.counter_window);
