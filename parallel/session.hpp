@@ -50,8 +50,8 @@ class Session {
   bool finished_ = false;
 };
 
-int rank();              // 0 in a one-process session
-int ranks();             // 1 in a one-process session
+int rank();              // 0 in a one-process session; inside an OnThisProcess scope still the process's rank
+int ranks();             // 1 in a one-process session, and on a thread inside an OnThisProcess scope (on_this_process.hpp)
 inline bool is_root() { return rank() == 0; }
 inline bool distributed() { return ranks() > 1; }
 // Threads per rank when the user asks for 0 ("all cores"): this host's cores shared by
