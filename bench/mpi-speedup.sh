@@ -11,9 +11,10 @@
 # configuration, the order rotating, so that a change of the machine's load hits them
 # alike. Every run's JSON is checked identical to the first of its workload (timings
 # aside). Prints each run (wall, CPU of the whole job, load average before it), then per
-# workload and configuration the medians and the median of the per-repetition speed-ups
-# over 1x1 (wall time of the same repetition).
-# Usage: bench/mpi-speedup.sh [CERTIMESH [REPEATS]]   (REPEATS ≥ 3, default 3; WORKLOADS=prove
+# workload and configuration the medians, the median of the per-repetition speed-ups over
+# 1x1 (wall time of the same repetition) and the median of the per-repetition CPU ratios to
+# 1x1 (the whole job's CPU: what sharing costs in extra work; 1.00× is none).
+# Usage: bench/mpi-speedup.sh [CERTIMESH [REPEATS]]   (REPEATS ≥ 2, default 3; WORKLOADS=prove
 #        or search runs one of the two; MPI_SPEEDUP_SEARCH_BUDGET=N the search's budget, default 45; on a shared 2-core machine a repetition takes 2-4 min)
 set -euo pipefail
 cli=$(realpath "${1:-build/app/certimesh}")
@@ -38,8 +39,8 @@ command_of() {
 threads_of() { case $1 in 1x2) echo 2 ;; *) echo 1 ;; esac; }
 # Row 5's setting (safe, ordered warping) over its α ± 0.01: a budget of 45 proofs (batches of
 # 1, 4 and then five of 8 boxes: 45 screens, so that after the first two batches every round
-# holds 4 screens per rank), then the 3 best centres proven at 1e-5° (their subproblems
-# shared over the ranks). At a budget of 8 (13 screens in batches of 1, 4, 8) a rank was idle
+# holds 4 screens per rank), then the 3 best centres proven at 1e-5° (under mpirun each
+# whole on one rank, the three one round). At a budget of 8 (13 screens in batches of 1, 4, 8) a rank was idle
 # for a third of the screening rounds and the final proofs dominated.
 search_args=(search-alpha --objective min_dihedral --safe --ordered-warping --box 0.23999,0.25999,0.41978,0.43978 --budget "${MPI_SPEEDUP_SEARCH_BUDGET:-45}")
 args_of() {
@@ -76,15 +77,18 @@ for ((r = 0; r < repeats; ++r)); do
   done
 done
 echo
-echo "| workload | configuration | median wall (s) | median CPU (s) | speed-up over 1x1 (median of repetitions) | load averages seen |"
-echo "|---|---|---:|---:|---:|---|"
+echo "| workload | configuration | median wall (s) | median CPU (s) | speed-up over 1x1 (median of repetitions) | CPU over 1x1 (median of repetitions) | load averages seen |"
+echo "|---|---|---:|---:|---:|---:|---|"
 for w in "${workloads[@]}"; do
   base=$(awk -v w="$w" '$1 == w && $2 == "1x1" {print $3}' "$out/runs")
+  base_cpu=$(awk -v w="$w" '$1 == w && $2 == "1x1" {print $4}' "$out/runs")
   for name in "${names[@]}"; do
     walls=$(awk -v w="$w" -v n="$name" '$1 == w && $2 == n {print $3}' "$out/runs")
+    cpus=$(awk -v w="$w" -v n="$name" '$1 == w && $2 == n {print $4}' "$out/runs")
     ratios=$(paste <(echo "$base") <(echo "$walls") | awk '{printf "%.3f\n", $1 / $2}')
-    printf '| %s | %s | %.2f | %.2f | %.2f× | %s |\n' "$w" "$name" "$(echo "$walls" | median)" \
-      "$(awk -v w="$w" -v n="$name" '$1 == w && $2 == n {print $4}' "$out/runs" | median)" "$(echo "$ratios" | median)" \
+    cpu_ratios=$(paste <(echo "$cpus") <(echo "$base_cpu") | awk '{printf "%.3f\n", $1 / $2}')
+    printf '| %s | %s | %.2f | %.2f | %.2f× | %.2f× | %s |\n' "$w" "$name" "$(echo "$walls" | median)" \
+      "$(echo "$cpus" | median)" "$(echo "$ratios" | median)" "$(echo "$cpu_ratios" | median)" \
       "$(awk -v w="$w" -v n="$name" '$1 == w && $2 == n {printf "%s ", $5}' "$out/runs")"
   done
 done
