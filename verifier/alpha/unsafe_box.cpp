@@ -44,6 +44,8 @@ UnsafeBoxTest::Verdict UnsafeBoxTest::test(const AlphaBox& box, const Corners& w
   const std::vector<Corner>& corners = within ? *within : *all_;
   auto [unsafe, may_invert] = test_range(box, corners.data(), corners.data() + corners.size());
   if (unsafe) return {true, nullptr};
+  // None ruled out: share the enclosing box's list (an open box holds one list, not a copy).
+  if (within && may_invert.size() == within->size()) return {false, within};
   return {false, std::make_shared<const std::vector<Corner>>(std::move(may_invert))};
 }
 
