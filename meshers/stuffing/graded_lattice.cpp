@@ -2,22 +2,33 @@
 
 namespace certimesh::stuffing {
 
-std::vector<std::pair<int32_t, int32_t>> leaf_edges(const CubeSet& leaves, const LeafPoints& leaf_points) {
-  std::vector<std::pair<int32_t, int32_t>> edges;
-  edges.reserve(23 * leaves.size());
+std::vector<std::array<int32_t, 14>> leaf_neighbours(const CubeSet& leaves, const LeafPoints& leaf_points, size_t points) {
+  std::array<int32_t, 14> none;
+  none.fill(-1);
+  std::vector<std::array<int32_t, 14>> nb(points, none);
+  const auto link = [&nb](int32_t a, int d, int32_t b) {
+    nb[size_t(a)][size_t(d)] = b;
+    nb[size_t(b)][size_t(bcc::opposite(d))] = a;
+  };
+  // The red direction from a leaf's centre to its corner k (cube_corner's bits).
+  constexpr std::array<int, 8> kToCorner = [] {
+    std::array<int, 8> t{};
+    for (int k = 0; k < 8; ++k) t[size_t(k)] = bcc::direction_index({(k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1});
+    return t;
+  }();
   for (size_t i = 0; i < leaves.size(); ++i) {
     const auto& p = leaf_points[i];
     for (int k = 0; k < 8; ++k) {
-      edges.push_back({p[8], p[size_t(k)]});
+      link(p[8], kToCorner[size_t(k)], p[size_t(k)]);
       for (int a = 0; a < 3; ++a)
-        if (!((k >> a) & 1)) edges.push_back({p[size_t(k)], p[size_t(k | (1 << a))]});
+        if (!((k >> a) & 1)) link(p[size_t(k)], 2 * a, p[size_t(k | (1 << a))]);  // direction 2a: +2 along axis a
     }
     for (int a = 0; a < 3; ++a) {
       const int32_t n = leaves.find(leaves[i] + axis_vector(a, 1));
-      if (n >= 0) edges.push_back({p[8], leaf_points[size_t(n)][8]});
+      if (n >= 0) link(p[8], 2 * a, leaf_points[size_t(n)][8]);
     }
   }
-  return edges;
+  return nb;
 }
 
 LeafLattice leaf_lattice(const CubeSet& leaves, const Vec3d& origin, double h) {
@@ -32,8 +43,8 @@ LeafLattice leaf_lattice(const CubeSet& leaves, const Vec3d& origin, double h) {
   for (size_t id = 0; id < points.size(); ++id) sorted[size_t(rank[id])] = points[id];
   for (auto& lp : out.leaf_points)
     for (int32_t& id : lp) id = rank[size_t(id)];
-  std::vector<std::pair<int32_t, int32_t>> edges = leaf_edges(leaves, out.leaf_points);
-  out.lattice = SparseLattice(std::move(sorted), std::move(edges), origin, h);
+  const auto nb = leaf_neighbours(leaves, out.leaf_points, sorted.size());
+  out.lattice = SparseLattice(std::move(sorted), nb, origin, h);
   return out;
 }
 

@@ -13,7 +13,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "meshers/stuffing/graded_octree.hpp"
@@ -22,12 +21,13 @@
 
 namespace certimesh::stuffing {
 
-// The leaf BCC edges as point-id pairs (leaf_points: the leaves' probes' ids); edges shared
-// by leaves appear once per leaf.
-std::vector<std::pair<int32_t, int32_t>> leaf_edges(const CubeSet& leaves, const LeafPoints& leaf_points);
+// The leaf BCC edges of `points` points (leaf_points: the leaves' probes' ids among them) as
+// SparseLattice's neighbour table: per point and bcc::kDirections direction, the point the
+// leaf edge that way leads to, or −1.
+std::vector<std::array<int32_t, 14>> leaf_neighbours(const CubeSet& leaves, const LeafPoints& leaf_points, size_t points);
 
 struct LeafLattice {
-  SparseLattice lattice;   // the leaves' corners and centres in (z, y, x) order, leaf_edges
+  SparseLattice lattice;   // the leaves' corners and centres in (z, y, x) order, leaf_neighbours
   LeafPoints leaf_points;
   // Its cut points as compute_cut_points left them (PointState's edge_cut and cuts), when
   // from_function computed them: a lattice with these edges and more points without edges

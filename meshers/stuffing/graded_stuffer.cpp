@@ -129,7 +129,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   for (BackgroundKind k : bg.kinds) ++gs.background_tets[size_t(k)];
   // The extra-octant rule's leaf lattice has these edges already.
   const SparseLattice lat = leaves.lattice.size() > 0 ? SparseLattice(leaves.lattice, bg.vertices)
-                                                      : SparseLattice(bg.vertices, leaf_edges(tree.level(0), bg.leaf_points), o.origin, o.spacing);
+                                                      : SparseLattice(bg.vertices, leaf_neighbours(tree.level(0), bg.leaf_points, bg.vertices.size()), o.origin, o.spacing);
   const bool cuts_known = leaves.lattice.size() > 0;
   std::vector<int32_t> known_edge_cut = std::move(leaves.edge_cut);
   std::vector<CutPoint> known_cuts = std::move(leaves.cuts);

@@ -1,6 +1,7 @@
 #include "meshers/stuffing/lattice_grid.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <stdexcept>
 #include <string>
 
@@ -107,6 +108,19 @@ constexpr std::array<int8_t, 27> kDirectionOfSigns = [] {
   return t;
 }();
 
+// The 7 directions after (0, 0, 0) in (z, y, x) order, in that order.
+constexpr std::array<int, 7> kUpDirections = [] {
+  std::array<int, 7> up{};
+  int n = 0;
+  for (int d = 0; d < 14; ++d)
+    if (zyx_less(Vec3i{0, 0, 0}, bcc::kDirections[size_t(d)])) {
+      int k = n++;
+      for (; k > 0 && zyx_less(bcc::kDirections[size_t(d)], bcc::kDirections[size_t(up[size_t(k - 1)])]); --k) up[size_t(k)] = up[size_t(k - 1)];
+      up[size_t(k)] = d;
+    }
+  return up;
+}();
+
 }  // namespace
 
 SparseLattice::SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<int32_t, int32_t>> edges, const Vec3d& origin, double h)
@@ -154,33 +168,73 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, std::vector<std::pair<in
   adj_.resize(raw.size());
   red_len_ = h_ * std::sqrt(3.0) / 2;
   blue_len_ = 0.5 * h_ * std::sqrt(2.0);
-  const auto make = [&](int32_t i, int32_t j, int32_t eid) {
-    const Vec3i v = points_[size_t(j)] - points_[size_t(i)];
-    int nonzero = 0, signs = 0;
-    int64_t m = 0;
-    for (int a = 0; a < 3; ++a) {
-      const int64_t av = v[a] < 0 ? -v[a] : v[a];
-      if (av != 0 && m != 0 && av != m) throw std::logic_error("SparseLattice: an edge that is no black, red or blue edge");
-      if (av != 0) ++nonzero, m = av;
-      signs = 3 * signs + (v[a] > 0 ? 2 : (v[a] < 0 ? 0 : 1));
-    }
-    Edge e{j, eid, 0, false, false, kDirectionOfSigns[size_t(signs)], int32_t(m)};
-    if (nonzero == 1) {
-      e.color = 0;
-    } else if (nonzero == 3) {
-      e.color = 1;
-      const Vec3i& p = points_[size_t(i)];
-      e.odd_end = ((p.x % (2 * m)) + 2 * m) % (2 * m) == m;
-    } else {
-      e.color = 2;
-      e.dir = -1;
-    }
-    e.owner = e.dir >= 0 ? (e.dir & 1) == 0 : i < j;
-    return e;
-  };
   for (size_t i = 0; i < n; ++i)
-    for (int64_t k = first_[i]; k < first_[i + 1]; ++k) adj_[size_t(k)] = make(int32_t(i), raw[size_t(k)], id[size_t(k)]);
+    for (int64_t k = first_[i]; k < first_[i + 1]; ++k) adj_[size_t(k)] = make_edge(int32_t(i), raw[size_t(k)], id[size_t(k)]);
   sort_edges();
+}
+
+SparseLattice::Edge SparseLattice::make_edge(int32_t i, int32_t j, int32_t eid) const {
+  const Vec3i v = points_[size_t(j)] - points_[size_t(i)];
+  int nonzero = 0, signs = 0;
+  int64_t m = 0;
+  for (int a = 0; a < 3; ++a) {
+    const int64_t av = v[a] < 0 ? -v[a] : v[a];
+    if (av != 0 && m != 0 && av != m) throw std::logic_error("SparseLattice: an edge that is no black, red or blue edge");
+    if (av != 0) ++nonzero, m = av;
+    signs = 3 * signs + (v[a] > 0 ? 2 : (v[a] < 0 ? 0 : 1));
+  }
+  Edge e{j, eid, 0, false, false, kDirectionOfSigns[size_t(signs)], int32_t(m)};
+  if (nonzero == 1) {
+    e.color = 0;
+  } else if (nonzero == 3) {
+    e.color = 1;
+    const Vec3i& p = points_[size_t(i)];
+    e.odd_end = ((p.x % (2 * m)) + 2 * m) % (2 * m) == m;
+  } else {
+    e.color = 2;
+    e.dir = -1;
+  }
+  e.owner = e.dir >= 0 ? (e.dir & 1) == 0 : i < j;
+  return e;
+}
+
+SparseLattice::SparseLattice(std::vector<Vec3i> points, const std::vector<std::array<int32_t, 14>>& neighbour, const Vec3d& origin, double h)
+    : points_(std::move(points)), origin_(origin), h_(h) {
+  const size_t n = points_.size();
+  if (neighbour.size() != n) throw std::logic_error("SparseLattice: a neighbour table of another size");
+  red_len_ = h_ * std::sqrt(3.0) / 2;
+  blue_len_ = 0.5 * h_ * std::sqrt(2.0);
+  // Each point's edges in direction order: the pair constructor's tie-break order, as one
+  // edge per direction leaves no tie.
+  std::vector<uint16_t> present(n, 0);
+  first_.assign(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 14; ++d) {
+      const int32_t j = neighbour[i][size_t(d)];
+      if (j < 0) continue;
+      if (size_t(j) >= n || points_[size_t(j)] - points_[i] != bcc::kDirections[size_t(d)] || neighbour[size_t(j)][size_t(bcc::opposite(d))] != int32_t(i))
+        throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
+      present[i] = uint16_t(present[i] | 1u << d);
+    }
+    first_[i + 1] = first_[i] + std::popcount(present[i]);
+  }
+  adj_.resize(size_t(first_[n]));
+  for (size_t i = 0; i < n; ++i) {
+    Edge* out = adj_.data() + first_[i];
+    for (int d = 0; d < 14; ++d)
+      if (present[i] >> d & 1) *out++ = make_edge(int32_t(i), neighbour[i][size_t(d)], -1);
+  }
+  // Edge ids in (smaller endpoint, larger endpoint) order, as the pair constructor numbers
+  // them: points are in (z, y, x) order, so i's larger neighbours are those in directions
+  // after (0, 0, 0) in that order, and they rank as their directions do.
+  const auto slot = [&](size_t i, int d) { return size_t(first_[i] + std::popcount(unsigned(present[i]) & ((1u << d) - 1))); };
+  for (size_t i = 0; i < n; ++i)
+    for (const int d : kUpDirections) {
+      if (!(present[i] >> d & 1)) continue;
+      const int32_t eid = int32_t(edge_count_++);
+      adj_[slot(i, d)].id = eid;
+      adj_[slot(size_t(neighbour[i][size_t(d)]), bcc::opposite(d))].id = eid;
+    }
 }
 
 SparseLattice::SparseLattice(const SparseLattice& base, std::vector<Vec3i> points)

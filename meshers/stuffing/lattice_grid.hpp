@@ -126,6 +126,11 @@ class SparseLattice {
   // base with more points, none of them on an edge: `points` (unique, sorted by (z, y, x))
   // holds every point of base; the edges and their ids are base's.
   SparseLattice(const SparseLattice& base, std::vector<Vec3i> points);
+  // At most one edge per BCC direction and point, the shortest (e.g. the graded mesher's
+  // leaf lattice): neighbour[i][d] is the point at coords(i) + bcc::kDirections[d], or −1,
+  // symmetric. The pair constructor's lattice for these edges, ids included, without its
+  // bucketing and sorts: each point's edges are already in direction order.
+  SparseLattice(std::vector<Vec3i> points, const std::vector<std::array<int32_t, 14>>& neighbour, const Vec3d& origin, double h);
 
   int64_t size() const { return int64_t(points_.size()); }
   int64_t edge_count() const { return edge_count_; }
@@ -159,6 +164,7 @@ class SparseLattice {
 
  private:
   void sort_edges();  // each point's edges in tie-break order
+  Edge make_edge(int32_t i, int32_t j, int32_t id) const;  // the edge from i to j
   std::vector<Vec3i> points_;
   std::vector<int64_t> first_{0};
   std::vector<Edge> adj_;
@@ -173,7 +179,7 @@ class SparseLattice {
 std::pair<Vec3i, Vec3i> snapped_box(const Vec3d& lo, const Vec3d& hi, const Vec3d& origin, double h);
 
 // Lexicographic (z, y, x): the default warping order.
-inline bool zyx_less(const Vec3i& a, const Vec3i& b) {
+constexpr bool zyx_less(const Vec3i& a, const Vec3i& b) {
   if (a.z != b.z) return a.z < b.z;
   if (a.y != b.y) return a.y < b.y;
   return a.x < b.x;
