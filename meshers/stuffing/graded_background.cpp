@@ -8,8 +8,6 @@
 namespace certimesh::stuffing {
 namespace {
 
-Vec3i midpoint(const Vec3i& a, const Vec3i& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2}; }
-
 // Octants per slab of the parallel pass.
 constexpr int64_t kSlab = 256;
 
@@ -56,19 +54,43 @@ struct Emitter {
         if (q[a] != PP[a] && q[a] != PP[a] + 2 * W) return false;
       return true;
     };
-    // At level 0 no edge midpoint or face centre is a vertex (neither is a lattice point).
-    const auto find = [&](const Vec3i& p) { return L == 0 ? -1 : vertices.find(p); };
-    // The midpoint vertex of the edge between corners k1 and k2, looked up once per edge
-    // (each edge bounds two faces); −2: not looked up yet.
-    int32_t mid[8][8];
-    for (auto& row : mid)
-      for (int32_t& x : row) x = -2;
+    // Every look-up up front, prefetched together so that their cache misses overlap: the
+    // same-size neighbour across each face, and at level ≥ 1 the vertex at each face's
+    // centre and each edge's midpoint (at level 0 neither is a lattice point).
+    const CubeSet& level = tree.level(L);
+    Vec3i face_centre[3][2], neighbour[3][2], edge_mid[12];
+    for (int a = 0; a < 3; ++a)
+      for (int t = 0; t < 2; ++t) {
+        neighbour[a][t] = K + axis_vector(a, t ? 1 : -1);
+        level.prefetch(neighbour[a][t]);
+        face_centre[a][t] = P + axis_vector(a, t * W) + axis_vector((a + 1) % 3, half) + axis_vector((a + 2) % 3, half);
+      }
+    int n_mid = 0;
+    int mid_of[8][8];  // the edge between corners k1 and k2: its index in edge_mid
+    for (int k = 0; k < 8; ++k)
+      for (int a = 0; a < 3; ++a)
+        if (!((k >> a) & 1)) {
+          mid_of[k][k | 1 << a] = mid_of[k | 1 << a][k] = n_mid;
+          edge_mid[n_mid++] = GradedOctree::vertex(L, K, k) + axis_vector(a, half);
+        }
+    int32_t centre_id[3][2], neighbour_id[3][2], mid_id[12];
+    if (L == 0) {
+      for (auto& row : centre_id) row[0] = row[1] = -1;
+      for (int32_t& x : mid_id) x = -1;
+    } else {
+      for (const auto& row : face_centre) vertices.prefetch(row[0]), vertices.prefetch(row[1]);
+      for (const Vec3i& p : edge_mid) vertices.prefetch(p);
+      for (int a = 0; a < 3; ++a)
+        for (int t = 0; t < 2; ++t) centre_id[a][t] = vertices.find(face_centre[a][t]);
+      for (int i = 0; i < 12; ++i) mid_id[i] = vertices.find(edge_mid[i]);
+    }
+    for (int a = 0; a < 3; ++a)
+      for (int t = 0; t < 2; ++t) neighbour_id[a][t] = level.find(neighbour[a][t]);
     for (int a = 0; a < 3; ++a) {
       const int b = (a + 1) % 3, e = (a + 2) % 3;
       for (int t = 0; t < 2; ++t) {
-        V d{-1, P + axis_vector(a, t * W) + axis_vector(b, half) + axis_vector(e, half)};
-        d.id = find(d.p);
-        const int32_t id2 = tree.level(L).find(K + axis_vector(a, t ? 1 : -1));
+        V d{centre_id[a][t], face_centre[a][t]};
+        const int32_t id2 = neighbour_id[a][t];
         if (d.id < 0 && id2 >= 0 && t == 0) continue;  // created by the octant on the lower side
         V q[4], m[4];
         int qk[4];
@@ -78,9 +100,7 @@ struct Emitter {
         }
         for (int i = 0; i < 4; ++i) {
           const int k1 = qk[i], k2 = qk[(i + 1) % 4];
-          m[i].p = midpoint(q[i].p, q[(i + 1) % 4].p);
-          if (mid[k1][k2] == -2) mid[k1][k2] = mid[k2][k1] = find(m[i].p);
-          m[i].id = mid[k1][k2];
+          m[i] = {mid_id[mid_of[k1][k2]], edge_mid[mid_of[k1][k2]]};
         }
         bool centred = d.id >= 0;
         if (!centred && id2 < 0) {
@@ -153,8 +173,12 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
   for (int L = 0; L <= tree.top_level(); ++L) {
     const CubeSet& keys = tree.level(L);
     octant[size_t(L)].resize(keys.size());
-    for (size_t id = 0; id < keys.size(); ++id)
+    for (size_t id = 0; id < keys.size(); ++id) {
+      // The table slots of an octant two ahead start loading (its misses overlap these).
+      if (id + 2 < keys.size())
+        for (int k = 0; k < 9; ++k) vertices.prefetch(GradedOctree::vertex(L, keys[id + 2], k));
       for (int k = 0; k < 9; ++k) octant[size_t(L)][id][size_t(k)] = vertices.insert(GradedOctree::vertex(L, keys[id], k)).first;
+    }
   }
   const Emitter emitter{tree, vertices, octant};
   BackgroundGrid out;
@@ -168,6 +192,8 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
     std::vector<Slab> slabs(size_t((n + kSlab - 1) / kSlab));
     parallel_chunks(n, evaluation_threads(), kSlab, [&](int64_t b, int64_t e) {
       Slab& s = slabs[size_t(b / kSlab)];
+      s.tets.reserve(size_t(16 * (e - b)));  // 13-14 per octant on the bench's inputs
+      s.kinds.reserve(s.tets.capacity());
       for (int64_t i = b; i < e; ++i) emitter.octant_tets(L, order[size_t(i)], s);
     });
     for (const Slab& s : slabs) {
