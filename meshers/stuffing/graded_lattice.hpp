@@ -34,6 +34,10 @@ struct LeafLattice {
   // (the mesh's) has exactly these cut points.
   std::vector<int32_t> edge_cut;
   std::vector<CutPoint> cuts;
+  // Or, lattice left empty (from_function's last round looked only near the leaves it had
+  // just added), the fractions of every cut leaf edge: compute_cut_points with this cache
+  // gives a lattice with the leaf edges the same cut points without evaluating f.
+  CutCache cache;
 };
 // origin, h: the mesh lattice's (world positions and edge lengths).
 LeafLattice leaf_lattice(const CubeSet& leaves, const Vec3d& origin, double h);

@@ -35,14 +35,14 @@ void append_probes(const std::vector<Vec3i>& cubes, std::vector<Vec3i>& out) {
 // Batches below this size are evaluated on the calling thread.
 constexpr size_t kMinParallelBatch = 256;
 
-// (c) for the leaves, with violated(i, k) telling whether probe k (cube_probe) of leaf i
-// (its CubeSet id) is violated.
+// (c) for the leaves tested[0, n_tested) (the others of `leaves` too), with violated(i, k)
+// telling whether probe k (cube_probe) of tested[i] is violated.
 template <class Violated>
-std::vector<Vec3i> extra_octants_where(const CubeSet& leaves, Violated&& violated, bool need_violated_centre) {
+std::vector<Vec3i> extra_octants_where(const CubeSet& tested, size_t n_tested, const CubeSet& leaves, Violated&& violated, bool need_violated_centre) {
   PointIndex add;
-  for (size_t i = 0; i < leaves.size(); ++i) {
+  for (size_t i = 0; i < n_tested; ++i) {
     if (need_violated_centre && !violated(i, 8)) continue;
-    const Vec3i& o = leaves[i];
+    const Vec3i& o = tested[i];
     for (int a = 0; a < 3; ++a) {
       const int b = (a + 1) % 3, c = (a + 2) % 3;
       for (int t = 0; t < 2; ++t) {
@@ -188,7 +188,7 @@ int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const Cu
 
 std::vector<Vec3i> extra_octants_for(const CubeSet& leaves, const PointSet& violated, bool need_violated_centre) {
   return extra_octants_where(
-      leaves, [&](size_t i, int k) { return violated.contains(cube_probe(leaves[i], k)); }, need_violated_centre);
+      leaves, leaves.size(), leaves, [&](size_t i, int k) { return violated.contains(cube_probe(leaves[i], k)); }, need_violated_centre);
 }
 
 GradedOctree::GradedOctree(const std::vector<Vec3i>& leaves, const OctreeOptions& o) { build(CubeSet(leaves.begin(), leaves.end()), o); }
@@ -543,14 +543,47 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     ll.cuts = std::move(ps.cuts);
     *lattice_out = std::move(ll);
   };
+  // After a local round (below) no lattice of every leaf exists: the caller's gets the
+  // fractions of every cut leaf edge instead.
+  const auto keep_fractions = [lattice_out, &cuts] {
+    if (!lattice_out) return;
+    *lattice_out = {};
+    lattice_out->cache = std::move(cuts);
+  };
   size_t closed = 0;  // leaves [0, closed) meet the Continuation Condition
+  size_t asked = 0;   // leaves [0, asked) were in the last round's lattice
   while (true) {
     st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides, closed);
     closed = leaves.size();
     check_memory(leaves.size() + probes.size(), "octree");
     if (o.graded_extra_octants == ExtraOctants::None) break;
+    // A round after the first asks the rule only near the leaves added since the last round
+    // (fresh): leaves are only added, and cut fractions come from the cache, so elsewhere
+    // every probe keeps its leaf edges, their cuts and its violated mark, and the leaves the
+    // rule asked for there are leaves already. A fresh leaf's edges reach the probes of the
+    // leaves within one (Chebyshev distance) of it, and those probes' edges lie in the leaves
+    // within two: the round's lattice is theirs, and the rule is asked for the first ones
+    // (tested). The same leaves result as from the lattice of every leaf; local while the
+    // neighbourhoods are smaller than all leaves.
+    const bool local = asked > 0 && 125 * (leaves.size() - asked) < leaves.size();
+    CubeSet near;
+    size_t n_tested = leaves.size();
+    if (local) {
+      for (int ring = 1; ring <= 2; ++ring) {
+        for (size_t i = asked; i < leaves.size(); ++i)
+          for (int64_t dz = -ring; dz <= ring; ++dz)
+            for (int64_t dy = -ring; dy <= ring; ++dy)
+              for (int64_t dx = -ring; dx <= ring; ++dx) {
+                const Vec3i n = leaves[i] + Vec3i{dx, dy, dz};
+                if (leaves.contains(n)) near.insert(n);
+              }
+        if (ring == 1) n_tested = near.size();
+      }
+    }
+    asked = leaves.size();
+    const CubeSet& round_leaves = local ? near : leaves;
     // The leaf lattice (graded_lattice.hpp), its cut points and violated points.
-    LeafLattice ll = leaf_lattice(leaves, o.origin, h);
+    LeafLattice ll = leaf_lattice(round_leaves, o.origin, h);
     PointState ps;
     ps.value.resize(size_t(ll.lattice.size()));
     ps.digit.resize(ps.value.size());
@@ -569,10 +602,10 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     compute_cut_points(ps, ll.lattice, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, cuts.t.empty() ? nullptr : &cuts);
     const std::vector<uint8_t> vio = violated_points(ps, ll.lattice, warping_rule(o));
     const std::vector<Vec3i> add = extra_octants_where(
-        leaves, [&](size_t i, int k) { return vio[size_t(ll.leaf_points[i][size_t(k)])] != 0; },
+        round_leaves, n_tested, leaves, [&](size_t i, int k) { return vio[size_t(ll.leaf_points[i][size_t(k)])] != 0; },
         o.graded_extra_octants == ExtraOctants::Thesis);
     if (add.empty()) {
-      keep(ll, ps);
+      local ? keep_fractions() : keep(ll, ps);
       break;
     }
     int64_t added = 0;
@@ -585,11 +618,11 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       ++added;
     }
     if (added == 0) {
-      keep(ll, ps);
+      local ? keep_fractions() : keep(ll, ps);
       break;
     }
     st.extra_octants += added;
-    remember_cuts(ll.lattice, ps);
+    if (cuts.t.empty()) remember_cuts(ll.lattice, ps);  // with the cache, compute_cut_points filled it
   }
 
   GradedOctree t;

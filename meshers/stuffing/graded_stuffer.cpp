@@ -127,12 +127,14 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   const auto t_bg = std::chrono::steady_clock::now();
   const BackgroundGrid bg = graded_background(tree);
   for (BackgroundKind k : bg.kinds) ++gs.background_tets[size_t(k)];
-  // The extra-octant rule's leaf lattice has these edges already.
+  // The extra-octant rule's leaf lattice has these edges already; else the same lattice
+  // (ids included: the points only gain ranks in between) from the leaves.
   const SparseLattice lat = leaves.lattice.size() > 0 ? SparseLattice(leaves.lattice, bg.vertices)
                                                       : SparseLattice(bg.vertices, leaf_neighbours(tree.level(0), bg.leaf_points, bg.vertices.size()), o.origin, o.spacing);
   const bool cuts_known = leaves.lattice.size() > 0;
   std::vector<int32_t> known_edge_cut = std::move(leaves.edge_cut);
   std::vector<CutPoint> known_cuts = std::move(leaves.cuts);
+  CutCache known_fractions = std::move(leaves.cache);
   leaves = {};
   gs.background_vertices = lat.size();
   const double seconds_background = seconds_since(t_bg);
@@ -210,7 +212,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
     s.edge_cut = std::move(known_edge_cut);
     s.cuts = std::move(known_cuts);
   } else {
-    compute_cut_points(s, lat, eval, o.cut == CutMethod::Linear, o.bisection_tolerance);
+    compute_cut_points(s, lat, eval, o.cut == CutMethod::Linear, o.bisection_tolerance, known_fractions.t.empty() ? nullptr : &known_fractions);
   }
   st.cut_points = int64_t(s.cuts.size());
   st.seconds_cut_function = seconds_since(t_start) - seconds_background;
