@@ -79,10 +79,12 @@ double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* con
   *continued = false;
   if (!along_) return eval_(p);
   *continued = true;
-  // The previous new point of the chunk when it is within two leaf widths.
+  // The previous new point of the chunk when it is within 16 leaf widths (the background
+  // grid's coarse vertices, evaluated in the mesher, are rarely within two of one: with
+  // two, most of them took a whole evaluation, a winding number on a triangle surface).
   if (k > b) {
     const Vec3i& q = index_[first + size_t(k) - 1];
-    if (std::abs(q.x - p.x) <= 4 && std::abs(q.y - p.y) <= 4 && std::abs(q.z - p.z) <= 4)
+    if (std::abs(q.x - p.x) <= 32 && std::abs(q.y - p.y) <= 32 && std::abs(q.z - p.z) <= 32)
       if (const std::optional<double> v = along_(q, values_[first + size_t(k) - 1], p)) return *v;
   }
   // Else a BCC neighbour known before the batch (the 8 diagonal ones first: shorter).
