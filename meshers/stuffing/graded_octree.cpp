@@ -79,14 +79,12 @@ double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* con
   *continued = false;
   if (!along_) return eval_(p);
   *continued = true;
-  // The previous new point of the chunk when it is within 16 leaf widths (the background
-  // grid's coarse vertices, evaluated in the mesher, are rarely within two of one: with
-  // two, most of them took a whole evaluation, a winding number on a triangle surface).
-  if (k > b) {
-    const Vec3i& q = index_[first + size_t(k) - 1];
-    if (std::abs(q.x - p.x) <= 32 && std::abs(q.y - p.y) <= 32 && std::abs(q.z - p.z) <= 32)
-      if (const std::optional<double> v = along_(q, values_[first + size_t(k) - 1], p)) return *v;
-  }
+  // The previous new point of the chunk when it is within two leaf widths (the shortest
+  // segments first: a segment's cost grows with its length).
+  const auto near = [&p](const Vec3i& q, int64_t r) { return std::abs(q.x - p.x) <= r && std::abs(q.y - p.y) <= r && std::abs(q.z - p.z) <= r; };
+  const Vec3i* previous = k > b ? &index_[first + size_t(k) - 1] : nullptr;
+  if (previous && near(*previous, 4))
+    if (const std::optional<double> v = along_(*previous, values_[first + size_t(k) - 1], p)) return *v;
   // Else a BCC neighbour known before the batch (the 8 diagonal ones first: shorter).
   for (int d = 0; d < 14; ++d) {
     const Vec3i q = d < 8 ? Vec3i{p.x + ((d & 1) ? 1 : -1), p.y + ((d & 2) ? 1 : -1), p.z + ((d & 4) ? 1 : -1)} : p + axis_vector((d - 8) >> 1, (d & 1) ? 2 : -2);
@@ -95,6 +93,11 @@ double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* con
     if (const std::optional<double> v = along_(q, values_[size_t(id)], p)) return *v;
     break;
   }
+  // Else the previous point up to 16 leaf widths away, before a whole evaluation (a winding
+  // number on a triangle surface): the background grid's coarse vertices, evaluated by the
+  // stuffer, are rarely within two leaf widths of one another.
+  if (previous && !near(*previous, 4) && near(*previous, 32))
+    if (const std::optional<double> v = along_(*previous, values_[first + size_t(k) - 1], p)) return *v;
   *continued = false;
   return eval_(p);
 }
