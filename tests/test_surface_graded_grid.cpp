@@ -3,6 +3,7 @@
 // every tetrahedron is a class of the red-green local-size scheme.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -32,7 +33,7 @@ TEST(SurfaceGradedGrid, ConformingFilledAndGradedByTheField) {
   // With the green-2 shapes: the committed scheme alone over-refines (next test).
   const SchemeShapes shapes(test_support::with_green_two_shapes());
   const SurfaceGradedGridOptions o = box_options(3);
-  const auto field = parse_size_field("point:0.3,0.1,-0.2:0.25:1");
+  const auto field = parse_size_field("point:0.3,0.1,-0.2:0.1:0.5");
   const SurfaceGradedGrid g = red_green_grid(*field, o, shapes);
   EXPECT_LT(g.balance_refinements, g.size_refinements);
   ASSERT_FALSE(g.tets.empty());
@@ -79,32 +80,52 @@ TEST(SurfaceGradedGrid, ConformingFilledAndGradedByTheField) {
   EXPECT_TRUE(closures.count("red"));
   EXPECT_TRUE(closures.count("green-1 L1"));
   EXPECT_TRUE(closures.count("green-3 L1"));
-  // The size field holds at the vertices of every red tetrahedron above the finest level.
+  // The size rule: every red tetrahedron above the finest level has a vertex where h is at
+  // least its black edge (it is refined when h is below at all four).
   for (size_t t = 0; t < g.tets.size(); ++t) {
     if (g.closure[t] != "red" || g.level[t] == 0) continue;
-    for (int32_t v : g.tets[t]) EXPECT_GE(field->at(g.world(v, o)), o.spacing * double(1 << g.level[t]));
+    double most = 0;
+    for (int32_t v : g.tets[t]) most = std::max(most, field->at(g.world(v, o)));
+    EXPECT_GE(most, o.spacing * double(1 << g.level[t]));
   }
 }
 
 // The scheme's red-green classes come from one planar transition (green-1 and green-3
-// closures only). Around a point (and even along a plane, where the refined region is the
-// tetrahedra *touching* the fine zone, the patch's complement) a coarse tetrahedron gets
-// two split edges; without a green-2 class the grid must red-refine it, and that cascades:
-// balance refines (nearly) everything to the finest level. With the shapes of the
-// green-2 closures added, balance stays local. (A measured limitation of the scheme, here
+// closures only). Around a point a coarse tetrahedron gets two split edges; without a
+// green-2 class the grid must red-refine it, and that cascades: balance refines (nearly)
+// everything to the finest level. With the shapes of the green-2 closures added, balance
+// stays local. (A measured limitation of the scheme, here
 // so that it shows when the scheme gains those classes.)
 TEST(SurfaceGradedGrid, PointGradingCascadesWithoutGreenTwoClasses) {
   const SurfaceGradedGridOptions o = box_options(3);
-  const auto field = parse_size_field("point:0.3,0.1,-0.2:0.25:1");
+  const auto field = parse_size_field("point:0.3,0.1,-0.2:0.1:0.5");
   const SurfaceGradedGrid g = red_green_grid(*field, o, SchemeShapes(red_green_scheme()));
   EXPECT_GT(g.balance_refinements, 10 * g.size_refinements);
-  const SurfaceGradedGrid plane = red_green_grid(*parse_size_field("plane:0,0,1,0.1:0.25:1"), o, SchemeShapes(red_green_scheme()));
-  EXPECT_GT(plane.balance_refinements, plane.size_refinements);
   for (size_t t = 0; t < g.tets.size(); ++t) ASSERT_NE(g.closure[t], "green-2o L1");
   const cases::Scheme with_green2 = test_support::with_green_two_shapes();
   const SurfaceGradedGrid local = red_green_grid(*field, o, SchemeShapes(with_green2));
   EXPECT_LT(local.balance_refinements, local.size_refinements);
   EXPECT_LT(local.tets.size() * 10, g.tets.size());
+}
+
+// A field graded along an axis gives the patch's planar transitions exactly (the size rule
+// refines a tetrahedron when h is fine at all its vertices): no balance refinement, only
+// green-1 and green-3 closures, every level from the finest to the top — with the committed
+// classes alone. (With "any vertex or the centroid" the same fields cascaded: session 4.)
+TEST(SurfaceGradedGrid, AxisGradedFieldNeedsNoBalance) {
+  const SurfaceGradedGridOptions o = box_options(3);
+  for (const char* expr : {"plane:0,0,1,0.1:0.25:0.25", "plane:1,0,0,-0.6:0.25:0.25", "plane:0,-1,0,0.37:0.2:0.2"}) {
+    const auto field = parse_size_field(expr);
+    const SurfaceGradedGrid g = red_green_grid(*field, o, SchemeShapes(red_green_scheme()));
+    EXPECT_GT(g.size_refinements, 0) << expr;
+    EXPECT_EQ(g.balance_refinements, 0) << expr;
+    std::set<int> levels;
+    std::set<std::string> closures;
+    for (size_t t = 0; t < g.tets.size(); ++t) levels.insert(g.level[t]), closures.insert(g.closure[t]);
+    EXPECT_EQ(*levels.begin(), 0) << expr;
+    EXPECT_EQ(*levels.rbegin(), 3) << expr;
+    EXPECT_EQ(closures, (std::set<std::string>{"red", "green-1 L1", "green-3 L1"})) << expr;
+  }
 }
 
 TEST(SurfaceGradedGrid, FinestLevelIsTheUniformBccLattice) {

@@ -95,7 +95,7 @@ TEST(SurfaceGradedStuffer, SurfaceGradedSphereWarpsOutsideTheCaseModelAreRefused
   // crosses transitions at several levels. The warped uncut tetrahedra there have stars
   // that the planar-transition scheme does not model; the mesher finds them.
   const auto f = make_shape("sphere");
-  const auto h = parse_size_field("point:1,0,0:0.1:1");
+  const auto h = parse_size_field("point:1,0,0:0.05:0.5");
   const SurfaceGradedOptions o = options(0.1, 3);
   const cases::Scheme s = with_green_two_shapes();
   const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, s);
@@ -193,10 +193,10 @@ TEST(SurfaceGradedStuffer, InteriorGradedSphereMeshedByTheSchemeStencils) {
 }
 
 TEST(SurfaceGradedStuffer, PlaneGradedSphereTransitionsOutsideTheSchemeAreRefused) {
-  // Fine at the plane z = 0, coarser away from it: the grid cuts level-1 tetrahedra, and
-  // some cut ones have stars the scheme's one planar transition does not model (the grid's
-  // refined region is the tetrahedra touching the fine zone, not the patch's): refused with
-  // one line, no mesh — measured 138 at this setting (reports/surface-grading.md, session 4).
+  // Fine at the plane z = 0, coarser away from it, but steeply (gradient 0.5): the grid's
+  // transitions are the scheme's planar one, yet each level's band is so thin that stars
+  // at one transition reach the next, which the scheme's patch (one transition) does not
+  // model: refused with one line, no mesh (reports/surface-grading.md, session 5).
   const auto f = make_shape("sphere");
   const auto h = parse_size_field("plane:0,0,1,0:0.1:0.5");
   const SurfaceGradedOptions o = row9(0.1, 3);

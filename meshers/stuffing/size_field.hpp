@@ -1,7 +1,7 @@
 // Sizing fields of the surface-graded mesher (issue 17): h(x) > 0, the black-edge length (world
 // units) the background tetrahedra near x should not exceed. The mesher red-refines a
-// background tetrahedron while its black edge is longer than h at any of its vertices or its
-// centroid (surface_graded_grid.hpp); h below the finest spacing H means "finest".
+// background tetrahedron while its black edge is longer than h at all of its vertices
+// (surface_graded_grid.hpp); h below the finest spacing H means "finest".
 //
 // `--size-field EXPR|FILE` (a FILE holds one EXPR):
 //   const:H                        h = H

@@ -80,15 +80,32 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
   // Level-K BCC tetrahedra over the box: corners on E·Z³, centres on E·Z³ + E/2, E the
   // level's black edge in doubled units; around each pair of adjacent centres, the four
   // tetrahedra on the edges of the square face between them.
+  // The grid is balanced over the box grown by two level-K black edges (`reach`, doubled
+  // units): a tetrahedron with a vertex in the box lies within one black edge of it, and its
+  // vertices' stars within two. Beyond that, one more layer of level-K cells, refined by size
+  // alone, so the balanced region never sees the cover's jagged outer boundary (there a
+  // tetrahedron misses neighbours, and the split edges it sees are no transition of the
+  // scheme — balancing it cascades inward through the whole grid).
   const int64_t E = int64_t(2) << o.top_level;
   std::array<int64_t, 3> lo{}, hi{};
+  std::array<double, 3> reach_lo{}, reach_hi{};
   for (int a = 0; a < 3; ++a) {
     const double l = ((a == 0 ? o.lo.x : a == 1 ? o.lo.y : o.lo.z) - (a == 0 ? o.origin.x : a == 1 ? o.origin.y : o.origin.z)) / half;
     const double u = ((a == 0 ? o.hi.x : a == 1 ? o.hi.y : o.hi.z) - (a == 0 ? o.origin.x : a == 1 ? o.origin.y : o.origin.z)) / half;
     if (!(std::abs(l) < 1e12 && std::abs(u) < 1e12) || l > u) throw InputError("surface-graded grid: the box is empty or too large for the spacing");
-    lo[size_t(a)] = int64_t(std::floor(l / double(E))) - 1;
-    hi[size_t(a)] = int64_t(std::ceil(u / double(E))) + 1;
+    reach_lo[size_t(a)] = l - 2 * double(E);
+    reach_hi[size_t(a)] = u + 2 * double(E);
+    lo[size_t(a)] = int64_t(std::floor(reach_lo[size_t(a)] / double(E))) - 1;
+    hi[size_t(a)] = int64_t(std::ceil(reach_hi[size_t(a)] / double(E))) + 1;
   }
+  const auto within_reach = [&](const Tet& t) {
+    for (int a = 0; a < 3; ++a) {
+      const auto c = [&](const Vec3i& p) { return double(a == 0 ? p.x : a == 1 ? p.y : p.z); };
+      const double mn = std::min({c(t[0]), c(t[1]), c(t[2]), c(t[3])}), mx = std::max({c(t[0]), c(t[1]), c(t[2]), c(t[3])});
+      if (mx < reach_lo[size_t(a)] || mn > reach_hi[size_t(a)]) return false;
+    }
+    return true;
+  };
   if ((hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]) > 20'000'000) throw InputError("surface-graded grid: too many top-level tetrahedra; raise the top level or H");
   std::vector<Leaf> leaves;
   for (int64_t x = lo[0]; x < hi[0]; ++x)
@@ -118,24 +135,29 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
       alive.push_back(1);
     }
   };
-  // Size: breadth-first over the leaves (new children are visited as they are appended).
-  for (size_t i = 0; i < leaves.size(); ++i) {
-    const Leaf& l = leaves[i];
-    if (l.level == 0) continue;
-    const double edge = o.spacing * double(int64_t(1) << l.level);
-    Vec3d cen{0, 0, 0};
-    bool fine = false;
-    for (const auto& v : l.t) {
-      const Vec3d w = world(v);
-      cen = cen + w;
-      fine |= field.at(w) < edge;
+  // Size: breadth-first over the leaves not yet sized (new children are visited as they are
+  // appended) — after the balance too, whose children can be fine enough to refine.
+  size_t sized = 0;
+  const auto size_pass = [&] {
+    for (; sized < leaves.size(); ++sized) {
+      const size_t i = sized;
+      if (!alive[i] || leaves[i].level == 0) continue;
+      // Every vertex fine (not any vertex, nor the centroid): where h is monotone across a
+      // lattice plane the refined region is the tetrahedra with all vertices on its fine
+      // side — bounded by a lattice plane, the transition of the scheme's red-green patch
+      // (cases::red_green_patch), whose green closures are the scheme's classes. The
+      // centroid alone gives that only for half the positions of the threshold (a BCC
+      // tetrahedron straddling a (001) lattice plane has its centroid on it).
+      const double edge = o.spacing * double(int64_t(1) << leaves[i].level);
+      bool fine = true;
+      for (const auto& v : leaves[i].t) fine = fine && field.at(world(v)) < edge;
+      if (fine) {
+        refine(i);
+        ++g.size_refinements;
+      }
     }
-    fine |= field.at(Vec3d{cen.x / 4, cen.y / 4, cen.z / 4}) < edge;
-    if (fine) {
-      refine(i);
-      ++g.size_refinements;
-    }
-  }
+  };
+  size_pass();
   // The split edges of a leaf, in kTetEdges order; false when an edge is split twice.
   const auto split_edges = [&](const Tet& t, std::vector<std::pair<int, int>>& split) {
     split.clear();
@@ -170,6 +192,7 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
     for (size_t i = 0; i < leaves.size(); ++i) {
       if (!alive[i]) continue;
       const Tet t = leaves[i].t;
+      if (!within_reach(t)) continue;
       if (!split_edges(t, split) || !closable(t, split)) {
         if (leaves[i].level == 0) throw std::logic_error("surface-graded grid: a finest-level tetrahedron with a split edge");
         refine(i);
@@ -177,13 +200,17 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
         changed = true;
       }
     }
+    size_pass();
   }
   // Green closure and classification.
   PointIndex out_verts;
   for (size_t i = 0; i < leaves.size(); ++i) {
     if (!alive[i]) continue;
     const Tet& t = leaves[i].t;
-    split_edges(t, split);
+    // Out of reach, a tetrahedron the scheme cannot close is left out (nothing the mesher
+    // outputs, or a star it reads, touches it).
+    const bool ok = split_edges(t, split) && closable(t, split);
+    if (!ok && !within_reach(t)) continue;
     std::string kind = "red";
     std::vector<Tet> kids = split.empty() ? std::vector<Tet>{t} : cases::green_children(t, split, kind);
     if (split.empty()) kind = "red";

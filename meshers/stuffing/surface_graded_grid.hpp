@@ -6,11 +6,21 @@
 //           children (cases::red_children, the octahedron split along its black diagonal),
 //           so every red tetrahedron is a BCC tetrahedron of the one lattice family;
 //   size    starting from level `top_level` over the box, a red tetrahedron of level k > 0
-//           is red-refined while h < 2^k·H at one of its vertices or its centroid;
+//           is red-refined while h < 2^k·H at every one of its vertices (so a red
+//           tetrahedron left at level k > 0 has a vertex where h ≥ 2^k·H; pass h/2 for
+//           "h ≥ the black edge everywhere"). Every vertex, not any: where h is monotone
+//           across a (001) lattice plane the refined region is then the tetrahedra with all
+//           vertices on its fine side — the one planar transition of the scheme's red-green
+//           patch, so a sizing field graded along an axis needs no balance refinement;
 //   balance a red tetrahedron is red-refined as well when an edge of it is split twice (a
 //           neighbour two levels finer), or its split edges form a pattern whose green
 //           closure (cases::green_children) has a child of a shape the scheme lacks —
-//           repeated until nothing changes, so only the scheme's shapes occur;
+//           repeated (with the size rule on the new children) until nothing changes, so
+//           only the scheme's shapes occur. Balanced are the tetrahedra within two level-K
+//           black edges of the box (all a tetrahedron meeting the box and its vertices' stars
+//           can touch); one more layer of level-K cells beyond is refined by size alone and
+//           left out where it cannot be closed, so the cover's jagged outer boundary (no
+//           transition of the scheme) does not cascade inward;
 //   green   every other red tetrahedron with split edges is closed by cases::green_children,
 //           the very closure the prover's red-green patch (cases::red_green_patch) uses.
 // Each output tetrahedron is classified by its exact integer shape against the scheme's
@@ -57,7 +67,7 @@ struct SurfaceGradedGridOptions {
   double spacing = 0.1;   // H: the finest black-edge length (world)
   Vec3d origin{0, 0, 0};  // world position of lattice point (0,0,0)
   int top_level = 4;      // the coarsest level K ≥ 0: black edge 2^K·H
-  Vec3d lo{0, 0, 0}, hi{0, 0, 0};  // world box the grid covers (the level-K tetrahedra meeting it)
+  Vec3d lo{0, 0, 0}, hi{0, 0, 0};  // world box the grid covers, balanced, with its tetrahedra's stars
 };
 
 struct SurfaceGradedGrid {
