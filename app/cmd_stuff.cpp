@@ -15,6 +15,7 @@
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "meshers/stuffing/surface_graded_sizes.hpp"
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
 #include "verifier/scheme_prover.hpp"
 
@@ -87,6 +88,7 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
                                      : std::array<verifier::ColumnResult, verifier::kColumns>{};
   const stuffing::SurfaceGradedParts p = stuffing::stuff_surface_graded_parts(f, *field, so, scheme);
   const MeshQuality q = measure_quality(p.mesh);
+  const stuffing::SurfaceSizes sizes = stuffing::surface_sizes(p);
   if (!a.quiet) {
     int lo = 99, hi = -1;
     for (int32_t t : p.cut_tets) lo = std::min(lo, int(p.grid.level[size_t(t)])), hi = std::max(hi, int(p.grid.level[size_t(t)]));
@@ -99,6 +101,14 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     std::printf("output: %zu uncut background tetrahedra whole, %zu cut ones (levels %d..%d) by stencils into %lld tetrahedra\n", p.uncut_tets.size(),
                 p.cut_tets.size(), hi < 0 ? 0 : lo, hi, (long long)p.stencil_tets);
     std::printf("%s", quality_table(q).c_str());
+    // The surface grading: boundary triangles by the level of their background tetrahedron.
+    std::string per_level;
+    for (const auto& l : sizes.levels)
+      per_level += (per_level.empty() ? "" : ", ") + std::string("level ") + std::to_string(l.level) + " " + fmt_g(l.mean_longest_edge) + " (" +
+                   std::to_string(l.triangles) + ")";
+    if (!sizes.levels.empty())
+      std::printf("surface grading: mean longest triangle edge by background level %s; coarsest/finest %.2fx; longest edges %g .. %g\n", per_level.c_str(),
+                  sizes.ratio(), sizes.min_longest_edge, sizes.max_longest_edge);
   }
   const std::string refused = stuffing::refusal(p, scheme.name);
   if (!refused.empty()) {
@@ -114,6 +124,11 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     j["stencil_tetrahedra"] = p.stencil_tets;
     j["clamped_cut_points"] = p.clamped;
     j["alpha_row"] = options.alpha_row ? nlohmann::json(*options.alpha_row) : nlohmann::json(nullptr);
+    nlohmann::json levels = nlohmann::json::array();
+    for (const auto& l : sizes.levels)
+      levels.push_back({{"level", l.level}, {"triangles", l.triangles}, {"mean_longest_edge", l.mean_longest_edge}, {"mean_area", l.mean_area}});
+    j["surface_levels"] = levels;
+    j["surface_size_ratio"] = sizes.ratio();
     write_json_file(a.json, j.dump(2));
   }
   if (a.check_bounds) {

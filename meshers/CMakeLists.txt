@@ -54,5 +54,6 @@ add_subdirectory(improve)
 add_library(certimesh_surface_graded STATIC
   stuffing/surface_graded_classes.cpp
   stuffing/surface_graded_grid.cpp
+  stuffing/surface_graded_sizes.cpp
   stuffing/surface_graded_stuffer.cpp)
 target_link_libraries(certimesh_surface_graded PUBLIC certimesh_cases certimesh_meshers)

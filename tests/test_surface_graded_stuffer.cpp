@@ -16,10 +16,13 @@
 #include "meshers/domains/shapes.hpp"
 #include "meshers/domains/triangle_surface.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
+#include "meshers/stuffing/surface_graded_sizes.hpp"
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
 #include "support_cli.hpp"
 #include "support_models.hpp"
 #include "support_surface_graded.hpp"
+#include "verifier/scheme_prover.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -222,11 +225,68 @@ TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
   EXPECT_NE(r.out.find("check-bounds: min_dihedral"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("LEAVES THE BOUND"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("boundary closed 2-manifold       yes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("surface grading: mean longest triangle edge by background level level 0 "), std::string::npos) << r.out;
   std::ifstream written(out);
   EXPECT_TRUE(written.good());
   const auto row3 = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field const:0.2 --top-level 0 --check-bounds --alpha-row 3 -q");
   EXPECT_EQ(row3.code, 2) << row3.err;
   EXPECT_NE(row3.err.find("is not a single-sided unordered row of scheme surface-graded"), std::string::npos) << row3.err;
+}
+
+// Issue 17's mesh bullet, with a sizing graded along an axis (the scheme's planar
+// transition, no balance refinement): a sphere and bunny00 whose boundary triangles, grouped
+// by their background level, grow at least 4x in mean longest edge from the finest level to
+// the coarsest; fewer tetrahedra than interior-only grading (stuff --graded, row 9) at the
+// same finest H; every angle inside the scheme's row 9 bounds from the proof this test runs
+// (what --check-bounds does); closed 2-manifold boundary of one component, no inverted
+// tetrahedron, nothing refused.
+TEST(SurfaceGradedStuffer, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {
+  verifier::ProveOptions po;
+  po.tolerance_deg = 1e-2;
+  const auto proof = verifier::prove_scheme_row(full_scheme(), 9, cases::scheme_row_spec(full_scheme(), 9), po);
+  ASSERT_TRUE(proof.variants.at(0).safe);
+  const auto& bounds = proof.variants.at(0).combined;
+  struct Run {
+    std::string name;
+    CutFunctionPtr f;
+    double H;
+    std::string field;
+  };
+  std::vector<Run> runs;
+  runs.push_back({"sphere", make_shape("sphere"), 0.05, "plane:0,0,1,-1:0.05:0.25"});
+  const std::string bunny = test_support::cgal_model("bunny00.off");
+  if (!bunny.empty()) {
+    // H about the bounding-box diagonal / 60. At level 3 (8H) thin parts are near the
+    // resolution limit: at H = 0.025 the same field gives a boundary that is not a 2-manifold.
+    runs.push_back({"bunny00", load_triangle_surface(bunny), 0.0267, "plane:1,0,0,-0.5:0.0267:0.25"});
+  }
+  for (const Run& run : runs) {
+    SCOPED_TRACE(run.name + " " + run.field);
+    const SurfaceGradedOptions o = row9(run.H, 3);
+    const SurfaceGradedParts p = stuff_surface_graded_parts(*run.f, *parse_size_field(run.field), o, full_scheme());
+    EXPECT_EQ(p.grid.balance_refinements, 0);
+    expect_sound_parts(p, o);
+    expect_conforming_mesh(p);
+    const MeshQuality q = measure_quality(p.mesh);
+    EXPECT_EQ(q.boundary_euler_characteristic, 2);
+    const double measured[verifier::kColumns] = {q.dihedral_deg.min, q.dihedral_deg.max, q.plane_deg.min,
+                                                 q.plane_deg.max,    q.exposed_plane_deg.min, q.exposed_plane_deg.max};
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      ASSERT_TRUE(bounds[size_t(c)].bounded);
+      if (c % 2 == 0) EXPECT_GE(measured[c], bounds[size_t(c)].bound - 1e-9) << verifier::column_name(verifier::Column(c));
+      else EXPECT_LE(measured[c], bounds[size_t(c)].bound + 1e-9) << verifier::column_name(verifier::Column(c));
+    }
+    const SurfaceSizes sizes = surface_sizes(p);
+    ASSERT_GE(sizes.levels.size(), 4u);  // levels 0..3 on the surface
+    EXPECT_EQ(sizes.levels.front().level, 0);
+    EXPECT_GE(sizes.ratio(), 4.0);
+    EXPECT_GT(p.clamped, 0);  // transitions are cut: the clamp path runs
+    StuffingOptions g = o.stuffing;
+    const StuffingResult interior = stuff_graded(*run.f, g);
+    EXPECT_LT(p.mesh.tets.size(), interior.mesh.tets.size());
+    std::printf("%s: %zu tetrahedra (stuff --graded: %zu), surface %.2fx over levels %d..%d, dihedral %.4f..%.4f\n", run.name.c_str(), p.mesh.tets.size(),
+                interior.mesh.tets.size(), sizes.ratio(), sizes.levels.front().level, sizes.levels.back().level, q.dihedral_deg.min, q.dihedral_deg.max);
+  }
 }
 
 }  // namespace

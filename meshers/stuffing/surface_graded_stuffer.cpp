@@ -174,6 +174,7 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
       std::array<int32_t, 4> ids;
       for (int k = 0; k < 4; ++k) ids[size_t(k)] = vertex_id(T[size_t(k)]);
       mesh.tets.push_back(ids);
+      r.source.push_back(int32_t(t));
       r.uncut_tets.push_back(int32_t(t));
       if (warped && classes.match(star_class(g, edges, int32_t(t))).cls < 0) r.uncovered_tets.push_back(int32_t(t));
       continue;
@@ -269,24 +270,34 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
       }
       if (reflected) std::swap(ids[2], ids[3]);
       mesh.tets.push_back(ids);
+      r.source.push_back(int32_t(t));
       ++r.stencil_tets;
     }
   }
   // Its boundary: the faces of one output tetrahedron (counter-clockwise from outside); a
   // face of one owner with a vertex off the cut surface would be a crack between stencils.
-  std::map<std::array<int32_t, 3>, std::pair<int, std::array<int32_t, 3>>> faces;
-  for (const auto& T : mesh.tets)
+  struct FaceUse {
+    int count = 0;
+    std::array<int32_t, 3> tri{};
+    int32_t tet = -1;
+  };
+  std::map<std::array<int32_t, 3>, FaceUse> faces;
+  for (size_t k = 0; k < mesh.tets.size(); ++k) {
+    const auto& T = mesh.tets[k];
     for (const auto& fv : kTetFaces) {
       const std::array<int32_t, 3> tri{T[size_t(fv[0])], T[size_t(fv[1])], T[size_t(fv[2])]};
       std::array<int32_t, 3> key = tri;
       std::sort(key.begin(), key.end());
-      auto& e = faces[key];
-      ++e.first;
-      e.second = tri;
+      FaceUse& e = faces[key];
+      ++e.count;
+      e.tri = tri;
+      e.tet = int32_t(k);
     }
+  }
   for (const auto& [key, e] : faces)
-    if (e.first == 1) {
-      mesh.boundary.push_back(e.second);
+    if (e.count == 1) {
+      mesh.boundary.push_back(e.tri);
+      r.boundary_tet.push_back(e.tet);
       if (!on_surface[size_t(key[0])] || !on_surface[size_t(key[1])] || !on_surface[size_t(key[2])]) ++r.open_faces;
     }
   return r;

@@ -55,6 +55,8 @@ struct SurfaceGradedParts {
   std::vector<int32_t> warped_along;  // per grid vertex: the neighbour whose edge it warped along, or −1
   std::vector<int8_t> warp_quarters;  // per grid vertex: that edge's local_size_quarters (0: not warped)
   TetMesh mesh;                     // the output: uncut tetrahedra whole, cut ones by stencils
+  std::vector<int32_t> source;      // per output tetrahedron: the grid tetrahedron it comes from
+  std::vector<int32_t> boundary_tet;  // per boundary triangle: the output tetrahedron it bounds
   std::vector<int32_t> uncut_tets;  // grid tetrahedra output whole
   std::vector<int32_t> cut_tets;    // grid tetrahedra with a + and a − vertex after warping
   std::map<std::string, int64_t> cut_by_class;  // cut tetrahedra per shape tag
