@@ -98,6 +98,9 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     std::printf("grid: %zu background tetrahedra, %zu vertices (%lld size and %lld balance refinements); %lld cut points (%lld clamped), %lld warped vertices\n",
                 p.grid.tets.size(), p.grid.vertices.size(), (long long)p.grid.size_refinements, (long long)p.grid.balance_refinements,
                 (long long)p.cut_points, (long long)p.clamped, (long long)p.warped);
+    if (p.rounds > 0)
+      std::printf("retries: %d rounds refined the grid to level 0 at %zu vertices of tetrahedra whose stars the scheme lacks\n", p.rounds,
+                  p.grid_options.fine_at.size());
     std::printf("output: %zu uncut background tetrahedra whole, %zu cut ones (levels %d..%d) by stencils into %lld tetrahedra\n", p.uncut_tets.size(),
                 p.cut_tets.size(), hi < 0 ? 0 : lo, hi, (long long)p.stencil_tets);
     std::printf("%s", quality_table(q).c_str());
@@ -123,6 +126,7 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     j["cut_background_tetrahedra"] = p.cut_tets.size();
     j["stencil_tetrahedra"] = p.stencil_tets;
     j["clamped_cut_points"] = p.clamped;
+    j["retry_rounds"] = p.rounds;
     j["alpha_row"] = options.alpha_row ? nlohmann::json(*options.alpha_row) : nlohmann::json(nullptr);
     nlohmann::json levels = nlohmann::json::array();
     for (const auto& l : sizes.levels)

@@ -101,7 +101,9 @@ TEST(SurfaceGradedStuffer, SurfaceGradedSphereWarpsOutsideTheCaseModelAreRefused
   const auto h = parse_size_field("point:1,0,0:0.05:0.5");
   const SurfaceGradedOptions o = options(0.1, 3);
   const cases::Scheme s = with_green_two_shapes();
-  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, s);
+  SurfaceGradedOptions once = o;
+  once.refine_rounds = 0;
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, once, s);
   std::set<int> cut_levels;
   for (int32_t t : p.cut_tets) cut_levels.insert(p.grid.level[size_t(t)]);
   EXPECT_GE(cut_levels.size(), 3u);
@@ -202,7 +204,8 @@ TEST(SurfaceGradedStuffer, PlaneGradedSphereTransitionsOutsideTheSchemeAreRefuse
   // model: refused with one line, no mesh (reports/surface-grading.md, session 5).
   const auto f = make_shape("sphere");
   const auto h = parse_size_field("plane:0,0,1,0:0.1:0.5");
-  const SurfaceGradedOptions o = row9(0.1, 3);
+  SurfaceGradedOptions o = row9(0.1, 3);
+  o.refine_rounds = 0;
   const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, full_scheme());
   std::set<int> cut_levels;
   for (int32_t t : p.cut_tets) cut_levels.insert(p.grid.level[size_t(t)]);
@@ -213,6 +216,22 @@ TEST(SurfaceGradedStuffer, PlaneGradedSphereTransitionsOutsideTheSchemeAreRefuse
   EXPECT_EQ(line.find('\n'), std::string::npos);
   EXPECT_EQ(measure_quality(p.mesh).inverted_tetrahedra, 0);
   EXPECT_THROW(stuff_surface_graded(*f, *h, o, full_scheme()), UnstenciledCut);
+}
+
+// The same field with the retries (the default): the grid is refined to level 0 around
+// the tetrahedra whose stars the scheme lacks until none is left, and the mesh comes out —
+// conforming and from the scheme's classes alone (here graded only inside: the refinement
+// around those stars cascades to the finest level near the surface).
+TEST(SurfaceGradedStuffer, RetriesRefineAwayStarsTheSchemeLacks) {
+  const auto f = make_shape("sphere");
+  const auto h = parse_size_field("plane:0,0,1,0:0.1:0.5");
+  const SurfaceGradedOptions o = row9(0.1, 3);
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, full_scheme());
+  EXPECT_GE(p.rounds, 1);
+  EXPECT_FALSE(p.grid_options.fine_at.empty());
+  expect_sound_parts(p, o);
+  expect_conforming_mesh(p);
+  EXPECT_NO_THROW(stuff_surface_graded(*f, *h, o, full_scheme()));
 }
 
 TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {

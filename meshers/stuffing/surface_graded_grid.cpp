@@ -137,6 +137,7 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
   };
   // Size: breadth-first over the leaves not yet sized (new children are visited as they are
   // appended) — after the balance too, whose children can be fine enough to refine.
+  const PointIndex fine_at(o.fine_at.begin(), o.fine_at.end());
   size_t sized = 0;
   const auto size_pass = [&] {
     for (; sized < leaves.size(); ++sized) {
@@ -149,8 +150,12 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
       // centroid alone gives that only for half the positions of the threshold (a BCC
       // tetrahedron straddling a (001) lattice plane has its centroid on it).
       const double edge = o.spacing * double(int64_t(1) << leaves[i].level);
-      bool fine = true;
-      for (const auto& v : leaves[i].t) fine = fine && field.at(world(v)) < edge;
+      bool fine = true, forced = false;
+      for (const auto& v : leaves[i].t) {
+        fine = fine && field.at(world(v)) < edge;
+        forced = forced || fine_at.contains(v);
+      }
+      fine = fine || forced;
       if (fine) {
         refine(i);
         ++g.size_refinements;

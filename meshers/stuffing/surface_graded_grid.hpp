@@ -68,6 +68,9 @@ struct SurfaceGradedGridOptions {
   Vec3d origin{0, 0, 0};  // world position of lattice point (0,0,0)
   int top_level = 4;      // the coarsest level K ≥ 0: black edge 2^K·H
   Vec3d lo{0, 0, 0}, hi{0, 0, 0};  // world box the grid covers, balanced, with its tetrahedra's stars
+  // Doubled coordinates: every tetrahedron above level 0 with a vertex here is refined as if
+  // h were fine (the stuffer's retry around tetrahedra whose stars the scheme lacks).
+  std::vector<Vec3i> fine_at;
 };
 
 struct SurfaceGradedGrid {

@@ -10,6 +10,7 @@
 #include "cases/surface_patches.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
+#include "meshers/stuffing/graded_point_index.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
 #include "meshers/stuffing/stencil_table.hpp"
 #include "meshers/stuffing/surface_graded_classes.hpp"
@@ -17,6 +18,8 @@
 
 namespace certimesh::stuffing {
 namespace {
+
+constexpr const char* kUnmatched = "class with stars not in the scheme";
 
 bcc::EdgeColor colour(const Vec3i& d) {
   const int64_t x = std::abs(d.x), y = std::abs(d.y), z = std::abs(d.z);
@@ -61,8 +64,11 @@ std::string refusal(const SurfaceGradedParts& p, const std::string& scheme_name)
   return line.empty() ? line : "surface-graded stuffing: " + line + "; no mesh written";
 }
 
-SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme) {
-  validate(o.stuffing);
+namespace {
+
+// One round: the grid (refined at fine_at too), warping, the output and what was refused.
+SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme,
+                               const std::vector<Vec3i>& fine_at) {
   if (o.stuffing.ordered_warping) throw InputError("--graded-surface warps unordered (§3.1.3); --ordered-warping is not supported with it");
   if (o.stuffing.double_sided || o.stuffing.box) throw InputError("--graded-surface meshes one side: --double-sided and --box are not supported with it");
   SurfaceGradedParts r;
@@ -70,6 +76,7 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
   go.spacing = o.stuffing.spacing;
   go.origin = o.stuffing.origin;
   go.top_level = o.top_level;
+  go.fine_at = fine_at;
   // The domain's bounds with a margin of one finest cell: every cut lies in the grid.
   const Box3 b = f.bounds();
   const double m = o.stuffing.spacing;
@@ -159,6 +166,7 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
   };
   const auto refuse = [&](int32_t t, const std::string& why) {
     r.refused_tets.push_back(t);
+    if (why == kUnmatched) r.unmatched_tets.push_back(t);
     ++r.refused_by_reason[why + " (" + shapes.tag(g.shape[size_t(t)]) + ")"];
   };
   for (size_t t = 0; t < g.tets.size(); ++t) {
@@ -183,7 +191,7 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
     ++r.cut_by_class[shapes.tag(g.shape[t])];
     const SchemeClassMap::Match m = classes.match(star_class(g, edges, int32_t(t)));
     if (m.cls < 0) {
-      refuse(int32_t(t), "class with stars not in the scheme");
+      refuse(int32_t(t), kUnmatched);
       continue;
     }
     const cases::WholeClass& wc = scheme.whole[size_t(m.cls)];
@@ -301,6 +309,30 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
       if (!on_surface[size_t(key[0])] || !on_surface[size_t(key[1])] || !on_surface[size_t(key[2])]) ++r.open_faces;
     }
   return r;
+}
+
+}  // namespace
+
+SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme) {
+  validate(o.stuffing);
+  if (o.refine_rounds < 0) throw InputError("surface-graded stuffing: refine_rounds must be >= 0");
+  std::vector<Vec3i> fine_at;
+  for (int round = 0;; ++round) {
+    SurfaceGradedParts p = stuff_round(f, h, o, scheme, fine_at);
+    p.rounds = round;
+    if (round == o.refine_rounds) return p;
+    // The vertices of what the scheme lacks the stars of; a round that adds none changes nothing.
+    std::vector<int32_t> lacking = p.unmatched_tets;
+    lacking.insert(lacking.end(), p.uncovered_tets.begin(), p.uncovered_tets.end());
+    const size_t before = fine_at.size();
+    PointIndex seen(fine_at.begin(), fine_at.end());
+    for (int32_t t : lacking)
+      for (int32_t v : p.grid.tets[size_t(t)]) {
+        const Vec3i& x = p.grid.vertices[size_t(v)];
+        if (seen.insert(x).second) fine_at.push_back(x);
+      }
+    if (fine_at.size() == before) return p;
+  }
 }
 
 TetMesh stuff_surface_graded(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme) {

@@ -45,6 +45,11 @@ namespace certimesh::stuffing {
 struct SurfaceGradedOptions {
   StuffingOptions stuffing;  // spacing (the finest H), origin, α, cut method and tolerance
   int top_level = 4;         // the coarsest level: black edge 2^top_level·H
+  // Retries: while tetrahedra are outside the scheme for their stars (cut ones matching no
+  // class, warped uncut ones outside the case model), the grid is built again with every
+  // tetrahedron above level 0 at their vertices refined, at most this many times (0: refuse
+  // at once). Soundness does not depend on it: every round's output is checked whole.
+  int refine_rounds = 8;
 };
 
 struct SurfaceGradedParts {
@@ -61,6 +66,7 @@ struct SurfaceGradedParts {
   std::vector<int32_t> cut_tets;    // grid tetrahedra with a + and a − vertex after warping
   std::map<std::string, int64_t> cut_by_class;  // cut tetrahedra per shape tag
   std::vector<int32_t> refused_tets;            // cut tetrahedra outside the scheme (not output)
+  std::vector<int32_t> unmatched_tets;          // those of them whose class with stars is not in it
   std::map<std::string, int64_t> refused_by_reason;
   int64_t stencil_tets = 0;  // output tetrahedra from stencils
   int64_t clamped = 0;       // cut points the clamp moved
@@ -70,6 +76,7 @@ struct SurfaceGradedParts {
   // whole class of the scheme: their warps are outside the proven case model.
   std::vector<int32_t> uncovered_tets;
   int64_t cut_points = 0, warped = 0, evaluations = 0;
+  int rounds = 0;  // retries run (SurfaceGradedOptions::refine_rounds); grid_options.fine_at: their vertices
 };
 
 // The refusal (exit 1): what() is one line naming the reasons and counts.
