@@ -16,10 +16,13 @@
 #include "meshers/domains/shapes.hpp"
 #include "meshers/domains/triangle_surface.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
+#include "meshers/stuffing/surface_graded_sizes.hpp"
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
 #include "support_cli.hpp"
 #include "support_models.hpp"
 #include "support_surface_graded.hpp"
+#include "verifier/scheme_prover.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -95,10 +98,12 @@ TEST(SurfaceGradedStuffer, SurfaceGradedSphereWarpsOutsideTheCaseModelAreRefused
   // crosses transitions at several levels. The warped uncut tetrahedra there have stars
   // that the planar-transition scheme does not model; the mesher finds them.
   const auto f = make_shape("sphere");
-  const auto h = parse_size_field("point:1,0,0:0.1:1");
+  const auto h = parse_size_field("point:1,0,0:0.05:0.5");
   const SurfaceGradedOptions o = options(0.1, 3);
   const cases::Scheme s = with_green_two_shapes();
-  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, s);
+  SurfaceGradedOptions once = o;
+  once.refine_rounds = 0;
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, once, s);
   std::set<int> cut_levels;
   for (int32_t t : p.cut_tets) cut_levels.insert(p.grid.level[size_t(t)]);
   EXPECT_GE(cut_levels.size(), 3u);
@@ -193,13 +198,14 @@ TEST(SurfaceGradedStuffer, InteriorGradedSphereMeshedByTheSchemeStencils) {
 }
 
 TEST(SurfaceGradedStuffer, PlaneGradedSphereTransitionsOutsideTheSchemeAreRefused) {
-  // Fine at the plane z = 0, coarser away from it: the grid cuts level-1 tetrahedra, and
-  // some cut ones have stars the scheme's one planar transition does not model (the grid's
-  // refined region is the tetrahedra touching the fine zone, not the patch's): refused with
-  // one line, no mesh — measured 138 at this setting (reports/surface-grading.md, session 4).
+  // Fine at the plane z = 0, coarser away from it, but steeply (gradient 0.5): the grid's
+  // transitions are the scheme's planar one, yet each level's band is so thin that stars
+  // at one transition reach the next, which the scheme's patch (one transition) does not
+  // model: refused with one line, no mesh (reports/surface-grading.md, session 5).
   const auto f = make_shape("sphere");
   const auto h = parse_size_field("plane:0,0,1,0:0.1:0.5");
-  const SurfaceGradedOptions o = row9(0.1, 3);
+  SurfaceGradedOptions o = row9(0.1, 3);
+  o.refine_rounds = 0;
   const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, full_scheme());
   std::set<int> cut_levels;
   for (int32_t t : p.cut_tets) cut_levels.insert(p.grid.level[size_t(t)]);
@@ -212,6 +218,22 @@ TEST(SurfaceGradedStuffer, PlaneGradedSphereTransitionsOutsideTheSchemeAreRefuse
   EXPECT_THROW(stuff_surface_graded(*f, *h, o, full_scheme()), UnstenciledCut);
 }
 
+// The same field with the retries (the default): the grid is refined to level 0 around
+// the tetrahedra whose stars the scheme lacks until none is left, and the mesh comes out —
+// conforming and from the scheme's classes alone (here graded only inside: the refinement
+// around those stars cascades to the finest level near the surface).
+TEST(SurfaceGradedStuffer, RetriesRefineAwayStarsTheSchemeLacks) {
+  const auto f = make_shape("sphere");
+  const auto h = parse_size_field("plane:0,0,1,0:0.1:0.5");
+  const SurfaceGradedOptions o = row9(0.1, 3);
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, full_scheme());
+  EXPECT_GE(p.rounds, 1);
+  EXPECT_FALSE(p.grid_options.fine_at.empty());
+  expect_sound_parts(p, o);
+  expect_conforming_mesh(p);
+  EXPECT_NO_THROW(stuff_surface_graded(*f, *h, o, full_scheme()));
+}
+
 TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
   // End to end: mesh written, valid, and --check-bounds against the scheme's row 9 proof that
   // the command runs; a row the scheme does not prove for this mesher is an input error.
@@ -222,11 +244,68 @@ TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
   EXPECT_NE(r.out.find("check-bounds: min_dihedral"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("LEAVES THE BOUND"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("boundary closed 2-manifold       yes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("surface grading: mean longest triangle edge by background level level 0 "), std::string::npos) << r.out;
   std::ifstream written(out);
   EXPECT_TRUE(written.good());
   const auto row3 = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field const:0.2 --top-level 0 --check-bounds --alpha-row 3 -q");
   EXPECT_EQ(row3.code, 2) << row3.err;
   EXPECT_NE(row3.err.find("is not a single-sided unordered row of scheme surface-graded"), std::string::npos) << row3.err;
+}
+
+// Issue 17's mesh bullet, with a sizing graded along an axis (the scheme's planar
+// transition, no balance refinement): a sphere and bunny00 whose boundary triangles, grouped
+// by their background level, grow at least 4x in mean longest edge from the finest level to
+// the coarsest; fewer tetrahedra than interior-only grading (stuff --graded, row 9) at the
+// same finest H; every angle inside the scheme's row 9 bounds from the proof this test runs
+// (what --check-bounds does); closed 2-manifold boundary of one component, no inverted
+// tetrahedron, nothing refused.
+TEST(SurfaceGradedStuffer, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {
+  verifier::ProveOptions po;
+  po.tolerance_deg = 1e-2;
+  const auto proof = verifier::prove_scheme_row(full_scheme(), 9, cases::scheme_row_spec(full_scheme(), 9), po);
+  ASSERT_TRUE(proof.variants.at(0).safe);
+  const auto& bounds = proof.variants.at(0).combined;
+  struct Run {
+    std::string name;
+    CutFunctionPtr f;
+    double H;
+    std::string field;
+  };
+  std::vector<Run> runs;
+  runs.push_back({"sphere", make_shape("sphere"), 0.05, "plane:0,0,1,-1:0.05:0.25"});
+  const std::string bunny = test_support::cgal_model("bunny00.off");
+  if (!bunny.empty()) {
+    // H about the bounding-box diagonal / 60. At level 3 (8H) thin parts are near the
+    // resolution limit: at H = 0.025 the same field gives a boundary that is not a 2-manifold.
+    runs.push_back({"bunny00", load_triangle_surface(bunny), 0.0267, "plane:1,0,0,-0.5:0.0267:0.25"});
+  }
+  for (const Run& run : runs) {
+    SCOPED_TRACE(run.name + " " + run.field);
+    const SurfaceGradedOptions o = row9(run.H, 3);
+    const SurfaceGradedParts p = stuff_surface_graded_parts(*run.f, *parse_size_field(run.field), o, full_scheme());
+    EXPECT_EQ(p.grid.balance_refinements, 0);
+    expect_sound_parts(p, o);
+    expect_conforming_mesh(p);
+    const MeshQuality q = measure_quality(p.mesh);
+    EXPECT_EQ(q.boundary_euler_characteristic, 2);
+    const double measured[verifier::kColumns] = {q.dihedral_deg.min, q.dihedral_deg.max, q.plane_deg.min,
+                                                 q.plane_deg.max,    q.exposed_plane_deg.min, q.exposed_plane_deg.max};
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      ASSERT_TRUE(bounds[size_t(c)].bounded);
+      if (c % 2 == 0) EXPECT_GE(measured[c], bounds[size_t(c)].bound - 1e-9) << verifier::column_name(verifier::Column(c));
+      else EXPECT_LE(measured[c], bounds[size_t(c)].bound + 1e-9) << verifier::column_name(verifier::Column(c));
+    }
+    const SurfaceSizes sizes = surface_sizes(p);
+    ASSERT_GE(sizes.levels.size(), 4u);  // levels 0..3 on the surface
+    EXPECT_EQ(sizes.levels.front().level, 0);
+    EXPECT_GE(sizes.ratio(), 4.0);
+    EXPECT_GT(p.clamped, 0);  // transitions are cut: the clamp path runs
+    StuffingOptions g = o.stuffing;
+    const StuffingResult interior = stuff_graded(*run.f, g);
+    EXPECT_LT(p.mesh.tets.size(), interior.mesh.tets.size());
+    std::printf("%s: %zu tetrahedra (stuff --graded: %zu), surface %.2fx over levels %d..%d, dihedral %.4f..%.4f\n", run.name.c_str(), p.mesh.tets.size(),
+                interior.mesh.tets.size(), sizes.ratio(), sizes.levels.front().level, sizes.levels.back().level, q.dihedral_deg.min, q.dihedral_deg.max);
+  }
 }
 
 }  // namespace

@@ -45,6 +45,11 @@ namespace certimesh::stuffing {
 struct SurfaceGradedOptions {
   StuffingOptions stuffing;  // spacing (the finest H), origin, α, cut method and tolerance
   int top_level = 4;         // the coarsest level: black edge 2^top_level·H
+  // Retries: while tetrahedra are outside the scheme for their stars (cut ones matching no
+  // class, warped uncut ones outside the case model), the grid is built again with every
+  // tetrahedron above level 0 at their vertices refined, at most this many times (0: refuse
+  // at once). Soundness does not depend on it: every round's output is checked whole.
+  int refine_rounds = 8;
 };
 
 struct SurfaceGradedParts {
@@ -55,10 +60,13 @@ struct SurfaceGradedParts {
   std::vector<int32_t> warped_along;  // per grid vertex: the neighbour whose edge it warped along, or −1
   std::vector<int8_t> warp_quarters;  // per grid vertex: that edge's local_size_quarters (0: not warped)
   TetMesh mesh;                     // the output: uncut tetrahedra whole, cut ones by stencils
+  std::vector<int32_t> source;      // per output tetrahedron: the grid tetrahedron it comes from
+  std::vector<int32_t> boundary_tet;  // per boundary triangle: the output tetrahedron it bounds
   std::vector<int32_t> uncut_tets;  // grid tetrahedra output whole
   std::vector<int32_t> cut_tets;    // grid tetrahedra with a + and a − vertex after warping
   std::map<std::string, int64_t> cut_by_class;  // cut tetrahedra per shape tag
   std::vector<int32_t> refused_tets;            // cut tetrahedra outside the scheme (not output)
+  std::vector<int32_t> unmatched_tets;          // those of them whose class with stars is not in it
   std::map<std::string, int64_t> refused_by_reason;
   int64_t stencil_tets = 0;  // output tetrahedra from stencils
   int64_t clamped = 0;       // cut points the clamp moved
@@ -68,6 +76,7 @@ struct SurfaceGradedParts {
   // whole class of the scheme: their warps are outside the proven case model.
   std::vector<int32_t> uncovered_tets;
   int64_t cut_points = 0, warped = 0, evaluations = 0;
+  int rounds = 0;  // retries run (SurfaceGradedOptions::refine_rounds); grid_options.fine_at: their vertices
 };
 
 // The refusal (exit 1): what() is one line naming the reasons and counts.
