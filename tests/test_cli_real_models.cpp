@@ -66,7 +66,10 @@ void expect_good_mesh(const Model& m, int64_t min_tets) {
   EXPECT_EQ(j["table_3_2_published"]["mesh_within"], true);
   EXPECT_EQ(j["domain_search"], "continuation");
   // The mesh fills the surface: its volume is the surface's enclosed volume, within 4%.
-  const certimesh::TriangleSurface& s = dynamic_cast<const certimesh::TriangleSurface&>(*certimesh::load_triangle_surface(m.path));
+  // The loaded surface is held for as long as s refers to it (a reference into the temporary
+  // pointer's object dangled once the statement ended: ASan heap-use-after-free).
+  const auto surface = certimesh::load_triangle_surface(m.path);
+  const auto& s = dynamic_cast<const certimesh::TriangleSurface&>(*surface);
   EXPECT_NEAR(j["volume"].get<double>(), s.report().volume, 0.04 * s.report().volume) << j["shape"];
   std::printf("%s: %lld tetrahedra, dihedral %.2f..%.2f deg, row %d\n", fs::path(m.path).filename().c_str(),
               (long long)j["tetrahedra"].get<int64_t>(), j["dihedral_deg"]["min"].get<double>(), j["dihedral_deg"]["max"].get<double>(), m.row);
