@@ -30,7 +30,9 @@ trap 'rm -rf "$out"' EXIT
 command_of() {
   case $1 in
     process) echo "${cap[*]} $cli" ;;
-    1x1 | 1x2) echo "${cap[*]} ${mpirun[*]} -np 1 $cli" ;;
+    1x1) echo "${cap[*]} ${mpirun[*]} -np 1 $cli" ;;
+    # Open MPI binds each of up to 2 ranks to one core: one rank's 2 threads would share it.
+    1x2) echo "${cap[*]} ${mpirun[*]} --bind-to none -np 1 $cli" ;;
     2x1) echo "env CERTIMESH_MPI_SCHEDULE=counter ${cap[*]} ${mpirun[*]} -np 2 $cli" ;;
     2x1-master) echo "env CERTIMESH_MPI_SCHEDULE=master ${cap[*]} ${mpirun[*]} -np 2 $cli" ;;
     *) echo "unknown configuration $1" >&2; exit 2 ;;
