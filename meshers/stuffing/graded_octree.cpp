@@ -35,6 +35,52 @@ void append_probes(const std::vector<Vec3i>& cubes, std::vector<Vec3i>& out) {
 // Batches below this size are evaluated on the calling thread.
 constexpr size_t kMinParallelBatch = 256;
 
+// Whether a cube's nine probe values have one ≥ 0 and one ≤ 0.
+bool crossing_values(const double* v) {
+  bool nonneg = false, nonpos = false;
+  for (int k = 0; k < kCubeProbes; ++k) {
+    nonneg |= v[k] >= 0;
+    nonpos |= v[k] <= 0;
+  }
+  return nonneg && nonpos;
+}
+
+// The continuation's visited cubes: a bit per cube of the search range when the range is
+// small enough (≤ kMaxBits cubes: a test and set in place of a hash-table probe, ≈ 27 per
+// crossing cube), else a PointIndex. Only membership and the count are read, so either
+// gives the same batches.
+class VisitedCubes {
+ public:
+  explicit VisitedCubes(const CubeRange& r) : lo_(r.lo) {
+    double cubes = 1;
+    for (int a = 0; a < 3; ++a) cubes *= double(r.hi[a] - r.lo[a] + 1);
+    if (cubes > double(kMaxBits)) return;
+    nx_ = r.hi.x - r.lo.x + 1;
+    nxy_ = nx_ * (r.hi.y - r.lo.y + 1);
+    bits_.assign(size_t((int64_t(cubes) + 63) / 64), 0);
+  }
+  // Whether c (inside the range) was new.
+  bool insert(const Vec3i& c) {
+    if (bits_.empty()) return sparse_.insert(c).second;
+    const int64_t i = (c.x - lo_.x) + nx_ * (c.y - lo_.y) + nxy_ * (c.z - lo_.z);
+    uint64_t& w = bits_[size_t(i >> 6)];
+    const uint64_t bit = uint64_t(1) << (i & 63);
+    if (w & bit) return false;
+    w |= bit;
+    ++count_;
+    return true;
+  }
+  size_t size() const { return bits_.empty() ? sparse_.size() : count_; }
+
+ private:
+  static constexpr int64_t kMaxBits = int64_t(1) << 28;  // 32 MB
+  Vec3i lo_;
+  int64_t nx_ = 0, nxy_ = 0;
+  std::vector<uint64_t> bits_;
+  size_t count_ = 0;
+  PointIndex sparse_;
+};
+
 // (c) for the leaves tested[0, n_tested) (the others of `leaves` too), with violated(i, k)
 // telling whether probe k (cube_probe) of tested[i] is violated.
 template <class Violated>
@@ -102,9 +148,9 @@ double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* con
   return eval_(p);
 }
 
-void ProbeValues::evaluate(const std::vector<Vec3i>& points) {
+void ProbeValues::evaluate(const std::vector<Vec3i>& points, std::vector<int32_t>* ids) {
   const size_t first = index_.size();
-  index_.insert_all(points);
+  index_.insert_all(points, ids);
   const int64_t n = int64_t(index_.size() - first);
   values_.resize(index_.size());
   const int threads = size_t(n) < kMinParallelBatch ? 1 : evaluation_threads();
@@ -137,19 +183,16 @@ double ProbeValues::known(const Vec3i& p) const {
 }
 
 bool crossing_cube(const Vec3i& cube, ProbeValues& f) {
-  bool nonneg = false, nonpos = false;
-  for (int k = 0; k < kCubeProbes; ++k) {
-    const double v = f.at(cube_probe(cube, k));
-    nonneg |= v >= 0;
-    nonpos |= v <= 0;
-  }
-  return nonneg && nonpos;
+  double v[kCubeProbes];
+  for (int k = 0; k < kCubeProbes; ++k) v[k] = f.at(cube_probe(cube, k));
+  return crossing_values(v);
 }
 
 int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range, bool clip, size_t from) {
   // In rounds: the probes of a round's leaves are evaluated as one batch, then the rules
   // add the next round's leaves. The result is the closure, whatever the order.
   std::vector<Vec3i> work(leaves.begin() + std::ptrdiff_t(std::min(from, leaves.size())), leaves.end()), next, probes;
+  std::vector<int32_t> ids;
   int64_t added = 0;
   const auto add = [&](const Vec3i& n) {
     if (clip && !range.contains(n)) return;
@@ -162,12 +205,14 @@ int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const Cu
   while (!work.empty()) {
     probes.clear();
     append_probes(work, probes);
-    f.evaluate(probes);
+    f.evaluate(probes, &ids);
     next.clear();
-    for (const Vec3i& o : work) {
-      const double c = f.known(cube_centre(o));
+    for (size_t i = 0; i < work.size(); ++i) {
+      const Vec3i& o = work[i];
+      const int32_t* id = &ids[kCubeProbes * i];  // append_probes: corners 0..7, centre
+      const double c = f.value(id[8]);
       double v[8];
-      for (int k = 0; k < 8; ++k) v[k] = f.known(cube_corner(o, k));
+      for (int k = 0; k < 8; ++k) v[k] = f.value(id[k]);
       // A face with a nonpositive and a nonnegative vertex: the same-size leaf across it.
       for (int a = 0; a < 3; ++a)
         for (int t = 0; t < 2; ++t) {
@@ -421,22 +466,36 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       if (c[a] <= range.lo[a] + 1 || c[a] >= range.hi[a] - 1) return true;
     return false;
   };
-  const auto crossing_inside = [&](const Vec3i& c) {
+  // Whether cube c, with probe values v (cube_probe order), is a crossing cube.
+  const auto crossing_with = [&](const Vec3i& c, const double* v) {
     if (!two_sides && outside(c)) {
       bool positive = false;
-      for (int k = 0; k < kCubeProbes; ++k) positive |= probes.at(cube_probe(c, k)) > 0;
+      for (int k = 0; k < kCubeProbes; ++k) positive |= v[k] > 0;
       if (positive) throw InputError("cut function is positive at " + cube_where(c) + ", outside the box it declares as its bounds");
     }
-    return crossing_cube(c, probes);
+    return crossing_values(v);
   };
+  const auto crossing_inside = [&](const Vec3i& c) {
+    double v[kCubeProbes];
+    for (int k = 0; k < kCubeProbes; ++k) v[k] = probes.at(cube_probe(c, k));
+    return crossing_with(c, v);
+  };
+  // Cube i of a batch whose probes (append_probes) were evaluated with these ids.
+  const auto crossing_in_batch = [&](const Vec3i& c, const int32_t* ids) {
+    double v[kCubeProbes];
+    for (int k = 0; k < kCubeProbes; ++k) v[k] = probes.value(ids[k]);
+    return crossing_with(c, v);
+  };
+  std::vector<int32_t> probe_ids;
 
   // (a) Continuation over cubes, breadth first: each round's new neighbours of the
   // previous round's crossing cubes are evaluated as one batch. The cubes visited are the
   // crossing cubes reachable from the seeds and their neighbours, whatever the order.
-  CubeSet leaves, visited;
+  CubeSet leaves;
   bool scan = o.search == DomainSearch::Scan || two_sides;  // double-sided: as the uniform mesher
   st.domain_search = scan ? "scan" : "continuation";
   if (!scan) {
+    VisitedCubes visited(range);
     const auto seeds = f.seeds();
     if (seeds.empty()) {
       scan = true;
@@ -459,7 +518,7 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
         st.domain_search = "scan (a seed point has no crossing cube along +x)";
         break;
       }
-      if (visited.insert(c).second) {
+      if (visited.insert(c)) {
         leaves.insert(c);
         frontier.push_back(c);
       }
@@ -472,17 +531,17 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
               const Vec3i n{c.x + dx, c.y + dy, c.z + dz};
-              if (range.contains(n) && visited.insert(n).second) batch.push_back(n);
+              if (range.contains(n) && visited.insert(n)) batch.push_back(n);
             }
       check_memory(visited.size() + probes.size() + 9 * batch.size(), "continuation");
       batch_probes.clear();
       append_probes(batch, batch_probes);
-      probes.evaluate(batch_probes);
+      probes.evaluate(batch_probes, &probe_ids);
       next.clear();
-      for (const Vec3i& n : batch)
-        if (crossing_inside(n)) {
-          leaves.insert(n);
-          next.push_back(n);
+      for (size_t i = 0; i < batch.size(); ++i)
+        if (crossing_in_batch(batch[i], &probe_ids[kCubeProbes * i])) {
+          leaves.insert(batch[i]);
+          next.push_back(batch[i]);
         }
       frontier.swap(next);
     }
@@ -498,9 +557,9 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     const auto flush = [&] {
       row_probes.clear();
       append_probes(rows, row_probes);
-      probes.evaluate(row_probes);
-      for (const Vec3i& c : rows)
-        if (crossing_inside(c)) leaves.insert(c);
+      probes.evaluate(row_probes, &probe_ids);
+      for (size_t i = 0; i < rows.size(); ++i)
+        if (crossing_in_batch(rows[i], &probe_ids[kCubeProbes * i])) leaves.insert(rows[i]);
       rows.clear();
     };
     for (int64_t z = range.lo.z + 1; z < range.hi.z; ++z)

@@ -70,7 +70,10 @@ class ProbeValues {
       : eval_(std::move(eval)), along_(std::move(along)), batch_(std::move(batch)), grain_(grain) {}
   double at(const Vec3i& p);
   // Evaluates every point of `points` not known yet (duplicates allowed), in parallel.
-  void evaluate(const std::vector<Vec3i>& points);
+  // ids (optional) receives each point's id for value(): no second look-up.
+  void evaluate(const std::vector<Vec3i>& points, std::vector<int32_t>* ids = nullptr);
+  // f at the point with this id (from evaluate()).
+  double value(int32_t id) const { return values_[size_t(id)]; }
   // Values derived by `along` so far (the rest of size() were evaluated).
   int64_t continued() const { return continued_; }
   // f at p, evaluated before (at() or evaluate()); std::logic_error otherwise.

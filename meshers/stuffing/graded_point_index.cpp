@@ -12,11 +12,13 @@ int32_t PointIndex::append(const Vec3i& p, uint64_t w, uint64_t slot) {
   return int32_t(keys_.size() - 1);
 }
 
-void PointIndex::insert_all(const std::vector<Vec3i>& keys) {
+void PointIndex::insert_all(const std::vector<Vec3i>& keys, std::vector<int32_t>* ids) {
   constexpr size_t kAhead = 8;
+  if (ids) ids->resize(keys.size());
   for (size_t k = 0; k < keys.size(); ++k) {
     if (k + kAhead < keys.size()) prefetch(keys[k + kAhead]);
-    insert(keys[k]);
+    const int32_t id = insert(keys[k]).first;
+    if (ids) (*ids)[k] = id;
   }
 }
 

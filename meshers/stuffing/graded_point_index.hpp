@@ -67,8 +67,10 @@ class PointIndex {
     return {append(p, w, i), true};
   }
   // insert() of each key in order, prefetching the table slot of a key a few ahead: a batch
-  // of keys scattered over a large table waits on memory once per key otherwise.
-  void insert_all(const std::vector<Vec3i>& keys);
+  // of keys scattered over a large table waits on memory once per key otherwise. ids
+  // (optional) receives each key's id, so a caller reads the keys' data without finding
+  // them again.
+  void insert_all(const std::vector<Vec3i>& keys, std::vector<int32_t>* ids = nullptr);
 
   void reserve(size_t n);
   void clear();

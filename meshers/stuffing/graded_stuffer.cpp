@@ -161,15 +161,16 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   in_region.reserve(bg.vertices.size());
   for (const Vec3i& p : bg.vertices)
     if (in_p(p)) in_region.push_back(p);
-  probes.evaluate(in_region);
+  std::vector<int32_t> region_ids;  // in_region[j]'s probe id
+  probes.evaluate(in_region, &region_ids);
   in_region = {};
   PointState s;
   const size_t N = size_t(lat.size());
   s.value.assign(N, std::nan(""));
   s.digit.assign(N, kNotInP);
-  for (size_t i = 0; i < N; ++i) {
+  for (size_t i = 0, j = 0; i < N; ++i) {
     if (!in_p(bg.vertices[i])) continue;
-    s.value[i] = probes.known(bg.vertices[i]);
+    s.value[i] = probes.value(region_ids[j++]);
     s.digit[i] = digit_of(s.value[i]);
     ++st.lattice_points;
   }
