@@ -38,6 +38,23 @@ struct Emitter {
     out.kinds.push_back(kind);
   }
 
+  // Starts loading the table slots octant_tets(L, id) reads first (its same-size
+  // neighbours, at level ≥ 1 its face centres and edge midpoints): called a few octants
+  // ahead, so those cache misses overlap the work on the octants before.
+  void prefetch(int L, int32_t id) const {
+    const Vec3i& K = tree.level(L)[size_t(id)];
+    for (int a = 0; a < 3; ++a)
+      for (int t = 0; t < 2; ++t) tree.level(L).prefetch(K + axis_vector(a, t ? 1 : -1));
+    if (L == 0) return;
+    const int64_t W = GradedOctree::width(L), half = W / 2;
+    const Vec3i P = GradedOctree::min_corner(L, K);
+    for (int a = 0; a < 3; ++a)
+      for (int t = 0; t < 2; ++t) vertices.prefetch(P + axis_vector(a, t * W) + axis_vector((a + 1) % 3, half) + axis_vector((a + 2) % 3, half));
+    for (int k = 0; k < 8; ++k)
+      for (int a = 0; a < 3; ++a)
+        if (!((k >> a) & 1)) vertices.prefetch(GradedOctree::vertex(L, K, k) + axis_vector(a, half));
+  }
+
   // Fig. 3.23 for the level-L octant with id `id`.
   void octant_tets(int L, int32_t id, Slab& out) const {
     constexpr int bc[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // a square's corners in cyclic order
@@ -143,7 +160,8 @@ struct Emitter {
               continue;
             }
             for (const V* p : {&p0, &p1}) {
-              const Vec3i child = 2 * K + Vec3i{(p->p.x - P.x) / W, (p->p.y - P.y) / W, (p->p.z - P.z) / W};
+              // p's offset from P is 0 or W = 2^(L+1) per axis: a shift, not a division.
+              const Vec3i child = 2 * K + Vec3i{(p->p.x - P.x) >> (L + 1), (p->p.y - P.y) >> (L + 1), (p->p.z - P.z) >> (L + 1)};
               if (!tree.has(L - 1, child)) emit(out, *p, m[i], d, c, BackgroundKind::Quadrisected);
             }
           }
@@ -194,7 +212,11 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       Slab& s = slabs[size_t(b / kSlab)];
       s.tets.reserve(size_t(16 * (e - b)));  // 13-14 per octant on the bench's inputs
       s.kinds.reserve(s.tets.capacity());
-      for (int64_t i = b; i < e; ++i) emitter.octant_tets(L, order[size_t(i)], s);
+      constexpr int64_t kAhead = 2;  // octants whose look-ups load while one is meshed
+      for (int64_t i = b; i < e; ++i) {
+        if (i + kAhead < e) emitter.prefetch(L, order[size_t(i + kAhead)]);
+        emitter.octant_tets(L, order[size_t(i)], s);
+      }
     });
     for (const Slab& s : slabs) {
       // The slab's new vertices get ids after every octant vertex.

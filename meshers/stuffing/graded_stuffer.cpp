@@ -44,8 +44,11 @@ int bcc_orientation(const std::array<Vec3i, 4>& t, std::array<int, 4>& order) {
       const int64_t W = v[axis] < 0 ? -v[axis] : v[axis];  // octant width (doubled units)
       const int lo = v[axis] > 0 ? i : j, hi = lo == i ? j : i;
       const Vec3i& anchor = t[lo];
+      // anchor ≡ 0 (mod W) per axis; W = 2^(L+1) is a mask test (an integer division per
+      // axis and candidate edge was a visible share of the stencil pass).
+      const bool power_of_two = (W & (W - 1)) == 0;
       bool corner = true;
-      for (int a = 0; a < 3; ++a) corner &= ((anchor[a] % W) + W) % W == 0;
+      for (int a = 0; a < 3; ++a) corner &= power_of_two ? (anchor[a] & (W - 1)) == 0 : ((anchor[a] % W) + W) % W == 0;
       if (!corner) continue;
       int rest[2], n = 0;
       for (int k = 0; k < 4; ++k)
