@@ -29,6 +29,7 @@ struct Emitter {
   const GradedOctree& tree;
   const PointIndex& vertices;                                       // every octant corner and centre
   const std::vector<std::vector<std::array<int32_t, 9>>>& octant;  // per level and octant id: vertex ids (GradedOctree::vertex order)
+  const std::vector<std::vector<uint8_t>>& children;                // per level and octant id: bit k set iff child k exists
 
   void emit(Slab& out, V a, V b, V c, V d, BackgroundKind kind) const {
     const int64_t o = orient6(a.p, b.p, c.p, d.p);
@@ -160,9 +161,9 @@ struct Emitter {
               continue;
             }
             for (const V* p : {&p0, &p1}) {
-              // p's offset from P is 0 or W = 2^(L+1) per axis: a shift, not a division.
-              const Vec3i child = 2 * K + Vec3i{(p->p.x - P.x) >> (L + 1), (p->p.y - P.y) >> (L + 1), (p->p.z - P.z) >> (L + 1)};
-              if (!tree.has(L - 1, child)) emit(out, *p, m[i], d, c, BackgroundKind::Quadrisected);
+              // The child at corner p: p's offset from P is 0 or W = 2^(L+1) per axis.
+              const int k = int((p->p.x - P.x) >> (L + 1) | ((p->p.y - P.y) >> (L + 1)) << 1 | ((p->p.z - P.z) >> (L + 1)) << 2);
+              if (!(children[size_t(L)][size_t(id)] >> k & 1)) emit(out, *p, m[i], d, c, BackgroundKind::Quadrisected);
             }
           }
         }
@@ -198,7 +199,18 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       for (int k = 0; k < 9; ++k) octant[size_t(L)][id][size_t(k)] = vertices.insert(GradedOctree::vertex(L, keys[id], k)).first;
     }
   }
-  const Emitter emitter{tree, vertices, octant};
+  // Which children each octant has, from the level below (one look-up per octant there, in
+  // place of one per quadrisected candidate in octant_tets).
+  std::vector<std::vector<uint8_t>> children(size_t(tree.top_level()) + 1);
+  children[0].assign(tree.level(0).size(), 0);
+  for (int L = 1; L <= tree.top_level(); ++L) {
+    children[size_t(L)].assign(tree.level(L).size(), 0);
+    for (const Vec3i& k : tree.level(L - 1)) {
+      const int32_t parent = tree.level(L).find({k.x >> 1, k.y >> 1, k.z >> 1});
+      if (parent >= 0) children[size_t(L)][size_t(parent)] |= uint8_t(1 << ((k.x & 1) | (k.y & 1) << 1 | (k.z & 1) << 2));
+    }
+  }
+  const Emitter emitter{tree, vertices, octant, children};
   BackgroundGrid out;
   out.tets.reserve(size_t(tree.octant_count()) * 14);
   out.kinds.reserve(out.tets.capacity());
