@@ -170,6 +170,40 @@ TEST(GradedOctree, FromAFunctionFindsTheSurfaceAndStaysSparse) {
   EXPECT_EQ(s.stats().domain_search, "scan");
 }
 
+// The sphere with much larger declared bounds: the continuation's search range then holds
+// more cubes than its visited bitset takes (2^28), so it keeps the visited cubes in a hash
+// set instead.
+struct WideBounds : CutFunction {
+  const CutFunction& f;
+  explicit WideBounds(const CutFunction& g) : f(g) {}
+  double value(const Vec3d& p) const override { return f.value(p); }
+  Box3 bounds() const override { return {{-40, -40, -40}, {40, 40, 40}}; }
+  std::vector<Vec3d> seeds() const override { return f.seeds(); }
+  std::string describe() const override { return "wide " + f.describe(); }
+};
+
+TEST(GradedOctree, VisitedCubesBeyondTheBitsetGiveTheSameOctree) {
+  const auto f = make_shape("sphere");
+  const WideBounds wide(*f);
+  StuffingOptions o;
+  o.spacing = 0.05;  // 1,605 cubes per axis in the wide range: 4.1e9 > 2^28
+  const auto octree = [&](const CutFunction& g, size_t* evaluations) {
+    Evaluator eval(g);
+    ProbeValues probes([&](const Vec3i& p) { return g.value(Vec3d{0.5 * o.spacing * double(p.x), 0.5 * o.spacing * double(p.y), 0.5 * o.spacing * double(p.z)}); });
+    GradedOctree t = GradedOctree::from_function(g, o, probes, eval);
+    *evaluations = probes.size();
+    return t;
+  };
+  size_t n_tight = 0, n_wide = 0;
+  const GradedOctree tight = octree(*f, &n_tight), w = octree(wide, &n_wide);
+  EXPECT_EQ(w.stats().domain_search, "continuation");
+  ASSERT_EQ(w.top_level(), tight.top_level());
+  for (int L = 0; L <= w.top_level(); ++L) EXPECT_EQ(w.sorted_level(L), tight.sorted_level(L)) << "level " << L;
+  EXPECT_EQ(w.stats().crossing_cubes, tight.stats().crossing_cubes);
+  EXPECT_EQ(n_wide, n_tight);  // the same cubes visited, the same probes
+  EXPECT_GT(tight.leaf_count(), 1000);
+}
+
 TEST(GradedOctree, MaxLevelSplitsEveryCoarserOctantAndKeepsTheLeaves) {
   // Two leaves far apart: roots at level 4. With max_level 2 every octant above level 2 has
   // all eight children; the leaves are the same, and Weak Balance still adds what it needs.
