@@ -8,6 +8,10 @@
 #include <exception>
 #include <thread>
 
+#if defined(__linux__)
+#include <sched.h>
+#endif
+
 #if CERTIMESH_HAVE_MPI
 #include <sys/resource.h>
 
@@ -127,11 +131,21 @@ OnThisProcess::OnThisProcess() { ++t_on_this_process; }
 OnThisProcess::~OnThisProcess() { --t_on_this_process; }
 
 int default_threads() {
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+#if defined(__linux__)
+  // Bound to fewer cores than the host has (mpirun's default binding, taskset, a cgroup
+  // cpuset): those cores are this process's alone to use.
+  cpu_set_t mask;
+  if (sched_getaffinity(0, sizeof mask, &mask) == 0) {
+    const int allowed = CPU_COUNT(&mask);
+    if (allowed >= 1 && allowed < cores) return allowed;
+  }
+#endif
   int host_ranks = 1;
 #if CERTIMESH_HAVE_MPI
   host_ranks = mpi::world().host_ranks;
 #endif
-  return std::max(1, int(std::max(1u, std::thread::hardware_concurrency())) / std::max(1, host_ranks));
+  return std::max(1, cores / std::max(1, host_ranks));
 }
 
 }  // namespace certimesh::parallel

@@ -54,8 +54,11 @@ int rank();              // 0 in a one-process session; inside an OnThisProcess 
 int ranks();             // 1 in a one-process session, and on a thread inside an OnThisProcess scope (on_this_process.hpp)
 inline bool is_root() { return rank() == 0; }
 inline bool distributed() { return ranks() > 1; }
-// Threads per rank when the user asks for 0 ("all cores"): this host's cores shared by
-// the ranks on this host, at least 1.
+// Threads per rank when the user asks for 0 ("all cores"), at least 1: the cores this
+// process may run on (its CPU affinity, e.g. the one core Open MPI binds a rank to by
+// default for <= 2 ranks), or, when it may run on all of them, this host's cores shared
+// by the ranks on this host. Results never depend on it (every round is thread-count
+// independent); it only avoids threads sharing a core.
 int default_threads();
 Schedule schedule();
 void set_schedule(Schedule s);  // every rank must set the same, between rounds

@@ -8,6 +8,10 @@
 #include <thread>
 #include <vector>
 
+#if defined(__linux__)
+#include <sched.h>
+#endif
+
 #include "geometry/errors.hpp"
 #include "parallel/map_indexed.hpp"
 #include "support_parallel.hpp"
@@ -91,3 +95,23 @@ TEST(ParallelMapIndexed, OneProcessWithoutASession) {
   EXPECT_FALSE(distributed());
   EXPECT_GE(default_threads(), 1);
 }
+
+#if defined(__linux__)
+// A process bound to one core (mpirun's default binding for <= 2 ranks, taskset) gets one
+// default thread, not the host's core count: two threads would share that core.
+TEST(ParallelMapIndexed, DefaultThreadsFollowTheCpuAffinity) {
+  cpu_set_t saved;
+  ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
+  if (CPU_COUNT(&saved) < 2) GTEST_SKIP() << "needs 2 cores to bind to 1";
+  int first = 0;
+  while (!CPU_ISSET(first, &saved)) ++first;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  const int bound = default_threads();
+  ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
+  EXPECT_EQ(bound, 1);
+  EXPECT_GE(default_threads(), 1);
+}
+#endif
