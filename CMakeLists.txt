@@ -109,7 +109,7 @@ add_subdirectory(checker)
 include(CMakePackageConfigHelpers)
 set(CERTIMESH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/certimesh)
 install(TARGETS certimesh_api certimesh_reports certimesh_verifier certimesh_cases certimesh_meshers certimesh_refinement
-                certimesh_improve certimesh_mesh certimesh_parallel certimesh_geometry
+                certimesh_improve certimesh_surface_graded certimesh_mesh certimesh_parallel certimesh_geometry
         EXPORT certimeshTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS certimesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/certimesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

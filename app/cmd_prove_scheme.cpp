@@ -1,7 +1,9 @@
 // certimesh prove scheme FILE.json: the six angle bounds of a cut-and-warp scheme
 // (cases/scheme.hpp, verifier/scheme_prover.hpp) for its α rows, or one given α.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
@@ -9,7 +11,9 @@
 #include "cases/surface_patches.hpp"
 #include "geometry/errors.hpp"
 #include "reports/table32_report.hpp"
+#include "verifier/realizer.hpp"
 #include "verifier/scheme_prover.hpp"
+#include "verifier/scheme_witness.hpp"
 #include "verifier/stencil_search.hpp"
 
 namespace certimesh::app {
@@ -27,6 +31,7 @@ struct SchemeArgs {
   int precision = 128, threads = 0;
   double alpha_long = 0, alpha_short = 0;  // > 0: prove this α instead of Table 3.1 rows
   bool ordered = false, double_sided = false;
+  std::string witness_dir;  // write each class-attained column's witness as a surface-graded configuration
 };
 
 // Which part attains a column: the stuffed part or a whole class (its tag).
@@ -101,6 +106,65 @@ const char* const kKuhnDescription =
     "and neighbours differ by a few bisection generations. Each vertex warped along every grid edge at it; edges along (1,1,1) use "
     "alpha_short, all others alpha_long. A bound over the uncut part only.";
 
+// --witness-dir: each column of the headline variant that a whole class attains, as a
+// configuration of the surface-graded mesher (verifier/scheme_witness.hpp) written to
+// DIR/rowN-COLUMN.json with its replay command, and replayed here through that mesher
+// (the replayed angle goes into the row's JSON). Returns how many realizable witnesses do
+// not replay within max(tolerance, 1e-4)° of the witness angle; an unrealizable one is
+// reported with its reason (the case model allows more than the mesher), not counted.
+int write_witnesses(const SchemeArgs& a, const std::string& scheme_file, const cases::Scheme& s, int row_number, const cases::RowSpec& spec,
+                    const verifier::SchemeVariantResult& v, nlohmann::json& row) {
+  int failures = 0;
+  const std::string alpha = row_number > 0 ? "--alpha-row " + std::to_string(row_number)
+                                           : "--alpha-long " + reports::four(spec.alpha_long) + " --alpha-short " + reports::four(spec.alpha_short);
+  for (int c = 0; c < verifier::kColumns; ++c) {
+    const auto& col = v.combined[c];
+    const std::string cname = verifier::column_name(verifier::Column(c));
+    nlohmann::json& out = row["columns"][cname];
+    if (!col.bounded) continue;
+    if (!v.from_whole[c]) {
+      out["replay"] = "attained by the stuffed part (uniform BCC): replayed by prove table-3.2 --witnesses";
+      continue;
+    }
+    const auto param = verifier::witness_parameters(col.witness_problem, col.witness_case, col.lambda, spec);
+    const verifier::ClassRealization real = verifier::realize_class_witness(s, col.witness_case, param, spec);
+    const std::string name = "row" + std::to_string(row_number) + "-" + cname;
+    if (!real.unrealizable.empty() && !real.nearest) {
+      out["replay"] = "not realizable by the mesher: " + real.unrealizable;
+      if (a.json != "-") std::printf("witness %s (%s): not realizable by the mesher: %s\n", name.c_str(), col.case_id.c_str(), real.unrealizable.c_str());
+      continue;
+    }
+    const verifier::ClassReplay rep = verifier::replay_class_witness(real, col.witness_problem, c, s, spec);
+    const bool ok = rep.found && std::fabs(rep.angle_deg - col.witness) <= std::max(a.tolerance, 1e-4);
+    failures += real.nearest ? 0 : !ok;
+    nlohmann::json w = nlohmann::json::parse(real.config.to_json());
+    nlohmann::json bg = nlohmann::json::array();
+    for (const auto& p : real.background) bg.push_back({p.x, p.y, p.z});
+    const std::string cmd = "certimesh stuff --graded-surface --lattice-config " + name + ".json --spacing 1 " + alpha + " --scheme " + scheme_file;
+    const nlohmann::json extreme = std::isnan(rep.class_extreme_deg) ? nlohmann::json(nullptr) : nlohmann::json(rep.class_extreme_deg);
+    w["witness"] = {{"row", row_number}, {"column", cname}, {"case", col.case_id}, {"angle", col.angle}, {"angle_deg", col.witness},
+                    {"background_tetrahedron", bg}, {"level", real.level}, {"closure", real.closure}, {"class_extreme_deg", extreme}, {"replay", cmd}};
+    if (real.nearest) {
+      // The case's triangulation is never output here: the file is the nearest realizable configuration.
+      w["witness"]["not_realizable"] = real.unrealizable;
+      out["replay"] = "not realizable by the mesher: " + real.unrealizable;
+      out["nearest_realizable_angle"] = extreme;
+      if (a.json != "-")
+        std::printf("witness %s (%s): %.6f°, not realizable by the mesher (%s); nearest realizable configuration: %s %.6f° over its class's tetrahedra\n",
+                    name.c_str(), col.case_id.c_str(), col.witness, real.unrealizable.c_str(), cname.c_str(), rep.class_extreme_deg);
+    } else {
+      w["witness"]["replayed_angle_deg"] = rep.found ? nlohmann::json(rep.angle_deg) : nlohmann::json(nullptr);
+      if (!rep.found) w["witness"]["replay_failed"] = rep.why;
+      out["replayed_angle"] = rep.found ? nlohmann::json(rep.angle_deg) : nlohmann::json(nullptr);
+      if (a.json != "-")
+        std::printf("witness %s (%s): %.6f°, replayed through the surface-graded mesher %s\n", name.c_str(), col.case_id.c_str(), col.witness,
+                    rep.found ? (std::to_string(rep.angle_deg) + "°").c_str() : ("FAILED: " + rep.why).c_str());
+    }
+    write_json_file(a.witness_dir + "/" + name + ".json", w.dump(1));
+  }
+  return failures;
+}
+
 cases::WarpLimit parse_warp_limit(const std::string& s) {
   if (s == "full") return cases::WarpLimit::Full;
   if (s == "level-scaled") return cases::WarpLimit::LevelScaled;
@@ -168,6 +232,8 @@ void run(const SchemeArgs& a, Context& ctx) {
   if (a.warp_limit != "full" && a.derive.empty()) throw InputError("--warp-limit needs --derive");
   if (!a.stencils.empty() && a.derive.empty()) throw InputError("--stencils needs --derive");
   if (a.clamp && a.stencils.empty()) throw InputError("--clamp needs --stencils");
+  const std::string scheme_file = a.search_stencils.empty() ? a.file : a.search_stencils;
+  if (!a.witness_dir.empty() && scheme_file.empty()) throw InputError("--witness-dir needs a scheme FILE (or --search-stencils OUT) for the replay command");
   const cases::Scheme scheme = a.derive.empty() ? cases::read_scheme(a.file) : derive_scheme(a.derive, a.warp_limit, a.stencils, a.clamp);
   if (!a.write_scheme.empty()) {
     write_json_file(a.write_scheme, cases::scheme_json(scheme).dump(1));
@@ -212,10 +278,16 @@ void run(const SchemeArgs& a, Context& ctx) {
   if (scheme.has_stuffed) j["stencil_fingerprint"] = stuffing::StencilTable::standard().fingerprint_hex();
   j["toolchain"] = reports::toolchain_json();
   j["rows"] = nlohmann::json::array();
-  int gaps = 0;
+  int gaps = 0, replay_failures = 0;
+  if (!a.witness_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.witness_dir, ec);
+    if (ec) throw InputError(a.witness_dir + ": cannot create directory: " + ec.message());
+  }
   for (const auto& [n, spec] : rows) {
     const auto r = verifier::prove_scheme_row(proven, n, spec, o);
     j["rows"].push_back(row_json(r));
+    if (!a.witness_dir.empty()) replay_failures += write_witnesses(a, scheme_file, proven, n, spec, r.variants.front(), j["rows"].back());
     for (const auto& [name, v] : j["rows"].back()["variants"].items())
       for (const auto& [cn, col] : v["columns"].items()) gaps += witness_gap(col, a.tolerance);
   }
@@ -242,6 +314,7 @@ void run(const SchemeArgs& a, Context& ctx) {
   }
   ProofFailures failures;
   if (gaps) failures.push_back(std::to_string(gaps) + " bound(s) farther than the tolerance from their witness");
+  if (replay_failures) failures.push_back(std::to_string(replay_failures) + " witness(es) not replayed by the surface-graded mesher within the tolerance");
   if (!a.check_against.empty())
     for (const auto& d : scheme_report_differences(j, nlohmann::json::parse(read_file(a.check_against)))) failures.push_back(d);
   finish_proof(ctx, failures);
@@ -274,6 +347,9 @@ void add_scheme_prove_command(CLI::App& prove, Context& ctx) {
   c->add_option("--precision", a->precision, "MPFR precision in bits (mpfr backend, and witnesses)")->capture_default_str();
   c->add_option("--threads", a->threads, "Threads (0: all cores)")->capture_default_str();
   c->add_option("--json", a->json, "Write the proof as JSON ('-' for stdout)");
+  c->add_option("--witness-dir", a->witness_dir,
+                 "Write each column a whole class attains as a surface-graded lattice configuration (stuff --graded-surface --lattice-config) "
+                 "into this directory and replay it through that mesher");
   c->add_option("--check-against", a->check_against, "Exit 1 if a bound or fingerprint differs from this reference JSON");
   c->callback([a, &ctx]() { run(*a, ctx); });
 }

@@ -2,7 +2,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "api/stuff_run.hpp"
@@ -15,6 +18,7 @@
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "meshers/stuffing/surface_graded_extremes.hpp"
 #include "meshers/stuffing/surface_graded_sizes.hpp"
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
 #include "verifier/scheme_prover.hpp"
@@ -34,6 +38,7 @@ struct StuffArgs : StuffOptions {
   std::string size_field;  // EXPR or FILE (meshers/stuffing/size_field.hpp); empty: curvature
   std::string scheme = default_surface_scheme();
   int top_level = 4;  // the coarsest level: black edge 2^N·H
+  bool top_level_given = false;
 };
 
 std::string fmt_g(double v) {
@@ -63,9 +68,15 @@ std::array<verifier::ColumnResult, verifier::kColumns> proven_scheme_bounds(cons
 // --graded-surface: the red-green grid, warping, the uncut tetrahedra whole and the cut ones
 // by the scheme's stencils; anything outside the scheme ends the run with one line on
 // stderr and exit 1 (no mesh).
-void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::StuffingOptions options, Context& ctx) {
-  if (a.graded || a.double_sided || a.improve || !a.lattice_config.empty())
-    throw InputError("--graded-surface cannot be combined with --graded, --double-sided, --improve or --lattice-config (not implemented for it yet)");
+// A lattice configuration (`cfg`, e.g. a scheme witness from `prove scheme --witness-dir`) is
+// meshed on the grid its graded_surface names (sizing field and top level), without retries
+// (the grid is the configuration's), and every listed cut must be an edge of that grid.
+void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::StuffingOptions options, const LatticeConfig* cfg, Context& ctx) {
+  if (a.graded || a.double_sided || a.improve) throw InputError("--graded-surface cannot be combined with --graded, --double-sided or --improve");
+  if (cfg && !cfg->on_graded_surface())
+    throw InputError(a.lattice_config + ": a configuration of the uniform BCC grid; --graded-surface needs one with a \"graded_surface\" grid");
+  if (cfg && (!a.size_field.empty() || a.top_level_given))
+    throw InputError("--size-field and --top-level come from the lattice configuration's graded_surface; do not give them");
   if (a.top_level < 0 || a.top_level > 12) throw InputError("--top-level must be in 0..12");
   if (!a.alpha_row && !a.alpha_long && !a.alpha_short) {  // the scheme's single-sided row
     const stuffing::AlphaRow& r = stuffing::alpha_row(9);
@@ -79,10 +90,12 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   options = api::resolve_spacing(f, options, a);
   stuffing::SurfaceGradedOptions so;
   so.stuffing = options;
-  so.top_level = a.top_level;
+  so.top_level = cfg ? cfg->graded_surface.top_level : a.top_level;
+  if (cfg) so.refine_rounds = 0;
   const double H = options.spacing;
-  const auto field = a.size_field.empty() ? stuffing::curvature_size_field(f, 1.0, H, H * double(int64_t(1) << so.top_level), 0.5 * H)
-                                          : stuffing::parse_size_field(a.size_field);
+  const auto field = cfg                   ? stuffing::parse_size_field(cfg->graded_surface.size_field)
+                     : a.size_field.empty() ? stuffing::curvature_size_field(f, 1.0, H, H * double(int64_t(1) << so.top_level), 0.5 * H)
+                                            : stuffing::parse_size_field(a.size_field);
   const cases::Scheme scheme = cases::read_scheme(a.scheme);
   const auto bounds = a.check_bounds ? proven_scheme_bounds(scheme, *options.alpha_row, a.threads)
                                      : std::array<verifier::ColumnResult, verifier::kColumns>{};
@@ -112,6 +125,38 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     if (!sizes.levels.empty())
       std::printf("surface grading: mean longest triangle edge by background level %s; coarsest/finest %.2fx; longest edges %g .. %g\n", per_level.c_str(),
                   sizes.ratio(), sizes.min_longest_edge, sizes.max_longest_edge);
+  }
+  if (cfg) {
+    // Every listed cut on an edge of the grid, or the configuration does not say what it means.
+    std::map<std::array<int64_t, 3>, int32_t> id;
+    for (size_t v = 0; v < p.grid.vertices.size(); ++v) id[{p.grid.vertices[v].x, p.grid.vertices[v].y, p.grid.vertices[v].z}] = int32_t(v);
+    std::set<std::pair<int32_t, int32_t>> grid_edges;
+    for (const auto& T : p.grid.tets)
+      for (int i = 0; i < 4; ++i)
+        for (int k = i + 1; k < 4; ++k) grid_edges.insert({std::min(T[size_t(i)], T[size_t(k)]), std::max(T[size_t(i)], T[size_t(k)])});
+    for (const auto& [e, t] : cfg->cuts) {
+      const auto a0 = id.find(e.first), b0 = id.find(e.second);
+      if (a0 == id.end() || b0 == id.end() || !grid_edges.count({std::min(a0->second, b0->second), std::max(a0->second, b0->second)}))
+        throw InputError(a.lattice_config + ": a listed cut is not on an edge of the surface-graded grid its graded_surface builds");
+    }
+  }
+  if (!a.quiet && !p.mesh.tets.empty()) {
+    // The tetrahedron attaining each column, with its background tetrahedron and class.
+    const auto x = stuffing::column_extremes(p);
+    for (int c = 0; c < verifier::kColumns; ++c) {
+      const auto& e = x[size_t(c)];
+      if (e.output_tet < 0) continue;
+      const auto& T = p.grid.tets[size_t(e.background_tet)];
+      std::string at;
+      for (int32_t v : T) {
+        const Vec3i& q = p.grid.vertices[size_t(v)];
+        at += (at.empty() ? "" : " ") + std::string("(") + std::to_string(q.x) + "," + std::to_string(q.y) + "," + std::to_string(q.z) + ")";
+      }
+      std::printf("attains %s %.6f: output tetrahedron %d, background tetrahedron %d [%s] (level %d %s, class %s)\n",
+                  verifier::column_name(verifier::Column(c)), e.angle_deg, e.output_tet, e.background_tet, at.c_str(),
+                  int(p.grid.level[size_t(e.background_tet)]), p.grid.closure[size_t(e.background_tet)].c_str(),
+                  e.scheme_class >= 0 ? scheme.whole[size_t(e.scheme_class)].tag.c_str() : "unwarped, not looked up");
+    }
   }
   const std::string refused = stuffing::refusal(p, scheme.name);
   if (!refused.empty()) {
@@ -164,20 +209,23 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   // Before loading: building a surface's winding-number expansions uses the threads too.
   api::use_threads(a);
   CutFunctionPtr f;
+  std::optional<LatticeConfig> cfg;
   if (!a.surface.empty() && !a.lattice_config.empty()) throw InputError("--surface cannot be combined with --image or --lattice-config");
   if (!a.lattice_config.empty()) {
     if (!a.image.empty()) throw InputError("--surface cannot be combined with --image or --lattice-config");
     // A lattice configuration (e.g. a proof witness): its values live on the lattice of
     // spacing H with origin 0, and its order goes first when warping.
-    const LatticeConfig cfg = read_lattice_config(a.lattice_config);
-    f = make_lattice_config_function(cfg, options.spacing);
-    options.order_first = cfg.order;
+    cfg = read_lattice_config(a.lattice_config);
+    if (cfg->on_graded_surface() && !a.graded_surface)
+      throw InputError(a.lattice_config + ": a configuration on the surface-graded grid (\"graded_surface\"): mesh it with --graded-surface");
+    f = make_lattice_config_function(*cfg, options.spacing);
+    options.order_first = cfg->order;
     options.origin = {0, 0, 0};
   } else {
     f = api::cut_function(a);
   }
   if (a.image.empty() && (a.iso || a.label || a.invert)) throw InputError("--iso, --label and --invert need --image FILE");
-  if (a.graded_surface) return run_graded_surface(a, *f, options, ctx);
+  if (a.graded_surface) return run_graded_surface(a, *f, options, cfg ? &*cfg : nullptr, ctx);
   if (!a.size_field.empty() || a.top_level != 4) throw InputError("--size-field and --top-level need --graded-surface");
   if (a.improve && !a.lattice_config.empty()) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
@@ -226,7 +274,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--iso", args->iso, "Image iso-value: the domain is {I >= V} (trilinear interpolation)");
   c->add_option("--label", args->label, "Image label: the domain is the voxels of label L (surface halfway to the others)");
   c->add_flag("--invert", args->invert, "Image: mesh the complement ({I <= V}, or everything but label L)");
-  c->add_option("--lattice-config", args->lattice_config, "Mesh a lattice configuration (JSON: points, cuts, order) instead of a shape");
+  c->add_option("--lattice-config", args->lattice_config, "Mesh a lattice configuration (JSON: points, cuts, order; with graded_surface, on the surface-graded grid: --graded-surface) instead of a shape");
   c->add_option("--spacing,-H", args->spacing, "Black-edge length H of the BCC grid (default 0.1)");
   c->add_option("--alpha-row", args->alpha_row, "Row 1-13 of Table 3.1, or certimesh's row 14 (row 7's setting at the α search's better α) (default 3)");
   c->add_option("--alpha-long", args->alpha_long, "Custom alpha for black (long) edges, in (0, 0.5]");
@@ -243,7 +291,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
               "Surface-graded (issue 17): red-green BCC grid graded by --size-field, warped by the scheme's local-size limit, cut tetrahedra by its stencils (default row 9); exits 1 on anything outside the scheme");
   c->add_option("--size-field", args->size_field,
                 "Graded surface: sizing h(x) (const:H, point:X,Y,Z:H0:G, plane:NX,NY,NZ,D:H0:G, shell:X,Y,Z,R:H0:G, or a FILE holding one); default: curvature");
-  c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black edge 2^N H)")->capture_default_str();
+  CLI::Option* top_level = c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black edge 2^N H)")->capture_default_str();
   c->add_option("--scheme", args->scheme, "Graded surface: the scheme whose classes the grid must use")->capture_default_str();
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
   c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
@@ -261,7 +309,10 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--improve-goal", args->improve_goal, "Improvement goal (degrees): every dihedral angle in [goal, --improve-max]")->capture_default_str();
   c->add_option("--improve-max", args->improve_max, "Improvement goal for the largest dihedral angle (degrees; default 180 - (32/15) goal: 116 at goal 30)");
   c->add_option("--improve-seconds", args->improve_seconds, "Stop improving after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
-  c->callback([args, &ctx]() { run_stuff(*args, ctx); });
+  c->callback([args, top_level, &ctx]() {
+    args->top_level_given = top_level->count() > 0;
+    run_stuff(*args, ctx);
+  });
 }
 
 }  // namespace certimesh::app

@@ -53,6 +53,7 @@ add_subdirectory(improve)
 # (cases/scheme.hpp) and the red-green closure the prover's patch uses (cases/surface_patches.hpp).
 add_library(certimesh_surface_graded STATIC
   stuffing/surface_graded_classes.cpp
+  stuffing/surface_graded_extremes.cpp
   stuffing/surface_graded_grid.cpp
   stuffing/surface_graded_sizes.cpp
   stuffing/surface_graded_stuffer.cpp)

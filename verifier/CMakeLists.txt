@@ -21,6 +21,7 @@ add_library(certimesh_verifier STATIC
   graded_prover.cpp
   realizer.cpp
   scheme_prover.cpp
+  scheme_witness.cpp
   stencil_search.cpp
   table32_prover.cpp
   table33.cpp
@@ -54,6 +55,8 @@ if(CERTIMESH_SHADOW)
   target_compile_definitions(certimesh_verifier PUBLIC CERTIMESH_SHADOW=1)
 endif()
 target_link_libraries(certimesh_verifier PUBLIC certimesh_parallel certimesh_cases certimesh_meshers certimesh_mesh PkgConfig::MPFR PkgConfig::GMP)
+# scheme_witness.cpp replays a scheme's witnesses through the surface-graded mesher.
+target_link_libraries(certimesh_verifier PUBLIC certimesh_surface_graded)
 # The certificate writer (certificate/): zstd or zlib compression, SHA-256 from nettle; it
 # records the flags the proof was compiled with.
 target_link_libraries(certimesh_verifier PRIVATE PkgConfig::ZSTD PkgConfig::NETTLE ZLIB::ZLIB)

@@ -171,6 +171,26 @@ Realization realize(const cases::TetCase& c, const std::array<double, 4>& s, con
   return r;
 }
 
+int64_t emitted_at(const TetMesh& mesh, const std::array<Vec3d, 4>& want, std::array<Vec3d, 4>* P, int64_t from) {
+  const auto near = [](const Vec3d& a, const Vec3d& b) { return std::fabs(a.x - b.x) + std::fabs(a.y - b.y) + std::fabs(a.z - b.z) < 1e-9; };
+  for (size_t t = size_t(from); t < mesh.tets.size(); ++t) {
+    bool all = true;
+    for (int k = 0; k < 4 && all; ++k) {
+      bool hit = false;
+      for (int32_t v : mesh.tets[t])
+        if (near(mesh.vertices[size_t(v)], want[size_t(k)])) (*P)[size_t(k)] = mesh.vertices[size_t(v)], hit = true;
+      all = hit;
+    }
+    if (all) return int64_t(t);
+  }
+  return -1;
+}
+
+double witness_angle_deg(const AngleProblem& p, const std::array<Vec3d, 4>& P) {
+  const auto at = [&](int q) { return P[size_t(p.at[q])]; };
+  return p.kind == AngleKind::Dihedral ? dihedral_deg(at(0), at(1), at(2), at(3)) : plane_deg(at(0), at(1), at(2));
+}
+
 Replay replay(const Realization& r, const AngleProblem& p, const cases::RowSpec& row, bool keep_qz) {
   Replay out;
   const auto f = make_lattice_config_function(r.config, 1.0);
@@ -187,20 +207,10 @@ Replay replay(const Realization& r, const AngleProblem& p, const cases::RowSpec&
   // Find the emitted tetrahedron with the expected vertex positions (world = doubled/2).
   std::array<Vec3d, 4> want;
   for (int k = 0; k < 4; ++k) want[k] = 0.5 * r.position[k];
-  const auto near = [](const Vec3d& a, const Vec3d& b) { return std::fabs(a.x - b.x) + std::fabs(a.y - b.y) + std::fabs(a.z - b.z) < 1e-9; };
-  for (const auto& t : res.mesh.tets) {
-    std::array<int, 4> match{-1, -1, -1, -1};
-    bool all = true;
-    for (int k = 0; k < 4 && all; ++k) {
-      for (int q = 0; q < 4; ++q)
-        if (near(res.mesh.vertices[t[q]], want[k])) match[k] = t[q];
-      all = match[k] >= 0;
-    }
-    if (!all) continue;
-    const auto P = [&](int k) { return res.mesh.vertices[match[k]]; };
+  std::array<Vec3d, 4> P;
+  if (emitted_at(res.mesh, want, &P) >= 0) {
     out.found = true;
-    out.angle_deg = p.kind == AngleKind::Dihedral ? dihedral_deg(P(p.at[0]), P(p.at[1]), P(p.at[2]), P(p.at[3]))
-                                                  : plane_deg(P(p.at[0]), P(p.at[1]), P(p.at[2]));
+    out.angle_deg = witness_angle_deg(p, P);
     return out;
   }
   out.why = "no emitted tetrahedron at the witness positions (" + std::to_string(res.mesh.tets.size()) + " tetrahedra emitted)";

@@ -39,6 +39,14 @@ struct Replay {
   double angle_deg = 0;     // the witness angle measured on that tetrahedron (double)
   std::string why;          // when not found
 };
+// The first tetrahedron of mesh from index `from` on with a vertex within 1e-9 (L1) of each
+// want[k], −1 if none; P[k] gets that vertex's position.
+int64_t emitted_at(const TetMesh& mesh, const std::array<Vec3d, 4>& want, std::array<Vec3d, 4>* P, int64_t from = 0);
+
+// The problem's angle (degrees, double) on a tetrahedron whose vertex k is P[k] (the
+// case's vertex order): what a replay measures on the emitted tetrahedron.
+double witness_angle_deg(const AngleProblem& p, const std::array<Vec3d, 4>& P);
+
 // Runs the uniform mesher (spacing 1, origin 0) on the configuration and measures the
 // problem's angle on the emitted tetrahedron.
 Replay replay(const Realization& r, const AngleProblem& p, const cases::RowSpec& row, bool keep_quadruple_zero);

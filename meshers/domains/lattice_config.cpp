@@ -97,6 +97,7 @@ std::string LatticeConfig::to_json() const {
   for (const auto& [e, t] : cuts) j["cuts"].push_back({e.first[0], e.first[1], e.first[2], e.second[0], e.second[1], e.second[2], t});
   j["order"] = nlohmann::json::array();
   for (const auto& p : order) j["order"].push_back({p.x, p.y, p.z});
+  if (on_graded_surface()) j["graded_surface"] = {{"size_field", graded_surface.size_field}, {"top_level", graded_surface.top_level}};
   return j.dump();
 }
 
@@ -109,6 +110,14 @@ LatticeConfig parse_lattice_config(const std::string& text, const std::string& w
   }
   if (!j.is_object() || !j.contains("points") || !j["points"].is_array()) throw InputError(where + ": expected an object with a \"points\" array");
   LatticeConfig c;
+  if (j.contains("graded_surface")) {
+    const auto& g = j["graded_surface"];
+    if (!g.is_object() || !g.contains("size_field") || !g["size_field"].is_string() || g["size_field"].get<std::string>().empty() ||
+        !g.contains("top_level") || !g["top_level"].is_number_integer())
+      throw InputError(where + ": \"graded_surface\" must be {\"size_field\": EXPR, \"top_level\": N}");
+    c.graded_surface = {g["size_field"].get<std::string>(), g["top_level"].get<int>()};
+    if (c.graded_surface.top_level < 0 || c.graded_surface.top_level > 12) throw InputError(where + ": graded_surface top_level must be in 0..12");
+  }
   size_t n = 0;
   for (const auto& p : j["points"]) {
     const std::string at = where + ": points[" + std::to_string(n++) + "]";
@@ -126,7 +135,8 @@ LatticeConfig parse_lattice_config(const std::string& text, const std::string& w
       const std::string at = where + ": cuts[" + std::to_string(n++) + "]";
       if (!e.is_array() || e.size() != 7 || !e[6].is_number()) throw InputError(at + ": expected [i1, j1, k1, i2, j2, k2, t]");
       const Vec3i a = ints3(e, 0, at), b = ints3(e, 3, at);
-      if (!bcc::is_lattice_point(a) || !bcc::is_lattice_point(b) || !is_grid_edge(a, b)) throw InputError(at + ": not an edge of the BCC grid");
+      if (!bcc::is_lattice_point(a) || !bcc::is_lattice_point(b) || a == b || (!c.on_graded_surface() && !is_grid_edge(a, b)))
+        throw InputError(at + (c.on_graded_surface() ? ": not two distinct lattice points" : ": not an edge of the BCC grid"));
       const double t = e[6].get<double>();
       if (!(t > 0 && t < 1)) throw InputError(at + ": t must lie strictly between 0 and 1");
       const auto k = key(a) < key(b) ? std::make_pair(key(a), key(b)) : std::make_pair(key(b), key(a));

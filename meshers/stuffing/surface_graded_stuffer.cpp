@@ -64,6 +64,24 @@ std::string refusal(const SurfaceGradedParts& p, const std::string& scheme_name)
   return line.empty() ? line : "surface-graded stuffing: " + line + "; no mesh written";
 }
 
+int mesher_triangulation(const cases::ClassStencil& st, const std::array<Vec3i, 4>& P) {
+  // The diagonal on each (+, +, −) face, decided by the face alone so the tetrahedron
+  // across it decides alike: the one adjoining the cut point of the longer cut edge
+  // (the scheme's longer-cut-edge rule), on equal lengths the one leaving the + vertex
+  // with the lexicographically smaller lattice point.
+  std::vector<uint8_t> want;
+  for (const auto& [a, b, c] : cases::quadrilateral_faces(st.pattern)) {
+    const Vec3i pa = P[size_t(a)], pb = P[size_t(b)], pc = P[size_t(c)];
+    const Vec3i da = pc - pa, db = pc - pb;
+    const int64_t la = da.x * da.x + da.y * da.y + da.z * da.z, lb = db.x * db.x + db.y * db.y + db.z * db.z;
+    const bool from_a = lb != la ? lb > la : std::tie(pa.x, pa.y, pa.z) < std::tie(pb.x, pb.y, pb.z);
+    want.push_back(uint8_t(from_a ? a : b));
+  }
+  for (size_t k = 0; k < st.triangulations.size(); ++k)
+    if (cases::face_diagonals(st.pattern, st.triangulations[k]) == want) return int(k);
+  return -1;
+}
+
 namespace {
 
 // One round: the grid (refined at fine_at too), warping, the output and what was refused.
@@ -184,7 +202,9 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
       mesh.tets.push_back(ids);
       r.source.push_back(int32_t(t));
       r.uncut_tets.push_back(int32_t(t));
-      if (warped && classes.match(star_class(g, edges, int32_t(t))).cls < 0) r.uncovered_tets.push_back(int32_t(t));
+      const int cls = warped ? classes.match(star_class(g, edges, int32_t(t))).cls : -1;
+      r.source_class.push_back(cls);
+      if (warped && cls < 0) r.uncovered_tets.push_back(int32_t(t));
       continue;
     }
     r.cut_tets.push_back(int32_t(t));
@@ -245,25 +265,10 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
       refuse(int32_t(t), "sign pattern without a stencil");
       continue;
     }
-    // The diagonal on each (+, +, −) face, decided by the face alone so the tetrahedron
-    // across it decides alike: the one adjoining the cut point of the longer cut edge
-    // (the scheme's longer-cut-edge rule), on equal lengths the one leaving the + vertex
-    // with the lexicographically smaller lattice point.
-    const auto quads = cases::quadrilateral_faces(pattern);
-    std::vector<uint8_t> want;
-    for (const auto& [a, b, c] : quads) {
-      const Vec3i pa = edges.coords(G[size_t(a)]), pb = edges.coords(G[size_t(b)]), pc = edges.coords(G[size_t(c)]);
-      const Vec3i da = pc - pa, db = pc - pb;
-      const int64_t la = da.x * da.x + da.y * da.y + da.z * da.z, lb = db.x * db.x + db.y * db.y + db.z * db.z;
-      const bool from_a = lb != la ? lb > la : std::tie(pa.x, pa.y, pa.z) < std::tie(pb.x, pb.y, pb.z);
-      want.push_back(uint8_t(from_a ? a : b));
-    }
-    const cases::StencilTets* chosen = nullptr;
-    for (const auto& tri : st->triangulations)
-      if (cases::face_diagonals(pattern, tri) == want) {
-        chosen = &tri;
-        break;
-      }
+    std::array<Vec3i, 4> P;
+    for (int k = 0; k < 4; ++k) P[size_t(k)] = edges.coords(G[size_t(k)]);
+    const int alt = mesher_triangulation(*st, P);
+    const cases::StencilTets* chosen = alt < 0 ? nullptr : &st->triangulations[size_t(alt)];
     if (!chosen) {
       refuse(int32_t(t), "no proven triangulation with the neighbours' diagonals");
       continue;
@@ -279,6 +284,7 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
       if (reflected) std::swap(ids[2], ids[3]);
       mesh.tets.push_back(ids);
       r.source.push_back(int32_t(t));
+      r.source_class.push_back(m.cls);
       ++r.stencil_tets;
     }
   }

@@ -61,6 +61,9 @@ struct SurfaceGradedParts {
   std::vector<int8_t> warp_quarters;  // per grid vertex: that edge's local_size_quarters (0: not warped)
   TetMesh mesh;                     // the output: uncut tetrahedra whole, cut ones by stencils
   std::vector<int32_t> source;      // per output tetrahedron: the grid tetrahedron it comes from
+  // Per output tetrahedron: the scheme's whole class its grid tetrahedron matched with its
+  // vertices' stars (SchemeClassMap), or −1 (uncut and unwarped: not looked up).
+  std::vector<int32_t> source_class;
   std::vector<int32_t> boundary_tet;  // per boundary triangle: the output tetrahedron it bounds
   std::vector<int32_t> uncut_tets;  // grid tetrahedra output whole
   std::vector<int32_t> cut_tets;    // grid tetrahedra with a + and a − vertex after warping
@@ -91,6 +94,12 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
 // The class of grid tetrahedron t with its vertices' stars, as cases::uncut_scheme models it
 // under the local-size limit (for coverage checks against a scheme's whole classes).
 cases::WholeClass star_class(const SurfaceGradedGrid& g, const RedGreenEdges& edges, int32_t t);
+
+// Which of a cut class's proven triangulations the mesher outputs for its stencil `st`, the
+// class's vertex k at grid point P[k] (doubled coordinates): the first whose diagonal on each
+// (+, +, −) face is the one that face alone decides (longer cut edge; on a tie, from the
+// lexicographically smaller + vertex); −1 when none is.
+int mesher_triangulation(const cases::ClassStencil& st, const std::array<Vec3i, 4>& P);
 
 // The one-line refusal for parts with refused, uncovered tetrahedra or open faces ("" when none).
 std::string refusal(const SurfaceGradedParts& p, const std::string& scheme_name);
