@@ -144,6 +144,7 @@ int write_witnesses(const SchemeArgs& a, const std::string& scheme_file, const c
     const nlohmann::json extreme = std::isnan(rep.class_extreme_deg) ? nlohmann::json(nullptr) : nlohmann::json(rep.class_extreme_deg);
     w["witness"] = {{"row", row_number}, {"column", cname}, {"case", col.case_id}, {"angle", col.angle}, {"angle_deg", col.witness},
                     {"background_tetrahedron", bg}, {"level", real.level}, {"closure", real.closure}, {"class_extreme_deg", extreme}, {"replay", cmd}};
+    if (real.symmetry != std::array<int, 4>{0, 1, 2, 3}) w["witness"]["class_symmetry"] = real.symmetry;  // realized mirrored
     if (real.nearest) {
       // The case's triangulation is never output here: the file is the nearest realizable configuration.
       w["witness"]["not_realizable"] = real.unrealizable;

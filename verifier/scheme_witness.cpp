@@ -67,6 +67,67 @@ bool congruence(const std::array<Vec3i, 4>& v, const std::array<Vec3i, 4>& g, Co
   return true;
 }
 
+// The class's self-congruences: vertex permutations σ for which a signed axis permutation
+// carries vertex k to σ(k), each warp of k (direction, α class, alpha_scale) to one of σ(k),
+// and each class edge's α class, end thresholds and clamp along. Identity first.
+std::vector<std::array<int, 4>> automorphisms(const cases::WholeClass& wc) {
+  std::vector<std::array<int, 4>> out;
+  std::array<int, 4> sg{0, 1, 2, 3};
+  do {
+    std::array<Vec3i, 4> img;
+    for (int k = 0; k < 4; ++k) img[size_t(k)] = wc.v[size_t(sg[size_t(k)])];
+    Congruence m;
+    if (!congruence(wc.v, img, &m)) continue;
+    bool ok = true;
+    for (int a = 0; a < 3 && ok; ++a) {
+      int nonzero = 0;
+      for (int b = 0; b < 3; ++b) nonzero += m.M[size_t(a)][size_t(b)] != 0, ok = ok && (m.M[size_t(a)][size_t(b)] == 0 || std::llabs(m.M[size_t(a)][size_t(b)]) == 64);
+      ok = ok && nonzero == 1;
+    }
+    for (int k = 0; k < 4 && ok; ++k) {
+      const auto& from = wc.warps[size_t(k)];
+      const auto& to = wc.warps[size_t(sg[size_t(k)])];
+      ok = from.size() == to.size();
+      for (const cases::Warp& w : from) {
+        const Vec3i d64 = m.apply64(w.D);
+        bool found = false;
+        for (const cases::Warp& x : to)
+          found |= 64 * x.D == d64 && x.color == w.color && x.scale_num * w.scale_den == w.scale_num * x.scale_den;
+        ok = ok && found;
+      }
+    }
+    for (int e = 0; e < 6 && ok && wc.cut; ++e) {
+      const auto [i, j] = bcc::kTetEdgeVertices[size_t(e)];
+      const int si = sg[size_t(i)], sj = sg[size_t(j)];
+      const cases::CutEdge& a = wc.edges[size_t(e)];
+      const cases::CutEdge& b = wc.edges[size_t(bcc::tet_edge_index(std::min(si, sj), std::max(si, sj)))];
+      const int ai = si < sj ? 0 : 1;  // which end of b is the image of i
+      ok = a.color == b.color && a.clamp == b.clamp && a.num[0] * b.den[size_t(ai)] == b.num[size_t(ai)] * a.den[0] &&
+           a.num[1] * b.den[size_t(1 - ai)] == b.num[size_t(1 - ai)] * a.den[1];
+    }
+    if (ok) out.push_back(sg);
+  } while (std::next_permutation(sg.begin(), sg.end()));
+  return out;
+}
+
+// What a stencil tetrahedron covers on the grid: its vertices and cut edges as grid items
+// (a vertex id, or the edge's two ids), sorted — the same tetrahedron whatever the refs.
+using Items = std::array<std::pair<int32_t, int32_t>, 4>;
+Items grid_items(const std::array<uint8_t, 4>& refs, const std::array<int32_t, 4>& G) {
+  Items x;
+  for (int k = 0; k < 4; ++k) {
+    const uint8_t r = refs[size_t(k)];
+    if (!stuffing::is_cut_ref(r)) {
+      x[size_t(k)] = {G[r], -1};
+      continue;
+    }
+    const auto [i, j] = bcc::kTetEdgeVertices[size_t(r - stuffing::kCutRef0)];
+    x[size_t(k)] = {std::min(G[size_t(i)], G[size_t(j)]), std::max(G[size_t(i)], G[size_t(j)])};
+  }
+  std::sort(x.begin(), x.end());
+  return x;
+}
+
 }  // namespace
 
 std::vector<std::string> witness_size_fields() {
@@ -103,6 +164,7 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
   const stuffing::SchemeShapes shapes(s);
   const stuffing::SchemeClassMap classes(s);
   const int shape = shapes.classify(wc.v);
+  const std::vector<std::array<int, 4>> autos = automorphisms(wc);
   stuffing::SurfaceGradedGridOptions go;
   go.spacing = 1;
   go.top_level = 1;
@@ -133,10 +195,37 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
       std::array<Vec3i, 4> P;
       for (int k = 0; k < 4; ++k) G[size_t(k)] = grid->tets[size_t(t)][size_t(m.vertex[size_t(k)])], P[size_t(k)] = grid->vertices[size_t(G[size_t(k)])];
       if (nearest < 0) nearest = t, G_nearest = G, field_nearest = field_expr;
-      // The diagonals the mesher takes there (its tie-break is by grid position) must be the case's.
-      if (st && stuffing::mesher_triangulation(*st, P) != c.orientation) continue;
-      best = t;
-      break;
+      if (!st) {
+        best = t;
+        break;
+      }
+      // The mesher must output the case's tetrahedron there: under the class map's
+      // correspondence or one composed with a self-congruence of the class (the same
+      // configuration up to that symmetry), for the labels it then reads and the diagonals its
+      // tie-break (by grid position) takes.
+      const std::array<int32_t, 4> Gm = G;
+      for (const auto& sg : autos) {
+        std::array<int32_t, 4> Gs;
+        for (int k = 0; k < 4; ++k) Gs[size_t(k)] = Gm[size_t(sg[size_t(k)])];
+        int pattern = 0;  // what the mesher reads at class vertex j = σ(k): the case's label of k
+        for (int j = 3; j >= 0; --j) {
+          int k = 0;
+          while (sg[size_t(k)] != j) ++k;
+          pattern = 3 * pattern + (c.pattern / int(std::pow(3, k))) % 3;
+        }
+        const cases::ClassStencil* sm = nullptr;
+        for (const auto& x : wc.stencils)
+          if (x.pattern == pattern) sm = &x;
+        const int alt = sm ? stuffing::mesher_triangulation(*sm, P) : -1;
+        if (alt < 0) continue;
+        const Items want = grid_items(st->triangulations[size_t(c.orientation)][size_t(c.tet)], Gs);
+        bool out = false;
+        for (const auto& tet : sm->triangulations[size_t(alt)]) out |= grid_items(tet, Gm) == want;
+        if (!out) continue;
+        best = t, G = Gs, r.symmetry = sg;
+        break;
+      }
+      if (best >= 0) break;
     }
     if (best >= 0) {
       r.config.graded_surface = {field_expr, 1};
@@ -151,7 +240,8 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
     // The nearest realizable configuration: the same labels and cuts at the first instance,
     // where the mesher outputs its own triangulation (the case's positions are not output).
     r.unrealizable = "at none of the " + std::to_string(instances) + " tetrahedra of class " + wc.tag +
-                     " in the mesher's grids (six transition orientations) does its diagonal rule output triangulation a" + std::to_string(c.orientation);
+                     " in the mesher's grids (six transition orientations), under any of its " + std::to_string(autos.size()) +
+                     " self-congruences, does its diagonal rule output the case's tetrahedron (triangulation a" + std::to_string(c.orientation) + ")";
     r.nearest = true;
     best = nearest, G = G_nearest;
     r.config.graded_surface = {field_nearest, 1};

@@ -9,9 +9,10 @@
 // scheme's patch models (cases::red_green_patch) — as a grid tetrahedron whose vertices' stars
 // the mesher's SchemeClassMap matches to the witness's class and at which the mesher's
 // diagonal rule (mesher_triangulation: its tie-break is by grid position) outputs the case's
-// triangulation: the one nearest the origin, for the first of the six transition orientations
-// (fine side +z, −z, +x, −x, +y, −y) that has one. The match's congruence maps the case's
-// vertices onto the grid. Values: + vertices +1, − vertices −1, 0 vertices at their lattice
+// tetrahedron: the one nearest the origin, for the first of the six transition orientations
+// (fine side +z, −z, +x, −x, +y, −y) that has one. The match's congruence, composed where
+// needed with a self-congruence of the class (a mirror symmetry swapping two vertices: the same
+// configuration, the same angles), maps the case's vertices onto the grid. Values: + vertices +1, − vertices −1, 0 vertices at their lattice
 // point 0; a warped 0 vertex the sign opposite to the grid neighbour it warps toward (+1 when
 // that neighbour is no class vertex, which then gets −1), with the cut on that edge at the
 // witness fraction; a cut-point vertex's cut at its witness fraction on its grid edge. Every
@@ -21,7 +22,7 @@
 // Not realizable — the independent-warp case model allows more than a mesher does — with the
 // reason: a warp toward a 0 vertex (it needs that vertex to warp later, a warping order the
 // mesher does not take), two warps meeting at one neighbour with opposite signs, no grid
-// tetrahedron of the class, or none at which the mesher outputs the case's triangulation.
+// tetrahedron of the class, or none at which the mesher outputs the case's tetrahedron.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -51,6 +52,9 @@ struct ClassRealization {
   int level = 0;                      // its red parent's level
   std::string closure;                // "red" or its green kind
   std::array<Vec3d, 4> position{};    // where the case's vertices come out (world, H 1)
+  // The class's self-congruence the realization used (class vertex k placed where the class
+  // map puts vertex symmetry[k]); identity unless the mesher outputs the case only mirrored.
+  std::array<int, 4> symmetry{0, 1, 2, 3};
 };
 
 // c: a case of scheme s's whole classes (enumerate_whole_cases); param: its vertices' segment
