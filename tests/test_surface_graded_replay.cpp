@@ -11,9 +11,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cases/scheme.hpp"
 #include "geometry/errors.hpp"
 #include "meshers/domains/lattice_config.hpp"
 #include "support_cli.hpp"
+#include "verifier/scheme_witness.hpp"
 
 namespace certimesh {
 namespace {
@@ -105,6 +107,19 @@ TEST(SurfaceGradedReplayInputs, GradedSurfaceConfigurationsParseAndAreRefusedEls
   EXPECT_EQ(off.code, 2);
   EXPECT_NE(off.err.find("not on an edge of the surface-graded grid"), std::string::npos) << off.err;
   std::filesystem::remove(file);
+}
+
+TEST(SurfaceGradedReplayInputs, RowsTheMesherDoesNotMeshAreNotRealized) {
+  // The surface-graded mesher is single-sided with unordered warping: the scheme's ordered
+  // (10) and double-sided (6) rows get a reason, not a configuration.
+  const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/surface-graded.json");
+  cases::TetCase c;
+  c.class_tag = s.whole.back().tag;
+  for (int row : {6, 10}) {
+    const verifier::ClassRealization r = verifier::realize_class_witness(s, c, {}, cases::scheme_row_spec(s, row));
+    EXPECT_NE(r.unrealizable.find(row == 10 ? "ordered" : "double-sided"), std::string::npos) << r.unrealizable;
+    EXPECT_FALSE(r.nearest);
+  }
 }
 
 }  // namespace

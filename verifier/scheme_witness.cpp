@@ -146,6 +146,11 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
     r.unrealizable = "the case is not of a whole class of scheme " + s.name;
     return r;
   }
+  if (row.ordered_warping || row.double_sided) {
+    r.unrealizable = "the surface-graded mesher meshes one side with unordered warping; this row is " +
+                     std::string(row.ordered_warping ? "ordered" : "double-sided");
+    return r;
+  }
   if (!(row.alpha_long < 0.5 && row.alpha_short < 0.5)) {
     r.unrealizable = "an alpha of 1/2 (midpoint cuts violate; not realized)";
     return r;

@@ -20,7 +20,8 @@
 // crossing), and 1/2 is above every threshold (p/q)·α ≤ α < 1/2, so nothing else warps (rows
 // with an α of 1/2 are not realized).
 // Not realizable — the independent-warp case model allows more than a mesher does — with the
-// reason: a warp toward a 0 vertex (it needs that vertex to warp later, a warping order the
+// reason: a row the surface-graded mesher does not mesh (ordered or double-sided), a warp
+// toward a 0 vertex (it needs that vertex to warp later, a warping order the
 // mesher does not take), two warps meeting at one neighbour with opposite signs, no grid
 // tetrahedron of the class, or none at which the mesher outputs the case's tetrahedron.
 #pragma once
