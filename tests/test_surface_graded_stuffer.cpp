@@ -21,6 +21,7 @@
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
 #include "support_cli.hpp"
 #include "support_models.hpp"
+#include "support_sanitized_scale.hpp"
 #include "support_surface_graded.hpp"
 #include "verifier/scheme_prover.hpp"
 
@@ -231,7 +232,12 @@ TEST(SurfaceGradedStuffer, RetriesRefineAwayStarsTheSchemeLacks) {
   EXPECT_FALSE(p.grid_options.fine_at.empty());
   expect_sound_parts(p, o);
   expect_conforming_mesh(p);
-  EXPECT_NO_THROW(stuff_surface_graded(*f, *h, o, full_scheme()));
+  // Sanitized scale: stuff_surface_graded runs these parts again and throws on their refusal
+  // line; the sanitized run checks that line on the parts above instead of a second run.
+  if (test_support::kSanitizedScale)
+    EXPECT_EQ(refusal(p, full_scheme().name), "");
+  else
+    EXPECT_NO_THROW(stuff_surface_graded(*f, *h, o, full_scheme()));
 }
 
 TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
