@@ -32,15 +32,15 @@ if(CERTIMESH_PIC)
   add_compile_options(-fno-semantic-interposition)
 endif()
 
-# The sanitizer build (`make asan-test`, part of `make test`): the whole tree and test suite
-# with AddressSanitizer and UndefinedBehaviorSanitizer, every finding fatal: GCC's ASan never
-# recovers (there is no -fsanitize-recover=address here) and -fno-sanitize-recover=undefined
-# makes every check of the undefined group end the process too (UBSan would otherwise print
-# and go on, and a test would pass on undefined behaviour) -- for these two sanitizers the
-# same as =all. The runtime options (exit code 99, leak check, suppressions) are CTest
-# properties (tests/CMakeLists.txt), so a plain `ctest` in the build directory uses them.
-# CERTIMESH_SANITIZE_OPT (default -O1; it comes after CMAKE_BUILD_TYPE's -O3, so it wins) is
-# the optimisation level of that build.
+# The sanitizer build (`make asan-test`; its core, `make asan-core-test`, is in `make test`):
+# the whole tree and test suite with AddressSanitizer and UndefinedBehaviorSanitizer, every
+# finding fatal: GCC's ASan never recovers (there is no -fsanitize-recover=address here) and
+# -fno-sanitize-recover=undefined makes every check of the undefined group end the process too
+# (UBSan would otherwise print and go on, and a test would pass on undefined behaviour) -- for
+# these two sanitizers the same as =all. The runtime options (exit code 99, leak check,
+# suppressions) are CTest properties (tests/CMakeLists.txt), so a plain `ctest` in the build
+# directory uses them. CERTIMESH_SANITIZE_OPT (default -O1; it comes after CMAKE_BUILD_TYPE's
+# -O3, so it wins) is the optimisation level of that build.
 option(CERTIMESH_SANITIZE "Build with -fsanitize=address,undefined (every finding fatal)" OFF)
 set(CERTIMESH_SANITIZE_OPT "-O1" CACHE STRING "Optimisation flag of the CERTIMESH_SANITIZE build")
 if(CERTIMESH_SANITIZE)

@@ -32,7 +32,7 @@ SHADOW_ROW ?= 13
 SHADOW_TARGETS ?= certimesh
 RELEASE_TESTS ?= ^(python|examples)\.
 
-.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke asan-build asan-test release-test test-sanitized shadow-build shadow-test
+.PHONY: deps deps-demo build demo test bench clean fuzz-build fuzz-smoke asan-configure asan-build asan-core-test asan-test release-test test-sanitized shadow-build shadow-test
 
 deps:
 	bash scripts/install-deps.sh
@@ -53,11 +53,15 @@ demo: deps-demo
 	cmake --build $(BUILD) -j $(JOBS) --target certimesh
 	bash scripts/demo.sh $(BUILD)/app/certimesh
 
-# What CI runs (.ci/run): the Release suite (every target, -Werror), the fuzzers, the shadow
-# row. The whole suite sanitized is `asan-test`; test-sanitized below is the sequence that
-# would replace this one, not made `test` because its measured CPU on 2 cores does not fit the
-# 45-minute budget (README.md, "Tests": the sanitized build alone is ~60 CPU-min).
-test: build fuzz-smoke shadow-test
+# What CI runs (.ci/run), in this order: the Release build (every target, -Werror), the
+# fuzzers (clang, ASan + UBSan, the readers), the shadow row, the sanitized core
+# (asan-core-test: the independent checker and the MPI layer with ASan + UBSan), then the
+# Release suite (all tests). What runs sanitized here: the readers (fuzz-smoke), certimesh-check
+# on the whole Table 3.2 certificate, and the 7 MPI round and stop tests. The rest of the suite
+# sanitized (every GoogleTest test, the CLI, the libraries they run, the 3 MPI *_identical_*
+# tests) is only in test-sanitized / asan-test: its build alone is ~54 CPU-min, ~27 min on 2
+# cores, and `make test` must hold 45 min on 2 cores (README.md "Tests" has the prediction).
+test: build fuzz-smoke shadow-test asan-core-test
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # Every test once: the whole suite sanitized (asan-test: every GoogleTest test and the MPI
@@ -70,9 +74,24 @@ test-sanitized: asan-test release-test shadow-test fuzz-smoke
 
 # The whole tree sanitized (`all`: the CLI, the checker, the test programs, the benchmarks;
 # certimesh-bench is only compiled, never run here).
-asan-build: deps
-	cmake -S . -B $(ASAN_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SANITIZE=ON -DCERTIMESH_SANITIZE_OPT=$(ASAN_OPT) -DCERTIMESH_SANITIZE_TESTS_OPT=$(ASAN_TESTS_OPT) -DCERTIMESH_TESTS=ON
+asan-build: asan-configure
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
+
+asan-configure: deps
+	cmake -S . -B $(ASAN_BUILD) $(CMAKE_FLAGS) -DCERTIMESH_SANITIZE=ON -DCERTIMESH_SANITIZE_OPT=$(ASAN_OPT) -DCERTIMESH_SANITIZE_TESTS_OPT=$(ASAN_TESTS_OPT) -DCERTIMESH_TESTS=ON
+
+# The sanitized core of `make test`: in $(ASAN_BUILD) (asan-build's flags) only certimesh-check
+# (its own small code: the case re-enumeration, Arb balls) and the MPI layer's test program, a
+# few CPU-minutes; the MPI round and stop tests sanitized (a rank that crashes, fails or reads
+# past a heap block among them), then the whole Table 3.2 certificate, proved by the Release
+# CLI, re-checked by the sanitized checker with the CTest sanitizer options (exit 99 on any
+# finding: tests/CMakeLists.txt writes them to tests/sanitizer_env.sh).
+ASAN_CORE_CERT ?= $(ASAN_BUILD)/table-3.2.cert
+asan-core-test: build asan-configure
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target certimesh-check certimesh-mpi-tests
+	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L mpi -E _identical_
+	$(BUILD)/app/certimesh prove table-3.2 --threads $(JOBS) --certificate $(ASAN_CORE_CERT)
+	. $(ASAN_BUILD)/tests/sanitizer_env.sh && $(ASAN_BUILD)/checker/certimesh-check $(ASAN_CORE_CERT) --threads $(JOBS)
 
 # Every test of the suite, sanitized (the same tests as `build`; those that repeat the same work
 # on more data run it on less, every check kept: tests/support_sanitized_scale.hpp, each use

@@ -121,6 +121,11 @@ if(CERTIMESH_SANITIZE)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.cmake
     "foreach(test IN LISTS certimesh_tests)\n  set_tests_properties(\"\${test}\" PROPERTIES ENVIRONMENT \"${certimesh_sanitizer_env}\")\nendforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.cmake)
+  # The same options for a sanitized program run outside CTest (`make asan-core-test` checks a
+  # certificate with the sanitized certimesh-check): `. build-asan/tests/sanitizer_env.sh`.
+  list(TRANSFORM certimesh_sanitizer_env PREPEND "export " OUTPUT_VARIABLE certimesh_sanitizer_exports)
+  list(JOIN certimesh_sanitizer_exports "\n" certimesh_sanitizer_exports)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.sh "${certimesh_sanitizer_exports}\n")
 endif()
 
 # certimesh-cert-mutate: edits a real certificate for the checker's mutation tests.
