@@ -125,10 +125,14 @@ std::string limit_note(cases::WarpLimit l) {
   return "";
 }
 
-const char* const kCutDescription =
-    "A full surface-graded scheme on the red-green refinement of the BCC lattice (cases/surface_patches.hpp, format 3): the uniform "
-    "BCC region with the meshers' Parity-Rule table, and every class of the transition patch's core whole (each vertex warped along "
-    "every grid edge at it) and cut (every sign pattern with a + and a - vertex, its stencil's triangulations, cases/class_stencils.hpp).";
+// The cut part's description: the grid's name, then what a full scheme on it holds.
+std::string cut_description(const std::string& grid, bool uniform_bcc) {
+  return "A full surface-graded scheme on " + grid + " (cases/surface_patches.hpp, format 3): " +
+         (uniform_bcc ? "the uniform BCC region with the meshers' Parity-Rule table, and every class of the transition patch's core"
+                      : "every class of the transition patch's core, the uniform ones included (no BCC region: no stuffed part),") +
+         " whole (each vertex warped along every grid edge at it) and cut (every sign pattern with a + and a - vertex, its stencil's "
+         "triangulations, cases/class_stencils.hpp).";
+}
 
 cases::DiagonalRule parse_diagonal_rule(const std::string& s) {
   if (s == "any") return cases::DiagonalRule::Any;
@@ -138,25 +142,35 @@ cases::DiagonalRule parse_diagonal_rule(const std::string& s) {
 
 cases::Scheme derive_scheme(const std::string& name, const std::string& limit_name, const std::string& stencils, bool clamp) {
   const cases::WarpLimit limit = parse_warp_limit(limit_name);
-  cases::Scheme s;
+  cases::Patch patch;
+  std::string uncut_description, grid;
   int g = 0, st = 0;
   char tail = 0;
+  if (name == "octree-transition") {
+    patch = cases::octree_transition_patch();
+    uncut_description = kUncutDescription[0];
+    grid = "the thesis's octree grid (Fig. 3.23) graded on the surface";
+  } else if (name == "red-green") {
+    patch = cases::red_green_patch();
+    uncut_description = kUncutDescription[1];
+    grid = "the red-green refinement of the BCC lattice";
+  } else if (std::sscanf(name.c_str(), "kuhn-bisection-g%d-s%d%c", &g, &st, &tail) == 2 && g >= 1 && g <= 6 && st >= 0 && st <= 2) {
+    patch = cases::kuhn_bisection_patch(g, st);
+    uncut_description = kKuhnDescription;
+    grid = "the Kuhn triangulation graded by longest-edge bisection (edges along (1,1,1) use alpha_short, all others alpha_long)";
+  } else {
+    throw InputError("--derive must be octree-transition, red-green or kuhn-bisection-gG-sS (G 1..6 generations, S 0..2 start), got '" + name + "'");
+  }
+  cases::Scheme s;
   if (!stencils.empty()) {
-    if (name != "red-green") throw InputError("--stencils: only --derive red-green has a cut part");
     if (limit != cases::WarpLimit::Full && limit != cases::WarpLimit::LocalSize) throw InputError("--stencils needs --warp-limit full or local-size");
-    s = cases::cut_scheme(cases::red_green_patch(),
-                          kCutDescription + limit_note(limit) + " Diagonal rule: " + stencils + "." +
+    s = cases::cut_scheme(patch,
+                          cut_description(grid, patch.uniform_bcc) + limit_note(limit) + " Diagonal rule: " + stencils + "." +
                               (clamp ? " Clamped edges: a cut closer than alpha to an end that does not warp is moved to alpha." : ""),
                           limit, parse_diagonal_rule(stencils), clamp);
     if (clamp) s.name += "-clamped";
-  } else if (name == "octree-transition") {
-    s = cases::uncut_scheme(cases::octree_transition_patch(), kUncutDescription[0] + limit_note(limit), limit);
-  } else if (name == "red-green") {
-    s = cases::uncut_scheme(cases::red_green_patch(), kUncutDescription[1] + limit_note(limit), limit);
-  } else if (std::sscanf(name.c_str(), "kuhn-bisection-g%d-s%d%c", &g, &st, &tail) == 2 && g >= 1 && g <= 6 && st >= 0 && st <= 2) {
-    s = cases::uncut_scheme(cases::kuhn_bisection_patch(g, st), kKuhnDescription + limit_note(limit), limit);
   } else {
-    throw InputError("--derive must be octree-transition, red-green or kuhn-bisection-gG-sS (G 1..6 generations, S 0..2 start), got '" + name + "'");
+    s = cases::uncut_scheme(patch, uncut_description + limit_note(limit), limit);
   }
   if (limit != cases::WarpLimit::Full) s.name += "-" + limit_name;
   return s;
@@ -253,11 +267,12 @@ void add_scheme_prove_command(CLI::App& prove, Context& ctx) {
   auto a = std::make_shared<SchemeArgs>();
   CLI::App* c = prove.add_subcommand("scheme", "Prove the angle bounds of a cut-and-warp scheme (cases/schemes/*.json)");
   c->add_option("file", a->file, "The scheme (JSON, format certimesh-scheme/1, /2 or /3)");
-  c->add_option("--derive", a->derive, "Instead of FILE: the uncut scheme of a surface-graded grid patch (octree-transition, red-green)");
+  c->add_option("--derive", a->derive,
+                "Instead of FILE: the uncut scheme of a surface-graded grid patch (octree-transition, red-green, kuhn-bisection-gG-sS)");
   c->add_option("--warp-limit", a->warp_limit, "With --derive: full, level-scaled, local-size (format 2 alpha_scale) or forbid (cases::WarpLimit)")
       ->capture_default_str();
   c->add_option("--stencils", a->stencils,
-                 "With --derive red-green: the full scheme with its cut part, diagonals by this rule: any or longer-cut-edge "
+                 "With --derive: the full scheme with its cut part, diagonals by this rule: any or longer-cut-edge "
                  "(cases/class_stencils.hpp)");
   c->add_option("--write-scheme", a->write_scheme, "With --derive: write the derived scheme as JSON and stop");
   c->add_flag("--clamp", a->clamp, "With --stencils: clamped class edges (cuts on [alpha, 1 - alpha], cases/scheme.hpp)");

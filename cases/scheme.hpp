@@ -94,7 +94,9 @@
 //   * its stencils: for the labels after warping, output one of the listed triangulations,
 //     the one whose diagonals on the class's (+, +, −) faces agree with the neighbours'
 //     (every listed one is proven; cases/class_stencils.hpp says which faces are the
-//     mesher's to break ties on; every combination of those has a triangulation);
+//     mesher's to break ties on; every tie-break by a global vertex order — e.g. the
+//     lexicographic order of lattice points — has a triangulation, though on a prism with
+//     three tie faces the two cyclic combinations, which no order gives, may not);
 //   * labels with no − vertex: the class whole, as in versions 1 and 2.
 // The cut cases of such a class (enumerate_whole_cases): each cut pattern, each listed
 // triangulation, each output tetrahedron; + vertices fixed, − vertices not output, each cut

@@ -381,6 +381,7 @@ Patch kuhn_bisection_patch(int generations, int start) {
   p.core_lo = {kSide, kSide, -(kLayers - 1) * kSide};
   p.core_hi = {2 * kSide, 2 * kSide, (kLayers - 1) * kSide};
   p.translate_step = kSide;
+  p.uniform_bcc = false;
   return p;
 }
 
@@ -514,7 +515,7 @@ Scheme cut_scheme(const Patch& p, const std::string& description, WarpLimit limi
   s.name = p.name + "-cut";
   s.format = 3;
   s.variants = {{"cut", WholeRules{false, false, false}}};
-  s.has_stuffed = true;  // the uniform BCC region at every level: the meshers' Parity-Rule table
+  s.has_stuffed = p.uniform_bcc;  // the uniform BCC region at every level: the meshers' Parity-Rule table
   s.stuffed_rules = kAllRules;
   return s;
 }

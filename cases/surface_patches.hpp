@@ -43,6 +43,10 @@ struct Patch {
   // the scheme (keeps coordinates in the scheme's range; 0: absolute patch coordinates, or
   // steps of 2 under a WarpLimit other than Full, whose scaled classes need the room).
   int translate_step = 0;
+  // The grid away from transitions is the BCC lattice (octree, red-green), so a cut scheme's
+  // stuffed part is the meshers' Parity-Rule table; false (Kuhn): the patch's own uniform
+  // classes, whole and cut, stand for it.
+  bool uniform_bcc = true;
 };
 
 // (a) The thesis's octree grid (Fig. 3.23, the meshers' own stuffing::background_grid) with
@@ -123,7 +127,8 @@ Scheme uncut_scheme(const Patch& p, const std::string& description, WarpLimit li
 // to the class's own edges) and, per cut pattern, every triangulation `rule` allows
 // (cases/class_stencils.hpp). Whole and cut cases of every class, and as the stuffed part
 // the uniform BCC region at every level (the meshers' Parity-Rule table, all enumerator
-// rules): a full surface-graded scheme. `clamp`: every class edge clamped (cases/scheme.hpp).
+// rules) when the patch's uniform region is BCC (Patch::uniform_bcc): a full surface-graded
+// scheme. `clamp`: every class edge clamped (cases/scheme.hpp).
 Scheme cut_scheme(const Patch& p, const std::string& description, WarpLimit limit, DiagonalRule rule, bool clamp);
 
 // The scheme as a certimesh-scheme/1, /2 or /3 JSON document (the lowest that fits) (parse_scheme reads it back).

@@ -158,24 +158,41 @@ TEST(SurfaceGradedUncut, RedGreenLocalSizeClearsFiveDegreesAtRows6And9) {
 
 // reports/surface-grading.md's row 9 figures for surface-graded.json (tolerance 0.01°).
 constexpr double kSurfaceGradedRow9[2] = {1.4339, 173.7683};
+// Its session 6b figures for the octree and Kuhn families' full schemes: both limited by the
+// cut prism (++−−) of the 45°/60°/90° "bisected BCC" shape (octree bisected, Kuhn B class).
+constexpr double kOctreeKuhnCutRow9[2] = {1.5760, 174.9809};
 
-// The committed full surface-graded scheme (cases/schemes/surface-graded.json: uniform BCC
-// stuffed part, red-green transition classes whole and cut), proven here at row 9: safe,
-// bounded, and at least as good as the figures reports/surface-grading.md gives for it (at
-// this tolerance), limited by a cut green class.
+// The committed full schemes, proven here at row 9: surface-graded.json (uniform BCC stuffed
+// part, red-green transition classes whole and cut), and the other two grid families'
+// (octree-transition-cut.json, with the BCC stuffed part; kuhn-bisection-cut.json, whose
+// uniform classes are in the patch): safe, bounded, at least as good as the figures
+// reports/surface-grading.md gives (at this tolerance), the minimum attained by a cut case of
+// the class named.
 TEST(SurfaceGradedCut, CommittedSchemeIsProvenAtRow9) {
-  const auto s = scheme("surface-graded.json");
+  struct Expected {
+    const char* file;
+    const double* bounds;
+    const char* limiting;  // class tag prefix
+    bool stuffed;
+  };
   verifier::ProveOptions o;
   o.tolerance_deg = 1e-2;
   o.threads = 1;
-  const auto r = verifier::prove_scheme_row(s, 9, cases::scheme_row_spec(s, 9), o);
-  ASSERT_EQ(r.variants.size(), 1u);
-  const auto& v = r.variants[0];
-  EXPECT_TRUE(v.safe);
-  ASSERT_TRUE(v.combined[0].bounded && v.combined[1].bounded);
-  EXPECT_GE(v.combined[0].bound, kSurfaceGradedRow9[0] - 1e-2);
-  EXPECT_LE(v.combined[1].bound, kSurfaceGradedRow9[1] + 1e-2);
-  EXPECT_TRUE(v.from_whole[0]);
-  EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind("green", 0), 0u) << v.combined[0].case_id;
-  EXPECT_GE(v.combined[0].witness_case.orientation, 0) << "a cut case: " << v.combined[0].case_id;
+  for (const Expected& e : {Expected{"surface-graded.json", kSurfaceGradedRow9, "green", true},
+                            Expected{"octree-transition-cut.json", kOctreeKuhnCutRow9, "bisected-L1", true},
+                            Expected{"kuhn-bisection-cut.json", kOctreeKuhnCutRow9, "B-G2", false}}) {
+    SCOPED_TRACE(e.file);
+    const auto s = scheme(e.file);
+    EXPECT_EQ(s.has_stuffed, e.stuffed);
+    const auto r = verifier::prove_scheme_row(s, 9, cases::scheme_row_spec(s, 9), o);
+    ASSERT_EQ(r.variants.size(), 1u);
+    const auto& v = r.variants[0];
+    EXPECT_TRUE(v.safe);
+    ASSERT_TRUE(v.combined[0].bounded && v.combined[1].bounded);
+    EXPECT_GE(v.combined[0].bound, e.bounds[0] - 1e-2);
+    EXPECT_LE(v.combined[1].bound, e.bounds[1] + 1e-2);
+    EXPECT_TRUE(v.from_whole[0]);
+    EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind(e.limiting, 0), 0u) << v.combined[0].case_id;
+    EXPECT_GE(v.combined[0].witness_case.orientation, 0) << "a cut case: " << v.combined[0].case_id;
+  }
 }

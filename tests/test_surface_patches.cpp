@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "cases/surface_patches.hpp"
-#include "meshers/stuffing/stencil_table.hpp"
 #include "geometry/tet_measures.hpp"
+#include "meshers/stuffing/stencil_table.hpp"
 
 using namespace certimesh;
 
@@ -209,59 +209,103 @@ TEST(SurfacePatches, WarpLimitsScaleOrDropLongWarpsOnly) {
   }
 }
 
-// The committed surface-graded scheme is the derived red-green local-size scheme with clamped
-// edges whose stencils the search thinned: same classes, thresholds and warps; every kept
-// triangulation one the longer-cut-edge rule allows; and for every pattern each combination of
-// the tie faces' diagonals (the mesher's tie-break) still has a triangulation.
-TEST(SurfacePatches, SurfaceGradedSchemeIsTheDerivedOneWithSearchedStencils) {
-  const auto d = cases::cut_scheme(cases::red_green_patch(), "x", cases::WarpLimit::LocalSize, cases::DiagonalRule::LongerCutEdge, true);
-  const auto c = cases::parse_scheme(committed("surface-graded.json"), "surface-graded.json");
-  EXPECT_EQ(c.format, 3);
-  EXPECT_TRUE(c.has_stuffed);
-  ASSERT_EQ(c.whole.size(), d.whole.size());
-  const auto canon = [](const cases::StencilTets& t) {  // the set of each tetrahedron's refs
-    std::multiset<int> m;
-    for (const auto& x : t) m.insert(1 << x[0] | 1 << x[1] | 1 << x[2] | 1 << x[3]);
-    return m;
+// The cut schemes of the three grid families (cases::cut_scheme): a stuffed part (the BCC
+// Parity-Rule table) exactly where the grid's uniform region is BCC — not on the Kuhn grid,
+// whose uniform classes are in the patch — and every class cut, every cut pattern with at
+// least one triangulation (longer-cut-edge rule).
+TEST(SurfacePatches, EveryGridFamilyHasACutPart) {
+  for (const auto& p : {cases::octree_transition_patch(), cases::red_green_patch(), cases::kuhn_bisection_patch(3, 0)}) {
+    SCOPED_TRACE(p.name);
+    const auto s = cases::cut_scheme(p, "x", cases::WarpLimit::LocalSize, cases::DiagonalRule::LongerCutEdge, true);
+    EXPECT_EQ(s.has_stuffed, p.name != "kuhn-bisection-g3-s0");
+    EXPECT_EQ(s.whole.size(), cases::uncut_scheme(p, "x", cases::WarpLimit::LocalSize).whole.size());
+    for (const auto& w : s.whole) {
+      ASSERT_TRUE(w.cut) << w.tag;
+      ASSERT_EQ(w.stencils.size(), cases::cut_patterns().size()) << w.tag;
+      for (const auto& st : w.stencils) EXPECT_FALSE(st.triangulations.empty()) << w.tag << " pattern " << st.pattern;
+      for (const auto& e : w.edges) EXPECT_TRUE(e.clamp) << w.tag;
+    }
+    const auto back = cases::parse_scheme(cases::scheme_json(s).dump(), "round trip");
+    EXPECT_EQ(back.has_stuffed, s.has_stuffed);
+    EXPECT_EQ(back.whole.size(), s.whole.size());
+  }
+}
+
+// Each committed full scheme is its family's derived local-size scheme with clamped edges
+// whose stencils the search thinned: same classes, thresholds and warps; every kept
+// triangulation one the longer-cut-edge rule allows; every diagonal group kept; and for every
+// pattern each tie-break of the tie faces by a vertex order (the mesher's) has a triangulation.
+TEST(SurfacePatches, CommittedCutSchemesAreTheDerivedOnesWithSearchedStencils) {
+  struct Committed {
+    cases::Patch patch;
+    const char* file;
   };
-  for (size_t i = 0; i < d.whole.size(); ++i) {
-    const auto &cw = c.whole[i], &dw = d.whole[i];
-    SCOPED_TRACE(dw.tag);
-    EXPECT_EQ(cw.tag, dw.tag);
-    EXPECT_EQ(cw.v, dw.v);
-    EXPECT_EQ(cw.warps, dw.warps);
-    EXPECT_EQ(cw.edges, dw.edges);
-    ASSERT_TRUE(cw.cut);
-    ASSERT_EQ(cw.stencils.size(), dw.stencils.size());
-    for (size_t k = 0; k < dw.stencils.size(); ++k) {
-      EXPECT_EQ(cw.stencils[k].pattern, dw.stencils[k].pattern);
-      const auto group = [](int pattern, const cases::StencilTets& t) {
-        const auto d = cases::face_diagonals(pattern, t);
-        return std::string(d.begin(), d.end());
-      };
-      std::set<std::string> groups_derived, groups_kept;
-      for (const auto& t : dw.stencils[k].triangulations) groups_derived.insert(group(dw.stencils[k].pattern, t));
-      for (const auto& t : cw.stencils[k].triangulations) {
-        groups_kept.insert(group(cw.stencils[k].pattern, t));
-        bool allowed = false;
-        for (const auto& u : dw.stencils[k].triangulations) allowed |= canon(u) == canon(t);
-        EXPECT_TRUE(allowed) << "pattern " << cw.stencils[k].pattern;
-      }
-      EXPECT_EQ(groups_kept, groups_derived) << "pattern " << cw.stencils[k].pattern;
-      // Tie faces: (+, +, −) faces whose two cut edges are equally long.
-      int ties = 0;
-      for (const auto& f : kTetFaces) {
-        std::vector<int> plus, minus;
-        for (int q = 0; q < 3; ++q) {
-          const auto sg = stuffing::pattern_sign(dw.stencils[k].pattern, f[size_t(q)]);
-          if (sg == stuffing::Sign::Plus) plus.push_back(f[size_t(q)]);
-          if (sg == stuffing::Sign::Minus) minus.push_back(f[size_t(q)]);
+  for (const auto& [patch, file] :
+       {Committed{cases::red_green_patch(), "surface-graded.json"}, Committed{cases::octree_transition_patch(), "octree-transition-cut.json"},
+        Committed{cases::kuhn_bisection_patch(3, 0), "kuhn-bisection-cut.json"}}) {
+    SCOPED_TRACE(file);
+    const auto d = cases::cut_scheme(patch, "x", cases::WarpLimit::LocalSize, cases::DiagonalRule::LongerCutEdge, true);
+    const auto c = cases::parse_scheme(committed(file), file);
+    EXPECT_EQ(c.format, 3);
+    EXPECT_EQ(c.has_stuffed, patch.uniform_bcc);
+    ASSERT_EQ(c.whole.size(), d.whole.size());
+    const auto canon = [](const cases::StencilTets& t) {  // the set of each tetrahedron's refs
+      std::multiset<int> m;
+      for (const auto& x : t) m.insert(1 << x[0] | 1 << x[1] | 1 << x[2] | 1 << x[3]);
+      return m;
+    };
+    for (size_t i = 0; i < d.whole.size(); ++i) {
+      const auto &cw = c.whole[i], &dw = d.whole[i];
+      SCOPED_TRACE(dw.tag);
+      EXPECT_EQ(cw.tag, dw.tag);
+      EXPECT_EQ(cw.v, dw.v);
+      EXPECT_EQ(cw.warps, dw.warps);
+      EXPECT_EQ(cw.edges, dw.edges);
+      ASSERT_TRUE(cw.cut);
+      ASSERT_EQ(cw.stencils.size(), dw.stencils.size());
+      for (size_t k = 0; k < dw.stencils.size(); ++k) {
+        EXPECT_EQ(cw.stencils[k].pattern, dw.stencils[k].pattern);
+        const auto group = [](int pattern, const cases::StencilTets& t) {
+          const auto d = cases::face_diagonals(pattern, t);
+          return std::string(d.begin(), d.end());
+        };
+        std::set<std::string> groups_derived, groups_kept;
+        for (const auto& t : dw.stencils[k].triangulations) groups_derived.insert(group(dw.stencils[k].pattern, t));
+        for (const auto& t : cw.stencils[k].triangulations) {
+          groups_kept.insert(group(cw.stencils[k].pattern, t));
+          bool allowed = false;
+          for (const auto& u : dw.stencils[k].triangulations) allowed |= canon(u) == canon(t);
+          EXPECT_TRUE(allowed) << "pattern " << cw.stencils[k].pattern;
         }
-        if (plus.size() != 2 || minus.size() != 1) continue;
-        const Vec3i a = dw.v[size_t(plus[0])] - dw.v[size_t(minus[0])], b = dw.v[size_t(plus[1])] - dw.v[size_t(minus[0])];
-        ties += a.x * a.x + a.y * a.y + a.z * a.z == b.x * b.x + b.y * b.y + b.z * b.z;
+        EXPECT_EQ(groups_kept, groups_derived) << "pattern " << cw.stencils[k].pattern;
+        // Tie faces: (+, +, −) faces whose two cut edges are equally long; the mesher breaks
+        // those ties by a global vertex order (the lexicographic order of lattice points), so
+        // for every order of the class's vertices some kept triangulation takes, on each tie
+        // face, the diagonal from the face's earlier + vertex. (Not every combination: a prism
+        // +++− with three tie faces has two cyclic ones, which no triangulation without a
+        // Steiner point takes and no vertex order gives.)
+        const int pattern = dw.stencils[k].pattern;
+        const auto quads = cases::quadrilateral_faces(pattern);
+        std::vector<bool> tie;
+        for (const auto& q : quads) {
+          const Vec3i a = dw.v[size_t(q[0])] - dw.v[size_t(q[2])], b = dw.v[size_t(q[1])] - dw.v[size_t(q[2])];
+          tie.push_back(a.x * a.x + a.y * a.y + a.z * a.z == b.x * b.x + b.y * b.y + b.z * b.z);
+        }
+        std::array<int, 4> order{0, 1, 2, 3};
+        do {
+          std::array<int, 4> rank{};
+          for (int r = 0; r < 4; ++r) rank[size_t(order[size_t(r)])] = r;
+          bool found = false;
+          for (const auto& t : cw.stencils[k].triangulations) {
+            const auto diag = cases::face_diagonals(pattern, t);
+            bool agrees = true;
+            for (size_t f = 0; f < quads.size(); ++f)
+              if (tie[f]) agrees &= diag[f] == (rank[size_t(quads[f][0])] < rank[size_t(quads[f][1])] ? quads[f][0] : quads[f][1]);
+            found |= agrees;
+          }
+          EXPECT_TRUE(found) << "pattern " << pattern << ", vertex order " << order[0] << order[1] << order[2] << order[3];
+        } while (std::next_permutation(order.begin(), order.end()));
       }
-      EXPECT_EQ(groups_derived.size(), size_t(1) << ties) << "pattern " << dw.stencils[k].pattern;
     }
   }
 }
