@@ -67,7 +67,7 @@ TEST(CliProveScheme, BadInputIsOneLineAndExitTwo) {
                                         "prove scheme " + scheme("uniform-bcc.json") + " --warp-limit forbid",
                                         "prove scheme --derive kuhn-bisection-g9-s0 --write-scheme /dev/null",
                                         "prove scheme --derive red-green --clamp --write-scheme /dev/null",  // --clamp needs --stencils
-                                        "prove scheme --derive octree-transition --stencils any --write-scheme /dev/null",
+                                        "prove scheme --derive kuhn-bisection-g7-s0 --stencils any --write-scheme /dev/null",  // every family has a cut part; G is 1..6
                                         "prove scheme --derive red-green --stencils diagonal --write-scheme /dev/null",
                                         "prove scheme --derive red-green --warp-limit forbid --stencils any --write-scheme /dev/null"};
   for (const std::string& args : bad) {
