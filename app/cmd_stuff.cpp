@@ -5,7 +5,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <set>
 #include <sstream>
 
 #include "api/stuff_run.hpp"
@@ -18,6 +17,7 @@
 #include "meshers/io/histogram_svg.hpp"
 #include "meshers/io/mesh_io.hpp"
 #include "meshers/stuffing/alpha_table.hpp"
+#include "meshers/stuffing/surface_graded_edges.hpp"
 #include "meshers/stuffing/surface_graded_extremes.hpp"
 #include "meshers/stuffing/surface_graded_sizes.hpp"
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
@@ -130,13 +130,10 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     // Every listed cut on an edge of the grid, or the configuration does not say what it means.
     std::map<std::array<int64_t, 3>, int32_t> id;
     for (size_t v = 0; v < p.grid.vertices.size(); ++v) id[{p.grid.vertices[v].x, p.grid.vertices[v].y, p.grid.vertices[v].z}] = int32_t(v);
-    std::set<std::pair<int32_t, int32_t>> grid_edges;
-    for (const auto& T : p.grid.tets)
-      for (int i = 0; i < 4; ++i)
-        for (int k = i + 1; k < 4; ++k) grid_edges.insert({std::min(T[size_t(i)], T[size_t(k)]), std::max(T[size_t(i)], T[size_t(k)])});
+    const stuffing::RedGreenEdges grid_edges(p.grid.vertices, p.grid.tets, p.grid_options.origin, p.grid_options.spacing);
     for (const auto& [e, t] : cfg->cuts) {
       const auto a0 = id.find(e.first), b0 = id.find(e.second);
-      if (a0 == id.end() || b0 == id.end() || !grid_edges.count({std::min(a0->second, b0->second), std::max(a0->second, b0->second)}))
+      if (a0 == id.end() || b0 == id.end() || grid_edges.edge_id(a0->second, b0->second) < 0)
         throw InputError(a.lattice_config + ": a listed cut is not on an edge of the surface-graded grid its graded_surface builds");
     }
   }
