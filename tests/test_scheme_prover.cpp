@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/table32_report.hpp"
+#include "support_sanitized_scale.hpp"
 #include "verifier/scheme_prover.hpp"
 
 using namespace certimesh;
@@ -167,7 +168,9 @@ constexpr double kOctreeKuhnCutRow9[2] = {1.5760, 174.9809};
 // (octree-transition-cut.json, with the BCC stuffed part; kuhn-bisection-cut.json, whose
 // uniform classes are in the patch): safe, bounded, at least as good as the figures
 // reports/surface-grading.md gives (at this tolerance), the minimum attained by a cut case of
-// the class named.
+// the class named. Sanitized scale: surface-graded.json alone (the three took 779 s
+// sanitized) — it has both a stuffed part and transition classes whole and cut, so every code path
+// the other two take runs; the Release build proves all three.
 TEST(SurfaceGradedCut, CommittedSchemeIsProvenAtRow9) {
   struct Expected {
     const char* file;
@@ -178,9 +181,12 @@ TEST(SurfaceGradedCut, CommittedSchemeIsProvenAtRow9) {
   verifier::ProveOptions o;
   o.tolerance_deg = 1e-2;
   o.threads = 1;
-  for (const Expected& e : {Expected{"surface-graded.json", kSurfaceGradedRow9, "green", true},
-                            Expected{"octree-transition-cut.json", kOctreeKuhnCutRow9, "bisected-L1", true},
-                            Expected{"kuhn-bisection-cut.json", kOctreeKuhnCutRow9, "B-G2", false}}) {
+  const Expected all[] = {Expected{"surface-graded.json", kSurfaceGradedRow9, "green", true},
+                          Expected{"octree-transition-cut.json", kOctreeKuhnCutRow9, "bisected-L1", true},
+                          Expected{"kuhn-bisection-cut.json", kOctreeKuhnCutRow9, "B-G2", false}};
+  const std::size_t schemes = test_support::full_or_sanitized<std::size_t>(3, 1);
+  for (std::size_t i = 0; i < schemes; ++i) {
+    const Expected& e = all[i];
     SCOPED_TRACE(e.file);
     const auto s = scheme(e.file);
     EXPECT_EQ(s.has_stuffed, e.stuffed);
