@@ -144,6 +144,7 @@ StuffRun run_stuff(const CutFunction& f, stuffing::StuffingOptions o, const Stuf
   j["quadruple_zero_tetrahedra"] = {{"total", st.quadruple_zero_total}, {"kept", st.quadruple_zero_kept}, {"good", st.quadruple_zero_good}};
   j["cut_function_evaluations"] = st.cut_function_evaluations;
   j["seconds"] = {{"cut_function", st.seconds_cut_function}, {"meshing", st.seconds_meshing}, {"total", st.seconds_total}};
+  if (st.cpu_seconds_meshing) j["cpu_seconds"] = {{"meshing", *st.cpu_seconds_meshing}};
   j["stencil_fingerprint"] = st.stencil_fingerprint;
   j["notes"] = st.notes;
   j["mesher"] = a.graded ? "graded" : "uniform";

@@ -11,6 +11,7 @@
 #include "meshers/stuffing/graded_background.hpp"
 #include "meshers/stuffing/graded_lattice.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
+#include "meshers/stuffing/process_cpu_clock.hpp"
 #include "meshers/stuffing/quadruple_zero.hpp"
 #include "meshers/stuffing/stencil_output.hpp"
 
@@ -128,6 +129,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   // The background grid; cut points and warping on its vertices with the leaf BCC edges
   // (graded_lattice.hpp).
   const auto t_bg = std::chrono::steady_clock::now();
+  const double cpu_bg = process_cpu_seconds();
   const BackgroundGrid bg = graded_background(tree);
   for (BackgroundKind k : bg.kinds) ++gs.background_tets[size_t(k)];
   // The extra-octant rule's leaf lattice has these edges already; else the same lattice
@@ -141,6 +143,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   leaves = {};
   gs.background_vertices = lat.size();
   const double seconds_background = seconds_since(t_bg);
+  const double cpu_background = process_cpu_seconds() - cpu_bg;
 
   // P: every background vertex, or double-sided those in the box (the uniform mesher's
   // region); a tetrahedron with a vertex outside P is not meshed.
@@ -221,6 +224,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   st.cut_points = int64_t(s.cuts.size());
   st.seconds_cut_function = seconds_since(t_start) - seconds_background;
   const auto t_mesh = std::chrono::steady_clock::now();
+  const double cpu_mesh = process_cpu_seconds();
 
   const WarpStats ws = warp_lattice(s, lat, warping_rule(o), o.order_first);
   st.warped_positive = ws.warped_positive;
@@ -290,6 +294,7 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   resolve_quadruple_zero(f, o, qz, faces, mesh, st);
   extract_boundary(faces, two_sides, mesh, st);
   st.seconds_meshing = seconds_since(t_mesh) + seconds_background;
+  st.cpu_seconds_meshing = process_cpu_seconds() - cpu_mesh + cpu_background;
   st.cut_function_evaluations = eval.count() + int64_t(probes.size());
   st.seconds_total = seconds_since(t_start);
   return result;

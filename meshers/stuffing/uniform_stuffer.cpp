@@ -8,6 +8,7 @@
 
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
+#include "meshers/stuffing/process_cpu_clock.hpp"
 #include "meshers/stuffing/quadruple_zero.hpp"
 #include "meshers/stuffing/stencil_output.hpp"
 
@@ -85,6 +86,7 @@ StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& o, con
   for (int64_t i = 0; i < s.grid.size(); ++i) st.lattice_points += s.in_p(i);
   st.seconds_cut_function = seconds_since(t_start);
   const auto t_mesh = std::chrono::steady_clock::now();
+  const double cpu_mesh = process_cpu_seconds();
 
   const WarpStats ws = warp_lattice(s, warping_rule(o), o.order_first);
   st.warped_positive = ws.warped_positive;
@@ -136,6 +138,7 @@ StuffingResult stuff_uniform(const CutFunction& f, const StuffingOptions& o, con
   resolve_quadruple_zero(f, o, qz, faces, mesh, st);
   extract_boundary(faces, two_sides, mesh, st);
   st.seconds_meshing = seconds_since(t_mesh);
+  st.cpu_seconds_meshing = process_cpu_seconds() - cpu_mesh;
   st.cut_function_evaluations = eval.count();
   st.seconds_total = seconds_since(t_start);
   return result;

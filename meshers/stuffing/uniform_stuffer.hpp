@@ -41,6 +41,7 @@ struct StuffingStats {
   int64_t nonconforming_faces = 0;     // faces with more than two owners (must be 0)
   double seconds_cut_function = 0;     // domain search + cut points: dominated by f
   double seconds_meshing = 0;          // warping + stencils + boundary
+  std::optional<double> cpu_seconds_meshing;  // the meshing phase's process CPU time (every thread; process_cpu_clock.hpp), where the mesher measures it
   double seconds_total = 0;
   std::string stencil_fingerprint;
   std::vector<std::string> notes;      // advice (e.g. detect: lattice too coarse)
