@@ -209,32 +209,44 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, const std::vector<std::a
   std::vector<uint16_t> present(n, 0);
   first_.assign(n + 1, 0);
   for (size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 14; ++d) {
-      const int32_t j = neighbour[i][size_t(d)];
-      if (j < 0) continue;
-      if (size_t(j) >= n || points_[size_t(j)] - points_[i] != bcc::kDirections[size_t(d)] || neighbour[size_t(j)][size_t(bcc::opposite(d))] != int32_t(i))
-        throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
-      present[i] = uint16_t(present[i] | 1u << d);
-    }
-    first_[i + 1] = first_[i] + std::popcount(present[i]);
+    uint16_t mask = 0;
+    for (int d = 0; d < 14; ++d) mask = uint16_t(mask | (neighbour[i][size_t(d)] >= 0 ? 1u << d : 0u));
+    present[i] = mask;
+    first_[i + 1] = first_[i] + std::popcount(mask);
   }
+  // An edge along bcc::kDirections[d] is what make_edge makes of it, read off d (a black
+  // edge spans 2 doubled units, a red one 1; a red edge's odd end is an odd point), without
+  // classifying the coordinate difference: the pass below checks that difference.
   adj_.resize(size_t(first_[n]));
   for (size_t i = 0; i < n; ++i) {
     Edge* out = adj_.data() + first_[i];
+    const bool odd = (points_[i].x & 1) != 0;
     for (int d = 0; d < 14; ++d)
-      if (present[i] >> d & 1) *out++ = make_edge(int32_t(i), neighbour[i][size_t(d)], -1);
+      if (present[i] >> d & 1) {
+        const bool red = d >= 6;
+        *out++ = Edge{neighbour[i][size_t(d)], -1, uint8_t(red ? 1 : 0), (d & 1) == 0, red && odd, int8_t(d), red ? 1 : 2};
+      }
   }
   // Edge ids in (smaller endpoint, larger endpoint) order, as the pair constructor numbers
   // them: points are in (z, y, x) order, so i's larger neighbours are those in directions
-  // after (0, 0, 0) in that order, and they rank as their directions do.
+  // after (0, 0, 0) in that order, and they rank as their directions do. Every entry is
+  // checked here: an up entry (i, d, j) leads along d and j's entry back is i; the up entries
+  // are as many as the down ones, so (the entries back being distinct) every down entry is
+  // the entry back of an up one.
   const auto slot = [&](size_t i, int d) { return size_t(first_[i] + std::popcount(unsigned(present[i]) & ((1u << d) - 1))); };
+  int64_t up = 0;
   for (size_t i = 0; i < n; ++i)
     for (const int d : kUpDirections) {
       if (!(present[i] >> d & 1)) continue;
+      const int32_t j = neighbour[i][size_t(d)];
+      if (size_t(j) >= n || points_[size_t(j)] - points_[i] != bcc::kDirections[size_t(d)] || neighbour[size_t(j)][size_t(bcc::opposite(d))] != int32_t(i))
+        throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
       const int32_t eid = int32_t(edge_count_++);
       adj_[slot(i, d)].id = eid;
-      adj_[slot(size_t(neighbour[i][size_t(d)]), bcc::opposite(d))].id = eid;
+      adj_[slot(size_t(j), bcc::opposite(d))].id = eid;
+      ++up;
     }
+  if (2 * up != first_[n]) throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
 }
 
 SparseLattice::SparseLattice(const SparseLattice& base, std::vector<Vec3i> points)
