@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cstdlib>
 #include <tuple>
 #include <cmath>
 #include <stdexcept>
 #include <unistd.h>
+#include <utility>
 
 #include "geometry/errors.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
@@ -383,8 +385,10 @@ std::vector<Vec3i> GradedOctree::sorted_level(int L) const {
   return out;
 }
 
-std::vector<int32_t> GradedOctree::sorted_ids(int L) const {
-  const std::vector<int32_t> rank = zyx_ranks(levels_[size_t(L)].keys());
+std::vector<int32_t> GradedOctree::sorted_ids(int L) const { return zyx_order(levels_[size_t(L)].keys()); }
+
+std::vector<int32_t> zyx_order(const std::vector<Vec3i>& points) {
+  const std::vector<int32_t> rank = zyx_ranks(points);
   std::vector<int32_t> out(rank.size());
   for (size_t i = 0; i < rank.size(); ++i) out[size_t(rank[i])] = int32_t(i);
   return out;
@@ -401,13 +405,26 @@ std::vector<int32_t> zyx_ranks(const std::vector<Vec3i>& points) {
     }
   constexpr int64_t kSpan = int64_t(1) << 21;
   if (hi.x - lo.x < kSpan && hi.y - lo.y < kSpan && hi.z - lo.z < kSpan) {
-    // One 63-bit key per point, (z, y, x) from the most significant end.
-    std::vector<std::pair<uint64_t, int32_t>> k(points.size());
+    // One key per point, (z, y, x) from the most significant end, each coordinate in as
+    // many bits as its span needs; sorted by least significant digit first (stable, so the
+    // order std::sort gives the (key, index) pairs), a few passes over the points in place
+    // of a comparison sort's log n.
+    const int bx = std::bit_width(uint64_t(hi.x - lo.x)), by = std::bit_width(uint64_t(hi.y - lo.y)), bz = std::bit_width(uint64_t(hi.z - lo.z));
+    std::vector<std::pair<uint64_t, int32_t>> k(points.size()), tmp(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
       const Vec3i& p = points[i];
-      k[i] = {uint64_t(p.z - lo.z) << 42 | uint64_t(p.y - lo.y) << 21 | uint64_t(p.x - lo.x), int32_t(i)};
+      k[i] = {uint64_t(p.z - lo.z) << (bx + by) | uint64_t(p.y - lo.y) << bx | uint64_t(p.x - lo.x), int32_t(i)};
     }
-    std::sort(k.begin(), k.end());
+    constexpr int kDigit = 11;
+    std::vector<size_t> start(size_t(1) << kDigit);
+    for (int shift = 0; shift < bx + by + bz; shift += kDigit) {
+      std::fill(start.begin(), start.end(), 0);
+      for (const auto& e : k) ++start[size_t(e.first >> shift) & (start.size() - 1)];
+      size_t sum = 0;
+      for (size_t& c : start) sum += std::exchange(c, sum);
+      for (const auto& e : k) tmp[start[size_t(e.first >> shift) & (start.size() - 1)]++] = e;
+      k.swap(tmp);
+    }
     for (size_t r = 0; r < k.size(); ++r) rank[size_t(k[r].second)] = int32_t(r);
     return rank;
   }

@@ -213,5 +213,7 @@ class GradedOctree {
 
 // The positions of distinct `points` in ascending (z, y, x) order: rank[i] is point i's.
 std::vector<int32_t> zyx_ranks(const std::vector<Vec3i>& points);
+// The indices of distinct `points` in ascending (z, y, x) order (zyx_ranks inverted).
+std::vector<int32_t> zyx_order(const std::vector<Vec3i>& points);
 
 }  // namespace certimesh::stuffing
