@@ -105,7 +105,24 @@ set(CERTIMESH_SANITIZE_TESTS_OPT "-O1" CACHE STRING "Optimisation flag of the te
 if(CERTIMESH_SANITIZE)
   target_compile_options(certimesh-tests PRIVATE ${CERTIMESH_SANITIZE_TESTS_OPT})
 endif()
-gtest_discover_tests(certimesh-tests TEST_LIST certimesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# Timeouts catch hangs, not slowness: sanitized, the same work costs 2-10x its Release CPU
+# (tests/support_sanitized_scale.hpp), and on a loaded machine more, so every timeout below is
+# multiplied by CERTIMESH_TEST_TIMEOUT_SCALE (3 in the CERTIMESH_SANITIZE build, else 1).
+if(CERTIMESH_SANITIZE)
+  set(certimesh_default_timeout_scale 3)
+else()
+  set(certimesh_default_timeout_scale 1)
+endif()
+set(CERTIMESH_TEST_TIMEOUT_SCALE ${certimesh_default_timeout_scale} CACHE STRING "Factor on every test's TIMEOUT (default 3 sanitized, 1 otherwise)")
+function(certimesh_timeout out seconds)
+  math(EXPR scaled "${seconds} * ${CERTIMESH_TEST_TIMEOUT_SCALE}")
+  set(${out} ${scaled} PARENT_SCOPE)
+endfunction()
+certimesh_timeout(t60 60)
+certimesh_timeout(t120 120)
+certimesh_timeout(t600 600)
+certimesh_timeout(t900 900)
+gtest_discover_tests(certimesh-tests TEST_LIST certimesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${t900})
 # Labels fast / slow / proof / cli by test name (ctest -L fast: the edit-test loop).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)
 # The sanitizer build's runtime options, on every test (and so on every certimesh,
@@ -156,7 +173,7 @@ if(CERTIMESH_HAVE_MPI)
   endif()
   add_test(NAME mpi.rounds_on_2_ranks COMMAND ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests>)
   add_test(NAME mpi.rounds_in_1_process COMMAND $<TARGET_FILE:certimesh-mpi-tests>)
-  set_tests_properties(mpi.rounds_on_2_ranks mpi.rounds_in_1_process PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${mpi_env}")
+  set_tests_properties(mpi.rounds_on_2_ranks mpi.rounds_in_1_process PROPERTIES LABELS mpi TIMEOUT ${t120} ENVIRONMENT "${mpi_env}")
   # scenario:exit code of the run
   foreach(scenario last-rank-fails:2 root-fails:1 last-rank-returns-0:3)
     string(REPLACE ":" ";" parts ${scenario})
@@ -165,27 +182,27 @@ if(CERTIMESH_HAVE_MPI)
     add_test(NAME mpi.stop.${name}
              COMMAND bash -c "\"$@\"; echo \"mpirun exit code $?\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario ${name})
     # Every rank ends with the agreed code, and so does mpirun.
-    set_tests_properties(mpi.stop.${name} PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}"
+    set_tests_properties(mpi.stop.${name} PROPERTIES LABELS mpi TIMEOUT ${t60} ENVIRONMENT "${mpi_env}"
                          PASS_REGULAR_EXPRESSION "mpirun exit code ${code}" FAIL_REGULAR_EXPRESSION "rank [0-9]+: exit code [^${code}]")
   endforeach()
   add_test(NAME mpi.stop.last-rank-crashes
            COMMAND bash -c "\"$@\"; echo \"mpirun exit code $?\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario last-rank-crashes)
-  set_tests_properties(mpi.stop.last-rank-crashes PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}" PASS_REGULAR_EXPRESSION "mpirun exit code [1-9]")
+  set_tests_properties(mpi.stop.last-rank-crashes PROPERTIES LABELS mpi TIMEOUT ${t60} ENVIRONMENT "${mpi_env}" PASS_REGULAR_EXPRESSION "mpirun exit code [1-9]")
   # A sanitizer finding in a rank reaches mpirun's exit code: 99 is ASAN_OPTIONS' code, so
   # this fails if the options did not reach the rank (ASan's own code is 1) or mpirun lost it.
   if(CERTIMESH_SANITIZE)
     add_test(NAME mpi.stop.last-rank-sanitizer-finding
              COMMAND bash -c "out=$(\"$@\" 2>&1); code=$?; echo \"$out\"; grep -q 'ERROR: AddressSanitizer: heap-buffer-overflow' <<<\"$out\" && found=yes; echo \"overflow reported: \${found:-no}, mpirun exit code $code\"" _ ${mpirun} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:certimesh-mpi-tests> --scenario last-rank-sanitizer-finding)
-    set_tests_properties(mpi.stop.last-rank-sanitizer-finding PROPERTIES LABELS mpi TIMEOUT 60 ENVIRONMENT "${mpi_env}"
+    set_tests_properties(mpi.stop.last-rank-sanitizer-finding PROPERTIES LABELS mpi TIMEOUT ${t60} ENVIRONMENT "${mpi_env}"
                          PASS_REGULAR_EXPRESSION "overflow reported: yes, mpirun exit code 99")
   endif()
   add_test(NAME mpi.table32_identical_for_ranks_and_threads
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_table32_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
-  set_tests_properties(mpi.table32_identical_for_ranks_and_threads PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT "${mpi_env}")
+  set_tests_properties(mpi.table32_identical_for_ranks_and_threads PROPERTIES LABELS mpi TIMEOUT ${t600} ENVIRONMENT "${mpi_env}")
   add_test(NAME mpi.certificate_identical_for_ranks
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_certificate_identical.sh $<TARGET_FILE:certimesh> $<TARGET_FILE:certimesh-check> ${mpirun})
-  set_tests_properties(mpi.certificate_identical_for_ranks PROPERTIES LABELS "mpi;slow" COST 100 TIMEOUT 900 ENVIRONMENT "${mpi_env}")
+  set_tests_properties(mpi.certificate_identical_for_ranks PROPERTIES LABELS "mpi;slow" COST 100 TIMEOUT ${t900} ENVIRONMENT "${mpi_env}")
   add_test(NAME mpi.search_alpha_identical_for_ranks_and_threads
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_search_alpha_identical.sh $<TARGET_FILE:certimesh> ${mpirun})
-  set_tests_properties(mpi.search_alpha_identical_for_ranks_and_threads PROPERTIES LABELS "mpi;slow" COST 100 TIMEOUT 900 ENVIRONMENT "${mpi_env}")
+  set_tests_properties(mpi.search_alpha_identical_for_ranks_and_threads PROPERTIES LABELS "mpi;slow" COST 100 TIMEOUT ${t900} ENVIRONMENT "${mpi_env}")
 endif()
