@@ -59,6 +59,25 @@ bool expect_column(const verifier::ColumnResult& col, const nlohmann::json& jc, 
   return true;
 }
 
+// The headline variant of `s` proven at `spec` (tolerance 0.01°, one thread), checked safe,
+// bounded and inside issue 17's 5° / 170° goal (min dihedral ≥ 5°, max ≤ 170°).
+verifier::SchemeVariantResult proven_inside_goal(const cases::Scheme& s, int row, const cases::RowSpec& spec) {
+  verifier::ProveOptions o;
+  o.tolerance_deg = 1e-2;
+  o.threads = 1;
+  const auto r = verifier::prove_scheme_row(s, row, spec, o);
+  if (r.variants.size() != 1) {
+    ADD_FAILURE() << "expected one variant, got " << r.variants.size();
+    return {};
+  }
+  const auto& v = r.variants.front();
+  EXPECT_TRUE(v.safe);
+  EXPECT_TRUE(v.combined[0].bounded && v.combined[1].bounded);
+  EXPECT_GE(v.combined[0].bound, 5.0);
+  EXPECT_LE(v.combined[1].bound, 170.0);
+  return v;
+}
+
 }  // namespace
 
 class SchemeRow : public ::testing::TestWithParam<int> {};
@@ -141,18 +160,9 @@ TEST(SchemeFormat2Prover, HalfAlphaAlongADoubleEdgeIsAlphaAlongTheEdge) {
 // 5° / 170° goal at Table 3.1 rows 6 and 9 (screening tolerance; the report gives 1e-4).
 TEST(SurfaceGradedUncut, RedGreenLocalSizeClearsFiveDegreesAtRows6And9) {
   const auto s = scheme("red-green-local-size-uncut.json");
-  verifier::ProveOptions o;
-  o.tolerance_deg = 1e-2;
-  o.threads = 1;
   for (int row : {6, 9}) {
     SCOPED_TRACE(row);
-    const auto r = verifier::prove_scheme_row(s, row, cases::scheme_row_spec(s, row), o);
-    ASSERT_EQ(r.variants.size(), 1u);
-    const auto& v = r.variants[0];
-    EXPECT_TRUE(v.safe);
-    ASSERT_TRUE(v.combined[0].bounded && v.combined[1].bounded);
-    EXPECT_GE(v.combined[0].bound, 5.0);
-    EXPECT_LE(v.combined[1].bound, 170.0);
+    const auto v = proven_inside_goal(s, row, cases::scheme_row_spec(s, row));
     EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind("green-3", 0), 0u) << v.combined[0].case_id;
   }
 }
@@ -201,4 +211,28 @@ TEST(SurfaceGradedCut, CommittedSchemeIsProvenAtRow9) {
     EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind(e.limiting, 0), 0u) << v.combined[0].case_id;
     EXPECT_GE(v.combined[0].witness_case.orientation, 0) << "a cut case: " << v.combined[0].case_id;
   }
+}
+
+// reports/surface-grading.md session 7b: the best point of the Kuhn family's α search with the
+// proof in the loop, (α_long, α_short), and kuhn-bisection-cut.json's min / max dihedral there
+// (tolerance 0.01°; its stencils re-searched at this α are the committed ones).
+constexpr double kKuhnSearchedAlpha[2] = {0.33, 0.41};
+constexpr double kKuhnAtSearchedAlpha[2] = {5.3527, 169.0644};
+
+// The Kuhn scheme at that α: safe, inside the issue's 5° / 170° goal, the report's figures
+// (to the tolerance), the minimum attained by a cut K case (a one-warp ++−− prism of the
+// K class whose other diagonal group scores better: the tie-break's cost) and the maximum by
+// an uncut C case (the half-pyramid warped along its red edges).
+TEST(SurfaceGradedCut, KuhnSchemeAtTheSearchedAlphaReachesFiveDegreesAndOneSeventy) {
+  const auto s = scheme("kuhn-bisection-cut.json");
+  cases::RowSpec spec = cases::scheme_row_spec(s, 1);  // as prove scheme --alpha-long --alpha-short
+  spec.alpha_long = kKuhnSearchedAlpha[0];
+  spec.alpha_short = kKuhnSearchedAlpha[1];
+  const auto v = proven_inside_goal(s, 0, spec);
+  EXPECT_NEAR(v.combined[0].bound, kKuhnAtSearchedAlpha[0], 1e-2);
+  EXPECT_NEAR(v.combined[1].bound, kKuhnAtSearchedAlpha[1], 1e-2);
+  EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind("K-G3", 0), 0u) << v.combined[0].case_id;
+  EXPECT_GE(v.combined[0].witness_case.orientation, 0) << "a cut case: " << v.combined[0].case_id;
+  EXPECT_EQ(v.combined[1].witness_case.class_tag.rfind("C-G1", 0), 0u) << v.combined[1].case_id;
+  EXPECT_LT(v.combined[1].witness_case.orientation, 0) << "an uncut case: " << v.combined[1].case_id;
 }
