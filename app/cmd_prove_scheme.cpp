@@ -219,12 +219,12 @@ cases::Scheme derive_scheme(const std::string& name, const std::string& limit_na
     patch = cases::red_green_patch();
     uncut_description = kUncutDescription[1];
     grid = "the red-green refinement of the BCC lattice";
-  } else if (std::sscanf(name.c_str(), "kuhn-bisection-g%d-s%d%c", &g, &st, &tail) == 2 && g >= 1 && g <= 6 && st >= 0 && st <= 2) {
+  } else if (std::sscanf(name.c_str(), "kuhn-bisection-g%d-s%d%c", &g, &st, &tail) == 2 && g >= 1 && g <= 6 && st >= 0 && st <= 3) {
     patch = cases::kuhn_bisection_patch(g, st);
     uncut_description = kKuhnDescription;
     grid = "the Kuhn triangulation graded by longest-edge bisection (edges along (1,1,1) use alpha_short, all others alpha_long)";
   } else {
-    throw InputError("--derive must be octree-transition, red-green or kuhn-bisection-gG-sS (G 1..6 generations, S 0..2 start), got '" + name + "'");
+    throw InputError("--derive must be octree-transition, red-green or kuhn-bisection-gG-sS (G 1..6 generations, S 0..3 start), got '" + name + "'");
   }
   cases::Scheme s;
   if (!stencils.empty()) {

@@ -36,8 +36,9 @@ struct StuffArgs : StuffOptions {
   // --graded-surface (issue 17): the surface-graded mesher and its sizing field and scheme.
   bool graded_surface = false;
   std::string size_field;  // EXPR or FILE (meshers/stuffing/size_field.hpp); empty: curvature
-  std::string scheme = default_surface_scheme();
-  int top_level = 4;  // the coarsest level: black edge 2^N·H
+  std::string grid = "red-green";  // the background grid family (stuffing::grid_family)
+  std::string scheme;  // empty: the family's committed scheme (default_surface_scheme)
+  int top_level = 4;  // the coarsest level: black (red-green) or cube (Kuhn) edge 2^N·H
   bool top_level_given = false;
 };
 
@@ -47,25 +48,41 @@ std::string fmt_g(double v) {
   return buf;
 }
 
-// --check-bounds with --graded-surface: the scheme's six bounds for the mesher's row, from
-// the proof this command runs (the prover's own enumeration and branch and bound, tolerance
-// 0.01°): never a copied figure. Only a single-sided unordered row the scheme lists is a
-// complete bound for this mesher (the double-sided rows leave out four-zero tetrahedra).
-std::array<verifier::ColumnResult, verifier::kColumns> proven_scheme_bounds(const cases::Scheme& scheme, int row, int threads) {
-  const stuffing::AlphaRow& r = stuffing::alpha_row(row);
-  if (r.double_sided || r.ordered_warping || std::find(scheme.rows.begin(), scheme.rows.end(), row) == scheme.rows.end())
-    throw InputError("--check-bounds --graded-surface: row " + std::to_string(row) + " is not a single-sided unordered row of scheme " + scheme.name +
-                     " (use --alpha-row 9)");
+// --check-bounds with --graded-surface: the scheme's six bounds at the mesher's α, from the
+// proof this command runs (the prover's own enumeration and branch and bound, tolerance
+// 0.01°): never a copied figure. A Table 3.1 row must be a single-sided unordered row the
+// scheme lists (the double-sided rows leave out four-zero tetrahedra); a custom α is proven
+// as `prove scheme --alpha-long A --alpha-short B` proves it (single-sided, unordered: this
+// mesher's warping). Either way the row must be safe: no kept tetrahedron can invert.
+std::array<verifier::ColumnResult, verifier::kColumns> proven_scheme_bounds(const cases::Scheme& scheme, const stuffing::StuffingOptions& options, int threads) {
+  cases::RowSpec spec;
+  std::string what;
+  if (options.alpha_row) {
+    const int row = *options.alpha_row;
+    const stuffing::AlphaRow& r = stuffing::alpha_row(row);
+    if (r.double_sided || r.ordered_warping || std::find(scheme.rows.begin(), scheme.rows.end(), row) == scheme.rows.end())
+      throw InputError("--check-bounds --graded-surface: row " + std::to_string(row) + " is not a single-sided unordered row of scheme " + scheme.name +
+                       " (use --alpha-row 9, or --alpha-long A --alpha-short B)");
+    spec = cases::scheme_row_spec(scheme, row);
+    what = "row " + std::to_string(row);
+  } else {
+    spec = cases::scheme_row_spec(scheme, 1);  // only its rules stay: α, ordering and sides are set here
+    spec.alpha_long = options.alpha_long;
+    spec.alpha_short = options.alpha_short;
+    spec.ordered_warping = false;
+    spec.double_sided = false;
+    what = "alpha_long " + fmt_g(options.alpha_long) + ", alpha_short " + fmt_g(options.alpha_short);
+  }
   verifier::ProveOptions o;
   o.tolerance_deg = 1e-2;
   o.threads = threads;
-  const verifier::SchemeRowResult p = verifier::prove_scheme_row(scheme, row, cases::scheme_row_spec(scheme, row), o);
+  const verifier::SchemeRowResult p = verifier::prove_scheme_row(scheme, options.alpha_row.value_or(0), spec, o);
   const auto& v = p.variants.at(0);
-  if (!v.safe) throw InputError("--check-bounds --graded-surface: scheme " + scheme.name + " is not safe at row " + std::to_string(row));
+  if (!v.safe) throw InputError("--check-bounds --graded-surface: scheme " + scheme.name + " is not safe at " + what);
   return v.combined;
 }
 
-// --graded-surface: the red-green grid, warping, the uncut tetrahedra whole and the cut ones
+// --graded-surface: the grid of --grid (red-green or Kuhn), warping, the uncut tetrahedra whole and the cut ones
 // by the scheme's stencils; anything outside the scheme ends the run with one line on
 // stderr and exit 1 (no mesh).
 // A lattice configuration (`cfg`, e.g. a scheme witness from `prove scheme --witness-dir`) is
@@ -86,18 +103,19 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   }
   for (const auto& out : a.outputs)
     if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");
-  if (a.check_bounds && !options.alpha_row) throw InputError("--check-bounds --graded-surface needs a row of the scheme (--alpha-row 9), not a custom α");
   options = api::resolve_spacing(f, options, a);
   stuffing::SurfaceGradedOptions so;
   so.stuffing = options;
   so.top_level = cfg ? cfg->graded_surface.top_level : a.top_level;
+  so.grid = stuffing::grid_family(a.grid);
   if (cfg) so.refine_rounds = 0;
   const double H = options.spacing;
   const auto field = cfg                   ? stuffing::parse_size_field(cfg->graded_surface.size_field)
                      : a.size_field.empty() ? stuffing::curvature_size_field(f, 1.0, H, H * double(int64_t(1) << so.top_level), 0.5 * H)
                                             : stuffing::parse_size_field(a.size_field);
-  const cases::Scheme scheme = cases::read_scheme(a.scheme);
-  const auto bounds = a.check_bounds ? proven_scheme_bounds(scheme, *options.alpha_row, a.threads)
+  const cases::Scheme scheme =
+      cases::read_scheme(!a.scheme.empty() ? a.scheme : default_surface_scheme(so.grid == stuffing::GridFamily::Kuhn ? "kuhn-bisection-g3-s3-cut.json" : "surface-graded.json"));
+  const auto bounds = a.check_bounds ? proven_scheme_bounds(scheme, options, a.threads)
                                      : std::array<verifier::ColumnResult, verifier::kColumns>{};
   const stuffing::SurfaceGradedParts p = stuffing::stuff_surface_graded_parts(f, *field, so, scheme);
   const MeshQuality q = measure_quality(p.mesh);
@@ -105,11 +123,12 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   if (!a.quiet) {
     int lo = 99, hi = -1;
     for (int32_t t : p.cut_tets) lo = std::min(lo, int(p.grid.level[size_t(t)])), hi = std::max(hi, int(p.grid.level[size_t(t)]));
-    std::printf("%s, finest H = %g, top level %d, size field %s, scheme %s, alpha_long = %g, alpha_short = %g%s\n", f.describe().c_str(), H, so.top_level,
-                field->describe().c_str(), scheme.name.c_str(), options.alpha_long, options.alpha_short,
+    std::printf("%s, finest H = %g, %s grid, top level %d, size field %s, scheme %s, alpha_long = %g, alpha_short = %g%s\n", f.describe().c_str(), H,
+                stuffing::grid_family_name(so.grid), so.top_level, field->describe().c_str(), scheme.name.c_str(), options.alpha_long, options.alpha_short,
                 options.alpha_row ? (" (Table 3.1 row " + std::to_string(*options.alpha_row) + ")").c_str() : "");
-    std::printf("grid: %zu background tetrahedra, %zu vertices (%lld size and %lld balance refinements); %lld cut points (%lld clamped), %lld warped vertices\n",
+    std::printf("grid: %zu background tetrahedra, %zu vertices (%lld size and %lld %s); %lld cut points (%lld clamped), %lld warped vertices\n",
                 p.grid.tets.size(), p.grid.vertices.size(), (long long)p.grid.size_refinements, (long long)p.grid.balance_refinements,
+                so.grid == stuffing::GridFamily::Kuhn ? "closure bisections" : "balance refinements",
                 (long long)p.cut_points, (long long)p.clamped, (long long)p.warped);
     if (p.rounds > 0)
       std::printf("retries: %d rounds refined the grid to level 0 at %zu vertices of tetrahedra whose stars the scheme lacks\n", p.rounds,
@@ -130,7 +149,7 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     // Every listed cut on an edge of the grid, or the configuration does not say what it means.
     std::map<std::array<int64_t, 3>, int32_t> id;
     for (size_t v = 0; v < p.grid.vertices.size(); ++v) id[{p.grid.vertices[v].x, p.grid.vertices[v].y, p.grid.vertices[v].z}] = int32_t(v);
-    const stuffing::RedGreenEdges grid_edges(p.grid.vertices, p.grid.tets, p.grid_options.origin, p.grid_options.spacing);
+    const stuffing::SurfaceGradedEdges grid_edges(p.grid.vertices, p.grid.tets, p.grid_options.origin, p.grid_options.spacing);
     for (const auto& [e, t] : cfg->cuts) {
       const auto a0 = id.find(e.first), b0 = id.find(e.second);
       if (a0 == id.end() || b0 == id.end() || grid_edges.edge_id(a0->second, b0->second) < 0)
@@ -170,6 +189,10 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     j["clamped_cut_points"] = p.clamped;
     j["retry_rounds"] = p.rounds;
     j["alpha_row"] = options.alpha_row ? nlohmann::json(*options.alpha_row) : nlohmann::json(nullptr);
+    j["alpha_long"] = options.alpha_long;
+    j["alpha_short"] = options.alpha_short;
+    j["grid"] = stuffing::grid_family_name(so.grid);
+    j["scheme"] = scheme.name;
     nlohmann::json levels = nlohmann::json::array();
     for (const auto& l : sizes.levels)
       levels.push_back({{"level", l.level}, {"triangles", l.triangles}, {"mean_longest_edge", l.mean_longest_edge}, {"mean_area", l.mean_area}});
@@ -191,8 +214,8 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     }
     if (q.inverted_tetrahedra > 0 || q.faces_with_more_than_two_owners > 0 || !q.boundary_closed_manifold) out += std::string(out.empty() ? "" : ", ") + "invalid mesh";
     if (!out.empty()) {
-      std::fprintf(stderr, "certimesh: quality check failed: the mesh leaves scheme %s's proven row %d bounds or is not valid (%s)\n", scheme.name.c_str(),
-                   *options.alpha_row, out.c_str());
+      std::fprintf(stderr, "certimesh: quality check failed: the mesh leaves scheme %s's proven bounds at %s or is not valid (%s)\n", scheme.name.c_str(),
+                   options.alpha_row ? ("row " + std::to_string(*options.alpha_row)).c_str() : "its custom alpha", out.c_str());
       ctx.exit_code = 1;
     }
   }
@@ -223,7 +246,8 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   }
   if (a.image.empty() && (a.iso || a.label || a.invert)) throw InputError("--iso, --label and --invert need --image FILE");
   if (a.graded_surface) return run_graded_surface(a, *f, options, cfg ? &*cfg : nullptr, ctx);
-  if (!a.size_field.empty() || a.top_level != 4) throw InputError("--size-field and --top-level need --graded-surface");
+  if (!a.size_field.empty() || a.top_level != 4 || !a.scheme.empty() || a.grid != "red-green")
+    throw InputError("--size-field, --top-level, --scheme and --grid need --graded-surface");
   if (a.improve && !a.lattice_config.empty()) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
@@ -285,11 +309,13 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_flag("--graded-surface", args->graded_surface,
-              "Surface-graded (issue 17): red-green BCC grid graded by --size-field, warped by the scheme's local-size limit, cut tetrahedra by its stencils (default row 9); exits 1 on anything outside the scheme");
+              "Surface-graded (issue 17): the --grid graded by --size-field, warped by the scheme's local-size limit, cut tetrahedra by its stencils (default row 9); exits 1 on anything outside the scheme");
+  c->add_option("--grid", args->grid, "Graded surface: the background grid, red-green (BCC, Molino et al.) or kuhn (Kuhn cubes, longest-edge bisection)")->capture_default_str();
   c->add_option("--size-field", args->size_field,
                 "Graded surface: sizing h(x) (const:H, point:X,Y,Z:H0:G, plane:NX,NY,NZ,D:H0:G, shell:X,Y,Z,R:H0:G, or a FILE holding one); default: curvature");
-  CLI::Option* top_level = c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black edge 2^N H)")->capture_default_str();
-  c->add_option("--scheme", args->scheme, "Graded surface: the scheme whose classes the grid must use")->capture_default_str();
+  CLI::Option* top_level = c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black or cube edge 2^N H)")->capture_default_str();
+  c->add_option("--scheme", args->scheme,
+                "Graded surface: the scheme whose classes the grid must use (default: the committed surface-graded.json for red-green, kuhn-bisection-g3-s3-cut.json for kuhn)");
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
   c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--grading-rate", args->grading_rate,

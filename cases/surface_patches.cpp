@@ -275,8 +275,9 @@ namespace {
 
 int64_t norm2(const Vec3i& d) { return int64_t(d.x) * d.x + int64_t(d.y) * d.y + int64_t(d.z) * d.z; }
 
-// Longest-edge bisection: the two children of t split at the midpoint of its unique longest edge.
-std::array<Tet, 2> bisect(const Tet& t) {
+}  // namespace
+
+std::array<std::array<Vec3i, 4>, 2> kuhn_bisect(const std::array<Vec3i, 4>& t) {
   int best = -1;
   int64_t l = -1;
   bool tie = false;
@@ -294,9 +295,8 @@ std::array<Tet, 2> bisect(const Tet& t) {
   return {c0, c1};
 }
 
-// The Sommerville class of a tetrahedron of the cycle, by its sorted squared edge lengths
-// relative to the shortest: K (1,1,1,2,2,3), C (3,3,3,4,4,8), B (1,2,2,3,3,4).
-std::string sommerville_class(const Tet& t) {
+// By the sorted squared edge lengths relative to the shortest: K (1,1,1,2,2,3), C (3,3,3,4,4,8), B (1,2,2,3,3,4).
+std::string sommerville_class(const std::array<Vec3i, 4>& t) {
   std::vector<int64_t> l;
   for (const auto& e : kTetEdges) l.push_back(norm2(t[e[1]] - t[e[0]]));
   std::sort(l.begin(), l.end());
@@ -311,10 +311,8 @@ std::string sommerville_class(const Tet& t) {
   throw std::logic_error("kuhn bisection: a tetrahedron outside the Sommerville cycle");
 }
 
-}  // namespace
-
 Patch kuhn_bisection_patch(int generations, int start) {
-  if (generations < 1 || generations > 6 || start < 0 || start > 2) throw std::logic_error("kuhn bisection: generations 1..6, start 0..2");
+  if (generations < 1 || generations > 6 || start < 0 || start > 3) throw std::logic_error("kuhn bisection: generations 1..6, start 0..3");
   constexpr int kSide = 8, kLayers = 3;  // cube side; cube layers above and below z = 0
   struct GTet {
     Tet t;
@@ -345,7 +343,7 @@ Patch kuhn_bisection_patch(int generations, int start) {
   for (const auto& g : tets)
     for (const auto& v : g.t) verts.insert(wrap(v));
   const auto split = [&](size_t i) {
-    const auto kids = bisect(tets[i].t);
+    const auto kids = kuhn_bisect(tets[i].t);
     const int gen = tets[i].gen + 1;
     for (const auto& v : kids[0]) verts.insert(wrap(v));
     tets[i] = {oriented(kids[0]), gen};

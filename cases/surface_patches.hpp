@@ -76,8 +76,20 @@ Patch red_green_patch();
 // halving of the cube size, 6: two), then the hanging midpoints are closed. The patch is one
 // x-y period (8) of the periodic grid, tiled 3 × 3; the core is the central tile.
 // `start`: bisections applied to the whole coarse grid first (0: K, 1: C, 2: B), so the
-// transition can start at each class of the cycle.
+// transition can start at each class of the cycle; 3: K again, but not the Kuhn grid — three
+// bisections of the Kuhn grid give half-size cubes whose (1,1,1) diagonals all meet at the
+// centres and corners of the original cubes (vertex degrees 10 and 26, not 14), a grid that
+// three more bisections reproduce at half the size. So every transition after the first of a
+// multi-level grid is the start-3 one (the surface-graded mesher's Kuhn grid starts there,
+// meshers/stuffing/kuhn_grid.hpp), the start-0 one only the first.
 Patch kuhn_bisection_patch(int generations, int start);
+
+// Longest-edge bisection, the one the Kuhn patch and the surface-graded mesher's Kuhn grid
+// (meshers/stuffing/kuhn_grid.hpp) share: the two children of t split at the midpoint of its
+// unique longest edge (std::logic_error on a tie; the midpoint must be a lattice point).
+std::array<std::array<Vec3i, 4>, 2> kuhn_bisect(const std::array<Vec3i, 4>& t);
+// "K", "C" or "B": the tetrahedron's class in the Sommerville cycle (std::logic_error outside it).
+std::string sommerville_class(const std::array<Vec3i, 4>& t);
 
 // How far a vertex may warp along an edge longer than its own shortest one (format 2's
 // alpha_scale, the second obstacle of §3.6):

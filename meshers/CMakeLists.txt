@@ -50,8 +50,10 @@ target_link_libraries(certimesh_meshers PUBLIC certimesh_mesh certimesh_geometry
 add_subdirectory(refinement)
 add_subdirectory(improve)
 # The surface-graded mesher (issue 17) reads its background classes from a scheme
-# (cases/scheme.hpp) and the red-green closure the prover's patch uses (cases/surface_patches.hpp).
+# (cases/scheme.hpp) and the red-green closure and Kuhn bisection the prover's patches use
+# (cases/surface_patches.hpp).
 add_library(certimesh_surface_graded STATIC
+  stuffing/kuhn_grid.cpp
   stuffing/surface_graded_classes.cpp
   stuffing/surface_graded_extremes.cpp
   stuffing/surface_graded_grid.cpp

@@ -81,6 +81,7 @@ add_executable(certimesh-tests
   test_stencil_table.cpp
   test_stuffing_matrix.cpp
   test_surface_graded_grid.cpp
+  test_surface_graded_kuhn.cpp
   test_surface_graded_replay.cpp
   test_surface_graded_size_field.cpp
   test_surface_graded_stuffer.cpp

@@ -1,7 +1,14 @@
 // Test support for the surface-graded mesher: the committed red-green local-size scheme, and
 // that scheme with the shapes of the green-2 closures added (no warps), which lets the grid
-// grade around points (tests/test_surface_graded_grid.cpp shows why it is needed).
+// grade around points (tests/test_surface_graded_grid.cpp shows why it is needed); what every
+// mesher run must show (sound warps, a conforming mesh), on either grid family.
 #pragma once
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -9,6 +16,9 @@
 #include "cases/scheme.hpp"
 #include "cases/surface_patches.hpp"
 #include "geometry/tet_measures.hpp"
+#include "mesh/mesh_quality.hpp"
+#include "meshers/stuffing/surface_graded_stuffer.hpp"
+#include "verifier/scheme_prover.hpp"
 
 namespace certimesh::test_support {
 
@@ -35,3 +45,82 @@ inline cases::Scheme with_green_two_shapes() {
 }
 
 }  // namespace certimesh::test_support
+
+namespace certimesh::stuffing {
+
+// What every run must show: the uncut part is valid (no inverted tetrahedron, no face of
+// three), every warped vertex moved within its local-size limit along a grid edge, and
+// every warped uncut tetrahedron's class with stars is a whole class of the scheme.
+inline void expect_sound_parts(const SurfaceGradedParts& p, const SurfaceGradedOptions& o) {
+  const MeshQuality q = measure_quality(p.mesh);
+  EXPECT_EQ(q.inverted_tetrahedra, 0);
+  EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+  EXPECT_TRUE(p.uncovered_tets.empty()) << p.uncovered_tets.size() << " warped uncut tetrahedra outside the case model";
+  const WarpingRule rule = warping_rule(o.stuffing);
+  const SurfaceGradedEdges e(p.grid.vertices, p.grid.tets, o.stuffing.origin, o.stuffing.spacing);
+  int64_t warped = 0;
+  for (int64_t v = 0; v < e.size(); ++v) {
+    const int32_t u = p.warped_along[size_t(v)];
+    if (u < 0) continue;
+    ++warped;
+    ASSERT_EQ(p.digit[size_t(v)], 1);
+    const Vec3i d = e.coords(u) - e.coords(v);
+    const int quarters = local_size_quarters(d.x * d.x + d.y * d.y + d.z * d.z, e.shortest2(v));
+    ASSERT_EQ(p.warp_quarters[size_t(v)], quarters);
+    const bool red = std::abs(d.x) == std::abs(d.y) && std::abs(d.y) == std::abs(d.z);
+    const double alpha = rule.alpha(red ? bcc::EdgeColor::Red : bcc::EdgeColor::Black) * quarters / 4.0;
+    const Vec3d a = e.world(v), b = e.world(u), m = p.position[size_t(v)];
+    const Vec3d ab = b - a, am = m - a;
+    const double t = dot(am, ab) / dot(ab, ab);
+    ASSERT_GT(t, 0);
+    ASSERT_LE(t, alpha + 1e-12);
+    ASSERT_NEAR(std::sqrt(dot(am - t * ab, am - t * ab)), 0, 1e-9);  // on the edge
+  }
+  EXPECT_EQ(warped, p.warped);
+}
+
+// A mesh of the domain from the scheme's stencils: nothing refused, valid, and conforming —
+// every face of one owner (a boundary face) has no unwarped + vertex (it lies on the cut
+// surface, not inside the domain where two stencils would fail to meet).
+inline void expect_conforming_mesh(const SurfaceGradedParts& p) {
+  EXPECT_TRUE(p.refused_tets.empty()) << refusal(p, "surface-graded");
+  EXPECT_EQ(p.open_faces, 0);
+  EXPECT_GT(p.stencil_tets, 0);
+  const MeshQuality q = measure_quality(p.mesh);
+  EXPECT_EQ(q.inverted_tetrahedra, 0);
+  EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
+  EXPECT_EQ(q.boundary_mismatch, 0);
+  EXPECT_TRUE(q.boundary_closed_manifold);
+  std::set<std::array<double, 3>> inside;
+  for (size_t v = 0; v < p.digit.size(); ++v)
+    if (p.digit[v] == 2) inside.insert({p.position[v].x, p.position[v].y, p.position[v].z});
+  std::map<std::array<int32_t, 3>, int> owners;
+  for (const auto& t : p.mesh.tets)
+    for (const auto& f : kTetFaces) {
+      std::array<int32_t, 3> k{t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]};
+      std::sort(k.begin(), k.end());
+      ++owners[k];
+    }
+  int64_t open = 0;
+  for (const auto& [k, n] : owners) {
+    if (n != 1) continue;
+    for (int32_t v : k) {
+      const Vec3d& x = p.mesh.vertices[size_t(v)];
+      if (inside.count({x.x, x.y, x.z})) ++open;
+    }
+  }
+  EXPECT_EQ(open, 0) << "boundary faces touching an interior (+) vertex: stencils that do not conform";
+}
+
+// Every measured angle column of q inside the proven bounds (1e-9° for the measurement's rounding).
+inline void expect_inside_bounds(const MeshQuality& q, const std::array<verifier::ColumnResult, verifier::kColumns>& bounds) {
+  const double measured[verifier::kColumns] = {q.dihedral_deg.min, q.dihedral_deg.max, q.plane_deg.min,
+                                               q.plane_deg.max,    q.exposed_plane_deg.min, q.exposed_plane_deg.max};
+  for (int c = 0; c < verifier::kColumns; ++c) {
+    ASSERT_TRUE(bounds[size_t(c)].bounded);
+    if (c % 2 == 0) EXPECT_GE(measured[c], bounds[size_t(c)].bound - 1e-9) << verifier::column_name(verifier::Column(c));
+    else EXPECT_LE(measured[c], bounds[size_t(c)].bound + 1e-9) << verifier::column_name(verifier::Column(c));
+  }
+}
+
+}  // namespace certimesh::stuffing

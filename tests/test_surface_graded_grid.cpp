@@ -171,7 +171,7 @@ TEST(SurfaceGradedGrid, EdgesAreEachOnceWithShortestLengths) {
   const SurfaceGradedGridOptions o = box_options(2);
   const auto field = parse_size_field("plane:0,0,1,0:0.25:1");
   const SurfaceGradedGrid g = red_green_grid(*field, o, shapes);
-  const RedGreenEdges e(g.vertices, g.tets, o.origin, o.spacing);
+  const SurfaceGradedEdges e(g.vertices, g.tets, o.origin, o.spacing);
   std::set<int64_t> ids;
   for (int64_t i = 0; i < e.size(); ++i)
     for (int k = 0; k < e.degree(i); ++k) {

@@ -176,7 +176,7 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
   go.lo = {-1, -1, -1};  // the grid covers two level-1 black edges more: complete stars at the origin
   go.hi = {1, 1, 1};
   std::optional<stuffing::SurfaceGradedGrid> grid;
-  std::optional<stuffing::RedGreenEdges> grid_edges;
+  std::optional<stuffing::SurfaceGradedEdges> grid_edges;
   int32_t best = -1, nearest = -1;
   int instances = 0;
   std::array<int32_t, 4> G{}, G_nearest{};  // class vertex k → grid vertex
@@ -257,7 +257,7 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
     }
   }
   const stuffing::SurfaceGradedGrid& g = *grid;
-  const stuffing::RedGreenEdges& edges = *grid_edges;
+  const stuffing::SurfaceGradedEdges& edges = *grid_edges;
   std::array<Vec3i, 4> gv;
   for (int k = 0; k < 4; ++k) gv[size_t(k)] = g.vertices[size_t(G[size_t(k)])];
   Congruence cg;

@@ -189,8 +189,8 @@ void compute_cut_points(PointState& s, const SparseLattice& g, Evaluator& f, boo
   else cut_points_on<SparseLattice, false>(s, g, f, linear, tolerance, nullptr);
 }
 
-void compute_cut_points(PointState& s, const RedGreenEdges& g, Evaluator& f, bool linear, double tolerance) {
-  cut_points_on<RedGreenEdges, false>(s, g, f, linear, tolerance, nullptr);
+void compute_cut_points(PointState& s, const SurfaceGradedEdges& g, Evaluator& f, bool linear, double tolerance) {
+  cut_points_on<SurfaceGradedEdges, false>(s, g, f, linear, tolerance, nullptr);
 }
 
 }  // namespace certimesh::stuffing

@@ -8,7 +8,7 @@
 
 namespace certimesh::stuffing {
 
-RedGreenEdges::RedGreenEdges(std::vector<Vec3i> vertices, const std::vector<std::array<int32_t, 4>>& tets, const Vec3d& origin, double h)
+SurfaceGradedEdges::SurfaceGradedEdges(std::vector<Vec3i> vertices, const std::vector<std::array<int32_t, 4>>& tets, const Vec3d& origin, double h)
     : points_(std::move(vertices)), origin_(origin), h_(h) {
   const size_t n = points_.size();
   std::vector<std::vector<int32_t>> nb(n);
@@ -45,12 +45,12 @@ RedGreenEdges::RedGreenEdges(std::vector<Vec3i> vertices, const std::vector<std:
     }
 }
 
-double RedGreenEdges::length_at(int64_t i, int k) const {
+double SurfaceGradedEdges::length_at(int64_t i, int k) const {
   const Vec3i d = points_[size_t(neighbor_at(i, k))] - points_[size_t(i)];
   return 0.5 * h_ * std::sqrt(double(d.x * d.x + d.y * d.y + d.z * d.z));
 }
 
-int64_t RedGreenEdges::edge_id(int64_t i, int64_t j) const {
+int64_t SurfaceGradedEdges::edge_id(int64_t i, int64_t j) const {
   const auto b = to_.begin() + first_[size_t(i)], e = to_.begin() + first_[size_t(i) + 1];
   const auto it = std::lower_bound(b, e, int32_t(j));
   return it != e && *it == j ? id_[size_t(it - to_.begin())] : -1;

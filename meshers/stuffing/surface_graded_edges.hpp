@@ -14,11 +14,11 @@ namespace certimesh::stuffing {
 // The grid's edges as a lattice topology (the interface cut_points.cpp reads): per vertex its
 // neighbours in id order, each edge once with an id and its owner (the smaller id) — the
 // end a cut fraction is measured from.
-class RedGreenEdges {
+class SurfaceGradedEdges {
  public:
   // vertices: doubled finest-lattice coordinates; tets: index quadruples; origin, h: the
   // finest lattice's (world = origin + (h/2)·p).
-  RedGreenEdges(std::vector<Vec3i> vertices, const std::vector<std::array<int32_t, 4>>& tets, const Vec3d& origin, double h);
+  SurfaceGradedEdges(std::vector<Vec3i> vertices, const std::vector<std::array<int32_t, 4>>& tets, const Vec3d& origin, double h);
   int64_t size() const { return int64_t(points_.size()); }
   int64_t edge_count() const { return edge_count_; }
   const Vec3i& coords(int64_t i) const { return points_[size_t(i)]; }
@@ -51,6 +51,6 @@ class RedGreenEdges {
 
 // Step 2 (§3.1.2) on the grid: a cut point on every edge with a + and a − endpoint
 // (cut fractions from the edge's smaller-id end).
-void compute_cut_points(PointState& s, const RedGreenEdges& g, Evaluator& f, bool linear, double tolerance);
+void compute_cut_points(PointState& s, const SurfaceGradedEdges& g, Evaluator& f, bool linear, double tolerance);
 
 }  // namespace certimesh::stuffing

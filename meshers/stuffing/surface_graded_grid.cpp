@@ -8,6 +8,7 @@
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/graded_point_index.hpp"
+#include "meshers/stuffing/kuhn_grid.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -22,19 +23,6 @@ cases::WholeClass bare(const Tet& t) {
 
 bool even_mid(const Vec3i& a, const Vec3i& b) { return (a.x + b.x) % 2 == 0 && (a.y + b.y) % 2 == 0 && (a.z + b.z) % 2 == 0; }
 Vec3i mid(const Vec3i& a, const Vec3i& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2}; }
-
-Tet oriented(Tet t) {
-  const int64_t o = orient6(t[0], t[1], t[2], t[3]);
-  if (o == 0) throw std::logic_error("surface-graded grid: a flat tetrahedron");
-  if (o < 0) std::swap(t[2], t[3]);
-  return t;
-}
-
-std::string where(const Vec3i& p, const SurfaceGradedGridOptions& o) {
-  const double h = 0.5 * o.spacing;
-  return "(" + std::to_string(o.origin.x + h * double(p.x)) + ", " + std::to_string(o.origin.y + h * double(p.y)) + ", " +
-         std::to_string(o.origin.z + h * double(p.z)) + ")";
-}
 
 struct Leaf {
   Tet t;
@@ -67,16 +55,63 @@ int SchemeShapes::classify(const std::array<Vec3i, 4>& t) const {
   return shape;
 }
 
-Vec3d SurfaceGradedGrid::world(int32_t v, const SurfaceGradedGridOptions& o) const {
-  const Vec3i& p = vertices[size_t(v)];
-  const double h = 0.5 * o.spacing;
-  return {o.origin.x + h * double(p.x), o.origin.y + h * double(p.y), o.origin.z + h * double(p.z)};
+Vec3d SurfaceGradedGrid::world(int32_t v, const SurfaceGradedGridOptions& o) const { return o.world(vertices[size_t(v)]); }
+
+const char* grid_family_name(GridFamily f) { return f == GridFamily::Kuhn ? "kuhn" : "red-green"; }
+
+GridFamily grid_family(const std::string& name) {
+  if (name == "red-green") return GridFamily::RedGreen;
+  if (name == "kuhn") return GridFamily::Kuhn;
+  throw InputError("--grid must be red-green or kuhn, got '" + name + "'");
+}
+
+std::string SurfaceGradedGridOptions::where(const Vec3i& p) const {
+  const Vec3d w = world(p);
+  return "(" + std::to_string(w.x) + ", " + std::to_string(w.y) + ", " + std::to_string(w.z) + ")";
+}
+
+std::array<Vec3i, 4> oriented_tet(std::array<Vec3i, 4> t) {
+  const int64_t o = orient6(t[0], t[1], t[2], t[3]);
+  if (o == 0) throw std::logic_error("surface-graded grid: a flat tetrahedron");
+  if (o < 0) std::swap(t[2], t[3]);
+  return t;
+}
+
+void append_classified(SurfaceGradedGrid& g, PointIndex& ids, const std::array<Vec3i, 4>& t, int level, const std::string& closure,
+                       const SchemeShapes& shapes, const SurfaceGradedGridOptions& o) {
+  const int s = shapes.classify(t);
+  if (s < 0)
+    throw InputError(std::string(o.family == GridFamily::Kuhn ? "surface-graded Kuhn grid" : "surface-graded grid") + ": a level-" + std::to_string(level) +
+                     " " + closure + " background tetrahedron at " + o.where(t[0]) + " matches no class of scheme " + shapes.scheme_name());
+  std::array<int32_t, 4> v;
+  for (int k = 0; k < 4; ++k) v[size_t(k)] = ids.insert(t[size_t(k)]).first;
+  g.tets.push_back(v);
+  g.shape.push_back(s);
+  g.level.push_back(int8_t(level));
+  g.closure.push_back(closure);
+}
+
+GridCover grid_cover(const SurfaceGradedGridOptions& o, double reach, double cell) {
+  const double half = 0.5 * o.spacing;
+  GridCover c;
+  for (int a = 0; a < 3; ++a) {
+    const double l = ((a == 0 ? o.lo.x : a == 1 ? o.lo.y : o.lo.z) - (a == 0 ? o.origin.x : a == 1 ? o.origin.y : o.origin.z)) / half;
+    const double u = ((a == 0 ? o.hi.x : a == 1 ? o.hi.y : o.hi.z) - (a == 0 ? o.origin.x : a == 1 ? o.origin.y : o.origin.z)) / half;
+    if (!(std::abs(l) < 1e12 && std::abs(u) < 1e12) || l > u) throw InputError("surface-graded grid: the box is empty or too large for the spacing");
+    c.reach_lo[size_t(a)] = l - reach;
+    c.reach_hi[size_t(a)] = u + reach;
+    c.lo[size_t(a)] = int64_t(std::floor(c.reach_lo[size_t(a)] / cell)) - 1;
+    c.hi[size_t(a)] = int64_t(std::ceil(c.reach_hi[size_t(a)] / cell)) + 1;
+  }
+  return c;
+}
+
+SurfaceGradedGrid surface_graded_grid(const SizeField& h, const SurfaceGradedGridOptions& o, const SchemeShapes& shapes) {
+  return o.family == GridFamily::Kuhn ? kuhn_grid(h, o, shapes) : red_green_grid(h, o, shapes);
 }
 
 SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGridOptions& o, const SchemeShapes& shapes) {
   if (!(o.spacing > 0) || o.top_level < 0 || o.top_level > 12) throw InputError("surface-graded grid: need H > 0 and a top level in 0..12");
-  const double half = 0.5 * o.spacing;
-  const auto world = [&](const Vec3i& p) { return Vec3d{o.origin.x + half * double(p.x), o.origin.y + half * double(p.y), o.origin.z + half * double(p.z)}; };
   // Level-K BCC tetrahedra over the box: corners on E·Z³, centres on E·Z³ + E/2, E the
   // level's black edge in doubled units; around each pair of adjacent centres, the four
   // tetrahedra on the edges of the square face between them.
@@ -87,17 +122,11 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
   // tetrahedron misses neighbours, and the split edges it sees are no transition of the
   // scheme — balancing it cascades inward through the whole grid).
   const int64_t E = int64_t(2) << o.top_level;
-  std::array<int64_t, 3> lo{}, hi{};
-  std::array<double, 3> reach_lo{}, reach_hi{};
-  for (int a = 0; a < 3; ++a) {
-    const double l = ((a == 0 ? o.lo.x : a == 1 ? o.lo.y : o.lo.z) - (a == 0 ? o.origin.x : a == 1 ? o.origin.y : o.origin.z)) / half;
-    const double u = ((a == 0 ? o.hi.x : a == 1 ? o.hi.y : o.hi.z) - (a == 0 ? o.origin.x : a == 1 ? o.origin.y : o.origin.z)) / half;
-    if (!(std::abs(l) < 1e12 && std::abs(u) < 1e12) || l > u) throw InputError("surface-graded grid: the box is empty or too large for the spacing");
-    reach_lo[size_t(a)] = l - 2 * double(E);
-    reach_hi[size_t(a)] = u + 2 * double(E);
-    lo[size_t(a)] = int64_t(std::floor(reach_lo[size_t(a)] / double(E))) - 1;
-    hi[size_t(a)] = int64_t(std::ceil(reach_hi[size_t(a)] / double(E))) + 1;
-  }
+  const GridCover cover = grid_cover(o, 2 * double(E), double(E));
+  const auto& lo = cover.lo;
+  const auto& hi = cover.hi;
+  const auto& reach_lo = cover.reach_lo;
+  const auto& reach_hi = cover.reach_hi;
   const auto within_reach = [&](const Tet& t) {
     for (int a = 0; a < 3; ++a) {
       const auto c = [&](const Vec3i& p) { return double(a == 0 ? p.x : a == 1 ? p.y : p.z); };
@@ -106,7 +135,7 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
     }
     return true;
   };
-  if ((hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]) > 20'000'000) throw InputError("surface-graded grid: too many top-level tetrahedra; raise the top level or H");
+  if (cover.cells() > 20'000'000) throw InputError("surface-graded grid: too many top-level tetrahedra; raise the top level or H");
   std::vector<Leaf> leaves;
   for (int64_t x = lo[0]; x < hi[0]; ++x)
     for (int64_t y = lo[1]; y < hi[1]; ++y)
@@ -118,7 +147,7 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
           ea[a] = E / 2, eb[b] = E / 2, ee[e] = E / 2;
           const Vec3i c2 = c + 2 * ea, f = c + ea;
           const Vec3i q[4] = {f + eb + ee, f - eb + ee, f - eb - ee, f + eb - ee};
-          for (int i = 0; i < 4; ++i) leaves.push_back({oriented({c, c2, q[i], q[(i + 1) % 4]}), o.top_level});
+          for (int i = 0; i < 4; ++i) leaves.push_back({oriented_tet({c, c2, q[i], q[(i + 1) % 4]}), o.top_level});
         }
       }
   SurfaceGradedGrid g;
@@ -131,7 +160,7 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
     const int lv = leaves[i].level - 1;
     for (const Tet& c : cases::red_children(leaves[i].t)) {
       for (const auto& v : c) verts.insert(v);
-      leaves.push_back({oriented(c), lv});
+      leaves.push_back({oriented_tet(c), lv});
       alive.push_back(1);
     }
   };
@@ -152,7 +181,7 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
       const double edge = o.spacing * double(int64_t(1) << leaves[i].level);
       bool fine = true, forced = false;
       for (const auto& v : leaves[i].t) {
-        fine = fine && field.at(world(v)) < edge;
+        fine = fine && field.at(o.world(v)) < edge;
         forced = forced || fine_at.contains(v);
       }
       fine = fine || forced;
@@ -219,19 +248,7 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
     std::string kind = "red";
     std::vector<Tet> kids = split.empty() ? std::vector<Tet>{t} : cases::green_children(t, split, kind);
     if (split.empty()) kind = "red";
-    for (Tet c : kids) {
-      c = oriented(c);
-      const int s = shapes.classify(c);
-      if (s < 0)
-        throw InputError("surface-graded grid: a level-" + std::to_string(leaves[i].level) + " " + kind + " background tetrahedron at " + where(c[0], o) +
-                         " matches no class of scheme " + shapes.scheme_name());
-      std::array<int32_t, 4> ids;
-      for (int k = 0; k < 4; ++k) ids[size_t(k)] = out_verts.insert(c[size_t(k)]).first;
-      g.tets.push_back(ids);
-      g.shape.push_back(s);
-      g.level.push_back(int8_t(leaves[i].level));
-      g.closure.push_back(kind);
-    }
+    for (const Tet& c : kids) append_classified(g, out_verts, oriented_tet(c), leaves[i].level, kind, shapes, o);
   }
   g.vertices = out_verts.keys();
   return g;

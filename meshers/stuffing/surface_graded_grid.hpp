@@ -40,6 +40,7 @@
 
 #include "cases/scheme.hpp"
 #include "geometry/vec3.hpp"
+#include "meshers/stuffing/graded_point_index.hpp"
 #include "meshers/stuffing/size_field.hpp"
 
 namespace certimesh::stuffing {
@@ -63,26 +64,62 @@ class SchemeShapes {
   mutable std::map<std::vector<int64_t>, int> by_raw_;  // memo: vertex differences → shape
 };
 
+// The background grid families of the surface-graded mesher (`stuff --graded-surface
+// --grid`): the same stuffer (warping, class map, edge thresholds, clamp, stencils) runs on
+// either; only the grid and the scheme whose classes it uses differ.
+enum class GridFamily { RedGreen, Kuhn };
+// "red-green" / "kuhn"; grid_family throws InputError on any other name.
+const char* grid_family_name(GridFamily f);
+GridFamily grid_family(const std::string& name);
+
 struct SurfaceGradedGridOptions {
-  double spacing = 0.1;   // H: the finest black-edge length (world)
+  GridFamily family = GridFamily::RedGreen;
+  double spacing = 0.1;   // H: the finest black-edge (red-green) or cube-edge (Kuhn) length (world)
   Vec3d origin{0, 0, 0};  // world position of lattice point (0,0,0)
   int top_level = 4;      // the coarsest level K ≥ 0: black edge 2^K·H
   Vec3d lo{0, 0, 0}, hi{0, 0, 0};  // world box the grid covers, balanced, with its tetrahedra's stars
   // Doubled coordinates: every tetrahedron above level 0 with a vertex here is refined as if
   // h were fine (the stuffer's retry around tetrahedra whose stars the scheme lacks).
   std::vector<Vec3i> fine_at;
+  Vec3d world(const Vec3i& p) const {  // p in doubled finest-lattice coordinates
+    const double h = 0.5 * spacing;
+    return {origin.x + h * double(p.x), origin.y + h * double(p.y), origin.z + h * double(p.z)};
+  }
+  std::string where(const Vec3i& p) const;  // "(x, y, z)" of world(p), for messages
 };
+
+// The cells of size `cell` (doubled units) covering the box grown by `reach` (doubled units),
+// one more cell on each side: cells lo[a] ≤ i < hi[a] along axis a; reach_lo/hi the grown
+// box. InputError when the box is empty or too large for the spacing.
+struct GridCover {
+  std::array<int64_t, 3> lo{}, hi{};
+  std::array<double, 3> reach_lo{}, reach_hi{};
+  int64_t cells() const { return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]); }
+};
+GridCover grid_cover(const SurfaceGradedGridOptions& o, double reach, double cell);
+
+// t positively oriented (two vertices swapped if needed); std::logic_error when flat.
+std::array<Vec3i, 4> oriented_tet(std::array<Vec3i, 4> t);
 
 struct SurfaceGradedGrid {
   std::vector<Vec3i> vertices;                // doubled finest-lattice coordinates
   std::vector<std::array<int32_t, 4>> tets;   // positively oriented
   std::vector<int> shape;                     // per tetrahedron: its SchemeShapes index
-  std::vector<int8_t> level;                  // per tetrahedron: its red parent's level
-  std::vector<std::string> closure;           // per tetrahedron: "red" or the green kind
+  std::vector<int8_t> level;                  // per tetrahedron: its red parent's (Kuhn: K ancestor's) level
+  std::vector<std::string> closure;           // per tetrahedron: "red" or the green kind (Kuhn: "K", "C", "B")
   int64_t size_refinements = 0, balance_refinements = 0;
   Vec3d world(int32_t v, const SurfaceGradedGridOptions& o) const;
 };
 
+// Appends t (positively oriented) to the grid with its shape, level and closure, numbering
+// its vertices in `ids` (g.vertices is ids.keys() at the end); a shape the scheme lacks is
+// an InputError naming where (the grid families' one classification).
+void append_classified(SurfaceGradedGrid& g, PointIndex& ids, const std::array<Vec3i, 4>& t, int level, const std::string& closure,
+                       const SchemeShapes& shapes, const SurfaceGradedGridOptions& o);
+
 SurfaceGradedGrid red_green_grid(const SizeField& h, const SurfaceGradedGridOptions& o, const SchemeShapes& shapes);
+
+// The grid of o.family: red_green_grid or kuhn_grid (meshers/stuffing/kuhn_grid.hpp).
+SurfaceGradedGrid surface_graded_grid(const SizeField& h, const SurfaceGradedGridOptions& o, const SchemeShapes& shapes);
 
 }  // namespace certimesh::stuffing

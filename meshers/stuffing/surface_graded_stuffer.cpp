@@ -28,7 +28,7 @@ bcc::EdgeColor colour(const Vec3i& d) {
 
 }  // namespace
 
-cases::WholeClass star_class(const SurfaceGradedGrid& g, const RedGreenEdges& edges, int32_t t) {
+cases::WholeClass star_class(const SurfaceGradedGrid& g, const SurfaceGradedEdges& edges, int32_t t) {
   cases::WholeClass w;
   const auto& T = g.tets[size_t(t)];
   for (int k = 0; k < 4; ++k) {
@@ -91,6 +91,7 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   if (o.stuffing.double_sided || o.stuffing.box) throw InputError("--graded-surface meshes one side: --double-sided and --box are not supported with it");
   SurfaceGradedParts r;
   SurfaceGradedGridOptions& go = r.grid_options;
+  go.family = o.grid;
   go.spacing = o.stuffing.spacing;
   go.origin = o.stuffing.origin;
   go.top_level = o.top_level;
@@ -101,9 +102,9 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   go.lo = {b.lo.x - m, b.lo.y - m, b.lo.z - m};
   go.hi = {b.hi.x + m, b.hi.y + m, b.hi.z + m};
   const SchemeShapes shapes(scheme);
-  r.grid = red_green_grid(h, go, shapes);
+  r.grid = surface_graded_grid(h, go, shapes);
   const SurfaceGradedGrid& g = r.grid;
-  const RedGreenEdges edges(g.vertices, g.tets, go.origin, go.spacing);
+  const SurfaceGradedEdges edges(g.vertices, g.tets, go.origin, go.spacing);
   const size_t N = size_t(edges.size());
 
   // Step 1: f at every vertex (the grid covers the domain's bounds; no continuation).

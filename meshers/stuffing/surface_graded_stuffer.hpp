@@ -1,8 +1,10 @@
 // Surface-graded isosurface stuffing (issue 17, thesis §3.6): `certimesh stuff
 // --graded-surface [--size-field EXPR|FILE]`.
 //
-// The background grid is a red-green refinement of the BCC lattice graded by a sizing field
-// (surface_graded_grid.hpp), each tetrahedron one of a scheme's classes. Then the steps of
+// The background grid is a red-green refinement of the BCC lattice (surface_graded_grid.hpp)
+// or the Kuhn triangulation graded by longest-edge bisection (kuhn_grid.hpp), graded by a
+// sizing field, each tetrahedron one of a scheme's classes; all that follows is the same for
+// both families (SurfaceGradedOptions::grid). Then the steps of
 // §3.1: f at every grid vertex, a cut point on every edge with a + and a − end (the one
 // cut_points.cpp), and warping under the scheme's `local-size` warp limit — a vertex v is
 // violated by a cut at fraction t from it on edge e iff
@@ -44,7 +46,8 @@ namespace certimesh::stuffing {
 
 struct SurfaceGradedOptions {
   StuffingOptions stuffing;  // spacing (the finest H), origin, α, cut method and tolerance
-  int top_level = 4;         // the coarsest level: black edge 2^top_level·H
+  int top_level = 4;         // the coarsest level: black (red-green) or cube (Kuhn) edge 2^top_level·H
+  GridFamily grid = GridFamily::RedGreen;  // the background grid family
   // Retries: while tetrahedra are outside the scheme for their stars (cut ones matching no
   // class, warped uncut ones outside the case model), the grid is built again with every
   // tetrahedron above level 0 at their vertices refined, at most this many times (0: refuse
@@ -93,7 +96,7 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
 
 // The class of grid tetrahedron t with its vertices' stars, as cases::uncut_scheme models it
 // under the local-size limit (for coverage checks against a scheme's whole classes).
-cases::WholeClass star_class(const SurfaceGradedGrid& g, const RedGreenEdges& edges, int32_t t);
+cases::WholeClass star_class(const SurfaceGradedGrid& g, const SurfaceGradedEdges& edges, int32_t t);
 
 // Which of a cut class's proven triangulations the mesher outputs for its stencil `st`, the
 // class's vertex k at grid point P[k] (doubled coordinates): the first whose diagonal on each

@@ -1,0 +1,215 @@
+// The surface-graded mesher on its Kuhn grid (meshers/stuffing/kuhn_grid.hpp, `stuff
+// --graded-surface --grid kuhn`): the grid is conforming, of the scheme's shapes, and
+// self-similar below its top (every transition the start-3 one of the committed
+// kuhn-bisection-g3-s3-cut.json); issue 17's mesh bullet on it at the best safe Kuhn α.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "cases/surface_patches.hpp"
+#include "geometry/tet_measures.hpp"
+#include "mesh/mesh_quality.hpp"
+#include "meshers/domains/shapes.hpp"
+#include "meshers/domains/triangle_surface.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
+#include "meshers/stuffing/kuhn_grid.hpp"
+#include "meshers/stuffing/surface_graded_sizes.hpp"
+#include "meshers/stuffing/surface_graded_stuffer.hpp"
+#include "support_cli.hpp"
+#include "support_models.hpp"
+#include "support_surface_graded.hpp"
+#include "verifier/scheme_prover.hpp"
+
+namespace certimesh::stuffing {
+namespace {
+
+const cases::Scheme& kuhn_scheme() {
+  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/kuhn-bisection-g3-s3-cut.json");
+  return s;
+}
+
+SurfaceGradedGridOptions box_options(int top) {
+  SurfaceGradedGridOptions o;
+  o.family = GridFamily::Kuhn;
+  o.spacing = 1;
+  o.top_level = top;
+  o.lo = {0, 0, 0};
+  o.hi = {8, 8, 8};
+  return o;
+}
+
+// The box of the grid's vertices (doubled coordinates).
+std::pair<Vec3i, Vec3i> vertex_box(const SurfaceGradedGrid& g) {
+  Vec3i lo = g.vertices.at(0), hi = lo;
+  for (const auto& v : g.vertices)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+  return {lo, hi};
+}
+
+// Conforming (every face of one tetrahedron lies on the cover's outer boundary: no hanging
+// vertex inside), volumes adding up to the cover's, only the Sommerville classes.
+void expect_conforming_grid(const SurfaceGradedGrid& g) {
+  const auto [lo, hi] = vertex_box(g);
+  std::map<std::array<int32_t, 3>, int> owners;
+  int64_t volume6_sum = 0;
+  for (size_t t = 0; t < g.tets.size(); ++t) {
+    const auto& T = g.tets[t];
+    const Vec3i &a = g.vertices[size_t(T[0])], &b = g.vertices[size_t(T[1])], &c = g.vertices[size_t(T[2])], &d = g.vertices[size_t(T[3])];
+    const int64_t v6 = orient6(a, b, c, d);
+    ASSERT_GT(v6, 0);
+    volume6_sum += v6;
+    const std::string k = cases::sommerville_class({a, b, c, d});
+    ASSERT_EQ(k, g.closure[t]);
+    for (const auto& f : kTetFaces) {
+      std::array<int32_t, 3> key{T[size_t(f[0])], T[size_t(f[1])], T[size_t(f[2])]};
+      std::sort(key.begin(), key.end());
+      ++owners[key];
+    }
+  }
+  const Vec3i span = hi - lo;
+  EXPECT_EQ(volume6_sum, 6 * span.x * span.y * span.z);
+  for (const auto& [key, n] : owners) {
+    ASSERT_LE(n, 2);
+    if (n == 2) continue;
+    bool outer = false;  // all three vertices on one face of the cover's box
+    for (int a = 0; a < 3 && !outer; ++a)
+      for (const int64_t side : {lo[a], hi[a]}) {
+        bool on = true;
+        for (int32_t v : key) on = on && g.vertices[size_t(v)][a] == side;
+        outer = outer || on;
+      }
+    ASSERT_TRUE(outer) << "a face of one tetrahedron inside the grid: a hanging vertex the closure missed";
+  }
+}
+
+TEST(SurfaceGradedKuhnGrid, TopLevelIsTheSelfSimilarGridThreeBisectionsBelowKuhn) {
+  // Constant h: no refinement; the top level is the Kuhn grid bisected three times, whose
+  // interior vertices have 10 or 26 edges (the Kuhn grid itself: 14), as three more
+  // bisections reproduce at half the size (cases/surface_patches.hpp, start 3).
+  const auto coarse = parse_size_field("const:100");
+  const SurfaceGradedGrid g = kuhn_grid(*coarse, box_options(1), SchemeShapes(kuhn_scheme()));
+  expect_conforming_grid(g);
+  EXPECT_EQ(g.size_refinements, 0);
+  EXPECT_EQ(g.balance_refinements, 0);
+  const SurfaceGradedEdges e(g.vertices, g.tets, {0, 0, 0}, 1);
+  const auto [lo, hi] = vertex_box(g);
+  std::set<int> degrees;
+  for (int64_t v = 0; v < e.size(); ++v) {
+    const Vec3i& p = e.coords(v);
+    bool interior = true;
+    for (int a = 0; a < 3; ++a) interior = interior && p[a] > lo[a] + 8 && p[a] < hi[a] - 8;
+    if (interior) degrees.insert(e.degree(v));
+  }
+  EXPECT_EQ(degrees, (std::set<int>{10, 26}));
+  for (size_t t = 0; t < g.tets.size(); ++t) ASSERT_EQ(g.level[t], 1);
+}
+
+TEST(SurfaceGradedKuhnGrid, PlaneFieldRefinesWholeCubesOnOneSideConforming) {
+  // h = 1 + |z|/4: a K tetrahedron of level k refines where h < 2^k at its four vertices, so
+  // level 0 is the level-1 cubes within |z| < 4 (doubled z in [-4, 4]: the cube [4, 8] has
+  // h = 2 on its top) and level 2 starts at the level-2 cube whose top has h = 4 (doubled z
+  // 16): whole cubes on one side of a cube face. C and B closures only on the coarse side of
+  // each transition.
+  const auto h = parse_size_field("plane:0,0,1,0:1:0.25");
+  const SurfaceGradedGrid g = kuhn_grid(*h, box_options(2), SchemeShapes(kuhn_scheme()));
+  expect_conforming_grid(g);
+  EXPECT_GT(g.size_refinements, 0);
+  EXPECT_GT(g.balance_refinements, 0);
+  std::map<int, std::set<std::string>> kinds;
+  std::map<int, std::pair<int64_t, int64_t>> z_range;  // per level: the doubled z its tetrahedra span
+  for (size_t t = 0; t < g.tets.size(); ++t) {
+    kinds[g.level[t]].insert(g.closure[t]);
+    auto [it, fresh] = z_range.emplace(int(g.level[t]), std::pair<int64_t, int64_t>{INT64_MAX, INT64_MIN});
+    for (int32_t v : g.tets[t]) {
+      const int64_t z = g.vertices[size_t(v)].z;
+      it->second.first = std::min(it->second.first, z);
+      it->second.second = std::max(it->second.second, z);
+    }
+  }
+  EXPECT_EQ(kinds[0], (std::set<std::string>{"K"}));  // nothing finer to close against
+  EXPECT_EQ(kinds[1], (std::set<std::string>{"K", "C", "B"}));
+  EXPECT_EQ(kinds[2], (std::set<std::string>{"K", "C", "B"}));
+  EXPECT_EQ(z_range.at(0), (std::pair<int64_t, int64_t>{-4, 4}));
+  EXPECT_EQ(z_range.at(2).first, 16);
+}
+
+TEST(SurfaceGradedKuhnGrid, CliRejectsAnUnknownGridWithOneLine) {
+  const auto bad = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --grid hex --size-field const:0.2 --top-level 0 -q");
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--grid must be red-green or kuhn"), std::string::npos) << bad.err;
+  const auto alone = test_support::run_cli("stuff --shape sphere --grid kuhn -q");
+  EXPECT_EQ(alone.code, 2) << alone.err;
+  EXPECT_NE(alone.err.find("need --graded-surface"), std::string::npos) << alone.err;
+}
+
+// Issue 17's mesh bullet on the Kuhn grid at the best safe Kuhn α, (α_long, α_short) =
+// (0.32, 0.44), with a sizing graded along an axis (the scheme's planar transition): a
+// sphere and bunny00 whose boundary triangles, grouped by background level, grow at least 4x
+// in mean longest edge from the finest level to the coarsest; fewer tetrahedra than
+// interior-only grading (stuff --graded, row 9) at the same finest H; every angle inside the
+// bounds of kuhn-bisection-g3-s3-cut.json at that α from the proof this test runs (what
+// --check-bounds does); closed 2-manifold boundary of one component, no inverted
+// tetrahedron, nothing refused, no retry.
+TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {
+  SurfaceGradedOptions o;
+  o.grid = GridFamily::Kuhn;
+  o.top_level = 3;
+  o.refine_rounds = 0;
+  o.stuffing.alpha_long = 0.32;
+  o.stuffing.alpha_short = 0.44;
+  o.stuffing.alpha_row.reset();
+  cases::RowSpec spec = cases::scheme_row_spec(kuhn_scheme(), 1);
+  spec.alpha_long = o.stuffing.alpha_long;
+  spec.alpha_short = o.stuffing.alpha_short;
+  spec.ordered_warping = false;
+  spec.double_sided = false;
+  verifier::ProveOptions po;
+  po.tolerance_deg = 1e-2;
+  const auto proof = verifier::prove_scheme_row(kuhn_scheme(), 0, spec, po);
+  ASSERT_TRUE(proof.variants.at(0).safe);
+  const auto& bounds = proof.variants.at(0).combined;
+  struct Run {
+    std::string name;
+    CutFunctionPtr f;
+    double H;
+    std::string field;
+  };
+  std::vector<Run> runs;
+  runs.push_back({"sphere", make_shape("sphere"), 0.035, "plane:0,0,1,-1:0.035:0.15"});
+  const std::string bunny = test_support::cgal_model("bunny00.off");
+  // Fine at x = -0.5, coarse toward +x: fine at x = +0.5 instead (level 3 at the other end)
+  // leaves two non-manifold boundary vertices at H 0.02 — a resolution limit of level-3 cubes
+  // (8H), not of the scheme; at H 0.0267 level 3 is not reached (reports/surface-grading.md, 7a).
+  if (!bunny.empty()) runs.push_back({"bunny00", load_triangle_surface(bunny), 0.02, "plane:1,0,0,0.5:0.02:0.2"});
+  for (const Run& run : runs) {
+    SCOPED_TRACE(run.name + " " + run.field);
+    o.stuffing.spacing = run.H;
+    const SurfaceGradedParts p = stuff_surface_graded_parts(*run.f, *parse_size_field(run.field), o, kuhn_scheme());
+    expect_sound_parts(p, o);
+    expect_conforming_mesh(p);
+    EXPECT_TRUE(p.unmatched_tets.empty());
+    const MeshQuality q = measure_quality(p.mesh);
+    EXPECT_EQ(q.boundary_euler_characteristic, 2);
+    expect_inside_bounds(q, bounds);
+    const SurfaceSizes sizes = surface_sizes(p);
+    ASSERT_GE(sizes.levels.size(), 4u);  // levels 0..3 on the surface
+    EXPECT_EQ(sizes.levels.front().level, 0);
+    EXPECT_GE(sizes.ratio(), 4.0);
+    StuffingOptions g;
+    g.spacing = run.H;
+    const AlphaRow& r9 = alpha_row(9);
+    g.alpha_long = r9.alpha_long;
+    g.alpha_short = r9.alpha_short;
+    g.alpha_row = 9;
+    const StuffingResult interior = stuff_graded(*run.f, g);
+    EXPECT_LT(p.mesh.tets.size(), interior.mesh.tets.size());
+    std::printf("%s: %zu tetrahedra (stuff --graded: %zu), surface %.2fx over levels %d..%d, dihedral %.4f..%.4f\n", run.name.c_str(), p.mesh.tets.size(),
+                interior.mesh.tets.size(), sizes.ratio(), sizes.levels.front().level, sizes.levels.back().level, q.dihedral_deg.min, q.dihedral_deg.max);
+  }
+}
+
+}  // namespace
+}  // namespace certimesh::stuffing
