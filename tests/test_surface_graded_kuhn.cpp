@@ -109,8 +109,8 @@ TEST(SurfaceGradedKuhnGrid, TopLevelIsTheSelfSimilarGridThreeBisectionsBelowKuhn
 
 TEST(SurfaceGradedKuhnGrid, PlaneFieldRefinesWholeCubesOnOneSideConforming) {
   // h = 1 + |z|/4: a K tetrahedron of level k refines where h < 2^k at its four vertices, so
-  // level 0 is the level-1 cubes within |z| < 4 (doubled z in [-4, 4]: the cube [4, 8] has
-  // h = 2 on its top) and level 2 starts at the level-2 cube whose top has h = 4 (doubled z
+  // level 0 is refined in the level-1 cubes within |z| < 4 (doubled z in [-4, 4]: the cube
+  // [4, 8] has h = 2 on its top) and level 2 starts at the level-2 cube whose top has h = 4 (doubled z
   // 16): whole cubes on one side of a cube face. C and B closures only on the coarse side of
   // each transition.
   const auto h = parse_size_field("plane:0,0,1,0:1:0.25");
@@ -132,7 +132,9 @@ TEST(SurfaceGradedKuhnGrid, PlaneFieldRefinesWholeCubesOnOneSideConforming) {
   EXPECT_EQ(kinds[0], (std::set<std::string>{"K"}));  // nothing finer to close against
   EXPECT_EQ(kinds[1], (std::set<std::string>{"K", "C", "B"}));
   EXPECT_EQ(kinds[2], (std::set<std::string>{"K", "C", "B"}));
-  EXPECT_EQ(z_range.at(0), (std::pair<int64_t, int64_t>{-4, 4}));
+  // Refined by size: the level-1 cubes in [-4, 4]; the closure of the next layer ([4, 8] and
+  // [-8, -4]) completes level-0 K tetrahedra in its half next to them, up to the cube centre.
+  EXPECT_EQ(z_range.at(0), (std::pair<int64_t, int64_t>{-6, 6}));
   EXPECT_EQ(z_range.at(2).first, 16);
 }
 
