@@ -147,8 +147,9 @@ TEST(SurfaceGradedKuhnGrid, CliRejectsAnUnknownGridWithOneLine) {
   EXPECT_NE(alone.err.find("need --graded-surface"), std::string::npos) << alone.err;
 }
 
-// Issue 17's mesh bullet on the Kuhn grid at the best safe Kuhn α, (α_long, α_short) =
-// (0.32, 0.44), with a sizing graded along an axis (the scheme's planar transition): a
+// Issue 17's mesh bullet on the Kuhn grid at the searched Kuhn α, (α_long, α_short) =
+// (0.33, 0.41) (reports/surface-grading.md, session 7b), where the proof this test runs must
+// reach the issue's goal, at least 5° and at most 170°; with a sizing graded along an axis (the scheme's planar transition): a
 // sphere and bunny00 whose boundary triangles, grouped by background level, grow at least 4x
 // in mean longest edge from the finest level to the coarsest; fewer tetrahedra than
 // interior-only grading (stuff --graded, row 9) at the same finest H; every angle inside the
@@ -160,8 +161,8 @@ TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBo
   o.grid = GridFamily::Kuhn;
   o.top_level = 3;
   o.refine_rounds = 0;
-  o.stuffing.alpha_long = 0.32;
-  o.stuffing.alpha_short = 0.44;
+  o.stuffing.alpha_long = 0.33;
+  o.stuffing.alpha_short = 0.41;
   o.stuffing.alpha_row.reset();
   cases::RowSpec spec = cases::scheme_row_spec(kuhn_scheme(), 1);
   spec.alpha_long = o.stuffing.alpha_long;
@@ -173,6 +174,9 @@ TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBo
   const auto proof = verifier::prove_scheme_row(kuhn_scheme(), 0, spec, po);
   ASSERT_TRUE(proof.variants.at(0).safe);
   const auto& bounds = proof.variants.at(0).combined;
+  ASSERT_TRUE(bounds[0].bounded && bounds[1].bounded);
+  EXPECT_GE(bounds[0].bound, 5.0) << bounds[0].case_id;
+  EXPECT_LE(bounds[1].bound, 170.0) << bounds[1].case_id;
   struct Run {
     std::string name;
     CutFunctionPtr f;
