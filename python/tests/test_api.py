@@ -42,8 +42,10 @@ def test_stats_are_the_clis_json(cli, tmp_path):
     ref = json.loads(out.read_text())
     m = certimesh.stuff(shape="torus(1,0.4)", spacing=0.12, alpha_row=5, ordered_warping=True)
     ref.pop("seconds")
+    ref.pop("cpu_seconds")  # timings: the meshing phase's CPU time differs run to run
     got = dict(m.stats)
     got.pop("seconds")
+    got.pop("cpu_seconds")
     assert got == ref
 
 
@@ -80,6 +82,7 @@ def test_graded_python_sdf_is_called_in_batches():
 def test_graded_max_level_and_improve_stats_are_the_clis(cli, tmp_path):
     def without_seconds(j):
         j.pop("seconds")
+        j.pop("cpu_seconds")
         if "improvement" in j:
             j["improvement"].pop("seconds")
         if "graded" in j:
