@@ -113,7 +113,8 @@ install(TARGETS certimesh_api certimesh_reports certimesh_verifier certimesh_cas
         EXPORT certimeshTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS certimesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/certimesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The committed schemes: `stuff --graded-surface` reads surface-graded.json from here when installed.
+# The committed schemes: `stuff --graded-surface` reads surface-graded.json (the best scheme found)
+# and red-green-local-size-cut.json (--grid red-green) from here when installed.
 install(DIRECTORY cases/schemes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/certimesh/schemes FILES_MATCHING PATTERN "*.json")
 install(EXPORT certimeshTargets NAMESPACE certimesh:: DESTINATION ${CERTIMESH_CMAKE_DIR})
 configure_package_config_file(cmake/certimeshConfig.cmake.in ${PROJECT_BINARY_DIR}/certimeshConfig.cmake

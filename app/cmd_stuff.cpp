@@ -114,7 +114,7 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
                      : a.size_field.empty() ? stuffing::curvature_size_field(f, 1.0, H, H * double(int64_t(1) << so.top_level), 0.5 * H)
                                             : stuffing::parse_size_field(a.size_field);
   const cases::Scheme scheme =
-      cases::read_scheme(!a.scheme.empty() ? a.scheme : default_surface_scheme(so.grid == stuffing::GridFamily::Kuhn ? "kuhn-bisection-g3-s3-cut.json" : "surface-graded.json"));
+      cases::read_scheme(!a.scheme.empty() ? a.scheme : default_surface_scheme(so.grid == stuffing::GridFamily::Kuhn ? "surface-graded.json" : "red-green-local-size-cut.json"));
   const auto bounds = a.check_bounds ? proven_scheme_bounds(scheme, options, a.threads)
                                      : std::array<verifier::ColumnResult, verifier::kColumns>{};
   const stuffing::SurfaceGradedParts p = stuffing::stuff_surface_graded_parts(f, *field, so, scheme);
@@ -315,7 +315,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
                 "Graded surface: sizing h(x) (const:H, point:X,Y,Z:H0:G, plane:NX,NY,NZ,D:H0:G, shell:X,Y,Z,R:H0:G, or a FILE holding one); default: curvature");
   CLI::Option* top_level = c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black or cube edge 2^N H)")->capture_default_str();
   c->add_option("--scheme", args->scheme,
-                "Graded surface: the scheme whose classes the grid must use (default: the committed surface-graded.json for red-green, kuhn-bisection-g3-s3-cut.json for kuhn)");
+                "Graded surface: the scheme whose classes the grid must use (default: the committed surface-graded.json, the best scheme found, for kuhn; red-green-local-size-cut.json for red-green)");
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
   c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--grading-rate", args->grading_rate,

@@ -1,5 +1,5 @@
 // Where `stuff --graded-surface` finds its default scheme for its grid family
-// (cases/schemes/surface-graded.json for red-green, kuhn-bisection-g3-s3-cut.json for Kuhn)
+// (cases/schemes/surface-graded.json, the best scheme found, for Kuhn; red-green-local-size-cut.json for red-green)
 // when --scheme names none: beside an installed `certimesh` (BINDIR/../share/certimesh/schemes,
 // installed by the top-level CMakeLists.txt), else in the source tree this binary was built
 // from. The source path is compiled into default_scheme.cpp alone, so that no other object of

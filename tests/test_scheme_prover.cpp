@@ -167,18 +167,18 @@ TEST(SurfaceGradedUncut, RedGreenLocalSizeClearsFiveDegreesAtRows6And9) {
   }
 }
 
-// reports/surface-grading.md's row 9 figures for surface-graded.json (tolerance 0.01°).
-constexpr double kSurfaceGradedRow9[2] = {1.4339, 173.7683};
+// reports/surface-grading.md's row 9 figures for red-green-local-size-cut.json (tolerance 0.01°).
+constexpr double kRedGreenCutRow9[2] = {1.4339, 173.7683};
 // Its session 6b figures for the octree and Kuhn families' full schemes: both limited by the
 // cut prism (++−−) of the 45°/60°/90° "bisected BCC" shape (octree bisected, Kuhn B class).
 constexpr double kOctreeKuhnCutRow9[2] = {1.5760, 174.9809};
 
-// The committed full schemes, proven here at row 9: surface-graded.json (uniform BCC stuffed
+// The committed full schemes, proven here at row 9: red-green-local-size-cut.json (uniform BCC stuffed
 // part, red-green transition classes whole and cut), and the other two grid families'
 // (octree-transition-cut.json, with the BCC stuffed part; kuhn-bisection-cut.json, whose
 // uniform classes are in the patch): safe, bounded, at least as good as the figures
 // reports/surface-grading.md gives (at this tolerance), the minimum attained by a cut case of
-// the class named. Sanitized scale: surface-graded.json alone (the three took 779 s
+// the class named. Sanitized scale: red-green-local-size-cut.json alone (the three took 779 s
 // sanitized) — it has both a stuffed part and transition classes whole and cut, so every code path
 // the other two take runs; the Release build proves all three.
 TEST(SurfaceGradedCut, CommittedSchemeIsProvenAtRow9) {
@@ -191,7 +191,7 @@ TEST(SurfaceGradedCut, CommittedSchemeIsProvenAtRow9) {
   verifier::ProveOptions o;
   o.tolerance_deg = 1e-2;
   o.threads = 1;
-  const Expected all[] = {Expected{"surface-graded.json", kSurfaceGradedRow9, "green", true},
+  const Expected all[] = {Expected{"red-green-local-size-cut.json", kRedGreenCutRow9, "green", true},
                           Expected{"octree-transition-cut.json", kOctreeKuhnCutRow9, "bisected-L1", true},
                           Expected{"kuhn-bisection-cut.json", kOctreeKuhnCutRow9, "B-G2", false}};
   const std::size_t schemes = test_support::full_or_sanitized<std::size_t>(3, 1);

@@ -1,7 +1,7 @@
 // The surface-graded mesher on its Kuhn grid (meshers/stuffing/kuhn_grid.hpp, `stuff
 // --graded-surface --grid kuhn`): the grid is conforming, of the scheme's shapes, and
 // self-similar below its top (every transition the start-3 one of the committed
-// kuhn-bisection-g3-s3-cut.json); issue 17's mesh bullet on it at the best safe Kuhn α.
+// surface-graded.json, derived as kuhn-bisection-g3-s3); issue 17's mesh bullet on it at the best safe Kuhn α.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -27,7 +27,7 @@ namespace certimesh::stuffing {
 namespace {
 
 const cases::Scheme& kuhn_scheme() {
-  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/kuhn-bisection-g3-s3-cut.json");
+  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/surface-graded.json");
   return s;
 }
 
@@ -153,7 +153,7 @@ TEST(SurfaceGradedKuhnGrid, CliRejectsAnUnknownGridWithOneLine) {
 // sphere and bunny00 whose boundary triangles, grouped by background level, grow at least 4x
 // in mean longest edge from the finest level to the coarsest; fewer tetrahedra than
 // interior-only grading (stuff --graded, row 9) at the same finest H; every angle inside the
-// bounds of kuhn-bisection-g3-s3-cut.json at that α from the proof this test runs (what
+// bounds of surface-graded.json at that α from the proof this test runs (what
 // --check-bounds does); closed 2-manifold boundary of one component, no inverted
 // tetrahedron, nothing refused, no retry.
 TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {

@@ -38,7 +38,7 @@ nlohmann::json read_json(const std::string& path) {
 TEST(SurfaceGradedReplay, RowNineWitnessesReplayThroughTheMesher) {
   const std::string dir = test_support::temp_path("scheme-witnesses"), proof = test_support::temp_path("scheme-proof.json");
   std::filesystem::remove_all(dir);
-  const std::string scheme = std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/surface-graded.json";
+  const std::string scheme = std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/red-green-local-size-cut.json";
   const auto r = test_support::run_cli("prove scheme " + scheme + " --rows 9 --tolerance 1e-2 --threads 2 --witness-dir " + dir + " --json " + proof);
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const nlohmann::json cols = read_json(proof)["rows"][0]["columns"];
@@ -112,7 +112,7 @@ TEST(SurfaceGradedReplayInputs, GradedSurfaceConfigurationsParseAndAreRefusedEls
 TEST(SurfaceGradedReplayInputs, RowsTheMesherDoesNotMeshAreNotRealized) {
   // The surface-graded mesher is single-sided with unordered warping: the scheme's ordered
   // (10) and double-sided (6) rows get a reason, not a configuration.
-  const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/surface-graded.json");
+  const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/red-green-local-size-cut.json");
   cases::TetCase c;
   c.class_tag = s.whole.back().tag;
   for (int row : {6, 10}) {

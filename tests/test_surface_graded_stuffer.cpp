@@ -111,7 +111,7 @@ TEST(SurfaceGradedStuffer, CliRefusesCutTetrahedraWithOneLine) {
 }
 
 const cases::Scheme& full_scheme() {
-  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/surface-graded.json");
+  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/red-green-local-size-cut.json");
   return s;
 }
 
@@ -191,7 +191,7 @@ TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
   EXPECT_TRUE(written.good());
   const auto row3 = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field const:0.2 --top-level 0 --check-bounds --alpha-row 3 -q");
   EXPECT_EQ(row3.code, 2) << row3.err;
-  EXPECT_NE(row3.err.find("is not a single-sided unordered row of scheme surface-graded"), std::string::npos) << row3.err;
+  EXPECT_NE(row3.err.find("is not a single-sided unordered row of scheme red-green-local-size-cut"), std::string::npos) << row3.err;
 }
 
 // Issue 17's mesh bullet, with a sizing graded along an axis (the scheme's planar

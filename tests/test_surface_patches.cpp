@@ -241,7 +241,7 @@ TEST(SurfacePatches, CommittedCutSchemesAreTheDerivedOnesWithSearchedStencils) {
     const char* file;
   };
   for (const auto& [patch, file] :
-       {Committed{cases::red_green_patch(), "surface-graded.json"}, Committed{cases::octree_transition_patch(), "octree-transition-cut.json"},
+       {Committed{cases::red_green_patch(), "red-green-local-size-cut.json"}, Committed{cases::octree_transition_patch(), "octree-transition-cut.json"},
         Committed{cases::kuhn_bisection_patch(3, 0), "kuhn-bisection-cut.json"}}) {
     SCOPED_TRACE(file);
     const auto d = cases::cut_scheme(patch, "x", cases::WarpLimit::LocalSize, cases::DiagonalRule::LongerCutEdge, true);
