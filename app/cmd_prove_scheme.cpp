@@ -262,12 +262,7 @@ void run(const SchemeArgs& a, Context& ctx) {
     if (!a.rows.empty()) throw InputError("give either --rows or --alpha-long/--alpha-short, not both");
     if (!(a.alpha_long > 0 && a.alpha_long <= 0.5 && a.alpha_short > 0 && a.alpha_short <= 0.5))
       throw InputError("--alpha-long and --alpha-short must both lie in (0, 0.5]");
-    cases::RowSpec spec = cases::scheme_row_spec(scheme, 1);
-    spec.alpha_long = a.alpha_long;
-    spec.alpha_short = a.alpha_short;
-    spec.ordered_warping = a.ordered;
-    spec.double_sided = a.double_sided;
-    rows.push_back({0, spec});
+    rows.push_back({0, cases::scheme_alpha_spec(scheme, a.alpha_long, a.alpha_short, a.ordered, a.double_sided)});
   } else {
     for (int r : a.rows.empty() ? scheme.rows : parse_rows(a.rows)) rows.push_back({r, cases::scheme_row_spec(scheme, r)});
   }

@@ -66,11 +66,7 @@ std::array<verifier::ColumnResult, verifier::kColumns> proven_scheme_bounds(cons
     spec = cases::scheme_row_spec(scheme, row);
     what = "row " + std::to_string(row);
   } else {
-    spec = cases::scheme_row_spec(scheme, 1);  // only its rules stay: α, ordering and sides are set here
-    spec.alpha_long = options.alpha_long;
-    spec.alpha_short = options.alpha_short;
-    spec.ordered_warping = false;
-    spec.double_sided = false;
+    spec = cases::scheme_alpha_spec(scheme, options.alpha_long, options.alpha_short);
     what = "alpha_long " + fmt_g(options.alpha_long) + ", alpha_short " + fmt_g(options.alpha_short);
   }
   verifier::ProveOptions o;

@@ -293,4 +293,14 @@ RowSpec scheme_row_spec(const Scheme& s, int row) {
   return r;
 }
 
+RowSpec scheme_alpha_spec(const Scheme& s, double alpha_long, double alpha_short, bool ordered_warping, bool double_sided) {
+  RowSpec r;
+  r.alpha_long = alpha_long;
+  r.alpha_short = alpha_short;
+  r.ordered_warping = ordered_warping;
+  r.double_sided = double_sided;
+  r.rules = s.stuffed_rules;
+  return r;
+}
+
 }  // namespace certimesh::cases

@@ -202,6 +202,10 @@ Scheme read_scheme(const std::string& path);
 
 // The row's spec with the scheme's stuffed rules.
 RowSpec scheme_row_spec(const Scheme& s, int row);
+// A custom α's spec with the scheme's stuffed rules (`prove scheme --alpha-long A
+// --alpha-short B`); the defaults are the surface-graded mesher's warping: single-sided,
+// unordered.
+RowSpec scheme_alpha_spec(const Scheme& s, double alpha_long, double alpha_short, bool ordered_warping = false, bool double_sided = false);
 
 // Where a vertex at P lands when it warps along w: the segment P + s·D, s from 0 (P itself,
 // an exact zero) to the rule's landing fraction (asterisk_line's `plus` half for an unscaled

@@ -225,10 +225,7 @@ constexpr double kKuhnAtSearchedAlpha[2] = {5.3527, 169.0644};
 // an uncut C case (the half-pyramid warped along its red edges).
 TEST(SurfaceGradedCut, KuhnSchemeAtTheSearchedAlphaReachesFiveDegreesAndOneSeventy) {
   const auto s = scheme("kuhn-bisection-cut.json");
-  cases::RowSpec spec = cases::scheme_row_spec(s, 1);  // as prove scheme --alpha-long --alpha-short
-  spec.alpha_long = kKuhnSearchedAlpha[0];
-  spec.alpha_short = kKuhnSearchedAlpha[1];
-  const auto v = proven_inside_goal(s, 0, spec);
+  const auto v = proven_inside_goal(s, 0, cases::scheme_alpha_spec(s, kKuhnSearchedAlpha[0], kKuhnSearchedAlpha[1]));  // as prove scheme --alpha-*
   EXPECT_NEAR(v.combined[0].bound, kKuhnAtSearchedAlpha[0], 1e-2);
   EXPECT_NEAR(v.combined[1].bound, kKuhnAtSearchedAlpha[1], 1e-2);
   EXPECT_EQ(v.combined[0].witness_case.class_tag.rfind("K-G3", 0), 0u) << v.combined[0].case_id;

@@ -164,14 +164,9 @@ TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBo
   o.stuffing.alpha_long = 0.33;
   o.stuffing.alpha_short = 0.41;
   o.stuffing.alpha_row.reset();
-  cases::RowSpec spec = cases::scheme_row_spec(kuhn_scheme(), 1);
-  spec.alpha_long = o.stuffing.alpha_long;
-  spec.alpha_short = o.stuffing.alpha_short;
-  spec.ordered_warping = false;
-  spec.double_sided = false;
   verifier::ProveOptions po;
   po.tolerance_deg = 1e-2;
-  const auto proof = verifier::prove_scheme_row(kuhn_scheme(), 0, spec, po);
+  const auto proof = verifier::prove_scheme_row(kuhn_scheme(), 0, cases::scheme_alpha_spec(kuhn_scheme(), o.stuffing.alpha_long, o.stuffing.alpha_short), po);
   ASSERT_TRUE(proof.variants.at(0).safe);
   const auto& bounds = proof.variants.at(0).combined;
   ASSERT_TRUE(bounds[0].bounded && bounds[1].bounded);
