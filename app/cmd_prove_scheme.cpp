@@ -1,5 +1,6 @@
 // certimesh prove scheme FILE.json: the six angle bounds of a cut-and-warp scheme
-// (cases/scheme.hpp, verifier/scheme_prover.hpp) for its α rows, or one given α.
+// (cases/scheme.hpp, verifier/scheme_prover.hpp) for its α rows, or one given α (by default
+// the scheme's own "alpha" where it has one).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -263,6 +264,8 @@ void run(const SchemeArgs& a, Context& ctx) {
     if (!(a.alpha_long > 0 && a.alpha_long <= 0.5 && a.alpha_short > 0 && a.alpha_short <= 0.5))
       throw InputError("--alpha-long and --alpha-short must both lie in (0, 0.5]");
     rows.push_back({0, cases::scheme_alpha_spec(scheme, a.alpha_long, a.alpha_short, a.ordered, a.double_sided)});
+  } else if (a.rows.empty() && scheme.alpha) {  // the scheme's own α (cases/scheme.hpp), as if given by --alpha-*
+    rows.push_back({0, cases::scheme_alpha_spec(scheme, scheme.alpha->alpha_long, scheme.alpha->alpha_short, a.ordered, a.double_sided)});
   } else {
     for (int r : a.rows.empty() ? scheme.rows : parse_rows(a.rows)) rows.push_back({r, cases::scheme_row_spec(scheme, r)});
   }
@@ -348,11 +351,11 @@ void add_scheme_prove_command(CLI::App& prove, Context& ctx) {
   c->add_option("--search-stencils", a->search_stencils,
                  "Choose each cut class's stencils with the prover in the loop (verifier/stencil_search.hpp) for the rows proven, write "
                  "that scheme here, then prove it");
-  c->add_option("--rows", a->rows, "Rows of Table 3.1 (default: the scheme's rows): all, or a list like 1,3,5-7");
+  c->add_option("--rows", a->rows, "Rows of Table 3.1 (default: the scheme's \"alpha\" if it has one, else its rows): all, or a list like 1,3,5-7");
   c->add_option("--alpha-long", a->alpha_long, "Prove this α_long (with --alpha-short) instead of Table 3.1 rows");
   c->add_option("--alpha-short", a->alpha_short, "Prove this α_short (with --alpha-long)");
-  c->add_flag("--ordered", a->ordered, "With --alpha-*: ordered warping");
-  c->add_flag("--double-sided", a->double_sided, "With --alpha-*: double-sided (keep quadruple-zero tetrahedra)");
+  c->add_flag("--ordered", a->ordered, "With --alpha-* (or the scheme's alpha): ordered warping");
+  c->add_flag("--double-sided", a->double_sided, "With --alpha-* (or the scheme's alpha): double-sided (keep quadruple-zero tetrahedra)");
   c->add_option("--tolerance", a->tolerance, "Branch-and-bound tolerance in degrees")->capture_default_str();
   c->add_option("--arith", a->arith, "Interval backend: double (Boost.Interval) or mpfr")->capture_default_str();
   c->add_option("--precision", a->precision, "MPFR precision in bits (mpfr backend, and witnesses)")->capture_default_str();

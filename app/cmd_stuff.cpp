@@ -91,11 +91,20 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   if (cfg && (!a.size_field.empty() || a.top_level_given))
     throw InputError("--size-field and --top-level come from the lattice configuration's graded_surface; do not give them");
   if (a.top_level < 0 || a.top_level > 12) throw InputError("--top-level must be in 0..12");
-  if (!a.alpha_row && !a.alpha_long && !a.alpha_short) {  // the scheme's single-sided row
-    const stuffing::AlphaRow& r = stuffing::alpha_row(9);
-    options.alpha_long = r.alpha_long;
-    options.alpha_short = r.alpha_short;
-    options.alpha_row = r.row;
+  const stuffing::GridFamily grid = stuffing::grid_family(a.grid);
+  const cases::Scheme scheme =
+      cases::read_scheme(!a.scheme.empty() ? a.scheme : default_surface_scheme(grid == stuffing::GridFamily::Kuhn ? "surface-graded.json" : "red-green-local-size-cut.json"));
+  if (!a.alpha_row && !a.alpha_long && !a.alpha_short) {
+    if (scheme.alpha) {  // the scheme's own α (cases/scheme.hpp): data of the scheme, not of this command
+      options.alpha_long = scheme.alpha->alpha_long;
+      options.alpha_short = scheme.alpha->alpha_short;
+      options.alpha_row.reset();
+    } else {  // the single-sided unordered row every committed scheme lists
+      const stuffing::AlphaRow& r = stuffing::alpha_row(9);
+      options.alpha_long = r.alpha_long;
+      options.alpha_short = r.alpha_short;
+      options.alpha_row = r.row;
+    }
   }
   for (const auto& out : a.outputs)
     if (!is_mesh_extension(mesh_extension(out))) throw InputError(out + ": unknown mesh extension (use .vtu .mesh .msh .node .ele .obj .stl .off)");
@@ -103,14 +112,12 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   stuffing::SurfaceGradedOptions so;
   so.stuffing = options;
   so.top_level = cfg ? cfg->graded_surface.top_level : a.top_level;
-  so.grid = stuffing::grid_family(a.grid);
+  so.grid = grid;
   if (cfg) so.refine_rounds = 0;
   const double H = options.spacing;
   const auto field = cfg                   ? stuffing::parse_size_field(cfg->graded_surface.size_field)
                      : a.size_field.empty() ? stuffing::curvature_size_field(f, 1.0, H, H * double(int64_t(1) << so.top_level), 0.5 * H)
                                             : stuffing::parse_size_field(a.size_field);
-  const cases::Scheme scheme =
-      cases::read_scheme(!a.scheme.empty() ? a.scheme : default_surface_scheme(so.grid == stuffing::GridFamily::Kuhn ? "surface-graded.json" : "red-green-local-size-cut.json"));
   const auto bounds = a.check_bounds ? proven_scheme_bounds(scheme, options, a.threads)
                                      : std::array<verifier::ColumnResult, verifier::kColumns>{};
   const stuffing::SurfaceGradedParts p = stuffing::stuff_surface_graded_parts(f, *field, so, scheme);
@@ -305,7 +312,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--double-sided", args->double_sided, "Mesh both sides of the isosurface within --box");
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_flag("--graded-surface", args->graded_surface,
-              "Surface-graded (issue 17): the --grid graded by --size-field, warped by the scheme's local-size limit, cut tetrahedra by its stencils (default row 9); exits 1 on anything outside the scheme");
+              "Surface-graded (issue 17): the --grid graded by --size-field, warped by the scheme's local-size limit, cut tetrahedra by its stencils (default α: the scheme's \"alpha\", else row 9); exits 1 on anything outside the scheme");
   c->add_option("--grid", args->grid, "Graded surface: the background grid, red-green (BCC, Molino et al.) or kuhn (Kuhn cubes, longest-edge bisection)")->capture_default_str();
   c->add_option("--size-field", args->size_field,
                 "Graded surface: sizing h(x) (const:H, point:X,Y,Z:H0:G, plane:NX,NY,NZ,D:H0:G, shell:X,Y,Z,R:H0:G, or a FILE holding one); default: curvature");

@@ -51,6 +51,11 @@ struct Reader {
     if (!v.is_string()) fail(path + "." + key + " must be a string");
     return v.get<std::string>();
   }
+  double alpha(const json& obj, const char* key, const std::string& path) const {
+    const json& v = at(obj, key, path);
+    if (!v.is_number() || !(v.get<double>() > 0 && v.get<double>() <= 0.5)) fail(path + "." + key + " must be a number in (0, 0.5]");
+    return v.get<double>();
+  }
   int vertex_mask(const json& v, size_t n, const std::string& path) const {
     if (!v.is_array() || v.size() != n) fail(path + " must list " + std::to_string(n) + " vertex indices");
     int mask = 0;
@@ -217,7 +222,7 @@ Scheme parse_scheme(const std::string& text, const std::string& where) {
     r.fail(std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) r.fail("a scheme is a JSON object");
-  r.only_keys(j, {"format", "name", "description", "rows", "stuffed", "whole_classes", "variants"}, "scheme");
+  r.only_keys(j, {"format", "name", "description", "rows", "alpha", "stuffed", "whole_classes", "variants"}, "scheme");
   const std::string format = r.string(j, "format", "scheme");
   if (format != "certimesh-scheme/1" && format != "certimesh-scheme/2" && format != "certimesh-scheme/3")
     r.fail("format must be \"certimesh-scheme/1\", \"certimesh-scheme/2\" or \"certimesh-scheme/3\"");
@@ -232,6 +237,12 @@ Scheme parse_scheme(const std::string& text, const std::string& where) {
     for (const auto& x : rows) s.rows.push_back(int(r.integer(x, "rows[]", 1, 13)));
   } else {
     r.fail("rows must be \"table-3.1\" or a non-empty list of Table 3.1 rows");
+  }
+  if (j.contains("alpha")) {
+    const json& a = j["alpha"];
+    if (!a.is_object()) r.fail("alpha must be {\"alpha_long\", \"alpha_short\", \"found_by\"}");
+    r.only_keys(a, {"alpha_long", "alpha_short", "found_by"}, "alpha");
+    s.alpha = SchemeAlpha{r.alpha(a, "alpha_long", "alpha"), r.alpha(a, "alpha_short", "alpha"), r.string(a, "found_by", "alpha")};
   }
   const json& st = r.at(j, "stuffed", "scheme");
   if (st.is_null()) {

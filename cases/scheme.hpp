@@ -20,11 +20,15 @@
 //                                   neighbour of another vertex's warp target is warped
 //     (what each rule stands on is stated where the mesher guarantees it:
 //     cases/graded_cases.hpp for the interior-graded grid);
-//   * the α rows it is proven for by default (Table 3.1's rows).
+//   * the α rows it is proven for by default (Table 3.1's rows);
+//   * optionally (any format) its own α, the one a search found best for it: what
+//     `stuff --graded-surface` meshes at and `prove scheme` proves when told no α or rows,
+//     single-sided with unordered warping (the surface-graded mesher's warping).
 //
 // File format (every key required unless marked optional):
 //   {"format": "certimesh-scheme/1", "name": "...", "description": "...",
 //    "rows": "table-3.1" | [1, 3, ...],
+//    "alpha": {"alpha_long": A, "alpha_short": B, "found_by": "..."} (optional; A, B in (0, 1/2]),
 //    "stuffed": {"grid": "bcc", "stencils": "parity-rule", "rules": ["signed-vertices-fixed", ...]}
 //               | null,
 //    "whole_classes": [{"tag": "hp0", "kind": "half-pyramid", "level": 0,
@@ -109,6 +113,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -184,6 +189,12 @@ struct SchemeVariant {
   WholeRules rules;
 };
 
+// The scheme's own α (its "alpha"): where it is proven best, and how that was found.
+struct SchemeAlpha {
+  double alpha_long = 0, alpha_short = 0;
+  std::string found_by;
+};
+
 struct Scheme {
   int format = 1;  // 1, 2 or 3 (cases/scheme.hpp's header); scheme_json writes the lowest that fits
   std::string name, description;
@@ -192,6 +203,7 @@ struct Scheme {
   std::vector<WholeClass> whole;
   std::vector<SchemeVariant> variants;  // ≥ 1; the first is the scheme's headline result
   std::vector<int> rows;                // Table 3.1 rows proven by default
+  std::optional<SchemeAlpha> alpha;     // proven (and meshed) at this α by default instead of rows
 };
 
 // Parses and validates a scheme; throws InputError("WHERE: ...") on any problem (unknown

@@ -531,6 +531,7 @@ nlohmann::ordered_json scheme_json(const Scheme& s) {
   J rows = J::array();
   for (int r : s.rows) rows.push_back(r);
   j["rows"] = rows;
+  if (s.alpha) j["alpha"] = {{"alpha_long", s.alpha->alpha_long}, {"alpha_short", s.alpha->alpha_short}, {"found_by", s.alpha->found_by}};
   if (s.has_stuffed) {
     J rules = J::array();
     for (Rule r : all_rules())

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -40,6 +42,39 @@ TEST(CliProveScheme, UniformRowWritesColumnsAndPassesItsOwnReference) {
   EXPECT_NE(d.err.find("row 13 uniform min_dihedral bound: " + j["columns"]["min_dihedral"]["bound"].dump() + " != reference 1.0"), std::string::npos) << d.err;
   std::filesystem::remove(out);
   std::filesystem::remove(bad);
+}
+
+// A scheme's own "alpha" (cases/scheme.hpp) is what prove scheme proves when told no rows
+// and no α: one row 0 at that α, single-sided, unordered; --rows and --alpha-* still win. A
+// one-class scheme with no stuffed part keeps the proofs to milliseconds.
+TEST(CliProveScheme, TheSchemesAlphaIsTheDefault) {
+  nlohmann::json j = {{"format", "certimesh-scheme/1"}, {"name", "t"}, {"description", "t"}, {"rows", {1}}, {"stuffed", nullptr}};
+  nlohmann::json c = {{"tag", "b"}, {"kind", "bcc"}, {"level", 0}, {"vertices", {{0, 0, 0}, {2, 0, 0}, {1, 1, 1}, {1, -1, 1}}}};
+  c["warp_directions"] = {{{-2, 0, 0}}, {{2, 0, 0}}, {{1, 1, -1}}, {{0, -2, 0}}};
+  j["whole_classes"] = {c};
+  j["variants"] = {{{"name", "v"}, {"extra-octants", false}, {"diagonal-octants", false}, {"red-target-neighbours-warp", false}}};
+  j["alpha"] = {{"alpha_long", 0.3}, {"alpha_short", 0.35}, {"found_by", "this test"}};
+  const std::string file = temp_path("scheme-with-alpha.json"), out = temp_path("scheme-with-alpha-proof.json");
+  std::ofstream(file) << j.dump();
+  const auto row_of = [&](const std::string& args) {
+    const auto r = run_cli("prove scheme " + file + " --threads 1 --json " + out + args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::ifstream in(out);
+    const auto p = nlohmann::json::parse(in);
+    EXPECT_EQ(p["rows"].size(), 1u);
+    return p["rows"][0];
+  };
+  const auto own = row_of("");
+  EXPECT_EQ(own["row"], 0);
+  EXPECT_EQ(own["alpha_long"], 0.3);
+  EXPECT_EQ(own["alpha_short"], 0.35);
+  EXPECT_EQ(own["ordered_warping"], false);
+  EXPECT_EQ(own["double_sided"], false);
+  EXPECT_EQ(own["columns"], row_of(" --alpha-long 0.3 --alpha-short 0.35")["columns"]);
+  EXPECT_EQ(row_of(" --rows 1")["row"], 1);
+  EXPECT_EQ(row_of(" --alpha-long 0.2 --alpha-short 0.25")["alpha_long"], 0.2);
+  std::filesystem::remove(file);
+  std::filesystem::remove(out);
 }
 
 TEST(CliProveScheme, DeriveWritesTheCommittedUncutScheme) {

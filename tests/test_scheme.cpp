@@ -8,9 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "cases/graded_cases.hpp"
 #include "cases/scheme.hpp"
+#include "cases/surface_patches.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/tet_measures.hpp"
 
@@ -182,6 +185,49 @@ TEST(SchemeFile, BadInputIsRejectedWithWhereAndWhat) {
           }),
           "needs a stuffed part");
   EXPECT_THROW(cases::read_scheme("/nonexistent/scheme.json"), InputError);
+}
+
+// The optional "alpha", a scheme's own α (what stuff --graded-surface meshes at and prove
+// scheme proves by default): read, validated with one line, written back by scheme_json; the
+// best scheme's is the searched Kuhn α.
+TEST(SchemeFile, OptionalAlphaIsReadValidatedAndWrittenBack) {
+  nlohmann::json j = nlohmann::json::parse(valid_text());
+  EXPECT_FALSE(cases::parse_scheme(j.dump(), "x.json").alpha);
+  j["alpha"] = {{"alpha_long", 0.33}, {"alpha_short", 0.5}, {"found_by", "a search"}};
+  const auto s = cases::parse_scheme(j.dump(), "x.json");
+  ASSERT_TRUE(s.alpha);
+  EXPECT_EQ(s.alpha->alpha_long, 0.33);
+  EXPECT_EQ(s.alpha->alpha_short, 0.5);
+  EXPECT_EQ(s.alpha->found_by, "a search");
+  const auto back = cases::parse_scheme(cases::scheme_json(s).dump(), "round trip");
+  ASSERT_TRUE(back.alpha);
+  EXPECT_EQ(back.alpha->alpha_long, 0.33);
+  EXPECT_EQ(back.alpha->alpha_short, 0.5);
+  EXPECT_EQ(back.alpha->found_by, "a search");
+  for (const auto& [bad, needle] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {0.33, "alpha must be"},
+           {{{"alpha_long", 0}, {"alpha_short", 0.4}, {"found_by", "x"}}, "alpha.alpha_long must be a number in (0, 0.5]"},
+           {{{"alpha_long", 0.3}, {"alpha_short", 0.51}, {"found_by", "x"}}, "alpha.alpha_short must be a number in (0, 0.5]"},
+           {{{"alpha_long", "0.3"}, {"alpha_short", 0.4}, {"found_by", "x"}}, "alpha.alpha_long must be a number"},
+           {{{"alpha_long", 0.3}, {"alpha_short", 0.4}}, "alpha has no \"found_by\""},
+           {{{"alpha_long", 0.3}, {"alpha_short", 0.4}, {"found_by", "x"}, {"row", 9}}, "unknown key \"row\""}}) {
+    nlohmann::json k = j;
+    k["alpha"] = bad;
+    try {
+      cases::parse_scheme(k.dump(), "x.json");
+      ADD_FAILURE() << "accepted: " << bad.dump();
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind("x.json: ", 0), 0u) << m;
+      EXPECT_NE(m.find(needle), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  }
+  const auto best = cases::read_scheme(schemes_dir() + "surface-graded.json");
+  ASSERT_TRUE(best.alpha);
+  EXPECT_EQ(best.alpha->alpha_long, 0.33);
+  EXPECT_EQ(best.alpha->alpha_short, 0.41);
+  EXPECT_FALSE(cases::read_scheme(schemes_dir() + "red-green-local-size-cut.json").alpha);
 }
 
 // Format 2: alpha_scale on a warp object; format 1 files read as before.

@@ -6,7 +6,10 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "cases/surface_patches.hpp"
@@ -14,6 +17,7 @@
 #include "mesh/mesh_quality.hpp"
 #include "meshers/domains/shapes.hpp"
 #include "meshers/domains/triangle_surface.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
 #include "meshers/stuffing/graded_stuffer.hpp"
 #include "meshers/stuffing/kuhn_grid.hpp"
 #include "meshers/stuffing/surface_graded_sizes.hpp"
@@ -145,6 +149,29 @@ TEST(SurfaceGradedKuhnGrid, CliRejectsAnUnknownGridWithOneLine) {
   const auto alone = test_support::run_cli("stuff --shape sphere --grid kuhn -q");
   EXPECT_EQ(alone.code, 2) << alone.err;
   EXPECT_NE(alone.err.find("need --graded-surface"), std::string::npos) << alone.err;
+}
+
+// Without --alpha-*, stuff --graded-surface meshes at its scheme's "alpha" (the best scheme's:
+// the searched Kuhn α), and at row 9 with a scheme that has none; either is in --json.
+TEST(SurfaceGradedKuhnGrid, CliMeshesAtTheSchemesAlphaByDefault) {
+  const std::string stats = test_support::temp_path("kuhn-default-alpha.json");
+  const auto stats_of = [&](const std::string& args) {
+    const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field const:0.2 --top-level 0 --threads 1 -q --json " + stats + args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::ifstream in(stats);
+    return nlohmann::json::parse(in);
+  };
+  const auto kuhn = stats_of(" --grid kuhn");
+  EXPECT_EQ(kuhn["scheme"], kuhn_scheme().name);
+  EXPECT_EQ(kuhn["alpha_long"], kuhn_scheme().alpha.value().alpha_long);
+  EXPECT_EQ(kuhn["alpha_short"], kuhn_scheme().alpha.value().alpha_short);
+  EXPECT_TRUE(kuhn["alpha_row"].is_null());
+  const auto red_green = stats_of(" --grid red-green");
+  EXPECT_EQ(red_green["scheme"], "red-green-local-size-cut");
+  EXPECT_EQ(red_green["alpha_row"], 9);
+  EXPECT_EQ(red_green["alpha_long"], alpha_row(9).alpha_long);
+  EXPECT_EQ(stats_of(" --grid kuhn --alpha-row 7")["alpha_row"], 7);
+  std::filesystem::remove(stats);
 }
 
 // Issue 17's mesh bullet on the Kuhn grid at the searched Kuhn α, (α_long, α_short) =
