@@ -36,11 +36,18 @@ struct StuffArgs : StuffOptions {
   // --graded-surface (issue 17): the surface-graded mesher and its sizing field and scheme.
   bool graded_surface = false;
   std::string size_field;  // EXPR or FILE (meshers/stuffing/size_field.hpp); empty: curvature
-  std::string grid = "red-green";  // the background grid family (stuffing::grid_family)
+  std::string grid;    // the background grid family (stuffing::grid_family); empty: grid_name's default
   std::string scheme;  // empty: the family's committed scheme (default_surface_scheme)
   int top_level = 4;  // the coarsest level: black (red-green) or cube (Kuhn) edge 2^N·H
   bool top_level_given = false;
 };
+
+// --grid, or its default: the Kuhn grid, whose committed scheme (surface-graded.json) is the
+// best found; a lattice configuration's graded_surface grid is the red-green one
+// (meshers/domains/lattice_config.hpp), so a configuration defaults to that.
+std::string grid_name(const StuffArgs& a, bool lattice_config) {
+  return !a.grid.empty() ? a.grid : lattice_config ? "red-green" : "kuhn";
+}
 
 std::string fmt_g(double v) {
   char buf[32];
@@ -91,7 +98,7 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   if (cfg && (!a.size_field.empty() || a.top_level_given))
     throw InputError("--size-field and --top-level come from the lattice configuration's graded_surface; do not give them");
   if (a.top_level < 0 || a.top_level > 12) throw InputError("--top-level must be in 0..12");
-  const stuffing::GridFamily grid = stuffing::grid_family(a.grid);
+  const stuffing::GridFamily grid = stuffing::grid_family(grid_name(a, cfg != nullptr));
   const cases::Scheme scheme =
       cases::read_scheme(!a.scheme.empty() ? a.scheme : default_surface_scheme(grid == stuffing::GridFamily::Kuhn ? "surface-graded.json" : "red-green-local-size-cut.json"));
   if (!a.alpha_row && !a.alpha_long && !a.alpha_short) {
@@ -249,7 +256,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   }
   if (a.image.empty() && (a.iso || a.label || a.invert)) throw InputError("--iso, --label and --invert need --image FILE");
   if (a.graded_surface) return run_graded_surface(a, *f, options, cfg ? &*cfg : nullptr, ctx);
-  if (!a.size_field.empty() || a.top_level != 4 || !a.scheme.empty() || a.grid != "red-green")
+  if (!a.size_field.empty() || a.top_level != 4 || !a.scheme.empty() || !a.grid.empty())
     throw InputError("--size-field, --top-level, --scheme and --grid need --graded-surface");
   if (a.improve && !a.lattice_config.empty()) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
@@ -313,7 +320,9 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_flag("--graded-surface", args->graded_surface,
               "Surface-graded (issue 17): the --grid graded by --size-field, warped by the scheme's local-size limit, cut tetrahedra by its stencils (default α: the scheme's \"alpha\", else row 9); exits 1 on anything outside the scheme");
-  c->add_option("--grid", args->grid, "Graded surface: the background grid, red-green (BCC, Molino et al.) or kuhn (Kuhn cubes, longest-edge bisection)")->capture_default_str();
+  c->add_option("--grid", args->grid,
+                "Graded surface: the background grid, kuhn (Kuhn cubes, longest-edge bisection; the default: its scheme is the best found) or red-green "
+                "(BCC, Molino et al.; the default for a --lattice-config, whose graded_surface grid is red-green)");
   c->add_option("--size-field", args->size_field,
                 "Graded surface: sizing h(x) (const:H, point:X,Y,Z:H0:G, plane:NX,NY,NZ,D:H0:G, shell:X,Y,Z,R:H0:G, or a FILE holding one); default: curvature");
   CLI::Option* top_level = c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black or cube edge 2^N H)")->capture_default_str();

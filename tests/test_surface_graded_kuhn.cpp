@@ -151,8 +151,9 @@ TEST(SurfaceGradedKuhnGrid, CliRejectsAnUnknownGridWithOneLine) {
   EXPECT_NE(alone.err.find("need --graded-surface"), std::string::npos) << alone.err;
 }
 
-// Without --alpha-*, stuff --graded-surface meshes at its scheme's "alpha" (the best scheme's:
-// the searched Kuhn α), and at row 9 with a scheme that has none; either is in --json.
+// Without --grid, stuff --graded-surface meshes the Kuhn grid with the best scheme found
+// (surface-graded.json); without --alpha-*, at its scheme's "alpha" (the best scheme's: the
+// searched Kuhn α), and at row 9 with a scheme that has none; all of it is in --json.
 TEST(SurfaceGradedKuhnGrid, CliMeshesAtTheSchemesAlphaByDefault) {
   const std::string stats = test_support::temp_path("kuhn-default-alpha.json");
   const auto stats_of = [&](const std::string& args) {
@@ -161,16 +162,19 @@ TEST(SurfaceGradedKuhnGrid, CliMeshesAtTheSchemesAlphaByDefault) {
     std::ifstream in(stats);
     return nlohmann::json::parse(in);
   };
-  const auto kuhn = stats_of(" --grid kuhn");
+  const auto kuhn = stats_of("");
+  EXPECT_EQ(kuhn["grid"], "kuhn");
   EXPECT_EQ(kuhn["scheme"], kuhn_scheme().name);
   EXPECT_EQ(kuhn["alpha_long"], kuhn_scheme().alpha.value().alpha_long);
   EXPECT_EQ(kuhn["alpha_short"], kuhn_scheme().alpha.value().alpha_short);
   EXPECT_TRUE(kuhn["alpha_row"].is_null());
   const auto red_green = stats_of(" --grid red-green");
+  EXPECT_EQ(red_green["grid"], "red-green");
   EXPECT_EQ(red_green["scheme"], "red-green-local-size-cut");
   EXPECT_EQ(red_green["alpha_row"], 9);
   EXPECT_EQ(red_green["alpha_long"], alpha_row(9).alpha_long);
-  EXPECT_EQ(stats_of(" --grid kuhn --alpha-row 7")["alpha_row"], 7);
+  EXPECT_EQ(stats_of(" --grid kuhn")["scheme"], kuhn_scheme().name);
+  EXPECT_EQ(stats_of(" --alpha-row 7")["alpha_row"], 7);
   std::filesystem::remove(stats);
 }
 

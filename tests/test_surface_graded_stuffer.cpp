@@ -99,7 +99,7 @@ TEST(SurfaceGradedStuffer, Bunny00SurfaceGraded) {
 }
 
 TEST(SurfaceGradedStuffer, CliRefusesCutTetrahedraWithOneLine) {
-  const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field shell:0,0,0,1:0.2:1 --top-level 2 -q --scheme " +
+  const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --grid red-green --size-field shell:0,0,0,1:0.2:1 --top-level 2 -q --scheme " +
                                        std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/red-green-local-size-uncut.json");
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("cut background tetrahedra outside the scheme " + red_green_scheme().name + " (class without stencils (red-BCC-L0."), std::string::npos) << r.err;
@@ -181,7 +181,7 @@ TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
   // the command runs; a row the scheme does not prove for this mesher is an input error.
   const std::string out = test_support::temp_path("surface-graded-sphere.vtu");
   std::remove(out.c_str());
-  const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field shell:0,0,0,1:0.2:1 --top-level 2 --check-bounds --threads 1 -o " + out);
+  const auto r = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --grid red-green --size-field shell:0,0,0,1:0.2:1 --top-level 2 --check-bounds --threads 1 -o " + out);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("check-bounds: min_dihedral"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("LEAVES THE BOUND"), std::string::npos) << r.out;
@@ -189,7 +189,7 @@ TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
   EXPECT_NE(r.out.find("surface grading: mean longest triangle edge by background level level 0 "), std::string::npos) << r.out;
   std::ifstream written(out);
   EXPECT_TRUE(written.good());
-  const auto row3 = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --size-field const:0.2 --top-level 0 --check-bounds --alpha-row 3 -q");
+  const auto row3 = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --grid red-green --size-field const:0.2 --top-level 0 --check-bounds --alpha-row 3 -q");
   EXPECT_EQ(row3.code, 2) << row3.err;
   EXPECT_NE(row3.err.find("is not a single-sided unordered row of scheme red-green-local-size-cut"), std::string::npos) << row3.err;
 }
