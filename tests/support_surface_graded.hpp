@@ -1,12 +1,14 @@
 // Test support for the surface-graded mesher: the committed red-green local-size scheme, and
 // that scheme with the shapes of the green-2 closures added (no warps), which lets the grid
 // grade around points (tests/test_surface_graded_grid.cpp shows why it is needed); what every
-// mesher run must show (sound warps, a conforming mesh), on either grid family.
+// mesher run must show (sound warps, a conforming mesh), on either grid family; and issue 17's
+// mesh bullet on one axis-graded surface, on either family.
 #pragma once
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -17,6 +19,10 @@
 #include "cases/surface_patches.hpp"
 #include "geometry/tet_measures.hpp"
 #include "mesh/mesh_quality.hpp"
+#include "meshers/stuffing/alpha_table.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
+#include "meshers/stuffing/size_field.hpp"
+#include "meshers/stuffing/surface_graded_sizes.hpp"
 #include "meshers/stuffing/surface_graded_stuffer.hpp"
 #include "verifier/scheme_prover.hpp"
 
@@ -121,6 +127,49 @@ inline void expect_inside_bounds(const MeshQuality& q, const std::array<verifier
     if (c % 2 == 0) EXPECT_GE(measured[c], bounds[size_t(c)].bound - 1e-9) << verifier::column_name(verifier::Column(c));
     else EXPECT_LE(measured[c], bounds[size_t(c)].bound + 1e-9) << verifier::column_name(verifier::Column(c));
   }
+}
+
+// One surface of issue 17's mesh bullet: a shape or model, its finest H and a sizing field
+// graded along an axis (the schemes' planar transition).
+struct AxisGradedRun {
+  std::string name;
+  CutFunctionPtr f;
+  double H;
+  std::string field;
+};
+
+// Issue 17's mesh bullet on one run, on o's grid family at o's α: sound and conforming parts,
+// a closed 2-manifold boundary of one component (no inverted tetrahedron, nothing refused),
+// every angle inside `bounds` (the proof the caller ran: what --check-bounds does), boundary
+// triangles, grouped by background level, growing at least 4x in mean longest edge from
+// level 0 to the coarsest (levels 0..3 at least), and fewer tetrahedra than interior-only
+// grading (stuff --graded, row 9) at the same finest H. Returns the parts for the family's own
+// checks.
+inline SurfaceGradedParts expect_axis_graded_surface_within_bounds(const AxisGradedRun& run, SurfaceGradedOptions o, const cases::Scheme& scheme,
+                                                                    const std::array<verifier::ColumnResult, verifier::kColumns>& bounds) {
+  o.stuffing.spacing = run.H;
+  SurfaceGradedParts p = stuff_surface_graded_parts(*run.f, *parse_size_field(run.field), o, scheme);
+  expect_sound_parts(p, o);
+  expect_conforming_mesh(p);
+  const MeshQuality q = measure_quality(p.mesh);
+  EXPECT_EQ(q.boundary_euler_characteristic, 2);
+  expect_inside_bounds(q, bounds);
+  const SurfaceSizes sizes = surface_sizes(p);
+  EXPECT_GE(sizes.levels.size(), 4u);  // levels 0..3 on the surface
+  if (sizes.levels.empty()) return p;
+  EXPECT_EQ(sizes.levels.front().level, 0);
+  EXPECT_GE(sizes.ratio(), 4.0);
+  StuffingOptions g;
+  g.spacing = run.H;
+  const AlphaRow& r9 = alpha_row(9);
+  g.alpha_long = r9.alpha_long;
+  g.alpha_short = r9.alpha_short;
+  g.alpha_row = 9;
+  const StuffingResult interior = stuff_graded(*run.f, g);
+  EXPECT_LT(p.mesh.tets.size(), interior.mesh.tets.size());
+  std::printf("%s: %zu tetrahedra (stuff --graded: %zu), surface %.2fx over levels %d..%d, dihedral %.4f..%.4f\n", run.name.c_str(), p.mesh.tets.size(),
+              interior.mesh.tets.size(), sizes.ratio(), sizes.levels.front().level, sizes.levels.back().level, q.dihedral_deg.min, q.dihedral_deg.max);
+  return p;
 }
 
 }  // namespace certimesh::stuffing

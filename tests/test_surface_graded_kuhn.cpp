@@ -178,22 +178,18 @@ TEST(SurfaceGradedKuhnGrid, CliMeshesAtTheSchemesAlphaByDefault) {
   std::filesystem::remove(stats);
 }
 
-// Issue 17's mesh bullet on the Kuhn grid at the searched Kuhn α, (α_long, α_short) =
-// (0.33, 0.41) (reports/surface-grading.md, session 7b), where the proof this test runs must
-// reach the issue's goal, at least 5° and at most 170°; with a sizing graded along an axis (the scheme's planar transition): a
-// sphere and bunny00 whose boundary triangles, grouped by background level, grow at least 4x
-// in mean longest edge from the finest level to the coarsest; fewer tetrahedra than
-// interior-only grading (stuff --graded, row 9) at the same finest H; every angle inside the
-// bounds of surface-graded.json at that α from the proof this test runs (what
-// --check-bounds does); closed 2-manifold boundary of one component, no inverted
-// tetrahedron, nothing refused, no retry.
+// Issue 17's mesh bullet (expect_axis_graded_surface_within_bounds) on the Kuhn grid at the
+// scheme's α, the searched (0.33, 0.41) (reports/surface-grading.md, session 7b), where the
+// proof this test runs must reach the issue's goal, at least 5° and at most 170°; every
+// tetrahedron matched, no retry.
 TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {
   SurfaceGradedOptions o;
   o.grid = GridFamily::Kuhn;
   o.top_level = 3;
   o.refine_rounds = 0;
-  o.stuffing.alpha_long = 0.33;
-  o.stuffing.alpha_short = 0.41;
+  ASSERT_TRUE(kuhn_scheme().alpha);  // the searched α, (0.33, 0.41): the scheme's data, what stuff meshes at
+  o.stuffing.alpha_long = kuhn_scheme().alpha->alpha_long;
+  o.stuffing.alpha_short = kuhn_scheme().alpha->alpha_short;
   o.stuffing.alpha_row.reset();
   verifier::ProveOptions po;
   po.tolerance_deg = 1e-2;
@@ -203,43 +199,17 @@ TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBo
   ASSERT_TRUE(bounds[0].bounded && bounds[1].bounded);
   EXPECT_GE(bounds[0].bound, 5.0) << bounds[0].case_id;
   EXPECT_LE(bounds[1].bound, 170.0) << bounds[1].case_id;
-  struct Run {
-    std::string name;
-    CutFunctionPtr f;
-    double H;
-    std::string field;
-  };
-  std::vector<Run> runs;
+  std::vector<AxisGradedRun> runs;
   runs.push_back({"sphere", make_shape("sphere"), 0.035, "plane:0,0,1,-1:0.035:0.15"});
   const std::string bunny = test_support::cgal_model("bunny00.off");
   // Fine at x = -0.5, coarse toward +x: fine at x = +0.5 instead (level 3 at the other end)
   // leaves two non-manifold boundary vertices at H 0.02 — a resolution limit of level-3 cubes
   // (8H), not of the scheme; at H 0.0267 level 3 is not reached (reports/surface-grading.md, 7a).
   if (!bunny.empty()) runs.push_back({"bunny00", load_triangle_surface(bunny), 0.02, "plane:1,0,0,0.5:0.02:0.2"});
-  for (const Run& run : runs) {
+  for (const AxisGradedRun& run : runs) {
     SCOPED_TRACE(run.name + " " + run.field);
-    o.stuffing.spacing = run.H;
-    const SurfaceGradedParts p = stuff_surface_graded_parts(*run.f, *parse_size_field(run.field), o, kuhn_scheme());
-    expect_sound_parts(p, o);
-    expect_conforming_mesh(p);
+    const SurfaceGradedParts p = expect_axis_graded_surface_within_bounds(run, o, kuhn_scheme(), bounds);
     EXPECT_TRUE(p.unmatched_tets.empty());
-    const MeshQuality q = measure_quality(p.mesh);
-    EXPECT_EQ(q.boundary_euler_characteristic, 2);
-    expect_inside_bounds(q, bounds);
-    const SurfaceSizes sizes = surface_sizes(p);
-    ASSERT_GE(sizes.levels.size(), 4u);  // levels 0..3 on the surface
-    EXPECT_EQ(sizes.levels.front().level, 0);
-    EXPECT_GE(sizes.ratio(), 4.0);
-    StuffingOptions g;
-    g.spacing = run.H;
-    const AlphaRow& r9 = alpha_row(9);
-    g.alpha_long = r9.alpha_long;
-    g.alpha_short = r9.alpha_short;
-    g.alpha_row = 9;
-    const StuffingResult interior = stuff_graded(*run.f, g);
-    EXPECT_LT(p.mesh.tets.size(), interior.mesh.tets.size());
-    std::printf("%s: %zu tetrahedra (stuff --graded: %zu), surface %.2fx over levels %d..%d, dihedral %.4f..%.4f\n", run.name.c_str(), p.mesh.tets.size(),
-                interior.mesh.tets.size(), sizes.ratio(), sizes.levels.front().level, sizes.levels.back().level, q.dihedral_deg.min, q.dihedral_deg.max);
   }
 }
 

@@ -194,26 +194,17 @@ TEST(SurfaceGradedStuffer, CliMeshesWithinTheBoundsItProves) {
   EXPECT_NE(row3.err.find("is not a single-sided unordered row of scheme red-green-local-size-cut"), std::string::npos) << row3.err;
 }
 
-// Issue 17's mesh bullet, with a sizing graded along an axis (the scheme's planar
-// transition, no balance refinement): a sphere and bunny00 whose boundary triangles, grouped
-// by their background level, grow at least 4x in mean longest edge from the finest level to
-// the coarsest; fewer tetrahedra than interior-only grading (stuff --graded, row 9) at the
-// same finest H; every angle inside the scheme's row 9 bounds from the proof this test runs
-// (what --check-bounds does); closed 2-manifold boundary of one component, no inverted
-// tetrahedron, nothing refused.
+// Issue 17's mesh bullet (expect_axis_graded_surface_within_bounds) on the red-green grid at
+// row 9, inside the scheme's row 9 bounds from the proof this test runs; the sizing graded
+// along an axis is the scheme's planar transition, so no balance refinement, and the
+// transitions are cut (the clamp path runs).
 TEST(SurfaceGradedStuffer, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {
   verifier::ProveOptions po;
   po.tolerance_deg = 1e-2;
   const auto proof = verifier::prove_scheme_row(full_scheme(), 9, cases::scheme_row_spec(full_scheme(), 9), po);
   ASSERT_TRUE(proof.variants.at(0).safe);
   const auto& bounds = proof.variants.at(0).combined;
-  struct Run {
-    std::string name;
-    CutFunctionPtr f;
-    double H;
-    std::string field;
-  };
-  std::vector<Run> runs;
+  std::vector<AxisGradedRun> runs;
   runs.push_back({"sphere", make_shape("sphere"), 0.05, "plane:0,0,1,-1:0.05:0.25"});
   const std::string bunny = test_support::cgal_model("bunny00.off");
   if (!bunny.empty()) {
@@ -221,26 +212,11 @@ TEST(SurfaceGradedStuffer, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProve
     // resolution limit: at H = 0.025 the same field gives a boundary that is not a 2-manifold.
     runs.push_back({"bunny00", load_triangle_surface(bunny), 0.0267, "plane:1,0,0,-0.5:0.0267:0.25"});
   }
-  for (const Run& run : runs) {
+  for (const AxisGradedRun& run : runs) {
     SCOPED_TRACE(run.name + " " + run.field);
-    const SurfaceGradedOptions o = row9(run.H, 3);
-    const SurfaceGradedParts p = stuff_surface_graded_parts(*run.f, *parse_size_field(run.field), o, full_scheme());
+    const SurfaceGradedParts p = expect_axis_graded_surface_within_bounds(run, row9(run.H, 3), full_scheme(), bounds);
     EXPECT_EQ(p.grid.balance_refinements, 0);
-    expect_sound_parts(p, o);
-    expect_conforming_mesh(p);
-    const MeshQuality q = measure_quality(p.mesh);
-    EXPECT_EQ(q.boundary_euler_characteristic, 2);
-    expect_inside_bounds(q, bounds);
-    const SurfaceSizes sizes = surface_sizes(p);
-    ASSERT_GE(sizes.levels.size(), 4u);  // levels 0..3 on the surface
-    EXPECT_EQ(sizes.levels.front().level, 0);
-    EXPECT_GE(sizes.ratio(), 4.0);
     EXPECT_GT(p.clamped, 0);  // transitions are cut: the clamp path runs
-    StuffingOptions g = o.stuffing;
-    const StuffingResult interior = stuff_graded(*run.f, g);
-    EXPECT_LT(p.mesh.tets.size(), interior.mesh.tets.size());
-    std::printf("%s: %zu tetrahedra (stuff --graded: %zu), surface %.2fx over levels %d..%d, dihedral %.4f..%.4f\n", run.name.c_str(), p.mesh.tets.size(),
-                interior.mesh.tets.size(), sizes.ratio(), sizes.levels.front().level, sizes.levels.back().level, q.dihedral_deg.min, q.dihedral_deg.max);
   }
 }
 
