@@ -242,7 +242,7 @@ TEST(SurfacePatches, CommittedCutSchemesAreTheDerivedOnesWithSearchedStencils) {
   };
   for (const auto& [patch, file] :
        {Committed{cases::red_green_patch(), "red-green-local-size-cut.json"}, Committed{cases::octree_transition_patch(), "octree-transition-cut.json"},
-        Committed{cases::kuhn_bisection_patch(3, 0), "kuhn-bisection-cut.json"}}) {
+        Committed{cases::kuhn_bisection_patch(3, 0), "kuhn-bisection-cut.json"}, Committed{cases::kuhn_bisection_patch(3, 3), "surface-graded.json"}}) {
     SCOPED_TRACE(file);
     const auto d = cases::cut_scheme(patch, "x", cases::WarpLimit::LocalSize, cases::DiagonalRule::LongerCutEdge, true);
     const auto c = cases::parse_scheme(committed(file), file);
