@@ -19,7 +19,19 @@
 namespace certimesh::stuffing {
 namespace {
 
-constexpr const char* kUnmatched = "class with stars not in the scheme";
+// Why a cut background tetrahedron is refused; the text keys refused_by_reason.
+enum class Refusal { Unmatched, NoStencils, EdgesDiffer, NoPatternStencil, NoTriangulation };
+
+const char* refusal_text(Refusal why) {
+  switch (why) {
+    case Refusal::Unmatched: return "class with stars not in the scheme";
+    case Refusal::NoStencils: return "class without stencils";
+    case Refusal::EdgesDiffer: return "class edges' α or clamp differ from the mesher's";
+    case Refusal::NoPatternStencil: return "sign pattern without a stencil";
+    case Refusal::NoTriangulation: return "no proven triangulation with the neighbours' diagonals";
+  }
+  return "";
+}
 
 bcc::EdgeColor colour(const Vec3i& d) {
   const int64_t x = std::abs(d.x), y = std::abs(d.y), z = std::abs(d.z);
@@ -183,10 +195,10 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
     }
     return id;
   };
-  const auto refuse = [&](int32_t t, const std::string& why) {
+  const auto refuse = [&](int32_t t, Refusal why) {
     r.refused_tets.push_back(t);
-    if (why == kUnmatched) r.unmatched_tets.push_back(t);
-    ++r.refused_by_reason[why + " (" + shapes.tag(g.shape[size_t(t)]) + ")"];
+    if (why == Refusal::Unmatched) r.unmatched_tets.push_back(t);  // the retries refine these away
+    ++r.refused_by_reason[std::string(refusal_text(why)) + " (" + shapes.tag(g.shape[size_t(t)]) + ")"];
   };
   for (size_t t = 0; t < g.tets.size(); ++t) {
     const auto& T = g.tets[t];
@@ -212,12 +224,12 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
     ++r.cut_by_class[shapes.tag(g.shape[t])];
     const SchemeClassMap::Match m = classes.match(star_class(g, edges, int32_t(t)));
     if (m.cls < 0) {
-      refuse(int32_t(t), kUnmatched);
+      refuse(int32_t(t), Refusal::Unmatched);
       continue;
     }
     const cases::WholeClass& wc = scheme.whole[size_t(m.cls)];
     if (!wc.cut) {
-      refuse(int32_t(t), "class without stencils");
+      refuse(int32_t(t), Refusal::NoStencils);
       continue;
     }
     std::array<int32_t, 4> G;  // class vertex k → grid vertex
@@ -254,7 +266,7 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
       cut_ref[size_t(e)] = cut_id[size_t(c)];
     }
     if (!edges_agree) {
-      refuse(int32_t(t), "class edges' α or clamp differ from the mesher's");
+      refuse(int32_t(t), Refusal::EdgesDiffer);
       continue;
     }
     int pattern = 0;
@@ -263,7 +275,7 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
     for (const auto& c : wc.stencils)
       if (c.pattern == pattern) st = &c;
     if (!st) {
-      refuse(int32_t(t), "sign pattern without a stencil");
+      refuse(int32_t(t), Refusal::NoPatternStencil);
       continue;
     }
     std::array<Vec3i, 4> P;
@@ -271,7 +283,7 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
     const int alt = mesher_triangulation(*st, P);
     const cases::StencilTets* chosen = alt < 0 ? nullptr : &st->triangulations[size_t(alt)];
     if (!chosen) {
-      refuse(int32_t(t), "no proven triangulation with the neighbours' diagonals");
+      refuse(int32_t(t), Refusal::NoTriangulation);
       continue;
     }
     // A reflection maps the class's positively oriented tetrahedra to negative ones.
