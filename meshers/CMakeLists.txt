@@ -17,6 +17,7 @@ add_library(certimesh_meshers STATIC
   stuffing/graded_octree.cpp
   stuffing/graded_point_index.cpp
   stuffing/graded_stuffer.cpp
+  stuffing/grid_family.cpp
   stuffing/lattice_grid.cpp
   stuffing/quadruple_zero.cpp
   stuffing/stencil_table.cpp

@@ -57,14 +57,6 @@ int SchemeShapes::classify(const std::array<Vec3i, 4>& t) const {
 
 Vec3d SurfaceGradedGrid::world(int32_t v, const SurfaceGradedGridOptions& o) const { return o.world(vertices[size_t(v)]); }
 
-const char* grid_family_name(GridFamily f) { return f == GridFamily::Kuhn ? "kuhn" : "red-green"; }
-
-GridFamily grid_family(const std::string& name) {
-  if (name == "red-green") return GridFamily::RedGreen;
-  if (name == "kuhn") return GridFamily::Kuhn;
-  throw InputError("--grid must be red-green or kuhn, got '" + name + "'");
-}
-
 std::string SurfaceGradedGridOptions::where(const Vec3i& p) const {
   const Vec3d w = world(p);
   return "(" + std::to_string(w.x) + ", " + std::to_string(w.y) + ", " + std::to_string(w.z) + ")";

@@ -41,6 +41,7 @@
 #include "cases/scheme.hpp"
 #include "geometry/vec3.hpp"
 #include "meshers/stuffing/graded_point_index.hpp"
+#include "meshers/stuffing/grid_family.hpp"
 #include "meshers/stuffing/size_field.hpp"
 
 namespace certimesh::stuffing {
@@ -63,14 +64,6 @@ class SchemeShapes {
   std::map<std::vector<int64_t>, int> by_key_;
   mutable std::map<std::vector<int64_t>, int> by_raw_;  // memo: vertex differences → shape
 };
-
-// The background grid families of the surface-graded mesher (`stuff --graded-surface
-// --grid`): the same stuffer (warping, class map, edge thresholds, clamp, stencils) runs on
-// either; only the grid and the scheme whose classes it uses differ.
-enum class GridFamily { RedGreen, Kuhn };
-// "red-green" / "kuhn"; grid_family throws InputError on any other name.
-const char* grid_family_name(GridFamily f);
-GridFamily grid_family(const std::string& name);
 
 struct SurfaceGradedGridOptions {
   GridFamily family = GridFamily::RedGreen;
