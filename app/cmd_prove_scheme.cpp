@@ -209,6 +209,7 @@ cases::Scheme derive_scheme(const std::string& name, const std::string& limit_na
   const cases::WarpLimit limit = parse_warp_limit(limit_name);
   cases::Patch patch;
   std::string uncut_description, grid;
+  stuffing::GridFamily family = stuffing::GridFamily::RedGreen;
   int g = 0, st = 0;
   char tail = 0;
   if (name == "octree-transition") {
@@ -221,6 +222,7 @@ cases::Scheme derive_scheme(const std::string& name, const std::string& limit_na
     grid = "the red-green refinement of the BCC lattice";
   } else if (std::sscanf(name.c_str(), "kuhn-bisection-g%d-s%d%c", &g, &st, &tail) == 2 && g >= 1 && g <= 6 && st >= 0 && st <= 3) {
     patch = cases::kuhn_bisection_patch(g, st);
+    family = stuffing::GridFamily::Kuhn;
     uncut_description = kKuhnDescription;
     grid = "the Kuhn triangulation graded by longest-edge bisection (edges along (1,1,1) use alpha_short, all others alpha_long)";
   } else {
@@ -238,6 +240,7 @@ cases::Scheme derive_scheme(const std::string& name, const std::string& limit_na
     s = cases::uncut_scheme(patch, uncut_description + limit_note(limit), limit);
   }
   if (limit != cases::WarpLimit::Full) s.name += "-" + limit_name;
+  s.grid = family;
   return s;
 }
 

@@ -217,7 +217,7 @@ Scheme parse_scheme(const std::string& text, const std::string& where) {
     r.fail(std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) r.fail("a scheme is a JSON object");
-  r.only_keys(j, {"format", "name", "description", "rows", "stuffed", "whole_classes", "variants"}, "scheme");
+  r.only_keys(j, {"format", "name", "description", "rows", "grid", "stuffed", "whole_classes", "variants"}, "scheme");
   const std::string format = r.string(j, "format", "scheme");
   if (format != "certimesh-scheme/1" && format != "certimesh-scheme/2" && format != "certimesh-scheme/3")
     r.fail("format must be \"certimesh-scheme/1\", \"certimesh-scheme/2\" or \"certimesh-scheme/3\"");
@@ -232,6 +232,11 @@ Scheme parse_scheme(const std::string& text, const std::string& where) {
     for (const auto& x : rows) s.rows.push_back(int(r.integer(x, "rows[]", 1, 13)));
   } else {
     r.fail("rows must be \"table-3.1\" or a non-empty list of Table 3.1 rows");
+  }
+  if (j.contains("grid")) {
+    const auto f = j["grid"].is_string() ? stuffing::parse_grid_family(j["grid"].get<std::string>()) : std::nullopt;
+    if (!f) r.fail("grid must be \"red-green\" or \"kuhn\"");
+    s.grid = *f;
   }
   const json& st = r.at(j, "stuffed", "scheme");
   if (st.is_null()) {

@@ -25,6 +25,7 @@
 // File format (every key required unless marked optional):
 //   {"format": "certimesh-scheme/1", "name": "...", "description": "...",
 //    "rows": "table-3.1" | [1, 3, ...],
+//    "grid": "red-green" | "kuhn" (optional; absent: red-green),
 //    "stuffed": {"grid": "bcc", "stencils": "parity-rule", "rules": ["signed-vertices-fixed", ...]}
 //               | null,
 //    "whole_classes": [{"tag": "hp0", "kind": "half-pyramid", "level": 0,
@@ -114,6 +115,7 @@
 
 #include "cases/class_stencils.hpp"
 #include "cases/enumerator.hpp"
+#include "meshers/stuffing/grid_family.hpp"
 
 namespace certimesh::cases {
 
@@ -192,6 +194,10 @@ struct Scheme {
   std::vector<WholeClass> whole;
   std::vector<SchemeVariant> variants;  // ≥ 1; the first is the scheme's headline result
   std::vector<int> rows;                // Table 3.1 rows proven by default
+  // The surface-graded mesher's grid family the classes are of ("grid"; the witnesses'
+  // realization builds it, verifier/scheme_witness.hpp). Absent: red-green, the family of
+  // every scheme before it was recorded (the octree schemes have no mesher grid).
+  stuffing::GridFamily grid = stuffing::GridFamily::RedGreen;
 };
 
 // Parses and validates a scheme; throws InputError("WHERE: ...") on any problem (unknown

@@ -531,6 +531,7 @@ nlohmann::ordered_json scheme_json(const Scheme& s) {
   J rows = J::array();
   for (int r : s.rows) rows.push_back(r);
   j["rows"] = rows;
+  if (s.grid != stuffing::GridFamily::RedGreen) j["grid"] = stuffing::grid_family_name(s.grid);  // red-green files unchanged
   if (s.has_stuffed) {
     J rules = J::array();
     for (Rule r : all_rules())
