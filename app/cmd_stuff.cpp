@@ -40,6 +40,7 @@ struct StuffArgs : StuffOptions {
   std::string scheme;  // empty: the family's committed scheme (default_surface_scheme)
   int top_level = 4;  // the coarsest level: black (red-green) or cube (Kuhn) edge 2^N·H
   bool top_level_given = false;
+  bool grid_given = false;  // with --lattice-config: the configuration's grid, --grid only to confirm it
 };
 
 std::string fmt_g(double v) {
@@ -86,14 +87,16 @@ std::array<verifier::ColumnResult, verifier::kColumns> proven_scheme_bounds(cons
 // by the scheme's stencils; anything outside the scheme ends the run with one line on
 // stderr and exit 1 (no mesh).
 // A lattice configuration (`cfg`, e.g. a scheme witness from `prove scheme --witness-dir`) is
-// meshed on the grid its graded_surface names (sizing field and top level), without retries
-// (the grid is the configuration's), and every listed cut must be an edge of that grid.
+// meshed on the grid its graded_surface names (family, sizing field and top level), without
+// retries (the grid is the configuration's), and every listed cut must be an edge of that grid.
 void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::StuffingOptions options, const LatticeConfig* cfg, Context& ctx) {
   if (a.graded || a.double_sided || a.improve) throw InputError("--graded-surface cannot be combined with --graded, --double-sided or --improve");
   if (cfg && !cfg->on_graded_surface())
     throw InputError(a.lattice_config + ": a configuration of the uniform BCC grid; --graded-surface needs one with a \"graded_surface\" grid");
   if (cfg && (!a.size_field.empty() || a.top_level_given))
     throw InputError("--size-field and --top-level come from the lattice configuration's graded_surface; do not give them");
+  if (cfg && a.grid_given && stuffing::grid_family(a.grid) != cfg->graded_surface.grid)
+    throw InputError("--grid " + a.grid + " contradicts " + a.lattice_config + "'s graded_surface grid " + stuffing::grid_family_name(cfg->graded_surface.grid));
   if (a.top_level < 0 || a.top_level > 12) throw InputError("--top-level must be in 0..12");
   if (!a.alpha_row && !a.alpha_long && !a.alpha_short) {  // the scheme's single-sided row
     const stuffing::AlphaRow& r = stuffing::alpha_row(9);
@@ -107,7 +110,7 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   stuffing::SurfaceGradedOptions so;
   so.stuffing = options;
   so.top_level = cfg ? cfg->graded_surface.top_level : a.top_level;
-  so.grid = stuffing::grid_family(a.grid);
+  so.grid = cfg ? cfg->graded_surface.grid : stuffing::grid_family(a.grid);
   if (cfg) so.refine_rounds = 0;
   const double H = options.spacing;
   const auto field = cfg                   ? stuffing::parse_size_field(cfg->graded_surface.size_field)
@@ -310,7 +313,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_flag("--graded", args->graded, "Graded interior (§3.5): fine tetrahedra at the surface, coarse inside");
   c->add_flag("--graded-surface", args->graded_surface,
               "Surface-graded (issue 17): the --grid graded by --size-field, warped by the scheme's local-size limit, cut tetrahedra by its stencils (default row 9); exits 1 on anything outside the scheme");
-  c->add_option("--grid", args->grid, "Graded surface: the background grid, red-green (BCC, Molino et al.) or kuhn (Kuhn cubes, longest-edge bisection)")->capture_default_str();
+  auto* grid = c->add_option("--grid", args->grid, "Graded surface: the background grid, red-green (BCC, Molino et al.) or kuhn (Kuhn cubes, longest-edge bisection); with --lattice-config, the configuration's (must agree)")->capture_default_str();
   c->add_option("--size-field", args->size_field,
                 "Graded surface: sizing h(x) (const:H, point:X,Y,Z:H0:G, plane:NX,NY,NZ,D:H0:G, shell:X,Y,Z,R:H0:G, or a FILE holding one); default: curvature");
   CLI::Option* top_level = c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black or cube edge 2^N H)")->capture_default_str();
@@ -332,8 +335,9 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--improve-goal", args->improve_goal, "Improvement goal (degrees): every dihedral angle in [goal, --improve-max]")->capture_default_str();
   c->add_option("--improve-max", args->improve_max, "Improvement goal for the largest dihedral angle (degrees; default 180 - (32/15) goal: 116 at goal 30)");
   c->add_option("--improve-seconds", args->improve_seconds, "Stop improving after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
-  c->callback([args, top_level, &ctx]() {
+  c->callback([args, top_level, grid, &ctx]() {
     args->top_level_given = top_level->count() > 0;
+    args->grid_given = grid->count() > 0;
     run_stuff(*args, ctx);
   });
 }

@@ -97,7 +97,8 @@ std::string LatticeConfig::to_json() const {
   for (const auto& [e, t] : cuts) j["cuts"].push_back({e.first[0], e.first[1], e.first[2], e.second[0], e.second[1], e.second[2], t});
   j["order"] = nlohmann::json::array();
   for (const auto& p : order) j["order"].push_back({p.x, p.y, p.z});
-  if (on_graded_surface()) j["graded_surface"] = {{"size_field", graded_surface.size_field}, {"top_level", graded_surface.top_level}};
+  if (on_graded_surface())
+    j["graded_surface"] = {{"size_field", graded_surface.size_field}, {"top_level", graded_surface.top_level}, {"grid", stuffing::grid_family_name(graded_surface.grid)}};
   return j.dump();
 }
 
@@ -114,9 +115,16 @@ LatticeConfig parse_lattice_config(const std::string& text, const std::string& w
     const auto& g = j["graded_surface"];
     if (!g.is_object() || !g.contains("size_field") || !g["size_field"].is_string() || g["size_field"].get<std::string>().empty() ||
         !g.contains("top_level") || !g["top_level"].is_number_integer())
-      throw InputError(where + ": \"graded_surface\" must be {\"size_field\": EXPR, \"top_level\": N}");
-    c.graded_surface = {g["size_field"].get<std::string>(), g["top_level"].get<int>()};
+      throw InputError(where + ": \"graded_surface\" must be {\"size_field\": EXPR, \"top_level\": N, \"grid\": \"red-green\" | \"kuhn\" (optional)}");
+    c.graded_surface = {g["size_field"].get<std::string>(), g["top_level"].get<int>(), stuffing::GridFamily::RedGreen};
     if (c.graded_surface.top_level < 0 || c.graded_surface.top_level > 12) throw InputError(where + ": graded_surface top_level must be in 0..12");
+    for (const auto& [k, v] : g.items())
+      if (k != "size_field" && k != "top_level" && k != "grid") throw InputError(where + ": graded_surface has an unknown key \"" + k + "\"");
+    if (g.contains("grid")) {
+      const auto f = g["grid"].is_string() ? stuffing::parse_grid_family(g["grid"].get<std::string>()) : std::nullopt;
+      if (!f) throw InputError(where + ": graded_surface grid must be \"red-green\" or \"kuhn\"");
+      c.graded_surface.grid = *f;
+    }
   }
   size_t n = 0;
   for (const auto& p : j["points"]) {

@@ -9,9 +9,10 @@
 // second on that grid edge; a sign-changing edge with no listed cut is cut by linear
 // interpolation. `order` (optional) lists points to consider first when warping.
 //
-// Optional "graded_surface": {"size_field": EXPR, "top_level": N} — the configuration lives on
-// the surface-graded mesher's red-green grid (`stuff --graded-surface`, issue 17) built by that
-// sizing field and top level, not on the uniform BCC grid: a cut may then lie on any edge of
+// Optional "graded_surface": {"size_field": EXPR, "top_level": N, "grid": "red-green" | "kuhn"}
+// — the configuration lives on the surface-graded mesher's grid of that family (`stuff
+// --graded-surface`, issue 17; "grid" absent: red-green, the only family before it was
+// recorded) built by that sizing field and top level, not on the uniform BCC grid: a cut may then lie on any edge of
 // that grid (two distinct lattice points, e.g. a coarse edge); the mesher refuses a listed cut
 // that is not one of its grid's edges. Scheme witnesses are written this way
 // (`prove scheme --witness-dir`).
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "meshers/domains/cut_function.hpp"
+#include "meshers/stuffing/grid_family.hpp"
 
 namespace certimesh {
 
@@ -33,6 +35,7 @@ struct LatticeConfig {
   struct GradedSurface {
     std::string size_field;
     int top_level = 0;
+    stuffing::GridFamily grid = stuffing::GridFamily::RedGreen;
   };
   GradedSurface graded_surface;
   bool on_graded_surface() const { return !graded_surface.size_field.empty(); }
