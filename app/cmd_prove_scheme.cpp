@@ -140,7 +140,8 @@ int write_witnesses(const SchemeArgs& a, const std::string& scheme_file, const c
     nlohmann::json w = nlohmann::json::parse(real.config.to_json());
     nlohmann::json bg = nlohmann::json::array();
     for (const auto& p : real.background) bg.push_back({p.x, p.y, p.z});
-    const std::string cmd = "certimesh stuff --graded-surface --lattice-config " + name + ".json --spacing 1 " + alpha + " --scheme " + scheme_file;
+    const std::string cmd = "certimesh stuff --graded-surface --grid " + std::string(stuffing::grid_family_name(real.config.graded_surface.grid)) +
+                            " --lattice-config " + name + ".json --spacing 1 " + alpha + " --scheme " + scheme_file;
     const nlohmann::json extreme = std::isnan(rep.class_extreme_deg) ? nlohmann::json(nullptr) : nlohmann::json(rep.class_extreme_deg);
     w["witness"] = {{"row", row_number}, {"column", cname}, {"case", col.case_id}, {"angle", col.angle}, {"angle_deg", col.witness},
                     {"background_tetrahedron", bg}, {"level", real.level}, {"closure", real.closure}, {"class_extreme_deg", extreme}, {"replay", cmd}};

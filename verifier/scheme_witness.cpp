@@ -171,6 +171,7 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
   const int shape = shapes.classify(wc.v);
   const std::vector<std::array<int, 4>> autos = automorphisms(wc);
   stuffing::SurfaceGradedGridOptions go;
+  go.family = s.grid;
   go.spacing = 1;
   go.top_level = 1;
   go.lo = {-1, -1, -1};  // the grid covers two level-1 black edges more: complete stars at the origin
@@ -183,7 +184,7 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
   std::string field_nearest;
   for (const std::string& field_expr : witness_size_fields()) {
     const auto field = stuffing::parse_size_field(field_expr);
-    grid.emplace(stuffing::red_green_grid(*field, go, shapes));
+    grid.emplace(stuffing::surface_graded_grid(*field, go, shapes));
     grid_edges.emplace(grid->vertices, grid->tets, go.origin, go.spacing);
     std::vector<std::pair<int64_t, int32_t>> candidates;
     for (size_t t = 0; t < grid->tets.size(); ++t) {
@@ -212,12 +213,9 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
       for (const auto& sg : autos) {
         std::array<int32_t, 4> Gs;
         for (int k = 0; k < 4; ++k) Gs[size_t(k)] = Gm[size_t(sg[size_t(k)])];
-        int pattern = 0;  // what the mesher reads at class vertex j = σ(k): the case's label of k
-        for (int j = 3; j >= 0; --j) {
-          int k = 0;
-          while (sg[size_t(k)] != j) ++k;
-          pattern = 3 * pattern + (c.pattern / int(std::pow(3, k))) % 3;
-        }
+        std::array<stuffing::Sign, 4> read{};  // what the mesher reads at class vertex σ(k): the case's label of k
+        for (int k = 0; k < 4; ++k) read[size_t(sg[size_t(k)])] = stuffing::pattern_sign(c.pattern, k);
+        const int pattern = stuffing::pattern_of(read[0], read[1], read[2], read[3]);
         const cases::ClassStencil* sm = nullptr;
         for (const auto& x : wc.stencils)
           if (x.pattern == pattern) sm = &x;
@@ -233,12 +231,12 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
       if (best >= 0) break;
     }
     if (best >= 0) {
-      r.config.graded_surface = {field_expr, 1};
+      r.config.graded_surface = {field_expr, 1, s.grid};
       break;
     }
   }
   if (best < 0 && instances == 0) {
-    r.unrealizable = "no tetrahedron of the mesher's grid at a planar level-0/1 transition is class " + wc.tag;
+    r.unrealizable = std::string("no tetrahedron of the mesher's ") + stuffing::grid_family_name(s.grid) + " grid at a planar level-0/1 transition is class " + wc.tag;
     return r;
   }
   if (best < 0) {
@@ -249,10 +247,10 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
                      " self-congruences, does its diagonal rule output the case's tetrahedron (triangulation a" + std::to_string(c.orientation) + ")";
     r.nearest = true;
     best = nearest, G = G_nearest;
-    r.config.graded_surface = {field_nearest, 1};
+    r.config.graded_surface = {field_nearest, 1, s.grid};
     if (field_nearest != witness_size_fields().back()) {
       const auto field = stuffing::parse_size_field(field_nearest);
-      grid.emplace(stuffing::red_green_grid(*field, go, shapes));
+      grid.emplace(stuffing::surface_graded_grid(*field, go, shapes));
       grid_edges.emplace(grid->vertices, grid->tets, go.origin, go.spacing);
     }
   }
@@ -315,28 +313,52 @@ ClassRealization realize_class_witness(const cases::Scheme& s, const cases::TetC
   }
   for (int v = 0; v < 4; ++v)
     if (sigma[size_t(v)] != 2) val[key(gv[size_t(v)])] = double(sigma[size_t(v)]);
-  for (const WarpTo& w : warps) {
-    const Vec3i Q = edges.coords(w.q);
-    int target = 0;
-    bool in_class = false;
+  // Each warp's sign is the opposite of its target's, so a warp toward a class vertex that
+  // warps too (unordered warping: it warps later) takes its sign after that vertex's: signs
+  // resolved targets first, the warping order ("order") the reverse — the mesher warps the
+  // listed vertices first, so each has its cut before its target warps and the cut is gone.
+  std::vector<int> target(warps.size(), -1);  // the class vertex a warp aims at, or −1
+  for (size_t k = 0; k < warps.size(); ++k)
     for (int u = 0; u < 4; ++u)
-      if (gv[size_t(u)] == Q) in_class = true, target = sigma[size_t(u)];
-    if (in_class && (target == 0 || target == 2)) {
-      r.unrealizable = "vertex " + std::to_string(w.v) + " warps toward a 0 vertex of the class (it must warp later: a warping order the mesher does not take)";
-      return r;
-    }
-    const int sv = in_class ? -target : 1;
-    if (!in_class) {
-      const auto it = val.find(key(Q));
-      if (it != val.end() && it->second != -1.0) {
-        r.unrealizable = "two warps meet at one grid neighbour with opposite signs";
+      if (gv[size_t(u)] == edges.coords(warps[k].q)) target[k] = u;
+  std::vector<size_t> resolved;  // warps in sign-resolution order
+  std::vector<char> done(warps.size(), 0);
+  while (resolved.size() < warps.size()) {
+    const size_t before = resolved.size();
+    for (size_t k = 0; k < warps.size(); ++k) {
+      if (done[k]) continue;
+      const int u = target[k];
+      if (u >= 0 && sigma[size_t(u)] == 0) {
+        r.unrealizable = "vertex " + std::to_string(warps[k].v) + " warps toward a 0 vertex of the class that stays at its lattice point (no cut lies on that edge)";
         return r;
       }
-      val[key(Q)] = -1.0;
+      if (u >= 0 && sigma[size_t(u)] == 2) continue;  // its target's sign first
+      const WarpTo& w = warps[k];
+      const Vec3i Q = edges.coords(w.q);
+      if (u < 0) {
+        const auto it = val.find(key(Q));
+        if (it != val.end() && it->second != -1.0) {
+          r.unrealizable = "two warps meet at one grid neighbour with opposite signs";
+          return r;
+        }
+        val[key(Q)] = -1.0;
+      }
+      const int sv = u >= 0 ? -int(val.at(key(Q))) : 1;
+      val[key(gv[size_t(w.v)])] = double(sv);
+      sigma[size_t(w.v)] = sv;
+      r.config.set_cut(gv[size_t(w.v)], Q, w.t);
+      done[k] = 1;
+      resolved.push_back(k);
     }
-    val[key(gv[size_t(w.v)])] = double(sv);
-    r.config.set_cut(gv[size_t(w.v)], Q, w.t);
+    if (resolved.size() == before) {
+      r.unrealizable = "the class's warped vertices warp toward each other in a cycle (no warping order has each before its target)";
+      return r;
+    }
   }
+  bool chained = false;
+  for (const int u : target) chained |= u >= 0 && std::any_of(warps.begin(), warps.end(), [&](const WarpTo& w) { return w.v == u; });
+  if (chained)
+    for (auto k = resolved.rbegin(); k != resolved.rend(); ++k) r.config.order.push_back(gv[size_t(warps[*k].v)]);
   return r;
 }
 
@@ -351,7 +373,9 @@ ClassReplay replay_class_witness(const ClassRealization& r, const AngleProblem& 
   o.stuffing.alpha_row.reset();
   o.stuffing.ordered_warping = row.ordered_warping;
   o.stuffing.warping = row.warping;
+  o.stuffing.order_first = r.config.order;
   o.top_level = r.config.graded_surface.top_level;
+  o.grid = r.config.graded_surface.grid;
   o.refine_rounds = 0;
   const stuffing::SurfaceGradedParts parts = stuffing::stuff_surface_graded_parts(*f, *field, o, s);
   const std::string refused = stuffing::refusal(parts, s.name);

@@ -84,6 +84,20 @@ int mesher_triangulation(const cases::ClassStencil& st, const std::array<Vec3i, 
 
 namespace {
 
+// The warping order: the grid vertices at `first` (a lattice configuration's "order": a
+// replayed witness whose warp aims at a vertex that warps after it), then the rest in grid
+// order — grid order alone when `first` is empty, as for every mesh of a shape or surface.
+std::vector<size_t> warping_order(const SurfaceGradedGrid& g, const std::vector<Vec3i>& first) {
+  std::vector<size_t> order;
+  std::vector<char> listed(g.vertices.size(), 0);
+  for (const Vec3i& p : first)
+    for (size_t i = 0; i < g.vertices.size(); ++i)
+      if (g.vertices[i] == p && !listed[i]) listed[i] = 1, order.push_back(i);
+  for (size_t i = 0; i < g.vertices.size(); ++i)
+    if (!listed[i]) order.push_back(i);
+  return order;
+}
+
 // One round: the grid (refined at fine_at too), warping, the output and what was refused.
 SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme,
                                const std::vector<Vec3i>& fine_at) {
@@ -129,7 +143,7 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   const WarpingRule rule = warping_rule(o.stuffing);
   r.warped_along.assign(N, -1);
   r.warp_quarters.assign(N, 0);
-  for (size_t i = 0; i < N; ++i) {
+  for (const size_t i : warping_order(g, o.stuffing.order_first)) {
     if (s.digit[i] == 1) continue;
     double best = WarpingRule::kNone;
     int32_t best_cut = -1, best_to = -1;

@@ -10,8 +10,8 @@
 // violated by a cut at fraction t from it on edge e iff
 // WarpingRule::violates_quarters(t, colour(e), parity(v), local_size_quarters(|e|², h(v)²)),
 // the very rule cases::uncut_scheme writes into the scheme as alpha_scale, and warps to its
-// nearest violating cut (§3.1.3 unordered warping, vertices in grid order, ties by the
-// rule). An edge is red (α_short) when its three coordinate differences have one magnitude,
+// nearest violating cut (§3.1.3 unordered warping, vertices in grid order — a lattice
+// configuration's `order` (StuffingOptions::order_first) first —, ties by the rule). An edge is red (α_short) when its three coordinate differences have one magnitude,
 // else black (α_long), as in the scheme.
 //
 // After warping, every background tetrahedron with a + vertex is matched with its vertices'
