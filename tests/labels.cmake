@@ -17,7 +17,7 @@ set(certimesh_slow_tests
   "^SurfaceGradedGrid\\.PointGradingCascadesWithoutGreenTwoClasses$"
   "^SurfaceGradedStuffer\\."     # the surface-graded mesher on spheres and bunny00 (the grid over-refines)
   "^SurfaceGradedKuhn\\."        # the Kuhn-grid mesher at the best safe Kuhn alpha: the proof and two meshes
-  "^SurfaceGradedReplay\\."      # the row 9 proof of surface-graded.json, its witnesses replayed through the mesher
+  "^SurfaceGradedReplay\\."      # surface-graded.json's row 9 and the Kuhn scheme's (0.33, 0.41) proofs, their witnesses replayed through the mesher
   "^AngleBnb\\."
   "^CaseEnumerator\\.NoCutBesideWarpedIsImpliedByTheLabelsAndBindsWithoutThem$"  # row 13 without signed-vertices-fixed, twice
   "^AlphaColumnProver\\."
