@@ -141,7 +141,8 @@ int write_witnesses(const SchemeArgs& a, const std::string& scheme_file, const c
     nlohmann::json w = nlohmann::json::parse(real.config.to_json());
     nlohmann::json bg = nlohmann::json::array();
     for (const auto& p : real.background) bg.push_back({p.x, p.y, p.z});
-    const std::string cmd = "certimesh stuff --graded-surface --lattice-config " + name + ".json --spacing 1 " + alpha + " --scheme " + scheme_file;
+    const std::string cmd = "certimesh stuff --graded-surface --grid " + std::string(stuffing::grid_family_name(real.config.graded_surface.grid)) +
+                            " --lattice-config " + name + ".json --spacing 1 " + alpha + " --scheme " + scheme_file;
     const nlohmann::json extreme = std::isnan(rep.class_extreme_deg) ? nlohmann::json(nullptr) : nlohmann::json(rep.class_extreme_deg);
     w["witness"] = {{"row", row_number}, {"column", cname}, {"case", col.case_id}, {"angle", col.angle}, {"angle_deg", col.witness},
                     {"background_tetrahedron", bg}, {"level", real.level}, {"closure", real.closure}, {"class_extreme_deg", extreme}, {"replay", cmd}};
@@ -210,6 +211,7 @@ cases::Scheme derive_scheme(const std::string& name, const std::string& limit_na
   const cases::WarpLimit limit = parse_warp_limit(limit_name);
   cases::Patch patch;
   std::string uncut_description, grid;
+  stuffing::GridFamily family = stuffing::GridFamily::RedGreen;
   int g = 0, st = 0;
   char tail = 0;
   if (name == "octree-transition") {
@@ -222,6 +224,7 @@ cases::Scheme derive_scheme(const std::string& name, const std::string& limit_na
     grid = "the red-green refinement of the BCC lattice";
   } else if (std::sscanf(name.c_str(), "kuhn-bisection-g%d-s%d%c", &g, &st, &tail) == 2 && g >= 1 && g <= 6 && st >= 0 && st <= 3) {
     patch = cases::kuhn_bisection_patch(g, st);
+    family = stuffing::GridFamily::Kuhn;
     uncut_description = kKuhnDescription;
     grid = "the Kuhn triangulation graded by longest-edge bisection (edges along (1,1,1) use alpha_short, all others alpha_long)";
   } else {
@@ -239,6 +242,7 @@ cases::Scheme derive_scheme(const std::string& name, const std::string& limit_na
     s = cases::uncut_scheme(patch, uncut_description + limit_note(limit), limit);
   }
   if (limit != cases::WarpLimit::Full) s.name += "-" + limit_name;
+  s.grid = family;
   return s;
 }
 

@@ -28,6 +28,7 @@
 // File format (every key required unless marked optional):
 //   {"format": "certimesh-scheme/1", "name": "...", "description": "...",
 //    "rows": "table-3.1" | [1, 3, ...],
+//    "grid": "red-green" | "kuhn" (optional; absent: red-green),
 //    "alpha": {"alpha_long": A, "alpha_short": B, "found_by": "..."} (optional; A, B in (0, 1/2]),
 //    "stuffed": {"grid": "bcc", "stencils": "parity-rule", "rules": ["signed-vertices-fixed", ...]}
 //               | null,
@@ -119,6 +120,7 @@
 
 #include "cases/class_stencils.hpp"
 #include "cases/enumerator.hpp"
+#include "meshers/stuffing/grid_family.hpp"
 
 namespace certimesh::cases {
 
@@ -203,6 +205,10 @@ struct Scheme {
   std::vector<WholeClass> whole;
   std::vector<SchemeVariant> variants;  // ≥ 1; the first is the scheme's headline result
   std::vector<int> rows;                // Table 3.1 rows proven by default
+  // The surface-graded mesher's grid family the classes are of ("grid"; the witnesses'
+  // realization builds it, verifier/scheme_witness.hpp). Absent: red-green, the family of
+  // every scheme before it was recorded (the octree schemes have no mesher grid).
+  stuffing::GridFamily grid = stuffing::GridFamily::RedGreen;
   std::optional<SchemeAlpha> alpha;     // proven (and meshed) at this α by default instead of rows
 };
 
