@@ -136,18 +136,26 @@ void cut_points_on(PointState& s, const G& g, Evaluator& f, bool linear, double 
       if (!owner) continue;
       const int64_t j = g.neighbor_at(i, k);
       if (!s.in_p(j) || !s.has_cut(i, j)) continue;
-      PendingCut c{i, j, e, tolerance * g.h() / g.length_at(i, k), -1, 0, false};
-      if constexpr (kCache) {
-        const auto [id, fresh] = cache->edges.insert(g.coords(i) + g.coords(j));
-        if (fresh) {
-          c.slot = id;
-          cache->t.push_back(0);
-        } else {
-          c.t = cache->t[size_t(id)];
-          c.known = true;
-        }
+      pending.push_back({i, j, e, tolerance * g.h() / g.length_at(i, k), -1, 0, false});
+    }
+  }
+  if constexpr (kCache) {
+    // The cached fractions, in the order the cuts were found; each table slot starts loading
+    // a few cuts ahead (one wait on memory per cut otherwise: the cuts are scattered over
+    // the table).
+    constexpr size_t kAhead = 8;
+    const auto key = [&g](const PendingCut& c) { return g.coords(c.i) + g.coords(c.j); };
+    for (size_t q = 0; q < pending.size(); ++q) {
+      if (q + kAhead < pending.size()) cache->edges.prefetch(key(pending[q + kAhead]));
+      PendingCut& c = pending[q];
+      const auto [id, fresh] = cache->edges.insert(key(c));
+      if (fresh) {
+        c.slot = id;
+        cache->t.push_back(0);
+      } else {
+        c.t = cache->t[size_t(id)];
+        c.known = true;
       }
-      pending.push_back(c);
     }
   }
   const CutFunction& fn = f.function();
