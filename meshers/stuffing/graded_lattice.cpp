@@ -17,6 +17,11 @@ std::vector<std::array<int32_t, 14>> leaf_neighbours(const CubeSet& leaves, cons
     return t;
   }();
   for (size_t i = 0; i < leaves.size(); ++i) {
+    // The face neighbours' table slots of a leaf a few ahead start loading (one wait on
+    // memory per look-up otherwise).
+    constexpr size_t kAhead = 4;
+    if (i + kAhead < leaves.size())
+      for (int a = 0; a < 3; ++a) leaves.prefetch(leaves[i + kAhead] + axis_vector(a, 1));
     const auto& p = leaf_points[i];
     for (int k = 0; k < 8; ++k) {
       link(p[8], kToCorner[size_t(k)], p[size_t(k)]);
@@ -36,8 +41,12 @@ LeafLattice leaf_lattice(const CubeSet& leaves, const Vec3d& origin, double h) {
   points.reserve(3 * leaves.size());
   LeafLattice out;
   out.leaf_points.resize(leaves.size());
-  for (size_t i = 0; i < leaves.size(); ++i)
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    // The table slots of a leaf two ahead start loading (its misses overlap these).
+    if (i + 2 < leaves.size())
+      for (int k = 0; k < kCubeProbes; ++k) points.prefetch(cube_probe(leaves[i + 2], k));
     for (int k = 0; k < kCubeProbes; ++k) out.leaf_points[i][size_t(k)] = points.insert(cube_probe(leaves[i], k)).first;
+  }
   const std::vector<int32_t> rank = zyx_ranks(points.keys());
   std::vector<Vec3i> sorted(points.size());
   for (size_t id = 0; id < points.size(); ++id) sorted[size_t(rank[id])] = points[id];

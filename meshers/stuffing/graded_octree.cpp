@@ -610,13 +610,21 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
   // endpoint sums), so every cut is computed once.
   CutCache cuts;
   const auto remember_cuts = [&cuts](const SparseLattice& g, const PointState& ps) {
+    // The keys first, then one insert_all (it prefetches: the cuts are scattered over the
+    // table); a key is new iff its id is the next one.
+    std::vector<Vec3i> keys;
+    std::vector<double> t;
     for (int64_t i = 0; i < g.size(); ++i)
       for (const SparseLattice::Edge* e = g.edges_begin(i); e != g.edges_end(i); ++e) {
         if (!e->owner || ps.edge_cut[size_t(e->id)] < 0) continue;
-        const auto [id, fresh] = cuts.edges.insert(g.coords(i) + g.coords(e->to));
-        if (fresh) cuts.t.push_back(ps.cuts[size_t(ps.edge_cut[size_t(e->id)])].t);
-        (void)id;
+        keys.push_back(g.coords(i) + g.coords(e->to));
+        t.push_back(ps.cuts[size_t(ps.edge_cut[size_t(e->id)])].t);
       }
+    std::vector<int32_t> ids;
+    cuts.edges.reserve(cuts.edges.size() + keys.size());
+    cuts.edges.insert_all(keys, &ids);
+    for (size_t k = 0; k < keys.size(); ++k)
+      if (size_t(ids[k]) == cuts.t.size()) cuts.t.push_back(t[k]);
   };
   const auto keep = [lattice_out](LeafLattice& ll, PointState& ps) {
     if (!lattice_out) return;
