@@ -142,6 +142,40 @@ TEST(SurfaceGradedKuhnGrid, PlaneFieldRefinesWholeCubesOnOneSideConforming) {
   EXPECT_EQ(z_range.at(2).first, 16);
 }
 
+TEST(SurfaceGradedKuhnGrid, FineAtRefinesClosureTetrahedraToLevelZero) {
+  // The stuffer's retry (SurfaceGradedGridOptions::fine_at) at a vertex of a level-1 C or B
+  // closure tetrahedron: every tetrahedron at it ends a level-0 K tetrahedron, through the K
+  // tetrahedron the closure one was bisected from (a retry refining only K tetrahedra left
+  // it: issue 17, reports/surface-grading.md session 8c), and the grid stays conforming.
+  const auto h = parse_size_field("plane:0,0,1,0:1:0.25");
+  SurfaceGradedGridOptions o = box_options(2);
+  const SchemeShapes shapes(kuhn_scheme());
+  const SurfaceGradedGrid g = kuhn_grid(*h, o, shapes);
+  Vec3i at{};
+  bool found = false;
+  for (size_t t = 0; t < g.tets.size() && !found; ++t)
+    if (g.level[t] == 1 && g.closure[t] != "K") {
+      for (int32_t v : g.tets[t]) {  // a vertex away from the cover's boundary
+        const Vec3i& p = g.vertices[size_t(v)];
+        if (std::abs(p.x) <= 8 && std::abs(p.y) <= 8 && std::abs(p.z) <= 16) at = p, found = true;
+      }
+    }
+  ASSERT_TRUE(found);
+  o.fine_at = {at};
+  const SurfaceGradedGrid r = kuhn_grid(*h, o, shapes);
+  expect_conforming_grid(r);
+  EXPECT_GT(r.size_refinements, g.size_refinements);
+  int at_vertex = 0;
+  for (size_t t = 0; t < r.tets.size(); ++t)
+    for (int32_t v : r.tets[t])
+      if (r.vertices[size_t(v)] == at) {
+        ++at_vertex;
+        EXPECT_EQ(int(r.level[t]), 0);
+        EXPECT_EQ(r.closure[t], "K");
+      }
+  EXPECT_GT(at_vertex, 0);
+}
+
 TEST(SurfaceGradedKuhnGrid, CliRejectsAnUnknownGridWithOneLine) {
   const auto bad = test_support::run_cli("stuff --shape sphere -H 0.2 --graded-surface --grid hex --size-field const:0.2 --top-level 0 -q");
   EXPECT_EQ(bad.code, 2) << bad.err;
@@ -182,20 +216,31 @@ TEST(SurfaceGradedKuhnGrid, CliMeshesAtTheSchemesAlphaByDefault) {
 // scheme's α, the searched (0.33, 0.41) (reports/surface-grading.md, session 7b), where the
 // proof this test runs must reach the issue's goal, at least 5° and at most 170°; every
 // tetrahedron matched, no retry.
-TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {
+// The Kuhn grid at top level 3 and the scheme's α, the searched (0.33, 0.41): the scheme's
+// data, what stuff meshes at.
+SurfaceGradedOptions kuhn_options() {
   SurfaceGradedOptions o;
   o.grid = GridFamily::Kuhn;
   o.top_level = 3;
-  o.refine_rounds = 0;
-  ASSERT_TRUE(kuhn_scheme().alpha);  // the searched α, (0.33, 0.41): the scheme's data, what stuff meshes at
-  o.stuffing.alpha_long = kuhn_scheme().alpha->alpha_long;
-  o.stuffing.alpha_short = kuhn_scheme().alpha->alpha_short;
+  o.stuffing.alpha_long = kuhn_scheme().alpha.value().alpha_long;
+  o.stuffing.alpha_short = kuhn_scheme().alpha.value().alpha_short;
   o.stuffing.alpha_row.reset();
+  return o;
+}
+
+// The scheme's bounds at o's α, proven here (what --check-bounds does, at 1e-2°).
+std::array<verifier::ColumnResult, verifier::kColumns> proven_kuhn_bounds(const SurfaceGradedOptions& o) {
   verifier::ProveOptions po;
   po.tolerance_deg = 1e-2;
   const auto proof = verifier::prove_scheme_row(kuhn_scheme(), 0, cases::scheme_alpha_spec(kuhn_scheme(), o.stuffing.alpha_long, o.stuffing.alpha_short), po);
-  ASSERT_TRUE(proof.variants.at(0).safe);
-  const auto& bounds = proof.variants.at(0).combined;
+  EXPECT_TRUE(proof.variants.at(0).safe);
+  return proof.variants.at(0).combined;
+}
+
+TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {
+  SurfaceGradedOptions o = kuhn_options();
+  o.refine_rounds = 0;
+  const auto bounds = proven_kuhn_bounds(o);
   ASSERT_TRUE(bounds[0].bounded && bounds[1].bounded);
   EXPECT_GE(bounds[0].bound, 5.0) << bounds[0].case_id;
   EXPECT_LE(bounds[1].bound, 170.0) << bounds[1].case_id;
@@ -211,6 +256,24 @@ TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBo
     const SurfaceGradedParts p = expect_axis_graded_surface_within_bounds(run, o, kuhn_scheme(), bounds);
     EXPECT_TRUE(p.unmatched_tets.empty());
   }
+}
+
+// A sizing graded around a point (not along an axis): the transitions near the surface are
+// outside the scheme, and the retries refine the refused tetrahedra's vertices to level 0 —
+// closure tetrahedra at them too (kuhn_grid.hpp; refining only K ones left 192 refused at
+// 3 rounds, issue 17, reports/surface-grading.md session 8c). The mesh: sound, a closed
+// 2-manifold of one component, every angle inside the bounds proven here.
+TEST(SurfaceGradedKuhn, PointGradedSphereRetriesMeshWithinTheProvenBounds) {
+  SurfaceGradedOptions o = kuhn_options();
+  o.stuffing.spacing = 0.15;
+  const auto bounds = proven_kuhn_bounds(o);
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*make_shape("sphere"), *parse_size_field("point:1,0,0:0.15:0.5"), o, kuhn_scheme());
+  EXPECT_GT(p.rounds, 0);
+  expect_sound_parts(p, o);
+  expect_conforming_mesh(p);
+  const MeshQuality q = measure_quality(p.mesh);
+  EXPECT_EQ(q.boundary_euler_characteristic, 2);
+  expect_inside_bounds(q, bounds);
 }
 
 }  // namespace

@@ -14,7 +14,9 @@ using Tet = std::array<Vec3i, 4>;
 
 struct Leaf {
   Tet t;
-  int gen;  // bisections below the top Kuhn cubes (3: the level-K grid)
+  int gen;            // bisections below the top Kuhn cubes (3: the level-K grid)
+  size_t k_ancestor;  // the K tetrahedron it was bisected from (itself when gen % 3 == 0)
+  size_t child = 0;   // once bisected: its first child (the second follows it)
 };
 
 }  // namespace
@@ -45,7 +47,7 @@ SurfaceGradedGrid kuhn_grid(const SizeField& field, const SurfaceGradedGridOptio
             p[ord[i]] += E;
             t[size_t(i + 1)] = p;
           }
-          leaves.push_back({oriented_tet(t), 0});
+          leaves.push_back({oriented_tet(t), 0, leaves.size()});
         }
   SurfaceGradedGrid g;
   PointIndex verts;
@@ -56,43 +58,61 @@ SurfaceGradedGrid kuhn_grid(const SizeField& field, const SurfaceGradedGridOptio
     if (leaves[i].gen >= finest_gen) throw std::logic_error("surface-graded Kuhn grid: a finest-level tetrahedron with a split edge");
     alive[i] = 0;
     const int gen = leaves[i].gen + 1;
+    leaves[i].child = leaves.size();
     for (const Tet& c : cases::kuhn_bisect(leaves[i].t)) {
       for (const auto& v : c) verts.insert(v);
-      leaves.push_back({oriented_tet(c), gen});
+      leaves.push_back({oriented_tet(c), gen, gen % 3 == 0 ? leaves.size() : leaves[i].k_ancestor});
       alive.push_back(1);
+    }
+  };
+  // A K tetrahedron refined to its eight K descendants: every leaf below it bisected until
+  // three bisections below it (the closure may already have bisected some of them).
+  const auto refine_k = [&](size_t a) {
+    const int gen = leaves[a].gen;
+    std::vector<size_t> todo{a};
+    for (size_t k = 0; k < todo.size(); ++k) {
+      const size_t j = todo[k];
+      if (leaves[j].gen >= gen + 3) continue;
+      if (alive[j]) bisect(j);
+      todo.push_back(leaves[j].child);
+      todo.push_back(leaves[j].child + 1);
     }
   };
   // Top: three bisections of every Kuhn cube's tetrahedra (the level-K grid, conforming).
   for (size_t i = 0; i < leaves.size(); ++i)
     if (leaves[i].gen < 3) bisect(i);
   // Size: breadth-first over the leaves not yet sized; a K leaf that refines is bisected
-  // three times (its descendants appended, the K ones among them sized in turn).
+  // three times (its descendants appended, the K ones among them sized in turn). A closure
+  // leaf at a `fine_at` vertex refines its K ancestor: the K descendants at the vertex are
+  // then sized (forced) in turn down to level 0, so every leaf at a `fine_at` vertex ends a
+  // level-0 K tetrahedron — the retry refines closure tetrahedra too (a retry round that
+  // refined only K ones added nothing where a closure tetrahedron held the vertex).
   const PointIndex fine_at(o.fine_at.begin(), o.fine_at.end());
+  const auto forced = [&](const Tet& t) {
+    for (const auto& v : t)
+      if (fine_at.contains(v)) return true;
+    return false;
+  };
   size_t sized = 0;
   const auto size_pass = [&] {
     for (; sized < leaves.size(); ++sized) {
       const size_t i = sized;
-      if (!alive[i] || leaves[i].gen % 3 != 0 || leaves[i].gen >= finest_gen) continue;
+      if (!alive[i] || leaves[i].gen >= finest_gen) continue;
+      if (leaves[i].gen % 3 != 0) {
+        if (forced(leaves[i].t)) {
+          ++g.size_refinements;
+          refine_k(leaves[i].k_ancestor);
+        }
+        continue;
+      }
       // Every vertex fine (red-green's rule, surface_graded_grid.hpp): one planar transition
       // where h is monotone across a cube face.
       const double edge = o.spacing * double(int64_t(1) << level(leaves[i].gen));
-      bool fine = true, forced = false;
-      for (const auto& v : leaves[i].t) {
-        fine = fine && field.at(o.world(v)) < edge;
-        forced = forced || fine_at.contains(v);
-      }
-      if (!(fine || forced)) continue;
+      bool fine = true;
+      for (const auto& v : leaves[i].t) fine = fine && field.at(o.world(v)) < edge;
+      if (!(fine || forced(leaves[i].t))) continue;
       ++g.size_refinements;
-      const int gen = leaves[i].gen;
-      std::vector<size_t> todo{i};
-      for (size_t k = 0; k < todo.size(); ++k) {
-        const size_t j = todo[k];
-        if (leaves[j].gen >= gen + 3) continue;
-        const size_t first = leaves.size();
-        bisect(j);
-        todo.push_back(first);
-        todo.push_back(first + 1);
-      }
+      refine_k(i);
     }
   };
   size_pass();

@@ -15,7 +15,10 @@
 //           its vertices, or one of them is in `fine_at` (the stuffer's retries). A K
 //           tetrahedron spans its cube in every axis, so with h monotone across an axis plane
 //           the refined region is whole cubes on one side of a cube face: one planar
-//           transition, the patch's;
+//           transition, the patch's. A closure (C or B) tetrahedron with a vertex in
+//           `fine_at` refines the K tetrahedron it was bisected from to its eight K
+//           descendants, which are sized in turn: every tetrahedron at a `fine_at` vertex
+//           ends a level-0 K tetrahedron;
 //   closure every tetrahedron with a grid vertex at the midpoint of an edge is bisected,
 //           until none is (conforming; C and B tetrahedra of the Sommerville cycle K → C → B
 //           → K/2 on the coarse side of a transition), and the size rule runs on the K

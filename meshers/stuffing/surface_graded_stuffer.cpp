@@ -349,11 +349,19 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
 SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme) {
   validate(o.stuffing);
   if (o.refine_rounds < 0) throw InputError("surface-graded stuffing: refine_rounds must be >= 0");
+  // Terminates: a round runs again only with fine_at strictly grown (a subset of the finite
+  // grid vertices of the box at the finest level), and stops with its refusal when its grid
+  // is the previous round's (it refined nothing: the next would repeat it) or at
+  // refine_rounds.
   std::vector<Vec3i> fine_at;
+  SurfaceGradedGrid previous;
   for (int round = 0;; ++round) {
     SurfaceGradedParts p = stuff_round(f, h, o, scheme, fine_at);
     p.rounds = round;
     if (round == o.refine_rounds) return p;
+    if (round > 0 && p.grid.tets == previous.tets && p.grid.vertices == previous.vertices) return p;
+    previous.tets = p.grid.tets;
+    previous.vertices = p.grid.vertices;
     // The vertices of what the scheme lacks the stars of; a round that adds none changes nothing.
     std::vector<int32_t> lacking = p.unmatched_tets;
     lacking.insert(lacking.end(), p.uncovered_tets.begin(), p.uncovered_tets.end());
