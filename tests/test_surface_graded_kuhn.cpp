@@ -212,10 +212,6 @@ TEST(SurfaceGradedKuhnGrid, CliMeshesAtTheSchemesAlphaByDefault) {
   std::filesystem::remove(stats);
 }
 
-// Issue 17's mesh bullet (expect_axis_graded_surface_within_bounds) on the Kuhn grid at the
-// scheme's α, the searched (0.33, 0.41) (reports/surface-grading.md, session 7b), where the
-// proof this test runs must reach the issue's goal, at least 5° and at most 170°; every
-// tetrahedron matched, no retry.
 // The Kuhn grid at top level 3 and the scheme's α, the searched (0.33, 0.41): the scheme's
 // data, what stuff meshes at.
 SurfaceGradedOptions kuhn_options() {
@@ -237,6 +233,10 @@ std::array<verifier::ColumnResult, verifier::kColumns> proven_kuhn_bounds(const 
   return proof.variants.at(0).combined;
 }
 
+// Issue 17's mesh bullet (expect_axis_graded_surface_within_bounds) on the Kuhn grid at the
+// scheme's α, the searched (0.33, 0.41) (reports/surface-grading.md, session 7b), where the
+// proof this test runs must reach the issue's goal, at least 5° and at most 170°; every
+// tetrahedron matched, no retry.
 TEST(SurfaceGradedKuhn, AxisGradedSphereAndBunnyGradeTheSurfaceWithinTheProvenBounds) {
   SurfaceGradedOptions o = kuhn_options();
   o.refine_rounds = 0;
