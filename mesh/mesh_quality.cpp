@@ -22,8 +22,56 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr size_t kChunk = 1 << 15;  // tets per work item; fixed so sums are reproducible
 
+// The histogram's bins as cosine thresholds, so that a dihedral angle far from every bin
+// edge is binned without atan2. Bin k >= 1 starts where d/2 + 1e-7 reaches k (d in
+// degrees, as the exact path below bins it), i.e. at cos((2k - 2e-7)°) as a cosine.
+// The cosine c = x/sqrt(x² + y²) of the angle's atan2 arguments is within a few ulps of
+// cos(atan2(y, x)), and atan2, the degree conversion and the thresholds' cos add a few ulps
+// more: under 1e-14 in all, so a cosine more than kBinMargin = 1e-12 from each threshold
+// lies on the same side of it as the exactly computed angle, and bin() is that angle's bin.
+// (Exact 60° angles sit 2e-7° below a bin edge, 3e-9 in cosine: far outside the margin.)
+class CosineBins {
+ public:
+  static constexpr double kBinMargin = 1e-12;
+  CosineBins() {
+    t_.fill(-INFINITY);
+    t_[0] = INFINITY;
+    for (size_t k = 1; k < 90; ++k) t_[k] = std::cos((2.0 * double(k) - 2e-7) * (kPi / 180.0));
+    // Cell j of [-1, 1] (width 1/1024, under the thresholds' smallest gap, cos 2° − cos 4°
+    // = 0.0018) starts from the thresholds above its top end (1e-6 of slack): at most one
+    // more lies above any cosine in the cell.
+    for (size_t j = 0; j < kCells; ++j) {
+      const double top = double(j + 1) / (kCells / 2) - 1 + 1e-6;
+      uint8_t above = 0;
+      for (size_t k = 1; k < 90; ++k) above += t_[k] > top;
+      first_[j] = above;
+    }
+  }
+  // The bin of cosine c in [-1.5, 1.5], or -1 when c is within the margin of a threshold.
+  int bin(double c) const {
+    const double cell = (c + 1) * (kCells / 2);
+    size_t i = first_[cell <= 0 ? 0 : std::min(kCells - 1, size_t(cell))];
+    i += t_[i + 1] > c;  // i counts the thresholds above c
+    const bool near = !(t_[i] - c > kBinMargin) || !(c - t_[i + 1] > kBinMargin);
+    return near ? -1 : int(i);
+  }
+
+ private:
+  static constexpr size_t kCells = 2048;
+  std::array<double, 91> t_{};  // +inf, the 89 thresholds (descending), -inf
+  std::array<uint8_t, kCells> first_{};
+};
+
+const CosineBins& cosine_bins() {
+  static const CosineBins bins;
+  return bins;
+}
+
 struct Partial {
   double dmin = INFINITY, dmax = -INFINITY, pmin = INFINITY, pmax = -INFINITY;
+  // Dihedral screening, as for the plane angles below: an angle whose cosine is below
+  // dcmin_screen cannot beat dmin, one above dcmax_screen cannot beat dmax.
+  double dcmin_screen = -INFINITY, dcmax_screen = INFINITY;
   // Plane-angle screening: a corner whose cosine is below cmin_screen cannot beat pmin,
   // one above cmax_screen cannot beat pmax, so only near-extreme corners pay for atan2.
   double cmin_screen = -INFINITY, cmax_screen = INFINITY;
@@ -32,7 +80,15 @@ struct Partial {
   std::array<int64_t, 90> hist{};
 };
 
+// Whether dt/√n ≥ s (n > 0), decided by comparing squares: to a few ulps of dt² and s²n,
+// far inside the screens' 1e-9 margin. An infinite s (a screen not yet set) works too.
+bool cosine_at_least(double dt, double n, double s) {
+  if (dt >= 0) return s <= 0 || dt * dt >= s * s * n;
+  return s < 0 && dt * dt <= s * s * n;
+}
+
 void tet_chunk(const TetMesh& m, size_t begin, size_t end, Partial& p) {
+  const CosineBins& bins = cosine_bins();
   for (size_t t = begin; t < end; ++t) {
     const auto& T = m.tets[t];
     const Vec3d v[4] = {m.vertices[size_t(T[0])], m.vertices[size_t(T[1])], m.vertices[size_t(T[2])],
@@ -42,9 +98,21 @@ void tet_chunk(const TetMesh& m, size_t begin, size_t end, Partial& p) {
     // Inversion by the exact predicate (a filter decides almost every tetrahedron).
     p.inverted += orient3d_sign(v[0], v[1], v[2], v[3]) <= 0;
     for (const auto& e : kTetEdges) {
+      // The cosine of dihedral_args's angle atan2(|y|, x): its x, and y² = (u·u)[u,v,w]²
+      // without the square root.
+      const Vec3d u = v[e[1]] - v[e[0]], s = v[e[2]] - v[e[0]], w = v[e[3]] - v[e[0]];
+      const double uu = dot(u, u), x = uu * dot(s, w) - dot(u, s) * dot(u, w), vol6 = triple(u, s, w);
+      const double r2 = x * x + uu * (vol6 * vol6);
+      // Outside this range (or NaN) the cosine may lose its accuracy: the exact path.
+      const double c = x / std::sqrt(r2);
+      const int bin = r2 >= 0x1p-1000 && r2 <= 0x1p1000 ? bins.bin(c) : -1;
+      if (bin >= 0 && c < p.dcmin_screen && c > p.dcmax_screen) {
+        ++p.hist[size_t(bin)];
+        continue;
+      }
       const double d = dihedral_deg(v[e[0]], v[e[1]], v[e[2]], v[e[3]]);
-      p.dmin = std::min(p.dmin, d);
-      p.dmax = std::max(p.dmax, d);
+      if (d < p.dmin) p.dmin = d, p.dcmin_screen = std::cos(d * (kPi / 180.0)) - 1e-9;
+      if (d > p.dmax) p.dmax = d, p.dcmax_screen = std::cos(d * (kPi / 180.0)) + 1e-9;
       // An angle of exactly 60° computes as 59.99999999999999 or 60.00000000000001; the
       // 1e-7 nudge keeps such angles in one bin (the one starting at that value).
       if (d >= 0) ++p.hist[std::min<size_t>(89, size_t(d / 2.0 + 1e-7))];
@@ -55,10 +123,12 @@ void tet_chunk(const TetMesh& m, size_t begin, size_t end, Partial& p) {
         const Vec3d& b = v[f[size_t((c + 1) % 3)]];
         const Vec3d& d = v[f[size_t((c + 2) % 3)]];
         const Vec3d e1 = b - a, e2 = d - a;
-        const double cs = dot(e1, e2) / std::sqrt(dot(e1, e1) * dot(e2, e2));
-        // The 1e-9 margin dwarfs the ~1e-15 disagreement between the cosine and (3.2), so
+        const double dt = dot(e1, e2), n = dot(e1, e1) * dot(e2, e2);
+        // The corner's cosine dt/√n against the screens by squares (no root, no division).
+        // The 1e-9 margin dwarfs the ~1e-15 disagreement between that test and (3.2), so
         // the reported extremes are exactly the min/max of plane_deg over all corners.
-        if (!(std::fabs(cs) <= 1.5) || cs >= p.cmin_screen || cs <= p.cmax_screen) {
+        const bool in_range = n >= 0x1p-900 && n <= 0x1p900 && std::fabs(dt) <= 0x1p450;
+        if (!in_range || cosine_at_least(dt, n, p.cmin_screen) || cosine_at_least(-dt, n, -p.cmax_screen)) {
           const double ang = plane_deg(a, b, d);
           if (ang < p.pmin) p.pmin = ang, p.cmin_screen = std::cos(ang * (kPi / 180.0)) - 1e-9;
           if (ang > p.pmax) p.pmax = ang, p.cmax_screen = std::cos(ang * (kPi / 180.0)) + 1e-9;

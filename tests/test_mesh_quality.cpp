@@ -2,13 +2,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numeric>
+#include <random>
 
 #include "geometry/errors.hpp"
+#include "geometry/exact_orientation.hpp"
 #include "geometry/tet_measures.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "mesh/mesh_topology.hpp"
+#include "meshers/domains/shapes.hpp"
+#include "meshers/stuffing/graded_stuffer.hpp"
+#include "meshers/stuffing/uniform_stuffer.hpp"
 #include "support_cube_grid_mesh.hpp"
+#include "support_stuffing.hpp"
 
 namespace certimesh {
 namespace {
@@ -165,6 +172,103 @@ TEST(MeshQuality, TableMentionsEveryRow) {
   for (const char* s : {"tetrahedra", "dihedral angles (deg)", "45.0000 .. 90.0000", "closed 2-manifold", "yes",
                         "Euler characteristic"})
     EXPECT_NE(t.find(s), std::string::npos) << s << "\n" << t;
+}
+
+// The straightforward computation measure_quality's shortcuts (cosine bins, screens by
+// squares, the exact predicate's filter) must reproduce bit for bit: atan2 of every angle,
+// its bin from the degrees, the extremes over all of them, and the exact orientation.
+struct ReferenceAngles {
+  double dmin = INFINITY, dmax = -INFINITY, pmin = INFINITY, pmax = -INFINITY, emin = INFINITY, emax = -INFINITY;
+  std::array<int64_t, 90> hist{};
+  int64_t inverted = 0;
+};
+
+ReferenceAngles reference_angles(const TetMesh& m) {
+  ReferenceAngles r;
+  for (const auto& T : m.tets) {
+    std::array<Vec3d, 4> v;
+    for (size_t i = 0; i < 4; ++i) v[i] = m.vertices[size_t(T[i])];
+    r.inverted += orient3d_exact(v[0], v[1], v[2], v[3]) <= 0;
+    for (const auto& e : kTetEdges) {
+      const double d = dihedral_deg(v[size_t(e[0])], v[size_t(e[1])], v[size_t(e[2])], v[size_t(e[3])]);
+      r.dmin = std::min(r.dmin, d);
+      r.dmax = std::max(r.dmax, d);
+      if (d >= 0) ++r.hist[std::min<size_t>(89, size_t(d / 2.0 + 1e-7))];
+    }
+    for (const auto& f : kTetFaces)
+      for (size_t c = 0; c < 3; ++c) {
+        const double a = plane_deg(v[size_t(f[c])], v[size_t(f[(c + 1) % 3])], v[size_t(f[(c + 2) % 3])]);
+        r.pmin = std::min(r.pmin, a);
+        r.pmax = std::max(r.pmax, a);
+      }
+  }
+  for (const auto& b : m.boundary)
+    for (size_t c = 0; c < 3; ++c) {
+      const double a = plane_deg(m.vertices[size_t(b[c])], m.vertices[size_t(b[(c + 1) % 3])], m.vertices[size_t(b[(c + 2) % 3])]);
+      r.emin = std::min(r.emin, a);
+      r.emax = std::max(r.emax, a);
+    }
+  return r;
+}
+
+// Bitwise equality of doubles (NaN equal to NaN: the empty mesh's ranges).
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
+
+void expect_matches_reference(const TetMesh& m, const std::string& what) {
+  SCOPED_TRACE(what);
+  const ReferenceAngles r = reference_angles(m);
+  for (const int threads : {1, 3}) {
+    const MeshQuality q = measure_quality(m, threads);
+    const auto lo = [](double x) { return std::isinf(x) ? NAN : x; };
+    EXPECT_TRUE(same_bits(q.dihedral_deg.min, lo(r.dmin))) << q.dihedral_deg.min << " " << r.dmin;
+    EXPECT_TRUE(same_bits(q.dihedral_deg.max, lo(r.dmax))) << q.dihedral_deg.max << " " << r.dmax;
+    EXPECT_TRUE(same_bits(q.plane_deg.min, lo(r.pmin))) << q.plane_deg.min << " " << r.pmin;
+    EXPECT_TRUE(same_bits(q.plane_deg.max, lo(r.pmax))) << q.plane_deg.max << " " << r.pmax;
+    EXPECT_TRUE(same_bits(q.exposed_plane_deg.min, lo(r.emin))) << q.exposed_plane_deg.min << " " << r.emin;
+    EXPECT_TRUE(same_bits(q.exposed_plane_deg.max, lo(r.emax))) << q.exposed_plane_deg.max << " " << r.emax;
+    EXPECT_EQ(q.dihedral_histogram_2deg, r.hist);
+    EXPECT_EQ(q.inverted_tetrahedra, r.inverted);
+  }
+}
+
+// A tetrahedron whose dihedral angle at edge (0,0,0)-(0,0,1) is theta degrees, scaled by s.
+std::array<Vec3d, 4> dihedral_tet(double theta_deg, double s) {
+  const double t = theta_deg * (kPi / 180.0);
+  return {{{0, 0, 0}, {0, 0, s}, {s, 0, 0.3 * s}, {s * std::cos(t), s * std::sin(t), 0.6 * s}}};
+}
+
+TEST(MeshQuality, MatchesTheStraightforwardComputation) {
+  // Meshes of both meshers: many exact 45°, 60° and 90° angles (60° and 90° sit 2e-7° from a
+  // bin edge), and graded ones with every angle in between.
+  const auto sphere = make_shape("sphere"), torus = make_shape("torus");
+  expect_matches_reference(stuffing::stuff_uniform(*sphere, test_support::row_options(2, 0.15)).mesh, "uniform sphere");
+  expect_matches_reference(stuffing::stuff_graded(*sphere, test_support::row_options(2, 0.1)).mesh, "graded sphere");
+  expect_matches_reference(stuffing::stuff_graded(*torus, test_support::row_options(3, 0.12)).mesh, "graded torus");
+  expect_matches_reference(cube_grid_mesh(9, 7, 5, 0.1), "cube grid");
+  // The cube grid jittered (some tetrahedra inverted, angles anywhere in [0°, 180°]).
+  TetMesh jittered = cube_grid_mesh(12, 10, 8);
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> jitter(-0.45, 0.45);
+  for (Vec3d& p : jittered.vertices) p = p + Vec3d{jitter(rng), jitter(rng), jitter(rng)};
+  expect_matches_reference(jittered, "jittered grid");
+  // Single tetrahedra: dihedral angles on the bin edges (2k − 2e-7)° and within 1e-12° of
+  // them, at ordinary, tiny and huge scales (outside the cosine's range: the exact path),
+  // and degenerate ones (a repeated vertex, a flat tetrahedron).
+  TetMesh edges;
+  for (int k = 1; k < 90; ++k)
+    for (const double off : {-1e-9, -1e-12, 0.0, 1e-12, 1e-9})
+      for (const double s : {1.0, 0x1p-400, 0x1p400, 3e-3}) {
+        const auto p = dihedral_tet(2.0 * k - 2e-7 + off, s);
+        const int32_t o = int32_t(edges.vertices.size());
+        edges.vertices.insert(edges.vertices.end(), p.begin(), p.end());
+        edges.tets.push_back({o, o + 1, o + 2, o + 3});
+      }
+  const int32_t o = int32_t(edges.vertices.size());
+  edges.vertices.insert(edges.vertices.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.5, 1}});
+  edges.tets.push_back({o, o + 1, o + 2, o + 3});  // flat
+  edges.tets.push_back({o, o + 1, o + 1, o + 4});  // a repeated vertex
+  edges.boundary = boundary_faces(edges);
+  expect_matches_reference(edges, "single tetrahedra");
 }
 
 TEST(MeshQuality, ResultDoesNotDependOnChunking) {
