@@ -46,11 +46,23 @@ bool boxes_meet(const Vec3d& lo, const Vec3d& hi, const Vec3d& qlo, const Vec3d&
   return lo.x <= qhi.x && qlo.x <= hi.x && lo.y <= qhi.y && qlo.y <= hi.y && lo.z <= qhi.z && qlo.z <= hi.z;
 }
 
-}  // namespace
-
-bool clear_of_triangle(const Vec3d& p, const std::array<Vec3d, 3>& c, double r) {
+// The bounding box of a triangle's corners (exact min and max).
+std::array<Vec3d, 2> triangle_box(const std::array<Vec3d, 3>& c) {
+  std::array<Vec3d, 2> box;
   for (int a = 0; a < 3; ++a)
-    if (p[a] + r < std::min(c[0][a], std::min(c[1][a], c[2][a])) || p[a] - r > std::max(c[0][a], std::max(c[1][a], c[2][a]))) return true;
+    box[0][a] = std::min(c[0][a], std::min(c[1][a], c[2][a])), box[1][a] = std::max(c[0][a], std::max(c[1][a], c[2][a]));
+  return box;
+}
+
+// Is p more than r outside the box along some axis?
+bool outside_box(const Vec3d& p, const std::array<Vec3d, 2>& box, double r) {
+  for (int a = 0; a < 3; ++a)
+    if (p[a] + r < box[0][a] || p[a] - r > box[1][a]) return true;
+  return false;
+}
+
+// clear_of_triangle's test by the plane, for p inside the widened box.
+bool clear_of_plane(const Vec3d& p, const std::array<Vec3d, 3>& c, double r) {
   // The plane estimate h = n·(p − c0) is off by a few ulps of |e1||e2||p − c0|, that is by
   // about 1e-12 of the coordinates once sin θ ≥ 1e-3 (|n|² ≥ 1e-6 |e1|²|e2|²): r is 1e-10.
   const Vec3d e1 = c[1] - c[0], e2 = c[2] - c[0], n = cross(e1, e2);
@@ -58,6 +70,16 @@ bool clear_of_triangle(const Vec3d& p, const std::array<Vec3d, 3>& c, double r) 
   if (!(nn >= 1e-6 * dot(e1, e1) * dot(e2, e2))) return false;
   const double h = dot(n, p - c[0]);
   return h * h > 4 * r * r * nn;
+}
+
+}  // namespace
+
+bool clear_of_triangle(const Vec3d& p, const std::array<Vec3d, 3>& c, double r) {
+  return outside_box(p, triangle_box(c), r) || clear_of_plane(p, c, r);
+}
+
+bool TriangleBvh::clear_of_slot(const Vec3d& p, int32_t k, double r) const {
+  return outside_box(p, boxes_[size_t(k)], r) || clear_of_plane(p, corners_[size_t(k)], r);
 }
 
 Vec3d closest_point_on_triangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
@@ -115,10 +137,12 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
     corners_[k] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
   }
   planes_.resize(size_t(n));
+  boxes_.resize(size_t(n));
   for (int32_t k = 0; k < n; ++k) {
     const auto& c = corners_[k];
     const Vec3d nrm = cross(c[1] - c[0], c[2] - c[0]);
     planes_[k] = {nrm, norm(nrm), norm(c[1] - c[0]), norm(c[2] - c[0])};
+    boxes_[size_t(k)] = triangle_box(c);
   }
   // Boxes bottom-up (children follow their parent): a leaf's from its corners, an inner
   // node's from its children's, the same numbers as from all its corners (min and max).
@@ -321,7 +345,7 @@ double TriangleBvh::clearance(const Vec3d& p) const { return 1e-10 * std::max(sc
 
 bool TriangleBvh::clear_of_surface(const Vec3d& p) const {
   const double r = clearance(p);
-  return every_slot_near(p - Vec3d{r, r, r}, p + Vec3d{r, r, r}, [&](int32_t k) { return clear_of_triangle(p, corners_[k], r); });
+  return every_slot_near(p - Vec3d{r, r, r}, p + Vec3d{r, r, r}, [&](int32_t k) { return clear_of_slot(p, k, r); });
 }
 
 std::optional<int> TriangleBvh::certified_crossings(const Vec3d& a, const Vec3d& b) const {
@@ -332,12 +356,10 @@ std::optional<int> TriangleBvh::certified_crossings(const Vec3d& a, const Vec3d&
   const Vec3d shi{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
   int count = 0;
   const bool certain = every_slot_near(slo - Vec3d{r, r, r}, shi + Vec3d{r, r, r}, [&](int32_t k) {
+    if (!clear_of_slot(a, k, ra) || !clear_of_slot(b, k, rb)) return false;
+    const auto& box = boxes_[size_t(k)];
+    if (!boxes_meet(box[0], box[1], slo, shi)) return true;
     const auto& c = corners_[k];
-    if (!clear_of_triangle(a, c, ra) || !clear_of_triangle(b, c, rb)) return false;
-    Vec3d tlo = c[0], thi = c[0];
-    for (int v = 1; v < 3; ++v)
-      for (int x = 0; x < 3; ++x) tlo[x] = std::min(tlo[x], c[v][x]), thi[x] = std::max(thi[x], c[v][x]);
-    if (!boxes_meet(tlo, thi, slo, shi)) return true;
     // Which side of the triangle's plane each endpoint lies (+1: the front).
     const int sa = orient3d_sign(c[0], c[1], c[2], a), sb = orient3d_sign(c[0], c[1], c[2], b);
     if (sa == 0 || sb == 0) return false;  // an endpoint on the plane

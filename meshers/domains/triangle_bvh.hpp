@@ -93,6 +93,11 @@ class TriangleBvh {
     double n_len, e1_len, e2_len;
   };
   std::vector<Plane> planes_;
+  // Per leaf slot, its triangle's box (lo, hi: the corners' exact min and max), which the
+  // sign queries read before the corners.
+  std::vector<std::array<Vec3d, 2>> boxes_;
+  // clear_of_triangle(p, corners(k), r), its box test on boxes_.
+  bool clear_of_slot(const Vec3d& p, int32_t k, double r) const;
   double scale_ = 0;   // the largest |coordinate| of a corner
   double extent_ = 0;  // the root box's |Δx| + |Δy| + |Δz|, at least any node's
   enum class HitTest { kMissed, kHit, kUnsure };
