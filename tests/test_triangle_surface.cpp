@@ -139,17 +139,27 @@ TEST(TriangleBvh, SegmentHitsEqualBruteForce) {
   const TriangleBvh bvh(s.v, s.t);
   const auto pts = random_points(1000, 1.5, 2);
   std::vector<TriangleBvh::Hit> hits;
-  int with_hits = 0;
+  int with_hits = 0, short_with_hits = 0;
+  // Long random segments, and short ones along an axis (a lattice edge: a box thin in two
+  // axes, which most triangles' boxes near it miss).
+  std::vector<std::pair<Vec3d, Vec3d>> segments;
   for (size_t k = 0; k + 1 < pts.size(); k += 2) {
-    ASSERT_TRUE(bvh.segment_hits(pts[k], pts[k + 1], hits));
+    segments.push_back({pts[k], pts[k + 1]});
+    const Vec3d step = 0.05 * Vec3d{double(k % 3 == 0), double(k % 3 == 1), double(k % 3 == 2)};
+    segments.push_back({pts[k], pts[k] + step});
+    segments.push_back({0.8 * pts[k + 1], 0.8 * pts[k + 1] - step});
+  }
+  for (size_t q = 0; q < segments.size(); ++q) {
+    const auto& [p0, p1] = segments[q];
+    ASSERT_TRUE(bvh.segment_hits(p0, p1, hits));
     // Brute force: signed volumes of both endpoints and the three edge tests.
     std::vector<std::pair<double, int32_t>> ref;
     for (int32_t i = 0; i < int32_t(s.t.size()); ++i) {
       const Vec3d a = s.v[s.t[i][0]], b = s.v[s.t[i][1]], c = s.v[s.t[i][2]];
-      const Vec3d n = cross(b - a, c - a), d = pts[k + 1] - pts[k];
-      const double va = dot(n, pts[k] - a), vb = dot(n, pts[k + 1] - a);
+      const Vec3d n = cross(b - a, c - a), d = p1 - p0;
+      const double va = dot(n, p0 - a), vb = dot(n, p1 - a);
       if ((va > 0) == (vb > 0)) continue;
-      const double w0 = triple(d, a - pts[k], b - pts[k]), w1 = triple(d, b - pts[k], c - pts[k]), w2 = triple(d, c - pts[k], a - pts[k]);
+      const double w0 = triple(d, a - p0, b - p0), w1 = triple(d, b - p0, c - p0), w2 = triple(d, c - p0, a - p0);
       if ((w0 > 0 && w1 > 0 && w2 > 0) || (w0 < 0 && w1 < 0 && w2 < 0)) ref.push_back({va / (va - vb), i});
     }
     std::sort(ref.begin(), ref.end());
@@ -159,8 +169,10 @@ TEST(TriangleBvh, SegmentHitsEqualBruteForce) {
       EXPECT_NEAR(hits[h].t, ref[h].first, 1e-12);
     }
     with_hits += !hits.empty();
+    short_with_hits += q % 3 != 0 && !hits.empty();
   }
   EXPECT_GT(with_hits, 100);
+  EXPECT_GT(short_with_hits, 10);
 }
 
 TEST(FastWindingNumber, MatchesTheExactSumAndDecidesTheSideCorrectly) {
@@ -526,6 +538,12 @@ TEST(TriangleBvh, CertifiedCrossingsCountTheWindingNumberChange) {
   EXPECT_EQ(bvh.certified_crossings({0, 0.1, 0.2}, {1, 0.1, 0.2}), std::optional<int>(-1));  // leaves through the front
   EXPECT_EQ(bvh.certified_crossings({1, 0.1, 0.2}, {0, 0.1, 0.2}), std::optional<int>(1));
   EXPECT_EQ(bvh.certified_crossings({1, 0.1, 0.2}, {-1, 0.1, 0.2}), std::optional<int>(0));
+  // An endpoint within its clearance (about 5e-11 here) of a face that the segment's own box
+  // misses, the face just beyond that endpoint: not certified either, at either end.
+  EXPECT_FALSE(bvh.certified_crossings({0.1, 0.2, 0.5 + 3e-11}, {0.1, 0.2, 0.9}));
+  EXPECT_FALSE(bvh.certified_crossings({0.1, 0.2, -0.9}, {0.1, 0.2, -0.5 - 3e-11}));
+  EXPECT_EQ(bvh.certified_crossings({0.1, 0.2, 0.5 + 1e-6}, {0.1, 0.2, 0.9}), std::optional<int>(0));
+  EXPECT_EQ(bvh.certified_crossings({0.1, 0.2, -0.9}, {0.1, 0.2, -0.5 - 1e-6}), std::optional<int>(0));
   const Soup s = icosphere(2);
   const TriangleBvh sphere(s.v, s.t);
   const Vec3d centre = (1.0 / 3.0) * (s.v[s.t[0][0]] + s.v[s.t[0][1]] + s.v[s.t[0][2]]);

@@ -316,8 +316,14 @@ bool TriangleBvh::segment_hits(const Vec3d& a, const Vec3d& b, std::vector<Hit>&
   const Vec3d shi{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
   const double margin = 2.5e-9 * (len + extent_) + 8 * DBL_EPSILON * (scale_ + max_abs(a) + max_abs(b));
   const auto by_hit = [](const Hit& x, const Hit& y) { return x.t < y.t || (x.t == y.t && x.triangle < y.triangle); };
-  if (every_slot_near(slo - Vec3d{margin, margin, margin}, shi + Vec3d{margin, margin, margin},
-                      [&](int32_t k) { return test_triangle(a, b, d, len, k, hits) != HitTest::kUnsure; })) {
+  const Vec3d mlo = slo - Vec3d{margin, margin, margin}, mhi = shi + Vec3d{margin, margin, margin};
+  // A triangle whose box (its corners' exact min and max) misses [mlo, mhi] has no point in
+  // common with the segment: no crossing to find or to call unsure, so test_triangle is
+  // skipped there (most of a leaf's triangles for a short lattice edge, whose box is thin).
+  if (every_slot_near(mlo, mhi, [&](int32_t k) {
+        const auto& box = boxes_[size_t(k)];
+        return !boxes_meet(box[0], box[1], mlo, mhi) || test_triangle(a, b, d, len, k, hits) != HitTest::kUnsure;
+      })) {
     std::sort(hits.begin(), hits.end(), by_hit);
     return true;
   }
@@ -354,10 +360,16 @@ std::optional<int> TriangleBvh::certified_crossings(const Vec3d& a, const Vec3d&
   const double ra = clearance(a), rb = clearance(b), r = std::max(ra, rb);
   const Vec3d slo{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
   const Vec3d shi{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+  const Vec3d wlo = slo - Vec3d{r, r, r}, whi = shi + Vec3d{r, r, r};
   int count = 0;
-  const bool certain = every_slot_near(slo - Vec3d{r, r, r}, shi + Vec3d{r, r, r}, [&](int32_t k) {
-    if (!clear_of_slot(a, k, ra) || !clear_of_slot(b, k, rb)) return false;
+  const bool certain = every_slot_near(wlo, whi, [&](int32_t k) {
     const auto& box = boxes_[size_t(k)];
+    // A triangle box apart from [wlo, whi] along an axis is apart from a and b widened by
+    // their clearances (fl(a + ra) ≤ fl(shi + r): rounding is monotone), so both
+    // clear_of_slot tests below would pass by their box test, and the box misses [slo, shi]:
+    // the same answer, one box test in place of three.
+    if (!boxes_meet(box[0], box[1], wlo, whi)) return true;
+    if (!clear_of_slot(a, k, ra) || !clear_of_slot(b, k, rb)) return false;
     if (!boxes_meet(box[0], box[1], slo, shi)) return true;
     const auto& c = corners_[k];
     // Which side of the triangle's plane each endpoint lies (+1: the front).
