@@ -551,6 +551,36 @@ TEST(TriangleBvh, CertifiedCrossingsCountTheWindingNumberChange) {
   EXPECT_FALSE(sphere.certified_crossings({0, 0, 0}, centre));
 }
 
+TEST(TriangleBvh, SideOfPlaneIsTheExactOrientation) {
+  // Points on, a few ulps off and far off each slot's plane (corners, edge and interior
+  // points, scaled to tiny and huge coordinates): the stored-normal filter agrees with
+  // orient3d_sign everywhere, the zeros included.
+  for (const double scale : {1.0, 0x1p-300, 0x1p300}) {
+    Soup s = icosphere(2, 1, {0.1, -0.2, 0.05}, 0.15);
+    for (Vec3d& v : s.v) v = scale * v;
+    const TriangleBvh bvh(s.v, s.t);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> uni(-0.5, 1.5);
+    int zeros = 0, signs = 0;
+    for (int32_t k = 0; k < int32_t(s.t.size()); ++k) {
+      const auto& c = bvh.corners(k);
+      for (int q = 0; q < 12; ++q) {
+        Vec3d p = q < 3 ? c[size_t(q)] : lerp(c[0], lerp(c[1], c[2], uni(rng)), uni(rng));
+        if (q >= 8) p = lerp(p, c[0] + cross(c[1] - c[0], c[2] - c[0]), (q - 8) * 1e-3);
+        for (int steps = 0; steps < 3; ++steps) {
+          const int want = orient3d_sign(c[0], c[1], c[2], p);
+          ASSERT_EQ(bvh.side_of_plane(k, p), want) << "slot " << k << " scale " << scale;
+          zeros += want == 0;
+          signs += want != 0;
+          p.z = std::nextafter(p.z, INFINITY);
+        }
+      }
+    }
+    EXPECT_GT(zeros, 100);
+    EXPECT_GT(signs, 1000);
+  }
+}
+
 TEST(TriangleSurface, SignIsZeroExactlyWhereTheValueIs) {
   // Points on the triangles (corners, edge points, interior points) and a few ulps off them
   // along the normal: sign() and value() agree on positive, negative and zero.

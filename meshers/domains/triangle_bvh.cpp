@@ -138,11 +138,17 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
   }
   planes_.resize(size_t(n));
   boxes_.resize(size_t(n));
+  permanents_.resize(size_t(n));
   for (int32_t k = 0; k < n; ++k) {
     const auto& c = corners_[k];
-    const Vec3d nrm = cross(c[1] - c[0], c[2] - c[0]);
+    const Vec3d u = c[1] - c[0], v = c[2] - c[0];
+    const Vec3d nrm = cross(u, v);
     planes_[k] = {nrm, norm(nrm), norm(c[1] - c[0]), norm(c[2] - c[0])};
     boxes_[size_t(k)] = triangle_box(c);
+    bool in_range = true;
+    for (const double x : {u.x, u.y, u.z, v.x, v.y, v.z}) in_range &= x == 0 || (std::fabs(x) >= 0x1p-320 && std::fabs(x) <= 0x1p320);
+    permanents_[size_t(k)] = {{std::fabs(u.y * v.z) + std::fabs(u.z * v.y), std::fabs(u.z * v.x) + std::fabs(u.x * v.z), std::fabs(u.x * v.y) + std::fabs(u.y * v.x)},
+                              in_range};
   }
   // Boxes bottom-up (children follow their parent): a leaf's from its corners, an inner
   // node's from its children's, the same numbers as from all its corners (min and max).
@@ -354,6 +360,30 @@ bool TriangleBvh::clear_of_surface(const Vec3d& p) const {
   return every_slot_near(p - Vec3d{r, r, r}, p + Vec3d{r, r, r}, [&](int32_t k) { return clear_of_slot(p, k, r); });
 }
 
+int TriangleBvh::side_of_plane(int32_t k, const Vec3d& p) const {
+  // orient3d_sign's filter (geometry/exact_orientation.hpp) evaluated as n·w, n = u × v
+  // stored: the same differences, products, one difference, products with w and two sums,
+  // each monomial through the same 8 roundings, so the same bound C·P holds with the
+  // permanent P = Σ |w_k|(|u_i v_j| + |u_j v_i|), and the same range guard. Within the bound
+  // (or out of range) orient3d_sign decides: the exact sign either way.
+  const PlanePermanent& pp = permanents_[size_t(k)];
+  const auto& c = corners_[size_t(k)];
+  const Vec3d w = p - c[0];
+  bool in_range = pp.in_range;
+  for (const double x : {w.x, w.y, w.z}) in_range &= x == 0 || (std::fabs(x) >= 0x1p-320 && std::fabs(x) <= 0x1p320);
+  if (in_range) {
+    const Vec3d& n = planes_[size_t(k)].n;
+    const double det = n.x * w.x + n.y * w.y + n.z * w.z;
+    const double permanent = pp.parts.x * std::fabs(w.x) + pp.parts.y * std::fabs(w.y) + pp.parts.z * std::fabs(w.z);
+    constexpr double u = 0x1p-53;
+    constexpr double C = (8 + 256 * u) * u;
+    const double bound = C * permanent;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  return orient3d_sign(c[0], c[1], c[2], p);
+}
+
 std::optional<int> TriangleBvh::certified_crossings(const Vec3d& a, const Vec3d& b) const {
   // Every triangle within r of an endpoint is examined (their clearance), and every
   // triangle that can meet the segment lies in a leaf whose box meets the segment's box.
@@ -373,7 +403,7 @@ std::optional<int> TriangleBvh::certified_crossings(const Vec3d& a, const Vec3d&
     if (!boxes_meet(box[0], box[1], slo, shi)) return true;
     const auto& c = corners_[k];
     // Which side of the triangle's plane each endpoint lies (+1: the front).
-    const int sa = orient3d_sign(c[0], c[1], c[2], a), sb = orient3d_sign(c[0], c[1], c[2], b);
+    const int sa = side_of_plane(k, a), sb = side_of_plane(k, b);
     if (sa == 0 || sb == 0) return false;  // an endpoint on the plane
     if (sa == sb) return true;
     // The segment crosses the plane: inside the triangle exactly when the line through it

@@ -66,6 +66,9 @@ class TriangleBvh {
   // Is p clear of every triangle, so that closest(p).distance_sq is surely positive? False
   // when unsure (p within clearance(p) of a triangle, or near a sliver's bounding box).
   bool clear_of_surface(const Vec3d& p) const;
+  // orient3d_sign(c0, c1, c2, p) for the corners c of leaf slot k (exact: +1 on the front
+  // of the triangle's plane), mostly from the slot's stored normal.
+  int side_of_plane(int32_t slot, const Vec3d& p) const;
   // The margin of the two tests above: 1e-10 of the largest coordinate magnitude of the
   // triangles and p, some 10⁵ times the rounding error of a computed closest point.
   double clearance(const Vec3d& p) const;
@@ -96,6 +99,14 @@ class TriangleBvh {
   // Per leaf slot, its triangle's box (lo, hi: the corners' exact min and max), which the
   // sign queries read before the corners.
   std::vector<std::array<Vec3d, 2>> boxes_;
+  // Per leaf slot, for side_of_plane: per component of n, |u_i v_j| + |u_j v_i| (u = c1 − c0,
+  // v = c2 − c0, the products of that component's two terms), and whether every nonzero
+  // component of u and v lies in orient3d_sign's range [2^-320, 2^320].
+  struct PlanePermanent {
+    Vec3d parts;
+    bool in_range;
+  };
+  std::vector<PlanePermanent> permanents_;
   // clear_of_triangle(p, corners(k), r), its box test on boxes_.
   bool clear_of_slot(const Vec3d& p, int32_t k, double r) const;
   double scale_ = 0;   // the largest |coordinate| of a corner
