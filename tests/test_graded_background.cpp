@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 
+#include "geometry/bcc_lattice.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/stuffing/graded_background.hpp"
 
@@ -249,4 +250,34 @@ TEST(GradedBackground, KindNames) {
   EXPECT_EQ(kind_name(BackgroundKind::Bisected), "bisected");
   EXPECT_EQ(kind_name(BackgroundKind::Quadrisected), "quadrisected");
   EXPECT_EQ(kind_name(BackgroundKind::HalfPyramid), "half-pyramid");
+}
+
+TEST(GradedBackground, EveryBccTetrahedronHasTheRoleItsCodeSays) {
+  // The stencil pass reads a BCC tetrahedron's orientation and vertex order off its role
+  // code (bcc_role): in that order its vertices must be an octant corner (the anchor) plus
+  // the orientation's offsets scaled to the octant, and every other kind has no code.
+  std::mt19937_64 rng(2027);
+  int64_t checked = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Vec3i> leaves;
+    for (int i = 0; i < 1 + int(rng() % 10); ++i) leaves.push_back({int64_t(rng() % 16) - 8, int64_t(rng() % 16), int64_t(rng() % 16) - 3});
+    const GradedOctree t(leaves);
+    const BackgroundGrid g = graded_background(t);
+    ASSERT_EQ(g.bcc_roles.size(), g.tets.size());
+    for (size_t k = 0; k < g.tets.size(); ++k) {
+      if (g.kinds[k] != BackgroundKind::BCC) {
+        EXPECT_EQ(g.bcc_roles[k], kNotBcc);
+        continue;
+      }
+      const BccRole& r = bcc_role(g.bcc_roles[k]);
+      std::array<Vec3i, 4> v;
+      for (int i = 0; i < 4; ++i) v[size_t(i)] = g.vertices[size_t(g.tets[k][size_t(r.order[size_t(i)])])];
+      const int64_t s = GradedOctree::width(g.levels[k]) / 2;
+      const auto& off = bcc::kOrientations[size_t(r.orientation)].offset;
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(v[size_t(i)] - v[0], s * off[size_t(i)]) << "tetrahedron " << k << ", vertex " << i;
+      for (int a = 0; a < 3; ++a) EXPECT_EQ(((v[0][a] % (2 * s)) + 2 * s) % (2 * s), 0) << "the anchor is not an octant corner";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
 }

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "geometry/bcc_lattice.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
 
@@ -11,11 +12,37 @@ namespace {
 // Octants per slab of the parallel pass.
 constexpr int64_t kSlab = 256;
 
+constexpr int kSquare[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // a square's corners in cyclic order
+
+// The corner bits (GradedOctree::vertex) of corner i, in cyclic order, of an octant's face
+// across axis a on side t.
+int face_corner(int a, int t, int i) { return t << a | kSquare[i][0] << (a + 1) % 3 | kSquare[i][1] << (a + 2) % 3; }
+
+// The BCC tetrahedron's role code for face axis a and face edge i (only the octant below a
+// shared face, t = 1, makes one).
+uint8_t bcc_role_code(int a, int i) { return uint8_t(4 * a + i); }
+
+// A BCC tetrahedron given by coordinates, its two octant corners first: its role (the one
+// (anchor, orientation) pair of bcc_lattice.hpp, anchored at the lower corner).
+BccRole bcc_role_of(const std::array<Vec3i, 4>& t) {
+  const Vec3i v = t[1] - t[0];
+  const int axis = v.x != 0 ? 0 : (v.y != 0 ? 1 : 2);
+  const int lo = v[axis] > 0 ? 0 : 1;
+  const int64_t s = (v[axis] < 0 ? -v[axis] : v[axis]) / 2;
+  for (int q = 0; q < 4; ++q) {
+    const auto& off = bcc::kOrientations[size_t(4 * axis + q)].offset;
+    for (int sw = 0; sw < 2; ++sw)
+      if (t[size_t(2 + sw)] - t[size_t(lo)] == s * off[2] && t[size_t(3 - sw)] - t[size_t(lo)] == s * off[3]) return {4 * axis + q, {lo, 1 - lo, 2 + sw, 3 - sw}};
+  }
+  throw std::logic_error("graded background: a BCC tetrahedron matches no orientation");
+}
+
 // One slab's tetrahedra. A vertex reference is a vertex id, or −(k + 1) for the slab's k-th
 // new vertex (a fan centre on the roots' boundary, see below).
 struct Slab {
   std::vector<std::array<int32_t, 4>> tets;
   std::vector<BackgroundKind> kinds;
+  std::vector<uint8_t> bcc_roles;
   std::vector<Vec3i> new_vertices;
 };
 
@@ -31,12 +58,14 @@ struct Emitter {
   const std::vector<std::vector<std::array<int32_t, 9>>>& octant;  // per level and octant id: vertex ids (GradedOctree::vertex order)
   const std::vector<std::vector<uint8_t>>& children;                // per level and octant id: bit k set iff child k exists
 
-  void emit(Slab& out, V a, V b, V c, V d, BackgroundKind kind) const {
+  // bcc_role: the role code of a BCC tetrahedron (a, b its octant corners), else kNotBcc.
+  void emit(Slab& out, V a, V b, V c, V d, BackgroundKind kind, uint8_t bcc_role = kNotBcc) const {
     const int64_t o = orient6(a.p, b.p, c.p, d.p);
     if (o == 0) throw std::logic_error("graded background: a flat tetrahedron");
     if (o < 0) std::swap(c, d);
     out.tets.push_back({a.id, b.id, c.id, d.id});
     out.kinds.push_back(kind);
+    out.bcc_roles.push_back(bcc_role);
   }
 
   // Starts loading the table slots octant_tets(L, id) reads first (its same-size
@@ -58,7 +87,6 @@ struct Emitter {
 
   // Fig. 3.23 for the level-L octant with id `id`.
   void octant_tets(int L, int32_t id, Slab& out) const {
-    constexpr int bc[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // a square's corners in cyclic order
     const Vec3i& K = tree.level(L)[size_t(id)];
     const auto& ids = octant[size_t(L)][size_t(id)];
     const int64_t W = GradedOctree::width(L), half = W / 2;
@@ -105,7 +133,6 @@ struct Emitter {
     for (int a = 0; a < 3; ++a)
       for (int t = 0; t < 2; ++t) neighbour_id[a][t] = level.find(neighbour[a][t]);
     for (int a = 0; a < 3; ++a) {
-      const int b = (a + 1) % 3, e = (a + 2) % 3;
       for (int t = 0; t < 2; ++t) {
         V d{centre_id[a][t], face_centre[a][t]};
         const int32_t id2 = neighbour_id[a][t];
@@ -113,7 +140,7 @@ struct Emitter {
         V q[4], m[4];
         int qk[4];
         for (int i = 0; i < 4; ++i) {
-          qk[i] = (t << a) | (bc[i][0] << b) | (bc[i][1] << e);
+          qk[i] = face_corner(a, t, i);
           q[i] = {ids[size_t(qk[i])], GradedOctree::vertex(L, K, qk[i])};
         }
         for (int i = 0; i < 4; ++i) {
@@ -138,7 +165,7 @@ struct Emitter {
             for (int i = 0; i < 4; ++i) {
               const V &p0 = q[i], &p1 = q[(i + 1) % 4];
               if (m[i].id < 0) {
-                emit(out, p0, p1, c, c2, BackgroundKind::BCC);
+                emit(out, p0, p1, c, c2, BackgroundKind::BCC, bcc_role_code(a, i));
               } else {
                 emit(out, p0, m[i], c, c2, BackgroundKind::Bisected);
                 emit(out, p1, m[i], c, c2, BackgroundKind::Bisected);
@@ -184,6 +211,24 @@ std::string_view kind_name(BackgroundKind k) {
   return "?";
 }
 
+const BccRole& bcc_role(uint8_t code) {
+  // The level-0 octant at the origin's BCC tetrahedra, as octant_tets makes them.
+  static const std::array<BccRole, 12> roles = [] {
+    std::array<BccRole, 12> r{};
+    const Vec3i c = GradedOctree::centre(0, {0, 0, 0});
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < 4; ++i) {
+        std::array<Vec3i, 4> t{GradedOctree::vertex(0, {0, 0, 0}, face_corner(a, 1, i)), GradedOctree::vertex(0, {0, 0, 0}, face_corner(a, 1, (i + 1) % 4)), c,
+                               c + axis_vector(a, GradedOctree::width(0))};
+        if (orient6(t[0], t[1], t[2], t[3]) < 0) std::swap(t[2], t[3]);
+        r[bcc_role_code(a, i)] = bcc_role_of(t);
+      }
+    return r;
+  }();
+  if (code >= roles.size()) throw std::logic_error("graded background: not a BCC role code");
+  return roles[code];
+}
+
 BackgroundGrid graded_background(const GradedOctree& tree) {
   // The vertices: every corner and centre of every octant (ids in insertion order).
   PointIndex vertices;
@@ -214,6 +259,7 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
   BackgroundGrid out;
   out.tets.reserve(size_t(tree.octant_count()) * 14);
   out.kinds.reserve(out.tets.capacity());
+  out.bcc_roles.reserve(out.tets.capacity());
   out.levels.reserve(out.tets.capacity());
   PointIndex fan_centres;
   for (int L = 0; L <= tree.top_level(); ++L) {
@@ -224,6 +270,7 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       Slab& s = slabs[size_t(b / kSlab)];
       s.tets.reserve(size_t(16 * (e - b)));  // 13-14 per octant on the bench's inputs
       s.kinds.reserve(s.tets.capacity());
+      s.bcc_roles.reserve(s.tets.capacity());
       constexpr int64_t kAhead = 2;  // octants whose look-ups load while one is meshed
       for (int64_t i = b; i < e; ++i) {
         if (i + kAhead < e) emitter.prefetch(L, order[size_t(i + kAhead)]);
@@ -240,6 +287,7 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
         out.tets.push_back(t);
       }
       out.kinds.insert(out.kinds.end(), s.kinds.begin(), s.kinds.end());
+      out.bcc_roles.insert(out.bcc_roles.end(), s.bcc_roles.begin(), s.bcc_roles.end());
       out.levels.insert(out.levels.end(), s.kinds.size(), int8_t(L));
     }
   }

@@ -35,12 +35,28 @@ inline constexpr int kBackgroundKinds = 4;
 // same for every thread count.
 struct BackgroundGrid {
   std::vector<Vec3i> vertices;               // leaf-lattice doubled coordinates, (z, y, x) order
-  std::vector<std::array<int32_t, 4>> tets;  // vertex ids, positively oriented
+  // Vertex ids, positively oriented; a BCC tetrahedron's two octant corners first and the
+  // two centres last (the stencil pass reads its orientation off that order).
+  std::vector<std::array<int32_t, 4>> tets;
   std::vector<BackgroundKind> kinds;         // per tetrahedron
+  std::vector<uint8_t> bcc_roles;            // per tetrahedron: a BCC one's bcc_role code, else kNotBcc
   std::vector<int8_t> levels;                // log2(width / w) of the octant that created it
   LeafPoints leaf_points;                    // per leaf: its corners' and centre's vertex ids
 };
 BackgroundGrid graded_background(const GradedOctree& tree);
+
+// A BCC background tetrahedron's place in the BCC grid: its bcc::kOrientations entry and,
+// per vertex of that entry, the index in the tetrahedron's ids of the vertex playing it.
+// Fig. 3.23 makes a BCC tetrahedron from an octant's face axis and an edge of that face,
+// and a translate or a scaling of the octant changes neither its orientation nor the order
+// of its vertices, so the 12 codes are worked out once and the stencil pass reads them in
+// place of matching coordinates.
+struct BccRole {
+  int orientation;
+  std::array<int, 4> order;
+};
+inline constexpr uint8_t kNotBcc = 0xFF;
+const BccRole& bcc_role(uint8_t code);  // code < 12
 
 // One background tetrahedron by its coordinates (tests, the proof's case model).
 struct BackgroundTet {

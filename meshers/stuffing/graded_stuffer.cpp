@@ -27,48 +27,6 @@ std::string where(const SparseLattice& g, int64_t i) {
   return "(" + std::to_string(w.x) + ", " + std::to_string(w.y) + ", " + std::to_string(w.z) + ")";
 }
 
-// A BCC background tetrahedron in the vertex order of its bcc::kOrientations entry: the
-// orientation id and the four vertices (corners of the octants first, then the centres).
-int bcc_orientation(const std::array<Vec3i, 4>& t, std::array<int, 4>& order) {
-  // The two pairs differing along one axis are the black edges; the pair of corners is the
-  // one whose coordinates are multiples of the octant width (the Z³ role).
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const Vec3i v = t[j] - t[i];
-      int axis = -1, nonzero = 0;
-      for (int a = 0; a < 3; ++a)
-        if (v[a] != 0) {
-          ++nonzero;
-          axis = a;
-        }
-      if (nonzero != 1) continue;
-      const int64_t W = v[axis] < 0 ? -v[axis] : v[axis];  // octant width (doubled units)
-      const int lo = v[axis] > 0 ? i : j, hi = lo == i ? j : i;
-      const Vec3i& anchor = t[lo];
-      // anchor ≡ 0 (mod W) per axis; W = 2^(L+1) is a mask test (an integer division per
-      // axis and candidate edge was a visible share of the stencil pass).
-      const bool power_of_two = (W & (W - 1)) == 0;
-      bool corner = true;
-      for (int a = 0; a < 3; ++a) corner &= power_of_two ? (anchor[a] & (W - 1)) == 0 : ((anchor[a] % W) + W) % W == 0;
-      if (!corner) continue;
-      int rest[2], n = 0;
-      for (int k = 0; k < 4; ++k)
-        if (k != i && k != j) rest[n++] = k;
-      const int64_t s = W / 2;
-      for (int q = 0; q < 4; ++q) {
-        const auto& off = bcc::kOrientations[4 * axis + q].offset;
-        for (int sw = 0; sw < 2; ++sw) {
-          const int r2 = rest[sw], r3 = rest[1 - sw];
-          if (t[r2] - anchor == s * off[2] && t[r3] - anchor == s * off[3]) {
-            order = {lo, hi, r2, r3};
-            return 4 * axis + q;
-          }
-        }
-      }
-    }
-  throw std::logic_error("graded stuffing: a BCC background tetrahedron matches no orientation");
-}
-
 }  // namespace
 
 StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, const StencilTable& table) {
@@ -254,10 +212,11 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
     if (bg.kinds[t] == BackgroundKind::BCC) {
       // One-sided, no + or 0 vertex: no stencil tetrahedron, whatever the orientation.
       if (!two_sides && s.digit[size_t(T[0])] + s.digit[size_t(T[1])] + s.digit[size_t(T[2])] + s.digit[size_t(T[3])] == 0) continue;
-      std::array<int, 4> ord;
-      const int o_id = bcc_orientation({bg.vertices[size_t(T[0])], bg.vertices[size_t(T[1])], bg.vertices[size_t(T[2])], bg.vertices[size_t(T[3])]}, ord);
+      // Its orientation and vertex order from the background grid (graded_background.hpp).
+      const BccRole& role = bcc_role(bg.bcc_roles[t]);
+      const int o_id = role.orientation;
       int64_t v[4];
-      for (int k = 0; k < 4; ++k) v[k] = T[size_t(ord[k])];
+      for (int k = 0; k < 4; ++k) v[k] = T[size_t(role.order[size_t(k)])];
       const int pattern = s.digit[v[0]] + 3 * s.digit[v[1]] + 9 * s.digit[v[2]] + 27 * s.digit[v[3]];
       stencil_tets(
           table, o_id, pattern, two_sides, vmap, v,
