@@ -52,11 +52,20 @@ struct V {
   Vec3i p;
 };
 
+// One level's octants by their place in (z, y, x) order, the order the pass meets them: the
+// pass reads their data in sequence, not scattered by CubeSet id (a cache miss per octant
+// and neighbour otherwise).
+struct Level {
+  std::vector<Vec3i> keys;                    // the octants' keys
+  std::vector<int32_t> place;                 // per CubeSet id: its place
+  std::vector<std::array<int32_t, 9>> ids;    // vertex ids (GradedOctree::vertex order)
+  std::vector<uint8_t> children;              // bit k set iff child k exists
+};
+
 struct Emitter {
   const GradedOctree& tree;
-  const PointIndex& vertices;                                       // every octant corner and centre
-  const std::vector<std::vector<std::array<int32_t, 9>>>& octant;  // per level and octant id: vertex ids (GradedOctree::vertex order)
-  const std::vector<std::vector<uint8_t>>& children;                // per level and octant id: bit k set iff child k exists
+  const PointIndex& vertices;        // every octant corner and centre
+  const std::vector<Level>& levels;
 
   // bcc_role: the role code of a BCC tetrahedron (a, b its octant corners), else kNotBcc.
   void emit(Slab& out, V a, V b, V c, V d, BackgroundKind kind, uint8_t bcc_role = kNotBcc) const {
@@ -71,8 +80,8 @@ struct Emitter {
   // Starts loading the table slots octant_tets(L, id) reads first (its same-size
   // neighbours, at level ≥ 1 its face centres and edge midpoints): called a few octants
   // ahead, so those cache misses overlap the work on the octants before.
-  void prefetch(int L, int32_t id) const {
-    const Vec3i& K = tree.level(L)[size_t(id)];
+  void prefetch(int L, int64_t i) const {
+    const Vec3i& K = levels[size_t(L)].keys[size_t(i)];
     for (int a = 0; a < 3; ++a)
       for (int t = 0; t < 2; ++t) tree.level(L).prefetch(K + axis_vector(a, t ? 1 : -1));
     if (L == 0) return;
@@ -85,10 +94,11 @@ struct Emitter {
         if (!((k >> a) & 1)) vertices.prefetch(GradedOctree::vertex(L, K, k) + axis_vector(a, half));
   }
 
-  // Fig. 3.23 for the level-L octant with id `id`.
-  void octant_tets(int L, int32_t id, Slab& out) const {
-    const Vec3i& K = tree.level(L)[size_t(id)];
-    const auto& ids = octant[size_t(L)][size_t(id)];
+  // Fig. 3.23 for the level-L octant at place i.
+  void octant_tets(int L, int64_t i_octant, Slab& out) const {
+    const Level& lv = levels[size_t(L)];
+    const Vec3i& K = lv.keys[size_t(i_octant)];
+    const auto& ids = lv.ids[size_t(i_octant)];
     const int64_t W = GradedOctree::width(L), half = W / 2;
     const Vec3i P = GradedOctree::min_corner(L, K);
     const V c{ids[8], GradedOctree::centre(L, K)};
@@ -131,7 +141,10 @@ struct Emitter {
       for (int i = 0; i < 12; ++i) mid_id[i] = vertices.find(edge_mid[i]);
     }
     for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) neighbour_id[a][t] = level.find(neighbour[a][t]);
+      for (int t = 0; t < 2; ++t) {
+        const int32_t id = level.find(neighbour[a][t]);
+        neighbour_id[a][t] = id < 0 ? -1 : lv.place[size_t(id)];
+      }
     for (int a = 0; a < 3; ++a) {
       for (int t = 0; t < 2; ++t) {
         V d{centre_id[a][t], face_centre[a][t]};
@@ -161,7 +174,7 @@ struct Emitter {
         }
         if (!centred) {
           if (id2 >= 0) {
-            const V c2{octant[size_t(L)][size_t(id2)][8], c.p + axis_vector(a, W)};
+            const V c2{lv.ids[size_t(id2)][8], c.p + axis_vector(a, W)};
             for (int i = 0; i < 4; ++i) {
               const V &p0 = q[i], &p1 = q[(i + 1) % 4];
               if (m[i].id < 0) {
@@ -190,7 +203,7 @@ struct Emitter {
             for (const V* p : {&p0, &p1}) {
               // The child at corner p: p's offset from P is 0 or W = 2^(L+1) per axis.
               const int k = int((p->p.x - P.x) >> (L + 1) | ((p->p.y - P.y) >> (L + 1)) << 1 | ((p->p.z - P.z) >> (L + 1)) << 2);
-              if (!(children[size_t(L)][size_t(id)] >> k & 1)) emit(out, *p, m[i], d, c, BackgroundKind::Quadrisected);
+              if (!(lv.children[size_t(i_octant)] >> k & 1)) emit(out, *p, m[i], d, c, BackgroundKind::Quadrisected);
             }
           }
         }
@@ -230,32 +243,37 @@ const BccRole& bcc_role(uint8_t code) {
 }
 
 BackgroundGrid graded_background(const GradedOctree& tree) {
-  // The vertices: every corner and centre of every octant (ids in insertion order).
+  // The vertices: every corner and centre of every octant (ids in insertion order, octants
+  // in (z, y, x) order per level: near keys one after another in the table).
   PointIndex vertices;
   vertices.reserve(size_t(tree.octant_count()) * 3);
-  std::vector<std::vector<std::array<int32_t, 9>>> octant(size_t(tree.top_level()) + 1);
+  std::vector<Level> levels(size_t(tree.top_level()) + 1);
   for (int L = 0; L <= tree.top_level(); ++L) {
-    const CubeSet& keys = tree.level(L);
-    octant[size_t(L)].resize(keys.size());
-    for (size_t id = 0; id < keys.size(); ++id) {
+    const CubeSet& set = tree.level(L);
+    Level& lv = levels[size_t(L)];
+    lv.place = zyx_ranks(set.keys());
+    lv.keys.resize(set.size());
+    for (size_t id = 0; id < set.size(); ++id) lv.keys[size_t(lv.place[id])] = set[id];
+    lv.ids.resize(set.size());
+    for (size_t i = 0; i < lv.keys.size(); ++i) {
       // The table slots of an octant two ahead start loading (its misses overlap these).
-      if (id + 2 < keys.size())
-        for (int k = 0; k < 9; ++k) vertices.prefetch(GradedOctree::vertex(L, keys[id + 2], k));
-      for (int k = 0; k < 9; ++k) octant[size_t(L)][id][size_t(k)] = vertices.insert(GradedOctree::vertex(L, keys[id], k)).first;
+      if (i + 2 < lv.keys.size())
+        for (int k = 0; k < 9; ++k) vertices.prefetch(GradedOctree::vertex(L, lv.keys[i + 2], k));
+      for (int k = 0; k < 9; ++k) lv.ids[i][size_t(k)] = vertices.insert(GradedOctree::vertex(L, lv.keys[i], k)).first;
     }
   }
   // Which children each octant has, from the level below (one look-up per octant there, in
   // place of one per quadrisected candidate in octant_tets).
-  std::vector<std::vector<uint8_t>> children(size_t(tree.top_level()) + 1);
-  children[0].assign(tree.level(0).size(), 0);
+  levels[0].children.assign(levels[0].keys.size(), 0);
   for (int L = 1; L <= tree.top_level(); ++L) {
-    children[size_t(L)].assign(tree.level(L).size(), 0);
-    for (const Vec3i& k : tree.level(L - 1)) {
+    Level& lv = levels[size_t(L)];
+    lv.children.assign(lv.keys.size(), 0);
+    for (const Vec3i& k : levels[size_t(L) - 1].keys) {
       const int32_t parent = tree.level(L).find({k.x >> 1, k.y >> 1, k.z >> 1});
-      if (parent >= 0) children[size_t(L)][size_t(parent)] |= uint8_t(1 << ((k.x & 1) | (k.y & 1) << 1 | (k.z & 1) << 2));
+      if (parent >= 0) lv.children[size_t(lv.place[size_t(parent)])] |= uint8_t(1 << ((k.x & 1) | (k.y & 1) << 1 | (k.z & 1) << 2));
     }
   }
-  const Emitter emitter{tree, vertices, octant, children};
+  const Emitter emitter{tree, vertices, levels};
   BackgroundGrid out;
   out.tets.reserve(size_t(tree.octant_count()) * 14);
   out.kinds.reserve(out.tets.capacity());
@@ -263,8 +281,7 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
   out.levels.reserve(out.tets.capacity());
   PointIndex fan_centres;
   for (int L = 0; L <= tree.top_level(); ++L) {
-    const std::vector<int32_t> order = tree.sorted_ids(L);
-    const int64_t n = int64_t(order.size());
+    const int64_t n = int64_t(levels[size_t(L)].keys.size());
     std::vector<Slab> slabs(size_t((n + kSlab - 1) / kSlab));
     parallel_chunks(n, evaluation_threads(), kSlab, [&](int64_t b, int64_t e) {
       Slab& s = slabs[size_t(b / kSlab)];
@@ -273,19 +290,21 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       s.bcc_roles.reserve(s.tets.capacity());
       constexpr int64_t kAhead = 2;  // octants whose look-ups load while one is meshed
       for (int64_t i = b; i < e; ++i) {
-        if (i + kAhead < e) emitter.prefetch(L, order[size_t(i + kAhead)]);
-        emitter.octant_tets(L, order[size_t(i)], s);
+        if (i + kAhead < e) emitter.prefetch(L, i + kAhead);
+        emitter.octant_tets(L, i, s);
       }
     });
     for (const Slab& s : slabs) {
       // The slab's new vertices get ids after every octant vertex.
       std::vector<int32_t> new_id(s.new_vertices.size());
       for (size_t k = 0; k < s.new_vertices.size(); ++k) new_id[k] = int32_t(vertices.size()) + fan_centres.insert(s.new_vertices[k]).first;
-      for (auto t : s.tets) {
-        for (int32_t& v : t)
-          if (v < 0) v = new_id[size_t(-v - 1)];
-        out.tets.push_back(t);
-      }
+      // Copied whole; only a slab with new vertices (rare) has references to resolve.
+      const size_t at = out.tets.size();
+      out.tets.insert(out.tets.end(), s.tets.begin(), s.tets.end());
+      if (!new_id.empty())
+        for (size_t k = at; k < out.tets.size(); ++k)
+          for (int32_t& v : out.tets[k])
+            if (v < 0) v = new_id[size_t(-v - 1)];
       out.kinds.insert(out.kinds.end(), s.kinds.begin(), s.kinds.end());
       out.bcc_roles.insert(out.bcc_roles.end(), s.bcc_roles.begin(), s.bcc_roles.end());
       out.levels.insert(out.levels.end(), s.kinds.size(), int8_t(L));
@@ -301,7 +320,7 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
     for (int32_t& v : t) v = rank[size_t(v)];
   out.leaf_points.resize(tree.level(0).size());
   for (size_t i = 0; i < out.leaf_points.size(); ++i)
-    for (int k = 0; k < kCubeProbes; ++k) out.leaf_points[i][size_t(k)] = rank[size_t(octant[0][i][size_t(k)])];
+    for (int k = 0; k < kCubeProbes; ++k) out.leaf_points[i][size_t(k)] = rank[size_t(levels[0].ids[size_t(levels[0].place[i])][size_t(k)])];
   return out;
 }
 
