@@ -192,6 +192,11 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   // every other kind whole in region 1 iff it has a + vertex, in region 2 iff it has a −
   // vertex; double-sided, one with four 0 vertices is a quadruple-zero tetrahedron, kept on
   // one side (resolve_quadruple_zero).
+  // Sized up front (no regrowth copies): at most every point and cut point is an output
+  // vertex; tetrahedra, a first size of one per background tetrahedron (one-sided meshes
+  // keep about half; a double-sided one that needs more grows as usual).
+  mesh.vertices.reserve(size_t(lat.size()) + s.cuts.size());
+  mesh.tets.reserve(bg.tets.size());
   OutputVertices<SparseLattice> vmap(s, lat, mesh.vertices);
   std::vector<QuadrupleZeroCandidate> qz;
   std::vector<SurfaceFace> faces;
@@ -203,6 +208,9 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
     for (int fc = 0; fc < 4; ++fc)
       if (face_mask >> fc & 1) faces.push_back(make_surface_face(ids, fc, tid, region));
   };
+  // The 12 BCC roles at hand, not a call per tetrahedron.
+  std::array<BccRole, 12> roles;
+  for (size_t k = 0; k < roles.size(); ++k) roles[k] = bcc_role(uint8_t(k));
   for (size_t t = 0; t < bg.tets.size(); ++t) {
     const auto& T = bg.tets[t];
     if (!meshed(T)) continue;
@@ -213,7 +221,9 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
       // One-sided, no + or 0 vertex: no stencil tetrahedron, whatever the orientation.
       if (!two_sides && s.digit[size_t(T[0])] + s.digit[size_t(T[1])] + s.digit[size_t(T[2])] + s.digit[size_t(T[3])] == 0) continue;
       // Its orientation and vertex order from the background grid (graded_background.hpp).
-      const BccRole& role = bcc_role(bg.bcc_roles[t]);
+      const uint8_t code = bg.bcc_roles[t];
+      if (code >= roles.size()) throw std::logic_error("graded stuffing: a BCC background tetrahedron without its role");
+      const BccRole& role = roles[code];
       const int o_id = role.orientation;
       int64_t v[4];
       for (int k = 0; k < 4; ++k) v[k] = T[size_t(role.order[size_t(k)])];
