@@ -275,7 +275,7 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
   }
   const Emitter emitter{tree, vertices, levels};
   BackgroundGrid out;
-  out.tets.reserve(size_t(tree.octant_count()) * 14);
+  out.tets.reserve(size_t(tree.octant_count()) * 16);  // the slabs' estimate (13-14 per octant on the bench's inputs)
   out.kinds.reserve(out.tets.capacity());
   out.bcc_roles.reserve(out.tets.capacity());
   out.levels.reserve(out.tets.capacity());
@@ -283,31 +283,47 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
   for (int L = 0; L <= tree.top_level(); ++L) {
     const int64_t n = int64_t(levels[size_t(L)].keys.size());
     std::vector<Slab> slabs(size_t((n + kSlab - 1) / kSlab));
+    // The first slab appends to the grid's own arrays (nothing else touches them before the
+    // join): with one thread it is the whole level, neither copied nor held twice.
+    const size_t level_start = out.tets.size();
+    const auto lend = [&] {
+      if (slabs.empty()) return;
+      std::swap(slabs[0].tets, out.tets);
+      std::swap(slabs[0].kinds, out.kinds);
+      std::swap(slabs[0].bcc_roles, out.bcc_roles);
+    };
+    lend();
     parallel_chunks(n, evaluation_threads(), kSlab, [&](int64_t b, int64_t e) {
       Slab& s = slabs[size_t(b / kSlab)];
-      s.tets.reserve(size_t(16 * (e - b)));  // 13-14 per octant on the bench's inputs
-      s.kinds.reserve(s.tets.capacity());
-      s.bcc_roles.reserve(s.tets.capacity());
+      const size_t room = s.tets.size() + size_t(16 * (e - b));  // 13-14 per octant on the bench's inputs
+      s.tets.reserve(room);
+      s.kinds.reserve(room);
+      s.bcc_roles.reserve(room);
       constexpr int64_t kAhead = 2;  // octants whose look-ups load while one is meshed
       for (int64_t i = b; i < e; ++i) {
         if (i + kAhead < e) emitter.prefetch(L, i + kAhead);
         emitter.octant_tets(L, i, s);
       }
     });
-    for (const Slab& s : slabs) {
+    lend();  // back: out holds the first slab's tetrahedra after the levels before
+    for (size_t k_slab = 0; k_slab < slabs.size(); ++k_slab) {
+      const Slab& s = slabs[k_slab];
       // The slab's new vertices get ids after every octant vertex.
       std::vector<int32_t> new_id(s.new_vertices.size());
       for (size_t k = 0; k < s.new_vertices.size(); ++k) new_id[k] = int32_t(vertices.size()) + fan_centres.insert(s.new_vertices[k]).first;
-      // Copied whole; only a slab with new vertices (rare) has references to resolve.
-      const size_t at = out.tets.size();
-      out.tets.insert(out.tets.end(), s.tets.begin(), s.tets.end());
+      // Appended whole (the first slab is in place); only a slab with new vertices (rare)
+      // has references to resolve.
+      const size_t at = k_slab == 0 ? level_start : out.tets.size();
+      if (k_slab > 0) {
+        out.tets.insert(out.tets.end(), s.tets.begin(), s.tets.end());
+        out.kinds.insert(out.kinds.end(), s.kinds.begin(), s.kinds.end());
+        out.bcc_roles.insert(out.bcc_roles.end(), s.bcc_roles.begin(), s.bcc_roles.end());
+      }
       if (!new_id.empty())
         for (size_t k = at; k < out.tets.size(); ++k)
           for (int32_t& v : out.tets[k])
             if (v < 0) v = new_id[size_t(-v - 1)];
-      out.kinds.insert(out.kinds.end(), s.kinds.begin(), s.kinds.end());
-      out.bcc_roles.insert(out.bcc_roles.end(), s.bcc_roles.begin(), s.bcc_roles.end());
-      out.levels.insert(out.levels.end(), s.kinds.size(), int8_t(L));
+      out.levels.resize(out.tets.size(), int8_t(L));
     }
   }
   // Vertex ids in (z, y, x) order.
