@@ -217,14 +217,14 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, const std::vector<std::a
   // An edge along bcc::kDirections[d] is what make_edge makes of it, read off d (a black
   // edge spans 2 doubled units, a red one 1; a red edge's odd end is an odd point), without
   // classifying the coordinate difference: the pass below checks that difference.
-  adj_.resize(size_t(first_[n]));
+  // Written once each, in order (no zero-filling pass over the lattice's largest array).
+  adj_.reserve(size_t(first_[n]));
   for (size_t i = 0; i < n; ++i) {
-    Edge* out = adj_.data() + first_[i];
     const bool odd = (points_[i].x & 1) != 0;
     for (int d = 0; d < 14; ++d)
       if (present[i] >> d & 1) {
         const bool red = d >= 6;
-        *out++ = Edge{neighbour[i][size_t(d)], -1, uint8_t(red ? 1 : 0), (d & 1) == 0, red && odd, int8_t(d), red ? 1 : 2};
+        adj_.push_back(Edge{neighbour[i][size_t(d)], -1, uint8_t(red ? 1 : 0), (d & 1) == 0, red && odd, int8_t(d), red ? 1 : 2});
       }
   }
   // Edge ids in (smaller endpoint, larger endpoint) order, as the pair constructor numbers
