@@ -200,6 +200,9 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   OutputVertices<SparseLattice> vmap(s, lat, mesh.vertices);
   std::vector<QuadrupleZeroCandidate> qz;
   std::vector<SurfaceFace> faces;
+  // One-sided, the faces are the boundary triangles: fewer than the cut points on the bench's
+  // inputs (150,110 of 235,310 on bunny00 at 200 cells), a first size that spares regrowth.
+  if (!two_sides) faces.reserve(s.cuts.size());
   const auto emit = [&](const std::array<int32_t, 4>& ids, BackgroundKind kind, int8_t region, uint8_t face_mask) {
     const int32_t tid = int32_t(mesh.tets.size());
     mesh.tets.push_back(ids);
