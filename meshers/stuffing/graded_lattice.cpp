@@ -16,12 +16,17 @@ std::vector<std::array<int32_t, 14>> leaf_neighbours(const CubeSet& leaves, cons
     for (int k = 0; k < 8; ++k) t[size_t(k)] = bcc::direction_index({(k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1});
     return t;
   }();
-  for (size_t i = 0; i < leaves.size(); ++i) {
+  // Leaves in (z, y, x) order: a leaf's nine rows are then near the last leaf's, where by
+  // CubeSet id (insertion order) they are scattered, a cache miss each. Every entry gets the
+  // one point that way, so the table is the same in any order.
+  const std::vector<int32_t> order = zyx_order(leaves.keys());
+  for (size_t r = 0; r < order.size(); ++r) {
+    const size_t i = size_t(order[r]);
     // The face neighbours' table slots of a leaf a few ahead start loading (one wait on
     // memory per look-up otherwise).
     constexpr size_t kAhead = 4;
-    if (i + kAhead < leaves.size())
-      for (int a = 0; a < 3; ++a) leaves.prefetch(leaves[i + kAhead] + axis_vector(a, 1));
+    if (r + kAhead < order.size())
+      for (int a = 0; a < 3; ++a) leaves.prefetch(leaves[size_t(order[r + kAhead])] + axis_vector(a, 1));
     const auto& p = leaf_points[i];
     for (int k = 0; k < 8; ++k) {
       link(p[8], kToCorner[size_t(k)], p[size_t(k)]);
