@@ -27,48 +27,6 @@ std::string where(const SparseLattice& g, int64_t i) {
   return "(" + std::to_string(w.x) + ", " + std::to_string(w.y) + ", " + std::to_string(w.z) + ")";
 }
 
-// A BCC background tetrahedron in the vertex order of its bcc::kOrientations entry: the
-// orientation id and the four vertices (corners of the octants first, then the centres).
-int bcc_orientation(const std::array<Vec3i, 4>& t, std::array<int, 4>& order) {
-  // The two pairs differing along one axis are the black edges; the pair of corners is the
-  // one whose coordinates are multiples of the octant width (the Z³ role).
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const Vec3i v = t[j] - t[i];
-      int axis = -1, nonzero = 0;
-      for (int a = 0; a < 3; ++a)
-        if (v[a] != 0) {
-          ++nonzero;
-          axis = a;
-        }
-      if (nonzero != 1) continue;
-      const int64_t W = v[axis] < 0 ? -v[axis] : v[axis];  // octant width (doubled units)
-      const int lo = v[axis] > 0 ? i : j, hi = lo == i ? j : i;
-      const Vec3i& anchor = t[lo];
-      // anchor ≡ 0 (mod W) per axis; W = 2^(L+1) is a mask test (an integer division per
-      // axis and candidate edge was a visible share of the stencil pass).
-      const bool power_of_two = (W & (W - 1)) == 0;
-      bool corner = true;
-      for (int a = 0; a < 3; ++a) corner &= power_of_two ? (anchor[a] & (W - 1)) == 0 : ((anchor[a] % W) + W) % W == 0;
-      if (!corner) continue;
-      int rest[2], n = 0;
-      for (int k = 0; k < 4; ++k)
-        if (k != i && k != j) rest[n++] = k;
-      const int64_t s = W / 2;
-      for (int q = 0; q < 4; ++q) {
-        const auto& off = bcc::kOrientations[4 * axis + q].offset;
-        for (int sw = 0; sw < 2; ++sw) {
-          const int r2 = rest[sw], r3 = rest[1 - sw];
-          if (t[r2] - anchor == s * off[2] && t[r3] - anchor == s * off[3]) {
-            order = {lo, hi, r2, r3};
-            return 4 * axis + q;
-          }
-        }
-      }
-    }
-  throw std::logic_error("graded stuffing: a BCC background tetrahedron matches no orientation");
-}
-
 }  // namespace
 
 StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, const StencilTable& table) {
@@ -234,9 +192,17 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   // every other kind whole in region 1 iff it has a + vertex, in region 2 iff it has a −
   // vertex; double-sided, one with four 0 vertices is a quadruple-zero tetrahedron, kept on
   // one side (resolve_quadruple_zero).
+  // Sized up front (no regrowth copies): at most every point and cut point is an output
+  // vertex; tetrahedra, a first size of one per background tetrahedron (one-sided meshes
+  // keep about half; a double-sided one that needs more grows as usual).
+  mesh.vertices.reserve(size_t(lat.size()) + s.cuts.size());
+  mesh.tets.reserve(bg.tets.size());
   OutputVertices<SparseLattice> vmap(s, lat, mesh.vertices);
   std::vector<QuadrupleZeroCandidate> qz;
   std::vector<SurfaceFace> faces;
+  // One-sided, the faces are the boundary triangles: fewer than the cut points on the bench's
+  // inputs (150,110 of 235,310 on bunny00 at 200 cells), a first size that spares regrowth.
+  if (!two_sides) faces.reserve(s.cuts.size());
   const auto emit = [&](const std::array<int32_t, 4>& ids, BackgroundKind kind, int8_t region, uint8_t face_mask) {
     const int32_t tid = int32_t(mesh.tets.size());
     mesh.tets.push_back(ids);
@@ -245,6 +211,9 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
     for (int fc = 0; fc < 4; ++fc)
       if (face_mask >> fc & 1) faces.push_back(make_surface_face(ids, fc, tid, region));
   };
+  // The 12 BCC roles at hand, not a call per tetrahedron.
+  std::array<BccRole, 12> roles;
+  for (size_t k = 0; k < roles.size(); ++k) roles[k] = bcc_role(uint8_t(k));
   for (size_t t = 0; t < bg.tets.size(); ++t) {
     const auto& T = bg.tets[t];
     if (!meshed(T)) continue;
@@ -254,10 +223,13 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
     if (bg.kinds[t] == BackgroundKind::BCC) {
       // One-sided, no + or 0 vertex: no stencil tetrahedron, whatever the orientation.
       if (!two_sides && s.digit[size_t(T[0])] + s.digit[size_t(T[1])] + s.digit[size_t(T[2])] + s.digit[size_t(T[3])] == 0) continue;
-      std::array<int, 4> ord;
-      const int o_id = bcc_orientation({bg.vertices[size_t(T[0])], bg.vertices[size_t(T[1])], bg.vertices[size_t(T[2])], bg.vertices[size_t(T[3])]}, ord);
+      // Its orientation and vertex order from the background grid (graded_background.hpp).
+      const uint8_t code = bg.bcc_roles[t];
+      if (code >= roles.size()) throw std::logic_error("graded stuffing: a BCC background tetrahedron without its role");
+      const BccRole& role = roles[code];
+      const int o_id = role.orientation;
       int64_t v[4];
-      for (int k = 0; k < 4; ++k) v[k] = T[size_t(ord[k])];
+      for (int k = 0; k < 4; ++k) v[k] = T[size_t(role.order[size_t(k)])];
       const int pattern = s.digit[v[0]] + 3 * s.digit[v[1]] + 9 * s.digit[v[2]] + 27 * s.digit[v[3]];
       stencil_tets(
           table, o_id, pattern, two_sides, vmap, v,
