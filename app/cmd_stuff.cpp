@@ -41,6 +41,8 @@ struct StuffArgs : StuffOptions {
   int top_level = 4;  // the coarsest level: black (red-green) or cube (Kuhn) edge 2^N·H
   bool top_level_given = false;
   bool grid_given = false;  // with --lattice-config: the configuration's grid, --grid only to confirm it
+  int pinch_rounds = stuffing::SurfaceGradedOptions{}.pinch_rounds;  // the pinch repair's cap (surface_graded_stuffer.hpp)
+  bool pinch_rounds_given = false;
 };
 
 std::string fmt_g(double v) {
@@ -94,9 +96,14 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   if (cfg && a.grid_given && stuffing::grid_family(a.grid) != cfg->graded_surface.grid)
     throw InputError("--grid " + a.grid + " contradicts " + a.lattice_config + "'s graded_surface grid " + stuffing::grid_family_name(cfg->graded_surface.grid));
   if (a.top_level < 0 || a.top_level > 12) throw InputError("--top-level must be in 0..12");
+  if (a.pinch_rounds < 0 || a.pinch_rounds > 8) throw InputError("--pinch-rounds must be in 0..8");
+  if (cfg && a.pinch_rounds_given && a.pinch_rounds != 0)
+    throw InputError("--pinch-rounds: a lattice configuration is meshed on its own grid, without pinch rounds");
   const stuffing::GridFamily grid = cfg ? cfg->graded_surface.grid : stuffing::grid_family(a.grid);
   const cases::Scheme scheme =
       cases::read_scheme(!a.scheme.empty() ? a.scheme : default_surface_scheme(grid == stuffing::GridFamily::Kuhn ? "surface-graded.json" : "red-green-local-size-cut.json"));
+  if (!a.scheme.empty() && scheme.grid != grid)
+    throw InputError("--scheme " + a.scheme + ": its grid " + stuffing::grid_family_name(scheme.grid) + " contradicts --grid " + stuffing::grid_family_name(grid));
   if (!a.alpha_row && !a.alpha_long && !a.alpha_short) {
     if (scheme.alpha) {  // the scheme's own α (cases/scheme.hpp): data of the scheme, not of this command
       options.alpha_long = scheme.alpha->alpha_long;
@@ -116,7 +123,8 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   so.stuffing = options;
   so.top_level = cfg ? cfg->graded_surface.top_level : a.top_level;
   so.grid = grid;
-  if (cfg) so.refine_rounds = 0;
+  so.pinch_rounds = a.pinch_rounds;
+  if (cfg) so.refine_rounds = 0, so.pinch_rounds = 0;
   const double H = options.spacing;
   const auto field = cfg                   ? stuffing::parse_size_field(cfg->graded_surface.size_field)
                      : a.size_field.empty() ? stuffing::curvature_size_field(f, 1.0, H, H * double(int64_t(1) << so.top_level), 0.5 * H)
@@ -139,6 +147,13 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     if (p.rounds > 0)
       std::printf("retries: %d rounds refined the grid to level 0 at %zu vertices of tetrahedra whose stars the scheme lacks\n", p.rounds,
                   p.grid_options.fine_at.size());
+    if (p.pinch_rounds > 0 || !p.pinches.empty()) {
+      std::string found;
+      for (int64_t n : p.pinches_repaired) found += (found.empty() ? "" : ", ") + std::to_string(n);
+      std::printf("pinch rounds: %d (non-manifold boundary vertices refined around: %s), finest spacing %g; boundary %s\n", p.pinch_rounds,
+                  found.empty() ? "none" : found.c_str(), p.grid_options.spacing,
+                  p.pinches.empty() ? "a 2-manifold" : (std::to_string(p.pinches.size()) + " non-manifold vertices").c_str());
+    }
     std::printf("output: %zu uncut background tetrahedra whole, %zu cut ones (levels %d..%d) by stencils into %lld tetrahedra\n", p.uncut_tets.size(),
                 p.cut_tets.size(), hi < 0 ? 0 : lo, hi, (long long)p.stencil_tets);
     std::printf("%s", quality_table(q).c_str());
@@ -186,9 +201,23 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     ctx.exit_code = 1;
     return;
   }
+  if (!p.pinches.empty() && so.pinch_rounds > 0) {
+    // The pinch repair's cap reached (stuff_surface_graded_parts): a resolution limit the user raises.
+    const Vec3d& x = p.pinches[0];
+    std::fprintf(stderr,
+                 "certimesh: the boundary still pinches after %d pinch rounds (finest spacing %g): %zu non-manifold vertices, the first at (%g, %g, %g); "
+                 "raise --cells-across or --pinch-rounds; no mesh written\n",
+                 p.pinch_rounds, p.grid_options.spacing, p.pinches.size(), x.x, x.y, x.z);
+    ctx.exit_code = 1;
+    return;
+  }
   for (const auto& out : a.outputs) write_mesh(p.mesh, out);
   if (!a.json.empty()) {
     nlohmann::json j = quality_to_json(q);
+    j["pinch_rounds"] = p.pinch_rounds;
+    j["pinches_repaired"] = p.pinches_repaired;
+    j["finest_spacing"] = p.grid_options.spacing;
+    j["nonmanifold_boundary_vertices"] = p.pinches.size();
     j["background_tetrahedra"] = p.grid.tets.size();
     j["cut_background_tetrahedra"] = p.cut_tets.size();
     j["stencil_tetrahedra"] = p.stencil_tets;
@@ -252,8 +281,8 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   }
   if (a.image.empty() && (a.iso || a.label || a.invert)) throw InputError("--iso, --label and --invert need --image FILE");
   if (a.graded_surface) return run_graded_surface(a, *f, options, cfg ? &*cfg : nullptr, ctx);
-  if (!a.size_field.empty() || a.top_level != 4 || !a.scheme.empty() || a.grid_given)
-    throw InputError("--size-field, --top-level, --scheme and --grid need --graded-surface");
+  if (!a.size_field.empty() || a.top_level != 4 || !a.scheme.empty() || a.grid_given || a.pinch_rounds_given)
+    throw InputError("--size-field, --top-level, --scheme, --grid and --pinch-rounds need --graded-surface");
   if (a.improve && !a.lattice_config.empty()) throw InputError("--improve works on single-sided meshes of a shape, surface or image");
   // Fail on an unwritable output before the work, not after.
   for (const auto& out : a.outputs)
@@ -325,6 +354,10 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   CLI::Option* top_level = c->add_option("--top-level", args->top_level, "Graded surface: the coarsest level N in 0..12 (black or cube edge 2^N H)")->capture_default_str();
   c->add_option("--scheme", args->scheme,
                 "Graded surface: the scheme whose classes the grid must use (default: the committed surface-graded.json, the best scheme found, for kuhn; red-green-local-size-cut.json for red-green)");
+  CLI::Option* pinch_rounds = c->add_option(
+      "--pinch-rounds", args->pinch_rounds,
+      "Graded surface: where the boundary pinches (non-manifold vertices), mesh again with the finest spacing halved around them, at most N times "
+      "(0..8; 0: off, the mesh written as it is); still pinched after N: exit 1")->capture_default_str();
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
   c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--grading-rate", args->grading_rate,
@@ -341,8 +374,9 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   c->add_option("--improve-goal", args->improve_goal, "Improvement goal (degrees): every dihedral angle in [goal, --improve-max]")->capture_default_str();
   c->add_option("--improve-max", args->improve_max, "Improvement goal for the largest dihedral angle (degrees; default 180 - (32/15) goal: 116 at goal 30)");
   c->add_option("--improve-seconds", args->improve_seconds, "Stop improving after the pass that exceeds this many seconds (0: no limit)")->capture_default_str();
-  c->callback([args, top_level, grid, &ctx]() {
+  c->callback([args, top_level, grid, pinch_rounds, &ctx]() {
     args->top_level_given = top_level->count() > 0;
+    args->pinch_rounds_given = pinch_rounds->count() > 0;
     args->grid_given = grid->count() > 0;
     run_stuff(*args, ctx);
   });

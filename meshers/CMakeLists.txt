@@ -58,6 +58,7 @@ add_library(certimesh_surface_graded STATIC
   stuffing/surface_graded_classes.cpp
   stuffing/surface_graded_extremes.cpp
   stuffing/surface_graded_grid.cpp
+  stuffing/surface_graded_pinches.cpp
   stuffing/surface_graded_sizes.cpp
   stuffing/surface_graded_stuffer.cpp)
 target_link_libraries(certimesh_surface_graded PUBLIC certimesh_cases certimesh_meshers)

@@ -82,6 +82,7 @@ add_executable(certimesh-tests
   test_stuffing_matrix.cpp
   test_surface_graded_grid.cpp
   test_surface_graded_kuhn.cpp
+  test_surface_graded_pinch.cpp
   test_surface_graded_replay.cpp
   test_surface_graded_size_field.cpp
   test_surface_graded_stuffer.cpp

@@ -16,6 +16,7 @@ set(certimesh_slow_tests
   "^SurfaceGradedCut\\."         # row 9 of the full surface-graded scheme (stuffed and cut parts)
   "^SurfaceGradedGrid\\.PointGradingCascadesWithoutGreenTwoClasses$"
   "^SurfaceGradedStuffer\\."     # the surface-graded mesher on spheres and bunny00 (the grid over-refines)
+  "^SurfaceGradedPinchSlow\\."   # a thin torus through the pinch repair (three grids of 0.5M background tetrahedra)
   "^SurfaceGradedKuhn\\."        # the Kuhn-grid mesher at the best safe Kuhn alpha: the proof and two meshes
   "^SurfaceGradedReplay\\."      # red-green-local-size-cut.json's row 9 and the Kuhn scheme's (surface-graded.json, 0.33 / 0.41) proofs, their witnesses replayed through the mesher
   "^AngleBnb\\."

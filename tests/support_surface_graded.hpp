@@ -63,7 +63,7 @@ inline void expect_sound_parts(const SurfaceGradedParts& p, const SurfaceGradedO
   EXPECT_EQ(q.faces_with_more_than_two_owners, 0);
   EXPECT_TRUE(p.uncovered_tets.empty()) << p.uncovered_tets.size() << " warped uncut tetrahedra outside the case model";
   const WarpingRule rule = warping_rule(o.stuffing);
-  const SurfaceGradedEdges e(p.grid.vertices, p.grid.tets, o.stuffing.origin, o.stuffing.spacing);
+  const SurfaceGradedEdges e(p.grid.vertices, p.grid.tets, p.grid_options.origin, p.grid_options.spacing);  // a pinch round's spacing
   int64_t warped = 0;
   for (int64_t v = 0; v < e.size(); ++v) {
     const int32_t u = p.warped_along[size_t(v)];

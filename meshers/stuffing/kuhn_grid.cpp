@@ -84,22 +84,18 @@ SurfaceGradedGrid kuhn_grid(const SizeField& field, const SurfaceGradedGridOptio
   // Size: breadth-first over the leaves not yet sized; a K leaf that refines is bisected
   // three times (its descendants appended, the K ones among them sized in turn). A closure
   // leaf at a `fine_at` vertex refines its K ancestor: the K descendants at the vertex are
-  // then sized (forced) in turn down to level 0, so every leaf at a `fine_at` vertex ends a
-  // level-0 K tetrahedron — the retry refines closure tetrahedra too (a retry round that
+  // then sized (forced) in turn down to level 0 (the point's fine_at_level), so every leaf at
+  // a `fine_at` vertex ends a level-0 K tetrahedron — the retry refines closure tetrahedra too (a retry round that
   // refined only K ones added nothing where a closure tetrahedron held the vertex).
-  const PointIndex fine_at(o.fine_at.begin(), o.fine_at.end());
-  const auto forced = [&](const Tet& t) {
-    for (const auto& v : t)
-      if (fine_at.contains(v)) return true;
-    return false;
-  };
+  const FineAt fine_at(o);
+  const auto forced = [&](const Leaf& l) { return fine_at.forces(l.t, level(l.gen)); };
   size_t sized = 0;
   const auto size_pass = [&] {
     for (; sized < leaves.size(); ++sized) {
       const size_t i = sized;
       if (!alive[i] || leaves[i].gen >= finest_gen) continue;
       if (leaves[i].gen % 3 != 0) {
-        if (forced(leaves[i].t)) {
+        if (forced(leaves[i])) {
           ++g.size_refinements;
           refine_k(leaves[i].k_ancestor);
         }
@@ -110,7 +106,7 @@ SurfaceGradedGrid kuhn_grid(const SizeField& field, const SurfaceGradedGridOptio
       const double edge = o.spacing * double(int64_t(1) << level(leaves[i].gen));
       bool fine = true;
       for (const auto& v : leaves[i].t) fine = fine && field.at(o.world(v)) < edge;
-      if (!(fine || forced(leaves[i].t))) continue;
+      if (!(fine || forced(leaves[i]))) continue;
       ++g.size_refinements;
       refine_k(i);
     }

@@ -12,7 +12,8 @@
 //           itself has as its coarse side;
 //   size    a K tetrahedron (a multiple of three bisections) of level k > 0 is bisected three
 //           times (to its eight level-(k−1) K descendants) while h < 2^k·H at every one of
-//           its vertices, or one of them is in `fine_at` (the stuffer's retries). A K
+//           its vertices, or one of them is in `fine_at` (the stuffer's retries) with its
+//           fine_at_level below k (0 unless a pinch round carried it from a coarser H). A K
 //           tetrahedron spans its cube in every axis, so with h monotone across an axis plane
 //           the refined region is whole cubes on one side of a cube face: one planar
 //           transition, the patch's. A closure (C or B) tetrahedron with a vertex in

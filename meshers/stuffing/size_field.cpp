@@ -1,10 +1,15 @@
 #include "meshers/stuffing/size_field.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 #include "geometry/errors.hpp"
@@ -111,6 +116,49 @@ class CurvatureField : public SizeField {
   double c_, lo_, hi_, e_;
 };
 
+class MemoField : public SizeField {
+ public:
+  explicit MemoField(const SizeField& h) : h_(h) {}
+  double at(const Vec3d& x) const override {
+    const Key k{std::bit_cast<uint64_t>(x.x), std::bit_cast<uint64_t>(x.y), std::bit_cast<uint64_t>(x.z)};
+    const auto [it, fresh] = seen_.try_emplace(k, 0.0);
+    if (fresh) it->second = h_.at(x);
+    return it->second;
+  }
+  std::string describe() const override { return h_.describe(); }
+
+ private:
+  using Key = std::array<uint64_t, 3>;
+  struct Hash {
+    size_t operator()(const Key& k) const { return size_t((k[0] * 0x9E3779B97F4A7C15ull) ^ (k[1] * 0xC2B2AE3D27D4EB4Full) ^ (k[2] * 0x165667B19E3779F9ull)); }
+  };
+  const SizeField& h_;
+  mutable std::unordered_map<Key, double, Hash> seen_;
+};
+
+class PinchField : public SizeField {
+ public:
+  PinchField(const SizeField& h, double finest, std::vector<PinchBall> balls) : h_(h), finest_(finest), balls_(std::move(balls)) {}
+  double at(const Vec3d& x) const override {
+    double in_ball = std::numeric_limits<double>::infinity();
+    for (const auto& b : balls_) {
+      const double dx = x.x - b.centre.x, dy = x.y - b.centre.y, dz = x.z - b.centre.z;
+      if (dx * dx + dy * dy + dz * dz <= b.radius * b.radius) in_ball = std::min(in_ball, b.spacing);
+    }
+    return in_ball < std::numeric_limits<double>::infinity() ? in_ball : std::max(h_.at(x), finest_);
+  }
+  std::string describe() const override {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " refined at %zu pinch%s", balls_.size(), balls_.size() == 1 ? "" : "es");
+    return h_.describe() + buf;
+  }
+
+ private:
+  const SizeField& h_;
+  double finest_;
+  std::vector<PinchBall> balls_;
+};
+
 }  // namespace
 
 std::unique_ptr<SizeField> parse_size_field(const std::string& arg) {
@@ -146,6 +194,12 @@ std::unique_ptr<SizeField> parse_size_field(const std::string& arg) {
   if (k == DistanceField::Kind::Plane && g[0] == 0 && g[1] == 0 && g[2] == 0) throw InputError("--size-field " + expr + ": the plane's normal is zero");
   if (k == DistanceField::Kind::Shell && !(g[3] >= 0)) throw InputError("--size-field " + expr + ": the radius must be >= 0");
   return std::make_unique<DistanceField>(k, std::move(g), h0, grade, expr);
+}
+
+std::unique_ptr<SizeField> memoized_size_field(const SizeField& h) { return std::make_unique<MemoField>(h); }
+
+std::unique_ptr<SizeField> pinch_size_field(const SizeField& h, double finest, std::vector<PinchBall> balls) {
+  return std::make_unique<PinchField>(h, finest, std::move(balls));
 }
 
 std::unique_ptr<SizeField> curvature_size_field(const CutFunction& f, double c, double h_min, double h_max, double step) {

@@ -12,6 +12,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "geometry/vec3.hpp"
 #include "meshers/domains/cut_function.hpp"
@@ -35,5 +36,26 @@ std::unique_ptr<SizeField> parse_size_field(const std::string& expr_or_file);
 // does, h = h_max. Cheap to evaluate, independent of the mesh; on a sphere it is constant
 // on the surface (no grading there, by design of a curvature sizing).
 std::unique_ptr<SizeField> curvature_size_field(const CutFunction& f, double c, double h_min, double h_max, double step);
+
+// h remembered at every point it was asked at (bit-exact coordinates), so the grid, which
+// asks at a vertex once per tetrahedron there and again in every retry and pinch round
+// (nested lattices: the same doubles), evaluates an expensive field (the curvature one: 36
+// evaluations of f) once per point. Values are h's, bit for bit. `h` must outlive it; not
+// for concurrent use.
+std::unique_ptr<SizeField> memoized_size_field(const SizeField& h);
+
+// The sizing of a pinch round (the surface-graded stuffer's repair of a boundary that
+// pinches, surface_graded_stuffer.hpp): inside a ball, h' = its spacing (the smallest of
+// the balls holding x); elsewhere h' = max(h, finest), so the grid at a finer spacing
+// refines nowhere below `finest` but in the balls, and above it exactly as h does there.
+// The spacing in a ball is not min(h, spacing): the pinch says the feature is thinner than
+// the grid whatever h says, and h below the spacing would only refine an earlier ball
+// further without a pinch asking for it. `h` must outlive the field.
+struct PinchBall {
+  Vec3d centre;
+  double radius = 0;
+  double spacing = 0;
+};
+std::unique_ptr<SizeField> pinch_size_field(const SizeField& h, double finest, std::vector<PinchBall> balls);
 
 }  // namespace certimesh::stuffing

@@ -62,6 +62,24 @@ std::string SurfaceGradedGridOptions::where(const Vec3i& p) const {
   return "(" + std::to_string(w.x) + ", " + std::to_string(w.y) + ", " + std::to_string(w.z) + ")";
 }
 
+FineAt::FineAt(const SurfaceGradedGridOptions& o) {
+  if (!o.fine_at_level.empty() && o.fine_at_level.size() != o.fine_at.size()) throw std::logic_error("surface-graded grid: fine_at_level and fine_at differ in size");
+  for (size_t i = 0; i < o.fine_at.size(); ++i) {
+    const int8_t l = o.fine_at_level.empty() ? int8_t(0) : o.fine_at_level[i];
+    const auto [id, fresh] = at_.insert(o.fine_at[i]);
+    if (fresh) level_.push_back(l);
+    else level_[size_t(id)] = std::min(level_[size_t(id)], l);  // listed twice: the finer
+  }
+}
+
+bool FineAt::forces(const std::array<Vec3i, 4>& t, int level) const {
+  for (const auto& v : t) {
+    const int32_t id = at_.find(v);
+    if (id >= 0 && level_[size_t(id)] < level) return true;
+  }
+  return false;
+}
+
 std::array<Vec3i, 4> oriented_tet(std::array<Vec3i, 4> t) {
   const int64_t o = orient6(t[0], t[1], t[2], t[3]);
   if (o == 0) throw std::logic_error("surface-graded grid: a flat tetrahedron");
@@ -158,7 +176,7 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
   };
   // Size: breadth-first over the leaves not yet sized (new children are visited as they are
   // appended) — after the balance too, whose children can be fine enough to refine.
-  const PointIndex fine_at(o.fine_at.begin(), o.fine_at.end());
+  const FineAt fine_at(o);
   size_t sized = 0;
   const auto size_pass = [&] {
     for (; sized < leaves.size(); ++sized) {
@@ -171,12 +189,9 @@ SurfaceGradedGrid red_green_grid(const SizeField& field, const SurfaceGradedGrid
       // centroid alone gives that only for half the positions of the threshold (a BCC
       // tetrahedron straddling a (001) lattice plane has its centroid on it).
       const double edge = o.spacing * double(int64_t(1) << leaves[i].level);
-      bool fine = true, forced = false;
-      for (const auto& v : leaves[i].t) {
-        fine = fine && field.at(o.world(v)) < edge;
-        forced = forced || fine_at.contains(v);
-      }
-      fine = fine || forced;
+      bool fine = true;
+      for (const auto& v : leaves[i].t) fine = fine && field.at(o.world(v)) < edge;
+      fine = fine || fine_at.forces(leaves[i].t, leaves[i].level);
       if (fine) {
         refine(i);
         ++g.size_refinements;

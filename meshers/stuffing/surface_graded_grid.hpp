@@ -74,6 +74,10 @@ struct SurfaceGradedGridOptions {
   // Doubled coordinates: every tetrahedron above level 0 with a vertex here is refined as if
   // h were fine (the stuffer's retry around tetrahedra whose stars the scheme lacks).
   std::vector<Vec3i> fine_at;
+  // Per fine_at point, the level it refines to instead of 0 (empty: 0 for every point): a
+  // pinch round's grid at H/2^k keeps an earlier round's retry points at the level they had
+  // (level k there is the earlier H), refining no more than that round did.
+  std::vector<int8_t> fine_at_level;
   Vec3d world(const Vec3i& p) const {  // p in doubled finest-lattice coordinates
     const double h = 0.5 * spacing;
     return {origin.x + h * double(p.x), origin.y + h * double(p.y), origin.z + h * double(p.z)};
@@ -90,6 +94,19 @@ struct GridCover {
   int64_t cells() const { return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]); }
 };
 GridCover grid_cover(const SurfaceGradedGridOptions& o, double reach, double cell);
+
+// The forced refinement of SurfaceGradedGridOptions::fine_at, for both grid families.
+class FineAt {
+ public:
+  explicit FineAt(const SurfaceGradedGridOptions& o);
+  // Must a tetrahedron of `level` with vertices t be refined: is one of them a fine_at
+  // point whose level is below it?
+  bool forces(const std::array<Vec3i, 4>& t, int level) const;
+
+ private:
+  PointIndex at_;
+  std::vector<int8_t> level_;  // by at_'s id
+};
 
 // t positively oriented (two vertices swapped if needed); std::logic_error when flat.
 std::array<Vec3i, 4> oriented_tet(std::array<Vec3i, 4> t);

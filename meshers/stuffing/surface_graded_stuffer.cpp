@@ -15,6 +15,7 @@
 #include "meshers/stuffing/stencil_table.hpp"
 #include "meshers/stuffing/surface_graded_classes.hpp"
 #include "meshers/stuffing/surface_graded_edges.hpp"
+#include "meshers/stuffing/surface_graded_pinches.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -110,9 +111,10 @@ std::vector<size_t> warping_order(const SurfaceGradedGrid& g, const std::vector<
   return order;
 }
 
-// One round: the grid (refined at fine_at too), warping, the output and what was refused.
+// One round: the grid (refined at fine_at too, to fine_level), warping, the output and what
+// was refused. The grid covers the domain's bounds grown by `margin` (world).
 SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme,
-                               const std::vector<Vec3i>& fine_at) {
+                               const std::vector<Vec3i>& fine_at, const std::vector<int8_t>& fine_level, double margin) {
   if (o.stuffing.ordered_warping) throw InputError("--graded-surface warps unordered (§3.1.3); --ordered-warping is not supported with it");
   if (o.stuffing.double_sided || o.stuffing.box) throw InputError("--graded-surface meshes one side: --double-sided and --box are not supported with it");
   SurfaceGradedParts r;
@@ -122,9 +124,10 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   go.origin = o.stuffing.origin;
   go.top_level = o.top_level;
   go.fine_at = fine_at;
-  // The domain's bounds with a margin of one finest cell: every cut lies in the grid.
+  go.fine_at_level = fine_level;
+  // The domain's bounds with a margin (one finest cell of the first round): every cut lies in the grid.
   const Box3 b = f.bounds();
-  const double m = o.stuffing.spacing;
+  const double m = margin;
   go.lo = {b.lo.x - m, b.lo.y - m, b.lo.z - m};
   go.hi = {b.hi.x + m, b.hi.y + m, b.hi.z + m};
   const SchemeShapes shapes(scheme);
@@ -344,24 +347,21 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   return r;
 }
 
-}  // namespace
-
-SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme) {
-  validate(o.stuffing);
-  if (o.refine_rounds < 0) throw InputError("surface-graded stuffing: refine_rounds must be >= 0");
-  // Terminates: a round runs again only with fine_at strictly grown (a subset of the finite
-  // grid vertices of the box at the finest level), and stops with its refusal when its grid
-  // is the previous round's (it refined nothing: the next would repeat it) or at
-  // refine_rounds.
-  std::vector<Vec3i> fine_at;
+// Rounds at one spacing while the scheme lacks stars (SurfaceGradedOptions::refine_rounds),
+// from the fine_at points (with their levels) an earlier spacing left.
+//
+// Terminates: a round runs again only with fine_at strictly grown (a subset of the finite
+// grid vertices of the box at the finest level), and stops with its refusal when its grid
+// is the previous round's (it refined nothing: the next would repeat it) or at
+// refine_rounds.
+SurfaceGradedParts with_retries(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme,
+                                std::vector<Vec3i> fine_at, std::vector<int8_t> fine_level, double margin) {
   SurfaceGradedGrid previous;
   for (int round = 0;; ++round) {
-    SurfaceGradedParts p = stuff_round(f, h, o, scheme, fine_at);
+    SurfaceGradedParts p = stuff_round(f, h, o, scheme, fine_at, fine_level, margin);
     p.rounds = round;
     if (round == o.refine_rounds) return p;
     if (round > 0 && p.grid.tets == previous.tets && p.grid.vertices == previous.vertices) return p;
-    previous.tets = p.grid.tets;
-    previous.vertices = p.grid.vertices;
     // The vertices of what the scheme lacks the stars of; a round that adds none changes nothing.
     std::vector<int32_t> lacking = p.unmatched_tets;
     lacking.insert(lacking.end(), p.uncovered_tets.begin(), p.uncovered_tets.end());
@@ -370,9 +370,62 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
     for (int32_t t : lacking)
       for (int32_t v : p.grid.tets[size_t(t)]) {
         const Vec3i& x = p.grid.vertices[size_t(v)];
-        if (seen.insert(x).second) fine_at.push_back(x);
+        if (seen.insert(x).second) fine_at.push_back(x), fine_level.push_back(0);
       }
     if (fine_at.size() == before) return p;
+    previous = std::move(p.grid);  // only compared with the next round's: moved, not copied
+  }
+}
+
+}  // namespace
+
+// Pinch repair. Why the proven bounds hold at H/2^k: the scheme's classes are matched up to
+// translation, the 48 symmetries, vertex order and scaling by powers of two
+// (cases::whole_class_key: differences divided by their largest common power of two), and
+// the warps' local-size limits and the clamp are ratios of lengths — nothing the proof
+// covers depends on H. The grid at H/2 with top level K + 1 has the same coarsest cubes
+// (2^K·H) and every level-k class of the H grid as its level k + 1; the scheme names no
+// level, so its classes cover the new finest level as they cover every other, and each
+// round's output is matched and checked whole by the same code as the first round's.
+//
+// Why the mesh away from the pinches is the first round's: the lattices nest (doubled
+// coordinates 2p at H/2 are p at H, world = origin + (H/4)·2p, the same doubles), the cover
+// is the same cubes (the same box: margin of the first H), the size rule sees
+// h' = max(h, H) there, so it refines level k + 1 exactly where it refined level k at H
+// and never to the new level 0, and the cut points' tolerance is scaled by 2^k so it is
+// the same length. Only the balls and the closure's transition band around them differ
+// (the grid vertex order, hence the unordered warping's order, may shift locally).
+// The retries' fine_at points carry over at the level they had (2p, level + 1: the old H),
+// not forced to the new finest level, which would refine more than the scheme asked for.
+SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme) {
+  validate(o.stuffing);
+  if (o.refine_rounds < 0) throw InputError("surface-graded stuffing: refine_rounds must be >= 0");
+  if (o.pinch_rounds < 0 || o.pinch_rounds > 8) throw InputError("surface-graded stuffing: pinch_rounds must be in 0..8");
+  const double H = o.stuffing.spacing;
+  const auto memo = memoized_size_field(h);  // every round asks at the same points again
+  SurfaceGradedParts p = with_retries(f, *memo, o, scheme, {}, {}, H);
+  std::vector<PinchBall> balls;
+  std::vector<int64_t> repaired;
+  for (int k = 1;; ++k) {
+    if (!refusal(p, scheme.name).empty()) return p;  // the refusal's; pinches not looked for
+    const std::vector<int32_t> pinches = boundary_pinches(p.mesh);
+    for (int32_t v : pinches) p.pinches.push_back(p.mesh.vertices[size_t(v)]);
+    p.pinches_repaired = repaired;
+    if (pinches.empty() || k > o.pinch_rounds) return p;
+    const double found_at = p.grid_options.spacing;
+    for (const Vec3d& x : p.pinches) balls.push_back({x, kPinchRadius * found_at, 0.5 * found_at});
+    repaired.push_back(int64_t(pinches.size()));
+    SurfaceGradedOptions ok = o;
+    ok.stuffing.spacing = std::ldexp(H, -k);
+    ok.stuffing.bisection_tolerance = std::ldexp(o.stuffing.bisection_tolerance, k);  // the same length
+    ok.top_level = o.top_level + k;  // the same coarsest cubes
+    const auto field = pinch_size_field(*memo, H, balls);
+    std::vector<Vec3i> fine_at = p.grid_options.fine_at;
+    std::vector<int8_t> fine_level = p.grid_options.fine_at_level;
+    fine_level.resize(fine_at.size(), 0);
+    for (size_t i = 0; i < fine_at.size(); ++i) fine_at[i] = int64_t(2) * fine_at[i], ++fine_level[i];
+    p = with_retries(f, *field, ok, scheme, std::move(fine_at), std::move(fine_level), H);
+    p.pinch_rounds = k;
   }
 }
 

@@ -53,6 +53,12 @@ struct SurfaceGradedOptions {
   // tetrahedron above level 0 at their vertices refined, at most this many times (0: refuse
   // at once). Soundness does not depend on it: every round's output is checked whole.
   int refine_rounds = 8;
+  // Pinch repair: while a round's output has nothing refused but its boundary pinches
+  // (non-manifold vertices, surface_graded_pinches.hpp: a feature about one finest cell
+  // thick, squeezed by the grid and warping), the domain is meshed again with the finest
+  // spacing halved in balls around the pinches, at most this many times (H/2^N there; 0:
+  // off). Soundness does not depend on it either: every round's output is checked whole.
+  int pinch_rounds = 3;
 };
 
 struct SurfaceGradedParts {
@@ -83,7 +89,22 @@ struct SurfaceGradedParts {
   std::vector<int32_t> uncovered_tets;
   int64_t cut_points = 0, warped = 0, evaluations = 0;
   int rounds = 0;  // retries run (SurfaceGradedOptions::refine_rounds); grid_options.fine_at: their vertices
+  // Pinch repair (SurfaceGradedOptions::pinch_rounds): the rounds run, the pinches each
+  // round repaired (pinches_repaired[k]: the output's non-manifold boundary vertices before
+  // round k + 1), the finest spacing of the grid (grid_options.spacing: H/2^pinch_rounds),
+  // and the output's own non-manifold boundary vertices (where: output vertex positions) —
+  // empty when its boundary is a 2-manifold or anything was refused (not looked for then).
+  int pinch_rounds = 0;
+  std::vector<int64_t> pinches_repaired;
+  std::vector<Vec3d> pinches;
 };
+
+// The radius of a pinch round's balls, in finest spacings of the round that found the pinch:
+// the pinch is a vertex of a finest cube (edge H) and its background tetrahedra span up to
+// √3·H from it; a ball of 3H holds them, their stars and the sheet on either side, so the
+// refined tetrahedra (all vertices in the ball, the size rule) cover the pinch's neighbourhood
+// and the closure's transition band lies outside it.
+inline constexpr double kPinchRadius = 3.0;
 
 // The refusal (exit 1): what() is one line naming the reasons and counts.
 struct UnstenciledCut : std::runtime_error {

@@ -1,0 +1,19 @@
+// The pinches of a mesh's boundary, for the surface-graded stuffer's pinch repair
+// (surface_graded_stuffer.hpp): its non-manifold vertices — where two sheets of the boundary
+// meet at a vertex or an edge, a thin feature squeezed by the grid's resolution and warping.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "mesh/tet_mesh.hpp"
+
+namespace certimesh::stuffing {
+
+// The vertices of mesh.boundary that surface_topology counts as non-manifold (their link is
+// not one cycle), ascending. mesh_topology's own test, run on each boundary vertex's star as
+// a surface of its own: the star's rim vertices are always non-manifold there (their link in
+// the star is a path or a fan, never a cycle), so the vertex is a pinch iff all the star's
+// vertices are.
+std::vector<int32_t> boundary_pinches(const TetMesh& mesh);
+
+}  // namespace certimesh::stuffing
