@@ -56,4 +56,9 @@ int64_t SurfaceGradedEdges::edge_id(int64_t i, int64_t j) const {
   return it != e && *it == j ? id_[size_t(it - to_.begin())] : -1;
 }
 
+int64_t SurfaceGradedEdges::lookup(const Vec3i& p) const {
+  if (index_.size() == 0 && !points_.empty()) index_ = PointIndex(points_.begin(), points_.end());
+  return index_.find(p);
+}
+
 }  // namespace certimesh::stuffing

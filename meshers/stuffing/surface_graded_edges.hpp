@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry/vec3.hpp"
+#include "meshers/stuffing/graded_point_index.hpp"
 #include "meshers/stuffing/lattice_state.hpp"
 
 namespace certimesh::stuffing {
@@ -38,6 +39,14 @@ class SurfaceGradedEdges {
   int64_t edge_id(int64_t i, int64_t j) const;
   // Squared length (doubled units) of i's shortest edge.
   int64_t shortest2(int64_t i) const { return shortest2_[size_t(i)]; }
+  // The vertex at p, or −1 (its index is built on the first call: only a lattice
+  // configuration's warping order asks).
+  int64_t lookup(const Vec3i& p) const;
+  // The grid's order: vertex ids ascending (warping_order.hpp).
+  template <class F>
+  void for_each_in_order(F&& fn) const {
+    for (int64_t i = 0; i < size(); ++i) fn(i);
+  }
 
  private:
   std::vector<Vec3i> points_;
@@ -47,6 +56,7 @@ class SurfaceGradedEdges {
   int64_t edge_count_ = 0;
   Vec3d origin_{};
   double h_ = 1;
+  mutable PointIndex index_;  // lookup's, empty until asked
 };
 
 // Step 2 (§3.1.2) on the grid: a cut point on every edge with a + and a − endpoint

@@ -16,6 +16,7 @@
 #include "meshers/stuffing/surface_graded_classes.hpp"
 #include "meshers/stuffing/surface_graded_edges.hpp"
 #include "meshers/stuffing/surface_graded_pinches.hpp"
+#include "meshers/stuffing/warping_order.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -97,23 +98,18 @@ int mesher_triangulation(const cases::ClassStencil& st, const std::array<Vec3i, 
 
 namespace {
 
-// The warping order: the grid vertices at `first` (a lattice configuration's "order": a
-// replayed witness whose warp aims at a vertex that warps after it), then the rest in grid
-// order — grid order alone when `first` is empty, as for every mesh of a shape or surface.
-std::vector<size_t> warping_order(const SurfaceGradedGrid& g, const std::vector<Vec3i>& first) {
-  std::vector<size_t> order;
-  std::vector<char> listed(g.vertices.size(), 0);
-  for (const Vec3i& p : first)
-    for (size_t i = 0; i < g.vertices.size(); ++i)
-      if (g.vertices[i] == p && !listed[i]) listed[i] = 1, order.push_back(i);
-  for (size_t i = 0; i < g.vertices.size(); ++i)
-    if (!listed[i]) order.push_back(i);
-  return order;
-}
+// The scheme as the rounds look it up: its shapes and classes, built once for every round
+// (their memos of what the grid asked carry over).
+struct SchemeLookup {
+  explicit SchemeLookup(const cases::Scheme& s) : scheme(s), shapes(s), classes(s) {}
+  const cases::Scheme& scheme;
+  const SchemeShapes shapes;
+  const SchemeClassMap classes;
+};
 
 // One round: the grid (refined at fine_at too, to fine_level), warping, the output and what
 // was refused. The grid covers the domain's bounds grown by `margin` (world).
-SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme,
+SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const SchemeLookup& lookup,
                                const std::vector<Vec3i>& fine_at, const std::vector<int8_t>& fine_level, double margin) {
   if (o.stuffing.ordered_warping) throw InputError("--graded-surface warps unordered (§3.1.3); --ordered-warping is not supported with it");
   if (o.stuffing.double_sided || o.stuffing.box) throw InputError("--graded-surface meshes one side: --double-sided and --box are not supported with it");
@@ -130,7 +126,8 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   const double m = margin;
   go.lo = {b.lo.x - m, b.lo.y - m, b.lo.z - m};
   go.hi = {b.hi.x + m, b.hi.y + m, b.hi.z + m};
-  const SchemeShapes shapes(scheme);
+  const cases::Scheme& scheme = lookup.scheme;
+  const SchemeShapes& shapes = lookup.shapes;
   r.grid = surface_graded_grid(h, go, shapes);
   const SurfaceGradedGrid& g = r.grid;
   const SurfaceGradedEdges edges(g.vertices, g.tets, go.origin, go.spacing);
@@ -158,7 +155,8 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   const WarpingRule rule = warping_rule(o.stuffing);
   r.warped_along.assign(N, -1);
   r.warp_quarters.assign(N, 0);
-  for (const size_t i : warping_order(g, o.stuffing.order_first)) {
+  for (const int64_t j : warping_order(s, edges, o.stuffing.order_first)) {
+    const size_t i = size_t(j);
     if (s.digit[i] == 1) continue;
     double best = WarpingRule::kNone;
     int32_t best_cut = -1, best_to = -1;
@@ -197,7 +195,7 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   // Output. Every output tetrahedron comes from a class of the scheme matched with its
   // stars (SchemeClassMap): uncut ones with a + vertex whole, cut ones by their class's
   // stencil for their labels, through the class's vertex correspondence.
-  const SchemeClassMap classes(scheme);
+  const SchemeClassMap& classes = lookup.classes;
   std::vector<int32_t> out_id(N, -1);
   std::vector<int32_t> cut_id(s.cuts.size(), -1);
   std::vector<int8_t> cut_clamp(s.cuts.size(), -1);  // per cut point: the clamp flag of its classes
@@ -354,11 +352,11 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
 // grid vertices of the box at the finest level), and stops with its refusal when its grid
 // is the previous round's (it refined nothing: the next would repeat it) or at
 // refine_rounds.
-SurfaceGradedParts with_retries(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme,
+SurfaceGradedParts with_retries(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const SchemeLookup& lookup,
                                 std::vector<Vec3i> fine_at, std::vector<int8_t> fine_level, double margin) {
   SurfaceGradedGrid previous;
   for (int round = 0;; ++round) {
-    SurfaceGradedParts p = stuff_round(f, h, o, scheme, fine_at, fine_level, margin);
+    SurfaceGradedParts p = stuff_round(f, h, o, lookup, fine_at, fine_level, margin);
     p.rounds = round;
     if (round == o.refine_rounds) return p;
     if (round > 0 && p.grid.tets == previous.tets && p.grid.vertices == previous.vertices) return p;
@@ -403,7 +401,8 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
   if (o.pinch_rounds < 0 || o.pinch_rounds > 8) throw InputError("surface-graded stuffing: pinch_rounds must be in 0..8");
   const double H = o.stuffing.spacing;
   const auto memo = memoized_size_field(h);  // every round asks at the same points again
-  SurfaceGradedParts p = with_retries(f, *memo, o, scheme, {}, {}, H);
+  const SchemeLookup lookup(scheme);
+  SurfaceGradedParts p = with_retries(f, *memo, o, lookup, {}, {}, H);
   std::vector<PinchBall> balls;
   std::vector<int64_t> repaired;
   for (int k = 1;; ++k) {
@@ -424,7 +423,7 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
     std::vector<int8_t> fine_level = p.grid_options.fine_at_level;
     fine_level.resize(fine_at.size(), 0);
     for (size_t i = 0; i < fine_at.size(); ++i) fine_at[i] = int64_t(2) * fine_at[i], ++fine_level[i];
-    p = with_retries(f, *field, ok, scheme, std::move(fine_at), std::move(fine_level), H);
+    p = with_retries(f, *field, ok, lookup, std::move(fine_at), std::move(fine_level), H);
     p.pinch_rounds = k;
   }
 }

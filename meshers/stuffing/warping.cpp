@@ -16,6 +16,7 @@
 #include <queue>
 
 #include "meshers/stuffing/lattice_state.hpp"
+#include "meshers/stuffing/warping_order.hpp"
 #include "meshers/stuffing/warping_rule.hpp"
 
 namespace certimesh::stuffing {
@@ -69,26 +70,6 @@ struct Warper {
     s.digit[i] = 1;
   }
 };
-
-template <class G>
-std::vector<int64_t> warping_order(const PointState& s, const G& g, const std::vector<Vec3i>& first) {
-  std::vector<int64_t> order;
-  std::vector<char> listed;
-  if (!first.empty()) {
-    listed.assign(size_t(g.size()), 0);
-    for (const Vec3i& p : first) {
-      const int64_t i = g.lookup(p);
-      if (i < 0) continue;
-      if (!s.in_p(i) || listed[i]) continue;
-      listed[i] = 1;
-      order.push_back(i);
-    }
-  }
-  g.for_each_in_order([&](int64_t i) {
-    if (s.in_p(i) && s.digit[i] != 1 && (listed.empty() || !listed[i])) order.push_back(i);
-  });
-  return order;
-}
 
 template <class G>
 WarpStats warp_on(PointState& s, const G& g, const WarpingRule& rule, const std::vector<Vec3i>& order_first) {
