@@ -147,7 +147,7 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     if (p.rounds > 0)
       std::printf("retries: %d rounds refined the grid to level 0 at %zu vertices of tetrahedra whose stars the scheme lacks\n", p.rounds,
                   p.grid_options.fine_at.size());
-    if (p.pinch_rounds > 0 || !p.pinches.empty()) {
+    if (stuffing::refusal(p, scheme.name).empty() && (p.pinch_rounds > 0 || !p.pinches.empty())) {
       std::string found;
       for (int64_t n : p.pinches_repaired) found += (found.empty() ? "" : ", ") + std::to_string(n);
       std::printf("pinch rounds: %d (non-manifold boundary vertices refined around: %s), finest spacing %g; boundary %s\n", p.pinch_rounds,
@@ -205,9 +205,10 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     // The pinch repair's cap reached (stuff_surface_graded_parts): a resolution limit the user raises.
     const Vec3d& x = p.pinches[0];
     std::fprintf(stderr,
-                 "certimesh: the boundary still pinches after %d pinch rounds (finest spacing %g): %zu non-manifold vertices, the first at (%g, %g, %g); "
+                 "certimesh: the boundary still pinches after %d pinch rounds (finest spacing %g): %zu non-manifold vertices, the first at (%g, %g, %g)%s; "
                  "raise --cells-across or --pinch-rounds; no mesh written\n",
-                 p.pinch_rounds, p.grid_options.spacing, p.pinches.size(), x.x, x.y, x.z);
+                 p.pinch_rounds, p.grid_options.spacing, p.pinches.size(), x.x, x.y, x.z,
+                 p.pinch_refusal.empty() ? "" : ("; the next round was refused: " + p.pinch_refusal.substr(0, p.pinch_refusal.find(" ("))).c_str());
     ctx.exit_code = 1;
     return;
   }

@@ -413,17 +413,27 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
     if (pinches.empty() || k > o.pinch_rounds) return p;
     const double found_at = p.grid_options.spacing;
     for (const Vec3d& x : p.pinches) balls.push_back({x, kPinchRadius * found_at, 0.5 * found_at});
-    repaired.push_back(int64_t(pinches.size()));
     SurfaceGradedOptions ok = o;
     ok.stuffing.spacing = std::ldexp(H, -k);
     ok.stuffing.bisection_tolerance = std::ldexp(o.stuffing.bisection_tolerance, k);  // the same length
     ok.top_level = o.top_level + k;  // the same coarsest cubes
+    // The balls' transitions are curved, outside the scheme's planar ones: the retries grow
+    // the fine region until its stars are the scheme's, within the same refine_rounds (on
+    // bunny00 at 40 and 60 cells 8 do not suffice: reports/surface-grading.md, session 9a).
     const auto field = pinch_size_field(*memo, H, balls);
     std::vector<Vec3i> fine_at = p.grid_options.fine_at;
     std::vector<int8_t> fine_level = p.grid_options.fine_at_level;
     fine_level.resize(fine_at.size(), 0);
     for (size_t i = 0; i < fine_at.size(); ++i) fine_at[i] = int64_t(2) * fine_at[i], ++fine_level[i];
-    p = with_retries(f, *field, ok, lookup, std::move(fine_at), std::move(fine_level), H);
+    SurfaceGradedParts next = with_retries(f, *field, ok, lookup, std::move(fine_at), std::move(fine_level), H);
+    if (!refusal(next, scheme.name).empty()) {
+      // Refused at the finer spacing: the last sound round stands, still pinched (the caller's
+      // "raise --cells-across"), with why the finer one was refused.
+      p.pinch_refusal = refusal(next, scheme.name);
+      return p;
+    }
+    repaired.push_back(int64_t(pinches.size()));
+    p = std::move(next);
     p.pinch_rounds = k;
   }
 }

@@ -97,6 +97,7 @@ struct SurfaceGradedParts {
   int pinch_rounds = 0;
   std::vector<int64_t> pinches_repaired;
   std::vector<Vec3d> pinches;
+  std::string pinch_refusal;  // why the next pinch round was refused (its refusal line), or ""
 };
 
 // The radius of a pinch round's balls, in finest spacings of the round that found the pinch:
