@@ -206,9 +206,12 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     const Vec3d& x = p.pinches[0];
     std::fprintf(stderr,
                  "certimesh: the boundary still pinches after %d pinch rounds (finest spacing %g): %zu non-manifold vertices, the first at (%g, %g, %g)%s; "
-                 "raise --cells-across or --pinch-rounds; no mesh written\n",
+                 "%s; no mesh written\n",
                  p.pinch_rounds, p.grid_options.spacing, p.pinches.size(), x.x, x.y, x.z,
-                 p.pinch_refusal.empty() ? "" : ("; the next round was refused: " + p.pinch_refusal.substr(0, p.pinch_refusal.find(" ("))).c_str());
+                 p.pinch_refusal.empty() ? "" : ("; the next round was refused: " + p.pinch_refusal.substr(0, p.pinch_refusal.find(" ("))).c_str(),
+                 // More rounds cannot help when the next one was refused; the other ways out, always.
+                 p.pinch_refusal.empty() ? "raise --cells-across or --pinch-rounds, use --grid red-green (finer vertex lattice, weaker proven bounds), or --pinch-rounds 0 to write it as it is"
+                                         : "raise --cells-across, use --grid red-green (finer vertex lattice, weaker proven bounds), or --pinch-rounds 0 to write it as it is");
     ctx.exit_code = 1;
     return;
   }
