@@ -137,8 +137,9 @@ std::vector<Triangle> boundary_faces(const TetMesh& mesh) {
   return face_census(view).one_owner_faces;
 }
 
-SurfaceTopology surface_topology(size_t num_vertices, const std::vector<Triangle>& tris) {
+SurfaceTopology surface_topology(size_t num_vertices, const std::vector<Triangle>& tris, std::vector<int32_t>* nonmanifold) {
   SurfaceTopology out;
+  if (nonmanifold) nonmanifold->clear();
   out.triangles = int64_t(tris.size());
   bool closed = !tris.empty();
 
@@ -204,6 +205,7 @@ SurfaceTopology surface_topology(size_t num_vertices, const std::vector<Triangle
     if (!used[v]) continue;
     if (bad_vertex[v]) {
       ++out.nonmanifold_vertices;
+      if (nonmanifold) nonmanifold->push_back(int32_t(v));
       continue;
     }
     const size_t k = vstart[v + 1] - vstart[v];
@@ -233,7 +235,10 @@ SurfaceTopology surface_topology(size_t num_vertices, const std::vector<Triangle
       } while (cur != start && steps <= k);
       cycle = steps == k;
     }
-    if (!cycle) ++out.nonmanifold_vertices;
+    if (!cycle) {
+      ++out.nonmanifold_vertices;
+      if (nonmanifold) nonmanifold->push_back(int32_t(v));
+    }
   }
   return out;
 }

@@ -47,7 +47,8 @@ struct SurfaceTopology {
   // the rim of an open surface count: their link is a path.
   int64_t nonmanifold_vertices = 0;
 };
-SurfaceTopology surface_topology(size_t num_vertices, const std::vector<Triangle>& triangles);
+// With `nonmanifold` given, it also receives those vertices, ascending.
+SurfaceTopology surface_topology(size_t num_vertices, const std::vector<Triangle>& triangles, std::vector<int32_t>* nonmanifold = nullptr);
 
 // The boundary as a standalone surface: the vertices it uses (in original index order)
 // and the triangles renumbered into them.

@@ -10,10 +10,7 @@
 namespace certimesh::stuffing {
 
 // The vertices of mesh.boundary that surface_topology counts as non-manifold (their link is
-// not one cycle), ascending. mesh_topology's own test, run on each boundary vertex's star as
-// a surface of its own: the star's rim vertices are always non-manifold there (their link in
-// the star is a path or a fan, never a cycle), so the vertex is a pinch iff all the star's
-// vertices are.
+// not one cycle), ascending: the one test the quality report's count comes from.
 std::vector<int32_t> boundary_pinches(const TetMesh& mesh);
 
 }  // namespace certimesh::stuffing
