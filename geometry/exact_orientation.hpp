@@ -43,22 +43,28 @@ inline int orient3d_exact(const Vec3d& a, const Vec3d& b, const Vec3d& c, const 
   return det > 0 ? 1 : (det < 0 ? -1 : 0);
 }
 
+// The filter's two pieces, for an evaluation of the same determinant in another order that
+// keeps at most 8 roundings per monomial and per permanent term (TriangleBvh::side_of_plane:
+// n·w with n = u × v stored): the range guard on one computed difference (a NaN fails it), and
+// the bound's constant C, exact: 2^-50 + 2^-98.
+inline bool orient3d_filter_in_range(double difference) {
+  const double m = std::fabs(difference);
+  return m == 0 || (m >= 0x1p-320 && m <= 0x1p320);
+}
+inline constexpr double kOrient3dFilterC = (8 + 256 * 0x1p-53) * 0x1p-53;
+
 inline int orient3d_sign(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
   const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
   const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
   const double wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
   // The range guard (see the top of the file); written so that a NaN fails it too.
-  for (const double x : {ux, uy, uz, vx, vy, vz, wx, wy, wz}) {
-    const double m = std::fabs(x);
-    if (m != 0 && !(m >= 0x1p-320 && m <= 0x1p320)) return orient3d_exact(a, b, c, d);
-  }
+  for (const double x : {ux, uy, uz, vx, vy, vz, wx, wy, wz})
+    if (!orient3d_filter_in_range(x)) return orient3d_exact(a, b, c, d);
   const double t1 = vy * wz, t2 = vz * wy, t3 = vx * wz, t4 = vz * wx, t5 = vx * wy, t6 = vy * wx;
   const double det = ux * (t1 - t2) - uy * (t3 - t4) + uz * (t5 - t6);
   const double permanent = std::fabs(ux) * (std::fabs(t1) + std::fabs(t2)) + std::fabs(uy) * (std::fabs(t3) + std::fabs(t4)) +
                            std::fabs(uz) * (std::fabs(t5) + std::fabs(t6));
-  constexpr double u = 0x1p-53;
-  constexpr double C = (8 + 256 * u) * u;  // exact: 2^-50 + 2^-98
-  const double bound = C * permanent;
+  const double bound = kOrient3dFilterC * permanent;
   if (det > bound) return 1;
   if (-det > bound) return -1;
   return orient3d_exact(a, b, c, d);

@@ -146,7 +146,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
     planes_[k] = {nrm, norm(nrm), norm(c[1] - c[0]), norm(c[2] - c[0])};
     boxes_[size_t(k)] = triangle_box(c);
     bool in_range = true;
-    for (const double x : {u.x, u.y, u.z, v.x, v.y, v.z}) in_range &= x == 0 || (std::fabs(x) >= 0x1p-320 && std::fabs(x) <= 0x1p320);
+    for (const double x : {u.x, u.y, u.z, v.x, v.y, v.z}) in_range &= orient3d_filter_in_range(x);
     permanents_[size_t(k)] = {{std::fabs(u.y * v.z) + std::fabs(u.z * v.y), std::fabs(u.z * v.x) + std::fabs(u.x * v.z), std::fabs(u.x * v.y) + std::fabs(u.y * v.x)},
                               in_range};
   }
@@ -370,14 +370,12 @@ int TriangleBvh::side_of_plane(int32_t k, const Vec3d& p) const {
   const auto& c = corners_[size_t(k)];
   const Vec3d w = p - c[0];
   bool in_range = pp.in_range;
-  for (const double x : {w.x, w.y, w.z}) in_range &= x == 0 || (std::fabs(x) >= 0x1p-320 && std::fabs(x) <= 0x1p320);
+  for (const double x : {w.x, w.y, w.z}) in_range &= orient3d_filter_in_range(x);
   if (in_range) {
     const Vec3d& n = planes_[size_t(k)].n;
     const double det = n.x * w.x + n.y * w.y + n.z * w.z;
     const double permanent = pp.parts.x * std::fabs(w.x) + pp.parts.y * std::fabs(w.y) + pp.parts.z * std::fabs(w.z);
-    constexpr double u = 0x1p-53;
-    constexpr double C = (8 + 256 * u) * u;
-    const double bound = C * permanent;
+    const double bound = kOrient3dFilterC * permanent;
     if (det > bound) return 1;
     if (-det > bound) return -1;
   }
