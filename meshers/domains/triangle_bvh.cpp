@@ -143,7 +143,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
     const auto& c = corners_[k];
     const Vec3d u = c[1] - c[0], v = c[2] - c[0];
     const Vec3d nrm = cross(u, v);
-    planes_[k] = {nrm, norm(nrm), norm(c[1] - c[0]), norm(c[2] - c[0])};
+    planes_[k] = {nrm, norm(nrm), norm(u), norm(v)};
     boxes_[size_t(k)] = triangle_box(c);
     bool in_range = true;
     for (const double x : {u.x, u.y, u.z, v.x, v.y, v.z}) in_range &= orient3d_filter_in_range(x);
