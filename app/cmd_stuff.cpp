@@ -96,7 +96,9 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
   if (cfg && a.grid_given && stuffing::grid_family(a.grid) != cfg->graded_surface.grid)
     throw InputError("--grid " + a.grid + " contradicts " + a.lattice_config + "'s graded_surface grid " + stuffing::grid_family_name(cfg->graded_surface.grid));
   if (a.top_level < 0 || a.top_level > 12) throw InputError("--top-level must be in 0..12");
-  if (a.pinch_rounds < 0 || a.pinch_rounds > 8) throw InputError("--pinch-rounds must be in 0..8");
+  // Before the proof and the sizing field are built (the stuffer checks it too, for its other callers).
+  if (a.pinch_rounds < 0 || a.pinch_rounds > stuffing::kMaxPinchRounds)
+    throw InputError("--pinch-rounds must be in 0.." + std::to_string(stuffing::kMaxPinchRounds));
   if (cfg && a.pinch_rounds_given && a.pinch_rounds != 0)
     throw InputError("--pinch-rounds: a lattice configuration is meshed on its own grid, without pinch rounds");
   const stuffing::GridFamily grid = cfg ? cfg->graded_surface.grid : stuffing::grid_family(a.grid);
@@ -210,8 +212,8 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
                  p.pinch_rounds, p.grid_options.spacing, p.pinches.size(), x.x, x.y, x.z,
                  p.pinch_refusal.empty() ? "" : ("; the next round was refused: " + p.pinch_refusal.substr(0, p.pinch_refusal.find(" ("))).c_str(),
                  // More rounds cannot help when the next one was refused; the other ways out, always.
-                 p.pinch_refusal.empty() ? "raise --cells-across or --pinch-rounds, use --grid red-green (finer vertex lattice, weaker proven bounds), or --pinch-rounds 0 to write it as it is"
-                                         : "raise --cells-across, use --grid red-green (finer vertex lattice, weaker proven bounds), or --pinch-rounds 0 to write it as it is");
+                 (std::string(p.pinch_refusal.empty() ? "raise --cells-across or --pinch-rounds" : "raise --cells-across") +
+                  ", use --grid red-green (finer vertex lattice, weaker proven bounds), or --pinch-rounds 0 to write it as it is").c_str());
     ctx.exit_code = 1;
     return;
   }
@@ -361,7 +363,7 @@ void add_stuff_command(CLI::App& app, Context& ctx) {
   CLI::Option* pinch_rounds = c->add_option(
       "--pinch-rounds", args->pinch_rounds,
       "Graded surface: where the boundary pinches (non-manifold vertices), mesh again with the finest spacing halved around them, at most N times "
-      "(0..8; 0: off, the mesh written as it is); still pinched after N: exit 1")->capture_default_str();
+      "(0.." + std::to_string(stuffing::kMaxPinchRounds) + "; 0: off, the mesh written as it is); still pinched after N: exit 1")->capture_default_str();
   c->add_option("--extra-octants", args->extra_octants, "Graded: leaves that protect half-pyramids: diagonal (certimesh), thesis (§3.5.3) or none")->capture_default_str();
   c->add_option("--max-level", args->max_level, "Graded: the coarsest octant level N >= 1 (no tetrahedron wider than 2^N H); default: no limit");
   c->add_option("--grading-rate", args->grading_rate,

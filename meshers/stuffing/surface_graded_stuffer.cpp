@@ -155,9 +155,10 @@ SurfaceGradedParts stuff_round(const CutFunction& f, const SizeField& h, const S
   const WarpingRule rule = warping_rule(o.stuffing);
   r.warped_along.assign(N, -1);
   r.warp_quarters.assign(N, 0);
-  for (const int64_t j : warping_order(s, edges, o.stuffing.order_first)) {
-    const size_t i = size_t(j);
-    if (s.digit[i] == 1) continue;
+  // warping_order lists each vertex once and none on the surface; only the vertex visited
+  // warps, so a listed vertex is still off the surface when its turn comes.
+  for (const int64_t listed : warping_order(s, edges, o.stuffing.order_first)) {
+    const size_t i = size_t(listed);
     double best = WarpingRule::kNone;
     int32_t best_cut = -1, best_to = -1;
     int8_t best_q = 0;
@@ -398,7 +399,8 @@ SurfaceGradedParts with_retries(const CutFunction& f, const SizeField& h, const 
 SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeField& h, const SurfaceGradedOptions& o, const cases::Scheme& scheme) {
   validate(o.stuffing);
   if (o.refine_rounds < 0) throw InputError("surface-graded stuffing: refine_rounds must be >= 0");
-  if (o.pinch_rounds < 0 || o.pinch_rounds > 8) throw InputError("surface-graded stuffing: pinch_rounds must be in 0..8");
+  if (o.pinch_rounds < 0 || o.pinch_rounds > kMaxPinchRounds)
+    throw InputError("surface-graded stuffing: pinch_rounds must be in 0.." + std::to_string(kMaxPinchRounds));
   const double H = o.stuffing.spacing;
   const auto memo = memoized_size_field(h);  // every round asks at the same points again
   const SchemeLookup lookup(scheme);
@@ -426,10 +428,11 @@ SurfaceGradedParts stuff_surface_graded_parts(const CutFunction& f, const SizeFi
     fine_level.resize(fine_at.size(), 0);
     for (size_t i = 0; i < fine_at.size(); ++i) fine_at[i] = int64_t(2) * fine_at[i], ++fine_level[i];
     SurfaceGradedParts next = with_retries(f, *field, ok, lookup, std::move(fine_at), std::move(fine_level), H);
-    if (!refusal(next, scheme.name).empty()) {
+    std::string next_refusal = refusal(next, scheme.name);
+    if (!next_refusal.empty()) {
       // Refused at the finer spacing: the last sound round stands, still pinched (the caller's
       // "raise --cells-across"), with why the finer one was refused.
-      p.pinch_refusal = refusal(next, scheme.name);
+      p.pinch_refusal = std::move(next_refusal);
       return p;
     }
     repaired.push_back(int64_t(pinches.size()));

@@ -58,8 +58,11 @@ struct SurfaceGradedOptions {
   // thick, squeezed by the grid and warping), the domain is meshed again with the finest
   // spacing halved in balls around the pinches, at most this many times (H/2^N there; 0:
   // off). Soundness does not depend on it either: every round's output is checked whole.
-  int pinch_rounds = 3;
+  int pinch_rounds = 3;  // 0..kMaxPinchRounds
 };
+
+// The most pinch rounds: H/256 around a pinch, far below any feature a grid at H resolves.
+inline constexpr int kMaxPinchRounds = 8;
 
 struct SurfaceGradedParts {
   SurfaceGradedGridOptions grid_options;
