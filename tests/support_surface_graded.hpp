@@ -28,10 +28,15 @@
 
 namespace certimesh::test_support {
 
-inline const cases::Scheme& red_green_scheme() {
-  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/red-green-local-size-uncut.json");
-  return s;
+// A committed scheme of cases/schemes/ by file name, read once per test program.
+inline const cases::Scheme& committed_scheme(const std::string& file) {
+  static std::map<std::string, cases::Scheme> read;
+  auto it = read.find(file);
+  if (it == read.end()) it = read.emplace(file, cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/" + file)).first;
+  return it->second;
 }
+
+inline const cases::Scheme& red_green_scheme() { return committed_scheme("red-green-local-size-uncut.json"); }
 
 inline cases::Scheme with_green_two_shapes() {
   cases::Scheme s = red_green_scheme();

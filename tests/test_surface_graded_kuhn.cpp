@@ -30,10 +30,7 @@
 namespace certimesh::stuffing {
 namespace {
 
-const cases::Scheme& kuhn_scheme() {
-  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/surface-graded.json");
-  return s;
-}
+const cases::Scheme& kuhn_scheme() { return test_support::committed_scheme("surface-graded.json"); }
 
 SurfaceGradedGridOptions box_options(int top) {
   SurfaceGradedGridOptions o;

@@ -21,12 +21,7 @@
 namespace certimesh::stuffing {
 namespace {
 
-const cases::Scheme& scheme_file(const std::string& name) {
-  static std::map<std::string, cases::Scheme> read;
-  auto it = read.find(name);
-  if (it == read.end()) it = read.emplace(name, cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/" + name)).first;
-  return it->second;
-}
+using test_support::committed_scheme;
 
 TEST(SurfaceGradedPinch, FieldIsTheBallsSpacingInsideAndAtLeastTheFinestOutside) {
   const auto h = parse_size_field("plane:0,0,1,0:0.01:1");  // h = 0.01 + |z|: below the finest at z = 0
@@ -48,7 +43,7 @@ TEST(SurfaceGradedPinch, HalfSpacingWithTheFinestFloorIsTheSameGrid) {
   const auto h = parse_size_field("plane:1,0,0,0.3:0.1:0.4");
   for (const GridFamily family : {GridFamily::Kuhn, GridFamily::RedGreen}) {
     SCOPED_TRACE(grid_family_name(family));
-    const SchemeShapes shapes(scheme_file(family == GridFamily::Kuhn ? "surface-graded.json" : "red-green-local-size-cut.json"));
+    const SchemeShapes shapes(committed_scheme(family == GridFamily::Kuhn ? "surface-graded.json" : "red-green-local-size-cut.json"));
     SurfaceGradedGridOptions o;
     o.family = family;
     o.spacing = 0.1;
@@ -120,8 +115,8 @@ SurfaceGradedOptions thin_torus_options() {
   o.grid = GridFamily::Kuhn;
   o.top_level = 3;
   o.stuffing.spacing = 0.09;
-  o.stuffing.alpha_long = scheme_file("surface-graded.json").alpha.value().alpha_long;
-  o.stuffing.alpha_short = scheme_file("surface-graded.json").alpha.value().alpha_short;
+  o.stuffing.alpha_long = committed_scheme("surface-graded.json").alpha.value().alpha_long;
+  o.stuffing.alpha_short = committed_scheme("surface-graded.json").alpha.value().alpha_short;
   o.stuffing.alpha_row.reset();
   return o;
 }
@@ -133,12 +128,12 @@ TEST(SurfaceGradedPinchSlow, ThinTorusEndsAClosedManifold) {
   const auto h = parse_size_field("plane:0,0,1,0:0.09:0.15");
   SurfaceGradedOptions off = thin_torus_options();
   off.pinch_rounds = 0;
-  const SurfaceGradedParts before = stuff_surface_graded_parts(*f, *h, off, scheme_file("surface-graded.json"));
+  const SurfaceGradedParts before = stuff_surface_graded_parts(*f, *h, off, committed_scheme("surface-graded.json"));
   EXPECT_TRUE(refusal(before, "").empty());
   EXPECT_GT(before.pinches.size(), 0u);
   EXPECT_FALSE(measure_quality(before.mesh).boundary_closed_manifold);
   const SurfaceGradedOptions o = thin_torus_options();
-  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, scheme_file("surface-graded.json"));
+  const SurfaceGradedParts p = stuff_surface_graded_parts(*f, *h, o, committed_scheme("surface-graded.json"));
   EXPECT_GE(p.pinch_rounds, 1);
   ASSERT_EQ(p.pinches_repaired.size(), size_t(p.pinch_rounds));
   EXPECT_EQ(p.pinches_repaired[0], int64_t(before.pinches.size()));

@@ -110,10 +110,7 @@ TEST(SurfaceGradedStuffer, CliRefusesCutTetrahedraWithOneLine) {
   EXPECT_EQ(alone.code, 2) << alone.err;
 }
 
-const cases::Scheme& full_scheme() {
-  static const cases::Scheme s = cases::read_scheme(std::string(CERTIMESH_SOURCE_DIR) + "/cases/schemes/red-green-local-size-cut.json");
-  return s;
-}
+const cases::Scheme& full_scheme() { return test_support::committed_scheme("red-green-local-size-cut.json"); }
 
 SurfaceGradedOptions row9(double H, int top) {
   SurfaceGradedOptions o = options(H, top);
