@@ -267,3 +267,43 @@ TEST(GradedOctree, GradingLayersSplitOctantsNearTheLeavesAndGrowWithN) {
   tight.memory_limit_bytes = 1e4;
   EXPECT_THROW(GradedOctree(leaves, tight), InputError);
 }
+
+// ProbeValues::index_box changes only where ids are held: every point gets the id, and so
+// the value and the place in the order of evaluation, it gets without a box, whether it is
+// in the box or not, of one parity or mixed, and whether the box came before or after it.
+TEST(GradedOctree, ProbeValuesInABoxGiveTheSameIdsAndValues) {
+  const auto code = [](const Vec3i& p) { return double(p.x) + 1000.0 * double(p.y) + 1e6 * double(p.z); };
+  std::vector<Vec3i> points;
+  for (int64_t z = -7; z <= 9; ++z)
+    for (int64_t y = -3; y <= 12; y += 3)
+      for (int64_t x = -11; x <= 13; x += 2) points.push_back({x * ((z & 1) ? 1 : 3), y, z});  // some mixed parities, some far out
+  for (size_t k = 0; k < points.size(); k += 7) points.push_back(points[k]);  // duplicates
+  const std::vector<Vec3i> first(points.begin(), points.begin() + std::ptrdiff_t(points.size() / 3));
+  ProbeValues plain(code), boxed(code), late(code);
+  boxed.index_box({-8, -4, -6}, {9, 10, 8});
+  std::vector<int32_t> ids_plain, ids_boxed, ids_late;
+  plain.evaluate(first, &ids_plain);
+  boxed.evaluate(first, &ids_boxed);
+  late.evaluate(first, &ids_late);
+  EXPECT_EQ(ids_boxed, ids_plain);
+  late.index_box({-8, -4, -6}, {9, 10, 8});
+  EXPECT_EQ(late.at({1, 1, 1}), plain.at({1, 1, 1}));  // at() of a new point, then evaluate()
+  boxed.at({1, 1, 1});
+  plain.evaluate(points, &ids_plain);
+  boxed.evaluate(points, &ids_boxed);
+  late.evaluate(points, &ids_late);
+  EXPECT_EQ(ids_boxed, ids_plain);
+  EXPECT_EQ(ids_late, ids_plain);
+  ASSERT_EQ(boxed.size(), plain.size());
+  EXPECT_LT(plain.size(), points.size());
+  for (const Vec3i& p : points) {
+    EXPECT_EQ(boxed.id(p), plain.id(p));
+    EXPECT_EQ(late.id(p), plain.id(p));
+    EXPECT_EQ(boxed.value(boxed.id(p)), code(p));
+    EXPECT_EQ(boxed.known(p), code(p));
+  }
+  EXPECT_EQ(boxed.id({2, 2, 3}), -1);   // mixed parity, in the box, never evaluated
+  EXPECT_EQ(boxed.id({0, 0, 0}), plain.id({0, 0, 0}));
+  EXPECT_EQ(boxed.id({2, 4, 6}), -1);   // one parity, in the box, never evaluated
+  EXPECT_THROW(boxed.known({2, 4, 6}), std::logic_error);
+}

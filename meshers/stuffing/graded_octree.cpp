@@ -4,6 +4,7 @@
 #include <atomic>
 #include <bit>
 #include <cstdlib>
+#include <span>
 #include <tuple>
 #include <cmath>
 #include <stdexcept>
@@ -28,7 +29,7 @@ double physical_memory() {
 }
 
 // The nine probes of each cube, appended to `out`.
-void append_probes(const std::vector<Vec3i>& cubes, std::vector<Vec3i>& out) {
+void append_probes(std::span<const Vec3i> cubes, std::vector<Vec3i>& out) {
   out.reserve(out.size() + kCubeProbes * cubes.size());
   for (const Vec3i& c : cubes)
     for (int k = 0; k < kCubeProbes; ++k) out.push_back(cube_probe(c, k));
@@ -113,30 +114,82 @@ std::vector<Vec3i> extra_octants_where(const CubeSet& tested, size_t n_tested, c
 
 }  // namespace
 
+int32_t ProbeValues::id(const Vec3i& p) const {
+  if (in_box_.holds(p)) return in_box_.find(p);
+  const int32_t j = others_.find(p);
+  return j < 0 ? -1 : others_ids_[size_t(j)];
+}
+
+int32_t ProbeValues::insert(const Vec3i& p, bool* added) {
+  if (points_.size() >= size_t(INT32_MAX)) throw std::length_error("ProbeValues: more than 2^31 - 1 points");
+  const int32_t next = int32_t(points_.size());
+  *added = false;
+  if (in_box_.holds(p)) {
+    int32_t& id = in_box_.slot(p);
+    if (id >= 0) return id;
+    id = next;
+  } else {
+    const auto [j, fresh] = others_.insert(p);
+    if (!fresh) return others_ids_[size_t(j)];
+    others_ids_.push_back(next);
+  }
+  points_.push_back(p);
+  *added = true;
+  return next;
+}
+
+void ProbeValues::insert_all(const std::vector<Vec3i>& points, std::vector<int32_t>* ids) {
+  constexpr size_t kAhead = 8;
+  ids->resize(points.size());
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (k + kAhead < points.size()) {
+      const Vec3i& q = points[k + kAhead];
+      in_box_.holds(q) ? in_box_.prefetch(q) : others_.prefetch(q);
+    }
+    bool added;
+    (*ids)[k] = insert(points[k], &added);
+  }
+}
+
+void ProbeValues::index_box(const Vec3i& lo, const Vec3i& hi) {
+  in_box_.reset(lo, hi);
+  others_.clear();
+  others_ids_.clear();
+  for (size_t id = 0; id < points_.size(); ++id) {
+    const Vec3i& p = points_[id];
+    if (in_box_.holds(p)) {
+      in_box_.slot(p) = int32_t(id);
+    } else {
+      others_.insert(p);
+      others_ids_.push_back(int32_t(id));
+    }
+  }
+}
+
 double ProbeValues::at(const Vec3i& p) {
-  const int32_t id = index_.find(p);
-  if (id >= 0) return values_[size_t(id)];
+  bool added;
+  const int32_t id = insert(p, &added);
+  if (!added) return values_[size_t(id)];
   const double v = eval_(p);
-  index_.insert(p);
   values_.push_back(v);
   return v;
 }
 
 double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* continued) const {
-  const Vec3i& p = index_[first + size_t(k)];
+  const Vec3i& p = points_[first + size_t(k)];
   *continued = false;
   if (!along_) return eval_(p);
   *continued = true;
   // The previous new point of the chunk when it is within two leaf widths (the shortest
   // segments first: a segment's cost grows with its length).
   const auto near = [&p](const Vec3i& q, int64_t r) { return std::abs(q.x - p.x) <= r && std::abs(q.y - p.y) <= r && std::abs(q.z - p.z) <= r; };
-  const Vec3i* previous = k > b ? &index_[first + size_t(k) - 1] : nullptr;
+  const Vec3i* previous = k > b ? &points_[first + size_t(k) - 1] : nullptr;
   if (previous && near(*previous, 4))
     if (const std::optional<double> v = along_(*previous, values_[first + size_t(k) - 1], p)) return *v;
   // Else a BCC neighbour known before the batch (the 8 diagonal ones first: shorter).
   for (int d = 0; d < 14; ++d) {
     const Vec3i q = d < 8 ? Vec3i{p.x + ((d & 1) ? 1 : -1), p.y + ((d & 2) ? 1 : -1), p.z + ((d & 4) ? 1 : -1)} : p + axis_vector((d - 8) >> 1, (d & 1) ? 2 : -2);
-    const int32_t id = index_.find(q);
+    const int32_t id = this->id(q);
     if (id < 0 || size_t(id) >= first) continue;
     if (const std::optional<double> v = along_(q, values_[size_t(id)], p)) return *v;
     break;
@@ -151,14 +204,15 @@ double ProbeValues::value_in_batch(size_t first, int64_t b, int64_t k, bool* con
 }
 
 void ProbeValues::evaluate(const std::vector<Vec3i>& points, std::vector<int32_t>* ids) {
-  const size_t first = index_.size();
-  index_.insert_all(points, ids);
-  const int64_t n = int64_t(index_.size() - first);
-  values_.resize(index_.size());
+  const size_t first = points_.size();
+  std::vector<int32_t> own_ids;
+  insert_all(points, ids ? ids : &own_ids);
+  const int64_t n = int64_t(points_.size() - first);
+  values_.resize(points_.size());
   const int threads = size_t(n) < kMinParallelBatch ? 1 : evaluation_threads();
   std::atomic<int64_t> continued{0};
   if (batch_) {
-    parallel_chunks(n, threads, grain_, [&](int64_t b, int64_t e) { batch_(&index_[first + size_t(b)], &values_[first + size_t(b)], size_t(e - b)); });
+    parallel_chunks(n, threads, grain_, [&](int64_t b, int64_t e) { batch_(&points_[first + size_t(b)], &values_[first + size_t(b)], size_t(e - b)); });
   } else {
     const auto chunk = [&](int64_t b, int64_t e) {
       int64_t c = 0;
@@ -179,7 +233,7 @@ void ProbeValues::evaluate(const std::vector<Vec3i>& points, std::vector<int32_t
 }
 
 double ProbeValues::known(const Vec3i& p) const {
-  const int32_t id = index_.find(p);
+  const int32_t id = this->id(p);
   if (id < 0) throw std::logic_error("ProbeValues: a point that was never evaluated");
   return values_[size_t(id)];
 }
@@ -190,11 +244,14 @@ bool crossing_cube(const Vec3i& cube, ProbeValues& f) {
   return crossing_values(v);
 }
 
-int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range, bool clip, size_t from) {
+int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range, bool clip, size_t from, const LeafPoints* known) {
   // In rounds: the probes of a round's leaves are evaluated as one batch, then the rules
   // add the next round's leaves. The result is the closure, whatever the order.
   std::vector<Vec3i> work(leaves.begin() + std::ptrdiff_t(std::min(from, leaves.size())), leaves.end()), next, probes;
   std::vector<int32_t> ids;
+  // The first round's leaves [0, n_known) have their probe ids: only the others' probes are
+  // evaluated. Theirs are all known, so the batch's new points, and their order, are the same.
+  size_t n_known = known ? std::min(known->size(), work.size()) : 0;
   int64_t added = 0;
   const auto add = [&](const Vec3i& n) {
     if (clip && !range.contains(n)) return;
@@ -206,12 +263,13 @@ int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const Cu
   };
   while (!work.empty()) {
     probes.clear();
-    append_probes(work, probes);
+    append_probes(std::span(work).subspan(n_known), probes);
     f.evaluate(probes, &ids);
     next.clear();
     for (size_t i = 0; i < work.size(); ++i) {
       const Vec3i& o = work[i];
-      const int32_t* id = &ids[kCubeProbes * i];  // append_probes: corners 0..7, centre
+      // append_probes, cube_probe: corners 0..7, centre
+      const int32_t* id = i < n_known ? (*known)[i].data() : &ids[kCubeProbes * (i - n_known)];
       const double c = f.value(id[8]);
       double v[8];
       for (int k = 0; k < 8; ++k) v[k] = f.value(id[k]);
@@ -234,6 +292,7 @@ int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const Cu
       }
     }
     work.swap(next);
+    n_known = 0;
   }
   return added;
 }
@@ -461,6 +520,9 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       range.hi[a] = int64_t(std::floor(u)) + 2;
     }
   }
+  // Every probe of the search, and most of the stuffer's, is a corner or centre of a cube
+  // of the range: their ids in bricks over it (no hash probes, no rehashing).
+  probes.index_box(2 * range.lo, 2 * range.hi + Vec3i{2, 2, 2});
   const auto in_box = [&](const Vec3i& p) {
     for (int a = 0; a < 3; ++a)
       if (p[a] < box_lo[a] || p[a] > box_hi[a]) return false;
@@ -509,6 +571,13 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
   // previous round's crossing cubes are evaluated as one batch. The cubes visited are the
   // crossing cubes reachable from the seeds and their neighbours, whatever the order.
   CubeSet leaves;
+  // Per leaf found by (a) (leaf id order), its probes' ids: (b)'s first round reads them.
+  LeafPoints leaf_probes;
+  const auto add_leaf = [&](const Vec3i& c, const int32_t* ids) {
+    leaves.insert(c);
+    leaf_probes.push_back({});
+    std::copy(ids, ids + kCubeProbes, leaf_probes.back().begin());
+  };
   bool scan = o.search == DomainSearch::Scan || two_sides;  // double-sided: as the uniform mesher
   st.domain_search = scan ? "scan" : "continuation";
   if (!scan) {
@@ -536,7 +605,9 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
         break;
       }
       if (visited.insert(c)) {
-        leaves.insert(c);
+        int32_t ids[kCubeProbes];
+        for (int k = 0; k < kCubeProbes; ++k) ids[k] = probes.id(cube_probe(c, k));  // crossing_inside evaluated them
+        add_leaf(c, ids);
         frontier.push_back(c);
       }
     }
@@ -557,7 +628,7 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       next.clear();
       for (size_t i = 0; i < batch.size(); ++i)
         if (crossing_in_batch(batch[i], &probe_ids[kCubeProbes * i])) {
-          leaves.insert(batch[i]);
+          add_leaf(batch[i], &probe_ids[kCubeProbes * i]);
           next.push_back(batch[i]);
         }
       frontier.swap(next);
@@ -565,6 +636,7 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
   }
   if (scan) {
     leaves.clear();
+    leaf_probes.clear();
     double cubes = 1;
     for (int a = 0; a < 3; ++a) cubes *= double(range.hi[a] - range.lo[a] - 1);
     check_memory(size_t(3 * cubes), "scan of the bounds box");
@@ -576,7 +648,7 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
       append_probes(rows, row_probes);
       probes.evaluate(row_probes, &probe_ids);
       for (size_t i = 0; i < rows.size(); ++i)
-        if (crossing_in_batch(rows[i], &probe_ids[kCubeProbes * i])) leaves.insert(rows[i]);
+        if (crossing_in_batch(rows[i], &probe_ids[kCubeProbes * i])) add_leaf(rows[i], &probe_ids[kCubeProbes * i]);
       rows.clear();
     };
     for (int64_t z = range.lo.z + 1; z < range.hi.z; ++z)
@@ -642,8 +714,9 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
   size_t closed = 0;  // leaves [0, closed) meet the Continuation Condition
   size_t asked = 0;   // leaves [0, asked) were in the last round's lattice
   while (true) {
-    st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides, closed);
+    st.continuation_added += enforce_continuation_condition(leaves, probes, range, two_sides, closed, closed == 0 ? &leaf_probes : nullptr);
     closed = leaves.size();
+    leaf_probes = {};
     check_memory(leaves.size() + probes.size(), "octree");
     if (o.graded_extra_octants == ExtraOctants::None) break;
     // A round after the first asks the rule only near the leaves added since the last round

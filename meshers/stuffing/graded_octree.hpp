@@ -35,6 +35,7 @@
 
 #include "geometry/vec3.hpp"
 #include "meshers/domains/cut_function.hpp"
+#include "meshers/stuffing/box_point_ids.hpp"
 #include "meshers/stuffing/graded_point_index.hpp"
 #include "meshers/stuffing/lattice_grid.hpp"
 #include "meshers/stuffing/stuffing_options.hpp"
@@ -78,8 +79,14 @@ class ProbeValues {
   int64_t continued() const { return continued_; }
   // f at p, evaluated before (at() or evaluate()); std::logic_error otherwise.
   double known(const Vec3i& p) const;
+  // The id (for value()) of p, or −1 when p was never evaluated.
+  int32_t id(const Vec3i& p) const;
   // Points evaluated so far: the number of evaluations.
-  size_t size() const { return index_.size(); }
+  size_t size() const { return points_.size(); }
+  // Where most points will be (doubled coordinates, inclusive; from_function: its search
+  // range): their ids are held by a BoxPointIds, the others' by a hash table. Ids, values
+  // and the order of evaluation are the same either way.
+  void index_box(const Vec3i& lo, const Vec3i& hi);
 
  private:
   static constexpr int64_t kChunk = 64;
@@ -90,9 +97,16 @@ class ProbeValues {
   Along along_;
   Batch batch_;
   int64_t grain_;
+  // p's id, p added (a new id) when it is new; *added: whether it was.
+  int32_t insert(const Vec3i& p, bool* added);
+  // insert() of each point in order, prefetching a few ahead; ids[k]: points[k]'s.
+  void insert_all(const std::vector<Vec3i>& points, std::vector<int32_t>* ids);
   int64_t continued_ = 0;
-  PointIndex index_;
-  std::vector<double> values_;  // by index_ id
+  std::vector<Vec3i> points_;        // by id: the order of first insertion
+  BoxPointIds in_box_;               // ids of the points in index_box's box it holds
+  PointIndex others_;                // the other points; others_ids_[their PointIndex id]: id
+  std::vector<int32_t> others_ids_;
+  std::vector<double> values_;  // by id
 };
 
 // s along axis a.
@@ -134,7 +148,11 @@ struct CubeRange {
 // out (the double-sided mesh's box: the condition then holds inside the range's border).
 // `from`: the leaves with a smaller id already meet the condition (an earlier call's result):
 // only the later ones are checked, which gives the same leaves, in the same order.
-int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range = {}, bool clip = false, size_t from = 0);
+// `known` (optional): the probe ids (ProbeValues::id, cube_probe order) of the leaves from,
+// from + 1, …, from + known->size() − 1, evaluated already: their probes are not looked up
+// again (the same values, so the same leaves).
+int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const CubeRange& range = {}, bool clip = false, size_t from = 0,
+                                       const LeafPoints* known = nullptr);
 
 // (c) One round of the extra-octant rule for the given violated points (doubled
 // coordinates): returns the leaves to add (not yet leaves), sorted (z, y, x).
