@@ -51,14 +51,12 @@ class BoxPointIds {
   // p's id slot (p held), −1 until the caller stores an id; allocates p's brick.
   int32_t& slot(const Vec3i& p) {
     int32_t& b = dir_[brick(p)];
-    if (b < 0) {
-      b = int32_t(slots_.size() / kBrickSlots);
-      slots_.resize(slots_.size() + kBrickSlots, -1);
-    }
+    if (b < 0) b = new_brick();
     return slots_[size_t(b) * kBrickSlots + local(p)];
   }
-  // Starts loading p's slot (p held), when its brick exists.
-  void prefetch(const Vec3i& p) const {
+  // Starts loading p's slot (p held), when its brick exists. Always inlined, as
+  // PointIndex::prefetch (GCC would delete the call).
+  [[gnu::always_inline]] void prefetch(const Vec3i& p) const {
     const int32_t b = dir_[brick(p)];
     if (b >= 0) __builtin_prefetch(&slots_[size_t(b) * kBrickSlots + local(p)]);
   }
@@ -67,6 +65,11 @@ class BoxPointIds {
   // A brick: 4×4×4 cells of two lattice points each (even, odd), 512 bytes.
   static constexpr size_t kBrickSlots = 128;
   static constexpr int64_t kMaxBricks = int64_t(1) << 22;  // a 16 MB directory
+  // Out of line: slot() stays small enough to inline in a caller's loop.
+  [[gnu::noinline]] int32_t new_brick() {
+    slots_.resize(slots_.size() + kBrickSlots, -1);
+    return int32_t(slots_.size() / kBrickSlots - 1);
+  }
   size_t brick(const Vec3i& p) const {
     const int64_t x = (p.x - lo_.x) >> 3, y = (p.y - lo_.y) >> 3, z = (p.z - lo_.z) >> 3;
     return size_t(x + bx_ * y + bxy_ * z);

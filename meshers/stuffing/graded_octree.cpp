@@ -120,22 +120,25 @@ int32_t ProbeValues::id(const Vec3i& p) const {
   return j < 0 ? -1 : others_ids_[size_t(j)];
 }
 
-int32_t ProbeValues::insert(const Vec3i& p, bool* added) {
+int32_t ProbeValues::append(const Vec3i& p) {
   if (points_.size() >= size_t(INT32_MAX)) throw std::length_error("ProbeValues: more than 2^31 - 1 points");
-  const int32_t next = int32_t(points_.size());
-  *added = false;
-  if (in_box_.holds(p)) {
-    int32_t& id = in_box_.slot(p);
-    if (id >= 0) return id;
-    id = next;
-  } else {
-    const auto [j, fresh] = others_.insert(p);
-    if (!fresh) return others_ids_[size_t(j)];
-    others_ids_.push_back(next);
-  }
   points_.push_back(p);
-  *added = true;
-  return next;
+  return int32_t(points_.size() - 1);
+}
+
+int32_t ProbeValues::insert_other(const Vec3i& p, bool* added) {
+  const auto [j, fresh] = others_.insert(p);
+  *added = fresh;
+  if (fresh) others_ids_.push_back(append(p));
+  return others_ids_[size_t(j)];
+}
+
+int32_t ProbeValues::insert(const Vec3i& p, bool* added) {
+  if (!in_box_.holds(p)) return insert_other(p, added);
+  int32_t& id = in_box_.slot(p);
+  *added = id < 0;
+  if (id < 0) id = append(p);
+  return id;
 }
 
 void ProbeValues::insert_all(const std::vector<Vec3i>& points, std::vector<int32_t>* ids) {

@@ -99,6 +99,8 @@ class ProbeValues {
   int64_t grain_;
   // p's id, p added (a new id) when it is new; *added: whether it was.
   int32_t insert(const Vec3i& p, bool* added);
+  int32_t insert_other(const Vec3i& p, bool* added);  // insert() of a point in_box_ does not hold
+  int32_t append(const Vec3i& p);                      // p's new id
   // insert() of each point in order, prefetching a few ahead; ids[k]: points[k]'s.
   void insert_all(const std::vector<Vec3i>& points, std::vector<int32_t>* ids);
   int64_t continued_ = 0;

@@ -44,8 +44,10 @@ class PointIndex {
   }
   bool contains(const Vec3i& p) const { return find(p) >= 0; }
   // Starts loading the table slot find(p) reads first: a caller with several independent
-  // look-ups prefetches them all, then finds, so their cache misses overlap.
-  void prefetch(const Vec3i& p) const {
+  // look-ups prefetches them all, then finds, so their cache misses overlap. Always inlined:
+  // GCC 12's interprocedural analysis takes a call whose only effect is a prefetch for one
+  // without effect and deletes it (no prefetch reached the binary).
+  [[gnu::always_inline]] void prefetch(const Vec3i& p) const {
     uint64_t w = 0;
     if (!slots_.empty() && word(p, &w)) __builtin_prefetch(&slots_[home(w)]);
   }
