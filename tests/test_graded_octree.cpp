@@ -307,3 +307,33 @@ TEST(GradedOctree, ProbeValuesInABoxGiveTheSameIdsAndValues) {
   EXPECT_EQ(boxed.id({2, 4, 6}), -1);   // one parity, in the box, never evaluated
   EXPECT_THROW(boxed.known({2, 4, 6}), std::logic_error);
 }
+
+// zyx_ranks: a point's place in ascending (z, y, x) order, as std::sort gives it, for keys
+// that share a word with their index (≤ 32 bits), keys of up to 63 bits, spans beyond the
+// radix sort's (2^21: a comparison sort), a constant coordinate (a pass skipped), one point.
+TEST(GradedOctree, ZyxRanksAreTheSortedPositions) {
+  const auto expected = [](const std::vector<Vec3i>& p) {
+    std::vector<int32_t> order(p.size()), rank(p.size());
+    for (size_t i = 0; i < p.size(); ++i) order[i] = int32_t(i);
+    std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return zyx_less(p[size_t(a)], p[size_t(b)]); });
+    for (size_t r = 0; r < order.size(); ++r) rank[size_t(order[r])] = int32_t(r);
+    return rank;
+  };
+  uint64_t state = 12345;
+  const auto next = [&state](int64_t span) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return int64_t((state >> 20) % uint64_t(span));
+  };
+  for (const int64_t span : {int64_t(1), int64_t(7), int64_t(600), int64_t(1) << 20, int64_t(1) << 23}) {
+    for (const bool flat : {false, true}) {
+      PointIndex distinct;
+      for (int k = 0; k < 3000; ++k) distinct.insert({next(span) - span / 3, next(span), flat ? 5 : next(span) - 2});
+      const std::vector<Vec3i>& p = distinct.keys();
+      EXPECT_EQ(zyx_ranks(p), expected(p)) << "span " << span << (flat ? ", z constant" : "");
+      const std::vector<int32_t> order = zyx_order(p);
+      for (size_t r = 1; r < order.size(); ++r) EXPECT_TRUE(zyx_less(p[size_t(order[r - 1])], p[size_t(order[r])]));
+    }
+  }
+  EXPECT_EQ(zyx_ranks({{4, -9, 2}}), std::vector<int32_t>{0});
+  EXPECT_TRUE(zyx_ranks({}).empty());
+}

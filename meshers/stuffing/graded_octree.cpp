@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <span>
 #include <tuple>
+#include <type_traits>
 #include <cmath>
 #include <stdexcept>
 #include <unistd.h>
@@ -34,6 +35,10 @@ void append_probes(std::span<const Vec3i> cubes, std::vector<Vec3i>& out) {
   for (const Vec3i& c : cubes)
     for (int k = 0; k < kCubeProbes; ++k) out.push_back(cube_probe(c, k));
 }
+
+// The sort key of zyx_ranks' words: a packed word itself, or a (key, index) pair's key.
+uint64_t word_of(uint64_t e) { return e; }
+uint64_t word_of(const std::pair<uint64_t, int32_t>& e) { return e.first; }
 
 // Batches below this size are evaluated on the calling thread.
 constexpr size_t kMinParallelBatch = 256;
@@ -470,24 +475,42 @@ std::vector<int32_t> zyx_ranks(const std::vector<Vec3i>& points) {
     // One key per point, (z, y, x) from the most significant end, each coordinate in as
     // many bits as its span needs; sorted by least significant digit first (stable, so the
     // order std::sort gives the (key, index) pairs), a few passes over the points in place
-    // of a comparison sort's log n.
+    // of a comparison sort's log n. A key of ≤ 32 bits shares one word with its index (the
+    // low half, which no digit reads): half the bytes moved per pass. The passes' digits
+    // are of equal width (≤ kMaxDigit bits) and counted in one read of the keys; a pass
+    // whose digit is the same for every key is skipped (it would move nothing).
     const int bx = std::bit_width(uint64_t(hi.x - lo.x)), by = std::bit_width(uint64_t(hi.y - lo.y)), bz = std::bit_width(uint64_t(hi.z - lo.z));
-    std::vector<std::pair<uint64_t, int32_t>> k(points.size()), tmp(points.size());
-    for (size_t i = 0; i < points.size(); ++i) {
-      const Vec3i& p = points[i];
-      k[i] = {uint64_t(p.z - lo.z) << (bx + by) | uint64_t(p.y - lo.y) << bx | uint64_t(p.x - lo.x), int32_t(i)};
+    const int bits = bx + by + bz;
+    const auto key = [&](const Vec3i& p) { return uint64_t(p.z - lo.z) << (bx + by) | uint64_t(p.y - lo.y) << bx | uint64_t(p.x - lo.x); };
+    constexpr int kMaxDigit = 11;
+    const int passes = (bits + kMaxDigit - 1) / kMaxDigit;
+    const int digit = passes > 0 ? (bits + passes - 1) / passes : 0;
+    const uint64_t mask = (uint64_t(1) << digit) - 1;
+    // Sorts words by bits [low, low + bits) in place; rank[index(word)] = its position.
+    const auto sort_words = [&](auto& k, int low, auto index) {
+      std::vector<size_t> start(size_t(passes) << digit);
+      for (const auto& e : k)
+        for (int d = 0; d < passes; ++d) ++start[(size_t(d) << digit) + size_t((word_of(e) >> (low + d * digit)) & mask)];
+      std::vector<std::remove_reference_t<decltype(k[0])>> tmp(k.size());
+      for (int d = 0; d < passes; ++d) {
+        size_t* c = &start[size_t(d) << digit];
+        if (std::find(c, c + (size_t(1) << digit), k.size()) != c + (size_t(1) << digit)) continue;  // one digit for all
+        size_t sum = 0;
+        for (size_t b = 0; b <= mask; ++b) sum += std::exchange(c[b], sum);
+        for (const auto& e : k) tmp[c[size_t((word_of(e) >> (low + d * digit)) & mask)]++] = e;
+        k.swap(tmp);
+      }
+      for (size_t r = 0; r < k.size(); ++r) rank[size_t(index(k[r]))] = int32_t(r);
+    };
+    if (bits <= 32) {
+      std::vector<uint64_t> k(points.size());
+      for (size_t i = 0; i < points.size(); ++i) k[i] = key(points[i]) << 32 | uint64_t(i);
+      sort_words(k, 32, [](uint64_t e) { return uint32_t(e); });
+    } else {
+      std::vector<std::pair<uint64_t, int32_t>> k(points.size());
+      for (size_t i = 0; i < points.size(); ++i) k[i] = {key(points[i]), int32_t(i)};
+      sort_words(k, 0, [](const std::pair<uint64_t, int32_t>& e) { return e.second; });
     }
-    constexpr int kDigit = 11;
-    std::vector<size_t> start(size_t(1) << kDigit);
-    for (int shift = 0; shift < bx + by + bz; shift += kDigit) {
-      std::fill(start.begin(), start.end(), 0);
-      for (const auto& e : k) ++start[size_t(e.first >> shift) & (start.size() - 1)];
-      size_t sum = 0;
-      for (size_t& c : start) sum += std::exchange(c, sum);
-      for (const auto& e : k) tmp[start[size_t(e.first >> shift) & (start.size() - 1)]++] = e;
-      k.swap(tmp);
-    }
-    for (size_t r = 0; r < k.size(); ++r) rank[size_t(k[r].second)] = int32_t(r);
     return rank;
   }
   std::vector<int32_t> order(points.size());
