@@ -276,11 +276,23 @@ int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const Cu
     next.clear();
     for (size_t i = 0; i < work.size(); ++i) {
       const Vec3i& o = work[i];
+      // The table slots of a later leaf's face neighbours start loading (most are asked for).
+      if (i + 4 < work.size())
+        for (int face = 0; face < 6; ++face) leaves.prefetch(work[i + 4] + axis_vector(face >> 1, (face & 1) ? 1 : -1));
       // append_probes, cube_probe: corners 0..7, centre
       const int32_t* id = i < n_known ? (*known)[i].data() : &ids[kCubeProbes * (i - n_known)];
       const double c = f.value(id[8]);
       double v[8];
       for (int k = 0; k < 8; ++k) v[k] = f.value(id[k]);
+      // The face neighbours the rules ask for (face 2a + t: across o's side t on axis a), in
+      // the order of their first request: add() of a neighbour again changes nothing, so
+      // each is added once, in the order the rules ask.
+      int order[6], n_faces = 0;
+      unsigned asked = 0;
+      const auto ask = [&](int face) {
+        if (!(asked >> face & 1)) order[n_faces++] = face;
+        asked |= 1u << face;
+      };
       // A face with a nonpositive and a nonnegative vertex: the same-size leaf across it.
       for (int a = 0; a < 3; ++a)
         for (int t = 0; t < 2; ++t) {
@@ -290,14 +302,15 @@ int64_t enforce_continuation_condition(CubeSet& leaves, ProbeValues& f, const Cu
               nonpos |= v[k] <= 0;
               nonneg |= v[k] >= 0;
             }
-          if (nonpos && nonneg) add(o + axis_vector(a, t ? 1 : -1));
+          if (nonpos && nonneg) ask(2 * a + t);
         }
       // A corner whose sign is opposite the centre's, or either zero: the three leaves
       // incident on that corner that share a face with o.
       for (int k = 0; k < 8; ++k) {
         if (!((v[k] > 0 && c < 0) || (v[k] < 0 && c > 0) || v[k] == 0 || c == 0)) continue;
-        for (int a = 0; a < 3; ++a) add(o + axis_vector(a, ((k >> a) & 1) ? 1 : -1));
+        for (int a = 0; a < 3; ++a) ask(2 * a + ((k >> a) & 1));
       }
+      for (int j = 0; j < n_faces; ++j) add(o + axis_vector(order[j] >> 1, (order[j] & 1) ? 1 : -1));
     }
     work.swap(next);
     n_known = 0;
