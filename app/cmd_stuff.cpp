@@ -81,6 +81,20 @@ std::array<verifier::ColumnResult, verifier::kColumns> proven_scheme_bounds(cons
   return v.combined;
 }
 
+// An empty mesh is no mesh of a non-empty domain: the domain is thinner than the lattice
+// resolves (no lattice point, or too few to make a tetrahedron, inside it) or lies where the
+// domain search did not look. One line on stderr, exit 1, nothing written (not a silently
+// empty file that a user's pipeline takes for a result).
+bool refused_empty(const TetMesh& mesh, const CutFunction& f, double spacing, Context& ctx) {
+  if (!mesh.tets.empty()) return false;
+  std::fprintf(stderr,
+               "certimesh: the mesh of %s at H = %g is empty: no tetrahedron of the lattice lies inside (a domain thinner than the "
+               "spacing, or one the domain search missed); use a smaller --spacing or more --cells-across; no mesh written\n",
+               f.describe().c_str(), spacing);
+  ctx.exit_code = 1;
+  return true;
+}
+
 // --graded-surface: the grid of --grid (red-green or Kuhn), warping, the uncut tetrahedra whole and the cut ones
 // by the scheme's stencils; anything outside the scheme ends the run with one line on
 // stderr and exit 1 (no mesh).
@@ -217,6 +231,7 @@ void run_graded_surface(const StuffArgs& a, const CutFunction& f, stuffing::Stuf
     ctx.exit_code = 1;
     return;
   }
+  if (refused_empty(p.mesh, f, H, ctx)) return;
   for (const auto& out : a.outputs) write_mesh(p.mesh, out);
   if (!a.json.empty()) {
     nlohmann::json j = quality_to_json(q);
@@ -300,6 +315,7 @@ void run_stuff(const StuffArgs& a, Context& ctx) {
   const auto& j = run.stats;
   options = run.options;
   const bool inside_bounds = run.within_bounds;
+  if (refused_empty(result.mesh, *f, options.spacing, ctx)) return;
   for (const auto& out : a.outputs) write_mesh(result.mesh, out);
   if (!a.histogram.empty()) write_dihedral_histogram_svg(q, a.histogram, f->describe() + ", H = " + fmt_g(options.spacing));
   if (!a.json.empty()) write_json_file(a.json, j.dump(2));

@@ -79,6 +79,19 @@ TEST(CliStuff, BadInputExitsTwoWithOneClearLine) {
   }
 }
 
+// A domain thinner than the lattice resolves meshes to nothing: exit 1, one line, no file
+// (before, every mesher wrote an empty mesh and exited 0).
+TEST(CliStuff, AnEmptyMeshIsRefusedNotWritten) {
+  for (const char* mesher : {"", " --graded", " --graded-surface --top-level 2"}) {
+    const std::string vtu = tmp("empty.vtu");
+    const CliRun r = run(std::string("stuff --shape 'sphere(0.01)' --spacing 0.09 --threads 1 -o ") + vtu + mesher);
+    EXPECT_EQ(r.code, 1) << mesher << "\n" << r.err;
+    EXPECT_NE(r.err.find("is empty"), std::string::npos) << mesher << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << mesher << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(vtu)) << mesher;
+  }
+}
+
 TEST(CliStuff, CheckBoundsPassesForEveryRowOnATorus) {
   for (int row = 1; row <= certimesh::stuffing::kAlphaRows; ++row) {  // the thesis's rows and certimesh's row 14
     const std::string ordered = certimesh::stuffing::alpha_row(row).ordered_warping ? " --ordered-warping" : "";
