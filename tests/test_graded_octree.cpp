@@ -337,3 +337,42 @@ TEST(GradedOctree, ZyxRanksAreTheSortedPositions) {
   EXPECT_EQ(zyx_ranks({{4, -9, 2}}), std::vector<int32_t>{0});
   EXPECT_TRUE(zyx_ranks({}).empty());
 }
+
+// enforce_continuation_condition with the first leaves' probe ids given (`known`) adds the
+// leaves, in the order, that it adds looking them up; given from a later leaf on (`from`),
+// the known ids are that leaf's and the next ones'.
+TEST(GradedOctree, ContinuationConditionWithKnownProbeIdsAddsTheSameLeaves) {
+  // A sphere of radius 4.3 leaf widths in doubled coordinates, its crossing cubes in scan order.
+  const auto f = [](const Vec3i& p) { return double(p.x * p.x + p.y * p.y + p.z * p.z) - 74.0; };
+  std::vector<Vec3i> crossing;
+  ProbeValues scan(f);
+  for (int64_t z = -6; z <= 5; ++z)
+    for (int64_t y = -6; y <= 5; ++y)
+      for (int64_t x = -6; x <= 5; ++x)
+        if (crossing_cube({x, y, z}, scan)) crossing.push_back({x, y, z});
+  ASSERT_GT(crossing.size(), 100u);
+  // Only every other crossing cube: the condition then adds leaves.
+  std::vector<Vec3i> seeds;
+  for (size_t i = 0; i < crossing.size(); i += 2) seeds.push_back(crossing[i]);
+  for (const size_t from : {size_t(0), size_t(7)}) {
+    ProbeValues looked_up(f), given(f);
+    CubeSet a(seeds.begin(), seeds.end()), b(seeds.begin(), seeds.end());
+    LeafPoints ids;
+    for (size_t i = from; i < seeds.size(); ++i) {
+      std::vector<Vec3i> probes;
+      for (int k = 0; k < kCubeProbes; ++k) probes.push_back(cube_probe(seeds[i], k));
+      std::vector<int32_t> got;
+      given.evaluate(probes, &got);
+      looked_up.evaluate(probes, &got);  // the same points evaluated first in both
+      ids.push_back({});
+      std::copy(got.begin(), got.end(), ids.back().begin());
+    }
+    ids.resize(ids.size() - 3);  // the last leaves' ids not given: those are looked up
+    const int64_t added_a = enforce_continuation_condition(a, looked_up, {}, false, from);
+    const int64_t added_b = enforce_continuation_condition(b, given, {}, false, from, &ids);
+    EXPECT_GT(added_a, 0);
+    EXPECT_EQ(added_b, added_a) << "from " << from;
+    EXPECT_EQ(b.keys(), a.keys()) << "from " << from;
+    EXPECT_EQ(given.size(), looked_up.size());
+  }
+}
