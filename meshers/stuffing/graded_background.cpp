@@ -1,5 +1,6 @@
 #include "meshers/stuffing/graded_background.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "geometry/bcc_lattice.hpp"
@@ -62,6 +63,38 @@ struct Level {
   std::vector<uint8_t> children;              // bit k set iff child k exists
 };
 
+// The same-size neighbours of one level's octants, met in (z, y, x) order, without hash
+// look-ups. The keys are unique and sorted by (z, y, x), so K ± e_x, if a key, is the key
+// next to K; K ± e_y and K ± e_z are found by cursors that only move forward (a target
+// K + d grows with K in that order). A key found is exactly one CubeSet::find finds, and
+// its index in the sorted keys is its place.
+class NeighbourSweep {
+ public:
+  NeighbourSweep(const std::vector<Vec3i>& keys, int64_t first) : keys_(keys) {
+    for (int k = 0; k < 4; ++k)
+      cursor_[k] = int64_t(std::lower_bound(keys.begin(), keys.end(), keys[size_t(first)] + step(k), ZyxLess{}) - keys.begin());
+  }
+  // place[a][t]: the place of the neighbour across face (a, t) of the octant at place i, or
+  // −1. Called with ascending i from `first` on.
+  void at(int64_t i, int32_t (&place)[3][2]) {
+    const Vec3i& K = keys_[size_t(i)];
+    const int64_t n = int64_t(keys_.size());
+    place[0][0] = i > 0 && keys_[size_t(i - 1)] == K + axis_vector(0, -1) ? int32_t(i - 1) : -1;
+    place[0][1] = i + 1 < n && keys_[size_t(i + 1)] == K + axis_vector(0, 1) ? int32_t(i + 1) : -1;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3i target = K + step(k);
+      int64_t& c = cursor_[k];
+      while (c < n && zyx_less(keys_[size_t(c)], target)) ++c;
+      place[1 + k / 2][k % 2] = c < n && keys_[size_t(c)] == target ? int32_t(c) : -1;
+    }
+  }
+
+ private:
+  static Vec3i step(int k) { return axis_vector(1 + k / 2, k % 2 ? 1 : -1); }  // −e_y, +e_y, −e_z, +e_z
+  const std::vector<Vec3i>& keys_;
+  int64_t cursor_[4];
+};
+
 struct Emitter {
   const GradedOctree& tree;
   const PointIndex& vertices;        // every octant corner and centre
@@ -77,14 +110,12 @@ struct Emitter {
     out.bcc_roles.push_back(bcc_role);
   }
 
-  // Starts loading the table slots octant_tets(L, id) reads first (its same-size
-  // neighbours, at level ≥ 1 its face centres and edge midpoints): called a few octants
-  // ahead, so those cache misses overlap the work on the octants before.
+  // Starts loading the table slots octant_tets(L, id) reads first (at level ≥ 1 its face
+  // centres and edge midpoints): called a few octants ahead, so those cache misses overlap
+  // the work on the octants before.
   void prefetch(int L, int64_t i) const {
-    const Vec3i& K = levels[size_t(L)].keys[size_t(i)];
-    for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) tree.level(L).prefetch(K + axis_vector(a, t ? 1 : -1));
     if (L == 0) return;
+    const Vec3i& K = levels[size_t(L)].keys[size_t(i)];
     const int64_t W = GradedOctree::width(L), half = W / 2;
     const Vec3i P = GradedOctree::min_corner(L, K);
     for (int a = 0; a < 3; ++a)
@@ -94,8 +125,9 @@ struct Emitter {
         if (!((k >> a) & 1)) vertices.prefetch(GradedOctree::vertex(L, K, k) + axis_vector(a, half));
   }
 
-  // Fig. 3.23 for the level-L octant at place i.
-  void octant_tets(int L, int64_t i_octant, Slab& out) const {
+  // Fig. 3.23 for the level-L octant at place i; neighbour_id[a][t]: the place of its
+  // same-size neighbour across face (a, t), or −1 (NeighbourSweep).
+  void octant_tets(int L, int64_t i_octant, const int32_t (&neighbour_id)[3][2], Slab& out) const {
     const Level& lv = levels[size_t(L)];
     const Vec3i& K = lv.keys[size_t(i_octant)];
     const auto& ids = lv.ids[size_t(i_octant)];
@@ -110,17 +142,12 @@ struct Emitter {
         if (q[a] != PP[a] && q[a] != PP[a] + 2 * W) return false;
       return true;
     };
-    // Every look-up up front, prefetched together so that their cache misses overlap: the
-    // same-size neighbour across each face, and at level ≥ 1 the vertex at each face's
-    // centre and each edge's midpoint (at level 0 neither is a lattice point).
-    const CubeSet& level = tree.level(L);
-    Vec3i face_centre[3][2], neighbour[3][2], edge_mid[12];
+    // Every look-up up front, prefetched together so that their cache misses overlap: at
+    // level ≥ 1 the vertex at each face's centre and each edge's midpoint (at level 0
+    // neither is a lattice point).
+    Vec3i face_centre[3][2], edge_mid[12];
     for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) {
-        neighbour[a][t] = K + axis_vector(a, t ? 1 : -1);
-        level.prefetch(neighbour[a][t]);
-        face_centre[a][t] = P + axis_vector(a, t * W) + axis_vector((a + 1) % 3, half) + axis_vector((a + 2) % 3, half);
-      }
+      for (int t = 0; t < 2; ++t) face_centre[a][t] = P + axis_vector(a, t * W) + axis_vector((a + 1) % 3, half) + axis_vector((a + 2) % 3, half);
     int n_mid = 0;
     int mid_of[8][8];  // the edge between corners k1 and k2: its index in edge_mid
     for (int k = 0; k < 8; ++k)
@@ -129,7 +156,7 @@ struct Emitter {
           mid_of[k][k | 1 << a] = mid_of[k | 1 << a][k] = n_mid;
           edge_mid[n_mid++] = GradedOctree::vertex(L, K, k) + axis_vector(a, half);
         }
-    int32_t centre_id[3][2], neighbour_id[3][2], mid_id[12];
+    int32_t centre_id[3][2], mid_id[12];
     if (L == 0) {
       for (auto& row : centre_id) row[0] = row[1] = -1;
       for (int32_t& x : mid_id) x = -1;
@@ -140,11 +167,6 @@ struct Emitter {
         for (int t = 0; t < 2; ++t) centre_id[a][t] = vertices.find(face_centre[a][t]);
       for (int i = 0; i < 12; ++i) mid_id[i] = vertices.find(edge_mid[i]);
     }
-    for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) {
-        const int32_t id = level.find(neighbour[a][t]);
-        neighbour_id[a][t] = id < 0 ? -1 : lv.place[size_t(id)];
-      }
     for (int a = 0; a < 3; ++a) {
       for (int t = 0; t < 2; ++t) {
         V d{centre_id[a][t], face_centre[a][t]};
@@ -300,9 +322,12 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       s.kinds.reserve(room);
       s.bcc_roles.reserve(room);
       constexpr int64_t kAhead = 2;  // octants whose look-ups load while one is meshed
+      NeighbourSweep neighbours(levels[size_t(L)].keys, b);
+      int32_t neighbour_place[3][2];
       for (int64_t i = b; i < e; ++i) {
         if (i + kAhead < e) emitter.prefetch(L, i + kAhead);
-        emitter.octant_tets(L, i, s);
+        neighbours.at(i, neighbour_place);
+        emitter.octant_tets(L, i, neighbour_place, s);
       }
     });
     lend();  // back: out holds the first slab's tetrahedra after the levels before
