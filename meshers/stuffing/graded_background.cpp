@@ -61,43 +61,39 @@ struct Level {
   std::vector<int32_t> place;                 // per CubeSet id: its place
   std::vector<std::array<int32_t, 9>> ids;    // vertex ids (GradedOctree::vertex order)
   std::vector<uint8_t> children;              // bit k set iff child k exists
+  std::vector<std::array<int32_t, 8>> child_place;  // child k's place in the level below (if it exists)
 };
 
 // The same-size neighbours of one level's octants, met in (z, y, x) order, without hash
-// look-ups. The keys are unique and sorted by (z, y, x), so K ± e_x, if a key, is the key
-// next to K; K ± e_y and K ± e_z are found by cursors that only move forward (a target
-// K + d grows with K in that order). A key found is exactly one CubeSet::find finds, and
-// its index in the sorted keys is its place.
+// look-ups: across a face (slots 0–5, 2a + t) and diagonally across an edge along axis a
+// (slots 6–17, edge_slot). The keys are unique and sorted by (z, y, x), and the target
+// K + d of a slot grows with K in that order, so each slot's cursor only moves forward (it
+// starts at a binary search, and moves only when asked). A key found is exactly one
+// CubeSet::find finds, and its index in the sorted keys is its place.
 class NeighbourSweep {
  public:
-  NeighbourSweep(const std::vector<Vec3i>& keys, int64_t first) : keys_(keys) {
-    for (int k = 0; k < 4; ++k)
-      cursor_[k] = int64_t(std::lower_bound(keys.begin(), keys.end(), keys[size_t(first)] + step(k), ZyxLess{}) - keys.begin());
+  explicit NeighbourSweep(const std::vector<Vec3i>& keys) : keys_(keys) {
+    for (int64_t& c : cursor_) c = -1;
   }
-  // place[a][t]: the place of the neighbour across face (a, t) of the octant at place i, or
-  // −1. Called with ascending i from `first` on.
-  void at(int64_t i, int32_t (&place)[3][2]) {
-    const Vec3i& K = keys_[size_t(i)];
+  // The place of `target` (K + the slot's offset, K the octant at hand, in ascending
+  // order per slot), or −1.
+  int32_t find(int slot, const Vec3i& target) {
     const int64_t n = int64_t(keys_.size());
-    place[0][0] = i > 0 && keys_[size_t(i - 1)] == K + axis_vector(0, -1) ? int32_t(i - 1) : -1;
-    place[0][1] = i + 1 < n && keys_[size_t(i + 1)] == K + axis_vector(0, 1) ? int32_t(i + 1) : -1;
-    for (int k = 0; k < 4; ++k) {
-      const Vec3i target = K + step(k);
-      int64_t& c = cursor_[k];
-      while (c < n && zyx_less(keys_[size_t(c)], target)) ++c;
-      place[1 + k / 2][k % 2] = c < n && keys_[size_t(c)] == target ? int32_t(c) : -1;
-    }
+    int64_t& c = cursor_[slot];
+    if (c < 0) c = int64_t(std::lower_bound(keys_.begin(), keys_.end(), target, ZyxLess{}) - keys_.begin());
+    while (c < n && zyx_less(keys_[size_t(c)], target)) ++c;
+    return c < n && keys_[size_t(c)] == target ? int32_t(c) : -1;
   }
+  // The slot of the octant diagonally across an edge along axis a, on side sb (0: −, 1: +)
+  // of axis (a + 1) % 3 and sc of axis (a + 2) % 3.
+  static int edge_slot(int a, int sb, int sc) { return 6 + 4 * a + 2 * sb + sc; }
 
  private:
-  static Vec3i step(int k) { return axis_vector(1 + k / 2, k % 2 ? 1 : -1); }  // −e_y, +e_y, −e_z, +e_z
   const std::vector<Vec3i>& keys_;
-  int64_t cursor_[4];
+  int64_t cursor_[18];
 };
 
 struct Emitter {
-  const GradedOctree& tree;
-  const PointIndex& vertices;        // every octant corner and centre
   const std::vector<Level>& levels;
 
   // bcc_role: the role code of a BCC tetrahedron (a, b its octant corners), else kNotBcc.
@@ -110,24 +106,9 @@ struct Emitter {
     out.bcc_roles.push_back(bcc_role);
   }
 
-  // Starts loading the table slots octant_tets(L, id) reads first (at level ≥ 1 its face
-  // centres and edge midpoints): called a few octants ahead, so those cache misses overlap
-  // the work on the octants before.
-  void prefetch(int L, int64_t i) const {
-    if (L == 0) return;
-    const Vec3i& K = levels[size_t(L)].keys[size_t(i)];
-    const int64_t W = GradedOctree::width(L), half = W / 2;
-    const Vec3i P = GradedOctree::min_corner(L, K);
-    for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) vertices.prefetch(P + axis_vector(a, t * W) + axis_vector((a + 1) % 3, half) + axis_vector((a + 2) % 3, half));
-    for (int k = 0; k < 8; ++k)
-      for (int a = 0; a < 3; ++a)
-        if (!((k >> a) & 1)) vertices.prefetch(GradedOctree::vertex(L, K, k) + axis_vector(a, half));
-  }
-
-  // Fig. 3.23 for the level-L octant at place i; neighbour_id[a][t]: the place of its
-  // same-size neighbour across face (a, t), or −1 (NeighbourSweep).
-  void octant_tets(int L, int64_t i_octant, const int32_t (&neighbour_id)[3][2], Slab& out) const {
+  // Fig. 3.23 for the level-L octant at place i; `near` finds its same-size neighbours
+  // (called with ascending i).
+  void octant_tets(int L, int64_t i_octant, NeighbourSweep& near, Slab& out) const {
     const Level& lv = levels[size_t(L)];
     const Vec3i& K = lv.keys[size_t(i_octant)];
     const auto& ids = lv.ids[size_t(i_octant)];
@@ -156,16 +137,59 @@ struct Emitter {
           mid_of[k][k | 1 << a] = mid_of[k | 1 << a][k] = n_mid;
           edge_mid[n_mid++] = GradedOctree::vertex(L, K, k) + axis_vector(a, half);
         }
+    int32_t neighbour_id[3][2];  // the place of the same-size neighbour across face (a, t), or −1
+    for (int a = 0; a < 3; ++a)
+      for (int t = 0; t < 2; ++t) neighbour_id[a][t] = near.find(2 * a + t, K + axis_vector(a, t ? 1 : -1));
     int32_t centre_id[3][2], mid_id[12];
     if (L == 0) {
       for (auto& row : centre_id) row[0] = row[1] = -1;
       for (int32_t& x : mid_id) x = -1;
     } else {
-      for (const auto& row : face_centre) vertices.prefetch(row[0]), vertices.prefetch(row[1]);
-      for (const Vec3i& p : edge_mid) vertices.prefetch(p);
-      for (int a = 0; a < 3; ++a)
-        for (int t = 0; t < 2; ++t) centre_id[a][t] = vertices.find(face_centre[a][t]);
-      for (int i = 0; i < 12; ++i) mid_id[i] = vertices.find(edge_mid[i]);
+      // A face centre or edge midpoint q of o has one coordinate that is a multiple of W and
+      // one whose lowest bit is W/2, so q is no octant's centre; it is a vertex iff it is a
+      // corner of an octant of level < L, and then (every octant's parent exists, checked
+      // in graded_background) of that octant's level-(L − 1) ancestor, one of the 8 cubes
+      // of the level below that meet at q. Its id is that child's corner id (the id a
+      // look-up of q among the vertices finds), read from the octree's own tables.
+      const Level& below = levels[size_t(L) - 1];
+      const auto child_corner = [&](int32_t place, int child, int corner) -> int32_t {
+        if (place < 0 || !(lv.children[size_t(place)] >> child & 1)) return -1;
+        return below.ids[size_t(lv.child_place[size_t(place)][size_t(child)])][size_t(corner)];
+      };
+      // The cubes at a face centre: the 4 children of o on the face, the 4 of the
+      // neighbour across it (none if that neighbour does not exist: it would be their
+      // parent). Child c on face (a, t) meets the face centre at its corner c ^ other.
+      for (int a = 0; a < 3; ++a) {
+        const int other = 7 ^ (1 << a);
+        for (int t = 0; t < 2; ++t) {
+          int32_t id = -1;
+          for (int i = 0; i < 4 && id < 0; ++i) id = child_corner(int32_t(i_octant), face_corner(a, t, i), face_corner(a, t, i) ^ other);
+          for (int i = 0; i < 4 && id < 0; ++i) id = child_corner(neighbour_id[a][t], face_corner(a, 1 - t, i), face_corner(a, 1 - t, i) ^ other);
+          centre_id[a][t] = id;
+        }
+      }
+      // The cubes at an edge midpoint: 2 children each of o, of the neighbours across o's
+      // two faces at the edge, and of the octant diagonally across the edge (looked for
+      // only when the other 6 are missing). The children at corners k and k | 1 << a of an
+      // octant meet the midpoint of its edge from k along a at corners k | 1 << a and k.
+      for (int k = 0; k < 8; ++k)
+        for (int a = 0; a < 3; ++a) {
+          if ((k >> a) & 1) continue;
+          const auto at_edge = [&](int32_t place, int k0) {
+            const int32_t id = child_corner(place, k0, k0 | 1 << a);
+            return id >= 0 ? id : child_corner(place, k0 | 1 << a, k0);
+          };
+          const int e = mid_of[k][k | 1 << a];
+          int32_t id = at_edge(int32_t(i_octant), k);
+          for (int b = 0; b < 3 && id < 0; ++b)
+            if (b != a) id = at_edge(neighbour_id[b][(k >> b) & 1], k ^ 1 << b);
+          if (id < 0) {
+            const int b = (a + 1) % 3, c = (a + 2) % 3, sb = (k >> b) & 1, sc = (k >> c) & 1;
+            const int32_t diagonal = near.find(NeighbourSweep::edge_slot(a, sb, sc), K + axis_vector(b, sb ? 1 : -1) + axis_vector(c, sc ? 1 : -1));
+            id = at_edge(diagonal, k ^ 1 << b ^ 1 << c);
+          }
+          mid_id[e] = id;
+        }
     }
     for (int a = 0; a < 3; ++a) {
       for (int t = 0; t < 2; ++t) {
@@ -284,18 +308,26 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       for (int k = 0; k < 9; ++k) lv.ids[i][size_t(k)] = vertices.insert(GradedOctree::vertex(L, lv.keys[i], k)).first;
     }
   }
-  // Which children each octant has, from the level below (one look-up per octant there, in
-  // place of one per quadrisected candidate in octant_tets).
+  // Which children each octant has and their places, from the level below (one look-up per
+  // octant there, in place of one per quadrisected candidate and per face centre and edge
+  // midpoint in octant_tets).
   levels[0].children.assign(levels[0].keys.size(), 0);
   for (int L = 1; L <= tree.top_level(); ++L) {
     Level& lv = levels[size_t(L)];
     lv.children.assign(lv.keys.size(), 0);
-    for (const Vec3i& k : levels[size_t(L) - 1].keys) {
+    lv.child_place.resize(lv.keys.size());
+    const std::vector<Vec3i>& below = levels[size_t(L) - 1].keys;
+    for (size_t j = 0; j < below.size(); ++j) {
+      const Vec3i& k = below[j];
       const int32_t parent = tree.level(L).find({k.x >> 1, k.y >> 1, k.z >> 1});
-      if (parent >= 0) lv.children[size_t(lv.place[size_t(parent)])] |= uint8_t(1 << ((k.x & 1) | (k.y & 1) << 1 | (k.z & 1) << 2));
+      if (parent < 0) throw std::logic_error("graded background: an octant without its parent");
+      const int child = (k.x & 1) | (k.y & 1) << 1 | (k.z & 1) << 2;
+      const size_t p = size_t(lv.place[size_t(parent)]);
+      lv.children[p] |= uint8_t(1 << child);
+      lv.child_place[p][size_t(child)] = int32_t(j);
     }
   }
-  const Emitter emitter{tree, vertices, levels};
+  const Emitter emitter{levels};
   BackgroundGrid out;
   out.tets.reserve(size_t(tree.octant_count()) * 16);  // the slabs' estimate (13-14 per octant on the bench's inputs)
   out.kinds.reserve(out.tets.capacity());
@@ -321,14 +353,8 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       s.tets.reserve(room);
       s.kinds.reserve(room);
       s.bcc_roles.reserve(room);
-      constexpr int64_t kAhead = 2;  // octants whose look-ups load while one is meshed
-      NeighbourSweep neighbours(levels[size_t(L)].keys, b);
-      int32_t neighbour_place[3][2];
-      for (int64_t i = b; i < e; ++i) {
-        if (i + kAhead < e) emitter.prefetch(L, i + kAhead);
-        neighbours.at(i, neighbour_place);
-        emitter.octant_tets(L, i, neighbour_place, s);
-      }
+      NeighbourSweep near(levels[size_t(L)].keys);
+      for (int64_t i = b; i < e; ++i) emitter.octant_tets(L, i, near, s);
     });
     lend();  // back: out holds the first slab's tetrahedra after the levels before
     for (size_t k_slab = 0; k_slab < slabs.size(); ++k_slab) {
