@@ -1,11 +1,11 @@
 #include "meshers/stuffing/graded_background.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "geometry/bcc_lattice.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
+#include "meshers/stuffing/sorted_key_cursors.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -64,34 +64,13 @@ struct Level {
   std::vector<std::array<int32_t, 8>> child_place;  // child k's place in the level below (if it exists)
 };
 
-// The same-size neighbours of one level's octants, met in (z, y, x) order, without hash
-// look-ups: across a face (slots 0–5, 2a + t) and diagonally across an edge along axis a
-// (slots 6–17, edge_slot). The keys are unique and sorted by (z, y, x), and the target
-// K + d of a slot grows with K in that order, so each slot's cursor only moves forward (it
-// starts at a binary search, and moves only when asked). A key found is exactly one
-// CubeSet::find finds, and its index in the sorted keys is its place.
-class NeighbourSweep {
- public:
-  explicit NeighbourSweep(const std::vector<Vec3i>& keys) : keys_(keys) {
-    for (int64_t& c : cursor_) c = -1;
-  }
-  // The place of `target` (K + the slot's offset, K the octant at hand, in ascending
-  // order per slot), or −1.
-  int32_t find(int slot, const Vec3i& target) {
-    const int64_t n = int64_t(keys_.size());
-    int64_t& c = cursor_[slot];
-    if (c < 0) c = int64_t(std::lower_bound(keys_.begin(), keys_.end(), target, ZyxLess{}) - keys_.begin());
-    while (c < n && zyx_less(keys_[size_t(c)], target)) ++c;
-    return c < n && keys_[size_t(c)] == target ? int32_t(c) : -1;
-  }
-  // The slot of the octant diagonally across an edge along axis a, on side sb (0: −, 1: +)
-  // of axis (a + 1) % 3 and sc of axis (a + 2) % 3.
-  static int edge_slot(int a, int sb, int sc) { return 6 + 4 * a + 2 * sb + sc; }
-
- private:
-  const std::vector<Vec3i>& keys_;
-  int64_t cursor_[18];
-};
+// The same-size neighbours of one level's octants, met in (z, y, x) order: across face
+// (a, t) in slot 2a + t, diagonally across an edge in slot edge_slot (the place of
+// K + offset is its index in the level's sorted keys).
+using NeighbourSweep = SortedKeyCursors<18>;
+// The slot of the octant diagonally across an edge along axis a, on side sb (0: −, 1: +)
+// of axis (a + 1) % 3 and sc of axis (a + 2) % 3.
+int edge_slot(int a, int sb, int sc) { return 6 + 4 * a + 2 * sb + sc; }
 
 struct Emitter {
   const std::vector<Level>& levels;
@@ -185,7 +164,7 @@ struct Emitter {
             if (b != a) id = at_edge(neighbour_id[b][(k >> b) & 1], k ^ 1 << b);
           if (id < 0) {
             const int b = (a + 1) % 3, c = (a + 2) % 3, sb = (k >> b) & 1, sc = (k >> c) & 1;
-            const int32_t diagonal = near.find(NeighbourSweep::edge_slot(a, sb, sc), K + axis_vector(b, sb ? 1 : -1) + axis_vector(c, sc ? 1 : -1));
+            const int32_t diagonal = near.find(edge_slot(a, sb, sc), K + axis_vector(b, sb ? 1 : -1) + axis_vector(c, sc ? 1 : -1));
             id = at_edge(diagonal, k ^ 1 << b ^ 1 << c);
           }
           mid_id[e] = id;
@@ -316,16 +295,18 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
     Level& lv = levels[size_t(L)];
     lv.children.assign(lv.keys.size(), 0);
     lv.child_place.resize(lv.keys.size());
-    const std::vector<Vec3i>& below = levels[size_t(L) - 1].keys;
-    for (size_t j = 0; j < below.size(); ++j) {
-      const Vec3i& k = below[j];
-      const int32_t parent = tree.level(L).find({k.x >> 1, k.y >> 1, k.z >> 1});
-      if (parent < 0) throw std::logic_error("graded background: an octant without its parent");
-      const int child = (k.x & 1) | (k.y & 1) << 1 | (k.z & 1) << 2;
-      const size_t p = size_t(lv.place[size_t(parent)]);
-      lv.children[p] |= uint8_t(1 << child);
-      lv.child_place[p][size_t(child)] = int32_t(j);
-    }
+    // Child c of K has key 2K + c: per c, the children's keys grow with K.
+    SortedKeyCursors<8> below(levels[size_t(L) - 1].keys);
+    size_t found = 0;
+    for (size_t p = 0; p < lv.keys.size(); ++p)
+      for (int c = 0; c < 8; ++c) {
+        const int32_t j = below.find(c, 2 * lv.keys[p] + Vec3i{c & 1, (c >> 1) & 1, (c >> 2) & 1});
+        if (j < 0) continue;
+        lv.children[p] |= uint8_t(1 << c);
+        lv.child_place[p][size_t(c)] = j;
+        ++found;
+      }
+    if (found != levels[size_t(L) - 1].keys.size()) throw std::logic_error("graded background: an octant without its parent");
   }
   const Emitter emitter{levels};
   BackgroundGrid out;

@@ -1,5 +1,7 @@
 #include "meshers/stuffing/graded_lattice.hpp"
 
+#include "meshers/stuffing/sorted_key_cursors.hpp"
+
 namespace certimesh::stuffing {
 
 std::vector<std::array<int32_t, 14>> leaf_neighbours(const CubeSet& leaves, const LeafPoints& leaf_points, size_t points) {
@@ -20,13 +22,11 @@ std::vector<std::array<int32_t, 14>> leaf_neighbours(const CubeSet& leaves, cons
   // CubeSet id (insertion order) they are scattered, a cache miss each. Every entry gets the
   // one point that way, so the table is the same in any order.
   const std::vector<int32_t> order = zyx_order(leaves.keys());
+  std::vector<Vec3i> sorted(order.size());
+  for (size_t r = 0; r < order.size(); ++r) sorted[r] = leaves[size_t(order[r])];
+  SortedKeyCursors<3> face_neighbour(sorted);  // slot a: the leaf at K + e_a
   for (size_t r = 0; r < order.size(); ++r) {
     const size_t i = size_t(order[r]);
-    // The face neighbours' table slots of a leaf a few ahead start loading (one wait on
-    // memory per look-up otherwise).
-    constexpr size_t kAhead = 4;
-    if (r + kAhead < order.size())
-      for (int a = 0; a < 3; ++a) leaves.prefetch(leaves[size_t(order[r + kAhead])] + axis_vector(a, 1));
     const auto& p = leaf_points[i];
     for (int k = 0; k < 8; ++k) {
       link(p[8], kToCorner[size_t(k)], p[size_t(k)]);
@@ -34,8 +34,8 @@ std::vector<std::array<int32_t, 14>> leaf_neighbours(const CubeSet& leaves, cons
         if (!((k >> a) & 1)) link(p[size_t(k)], 2 * a, p[size_t(k | (1 << a))]);  // direction 2a: +2 along axis a
     }
     for (int a = 0; a < 3; ++a) {
-      const int32_t n = leaves.find(leaves[i] + axis_vector(a, 1));
-      if (n >= 0) link(p[8], 2 * a, leaf_points[size_t(n)][8]);
+      const int32_t n = face_neighbour.find(a, sorted[r] + axis_vector(a, 1));
+      if (n >= 0) link(p[8], 2 * a, leaf_points[size_t(order[size_t(n)])][8]);
     }
   }
   return nb;
