@@ -270,8 +270,11 @@ const BccRole& bcc_role(uint8_t code) {
 BackgroundGrid graded_background(const GradedOctree& tree) {
   // The vertices: every corner and centre of every octant (ids in insertion order, octants
   // in (z, y, x) order per level: near keys one after another in the table).
+  // Sized for 2.5 vertices per octant (2.28-2.30 on bunny00, the sphere and the torus): a
+  // table at most half full, for bunny00 at 200 cells half the slots a reserve of 3 gave
+  // (fewer cache and TLB misses per insert); more vertices only grow it.
   PointIndex vertices;
-  vertices.reserve(size_t(tree.octant_count()) * 3);
+  vertices.reserve(size_t(tree.octant_count()) * 5 / 2);
   std::vector<Level> levels(size_t(tree.top_level()) + 1);
   for (int L = 0; L <= tree.top_level(); ++L) {
     const CubeSet& set = tree.level(L);
