@@ -120,6 +120,31 @@ constexpr std::array<int, 7> kUpDirections = [] {
     }
   return up;
 }();
+// kUpDirections as a mask of bcc::kDirections indices, and per up direction d the mask of
+// those before d in kUpDirections.
+constexpr uint32_t kUpMask = [] {
+  uint32_t m = 0;
+  for (int d : kUpDirections) m |= 1u << d;
+  return m;
+}();
+constexpr std::array<uint32_t, 14> kUpBefore = [] {
+  std::array<uint32_t, 14> t{};
+  uint32_t before = 0;
+  for (int d : kUpDirections) {
+    t[size_t(d)] = before;
+    before |= 1u << d;
+  }
+  return t;
+}();
+
+// The set bits of a direction mask (< 2^16; std::popcount is a library call on the
+// project's baseline x86-64).
+constexpr int directions_in(uint32_t m) {
+  m = m - ((m >> 1) & 0x5555u);
+  m = (m & 0x3333u) + ((m >> 2) & 0x3333u);
+  m = (m + (m >> 4)) & 0x0F0Fu;
+  return int((m + (m >> 8)) & 0x1Fu);
+}
 
 }  // namespace
 
@@ -204,49 +229,51 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, const std::vector<std::a
   if (neighbour.size() != n) throw std::logic_error("SparseLattice: a neighbour table of another size");
   red_len_ = h_ * std::sqrt(3.0) / 2;
   blue_len_ = 0.5 * h_ * std::sqrt(2.0);
-  // Each point's edges in direction order: the pair constructor's tie-break order, as one
-  // edge per direction leaves no tie.
+  // Edge ids in (smaller endpoint, larger endpoint) order, as the pair constructor numbers
+  // them: points are in (z, y, x) order, so i's larger neighbours are those in directions
+  // after (0, 0, 0) in that order (the up directions), and they rank as their directions
+  // do. So the up edge (i, d) has id first_up[i] + the number of i's up directions before
+  // d in that order, and a down edge (i, d) to j the id of j's up edge back.
   std::vector<uint16_t> present(n, 0);
+  std::vector<int32_t> first_up(n, 0);
   first_.assign(n + 1, 0);
   for (size_t i = 0; i < n; ++i) {
-    uint16_t mask = 0;
-    for (int d = 0; d < 14; ++d) mask = uint16_t(mask | (neighbour[i][size_t(d)] >= 0 ? 1u << d : 0u));
-    present[i] = mask;
-    first_[i + 1] = first_[i] + std::popcount(mask);
+    uint32_t mask = 0;
+    for (int d = 0; d < 14; ++d) mask |= neighbour[i][size_t(d)] >= 0 ? 1u << d : 0u;
+    present[i] = uint16_t(mask);
+    first_[i + 1] = first_[i] + directions_in(mask);
+    first_up[i] = int32_t(edge_count_);
+    edge_count_ += directions_in(mask & kUpMask);
   }
-  // An edge along bcc::kDirections[d] is what make_edge makes of it, read off d (a black
-  // edge spans 2 doubled units, a red one 1; a red edge's odd end is an odd point), without
-  // classifying the coordinate difference: the pass below checks that difference.
-  // Written once each, in order (no zero-filling pass over the lattice's largest array).
+  // Each point's edges in direction order: the pair constructor's tie-break order, as one
+  // edge per direction leaves no tie. An edge along bcc::kDirections[d] is what make_edge
+  // makes of it, read off d (a black edge spans 2 doubled units, a red one 1; a red edge's
+  // odd end is an odd point), without classifying the coordinate difference: an up entry
+  // (i, d) to j is checked to lead along d and j's entry back to be i; the up entries are
+  // as many as the down ones, so (the entries back being distinct) every down entry is the
+  // entry back of an up one. Written once each, in order (no zero-filling pass over the
+  // lattice's largest array).
   adj_.reserve(size_t(first_[n]));
   for (size_t i = 0; i < n; ++i) {
     const bool odd = (points_[i].x & 1) != 0;
-    for (int d = 0; d < 14; ++d)
-      if (present[i] >> d & 1) {
-        const bool red = d >= 6;
-        adj_.push_back(Edge{neighbour[i][size_t(d)], -1, uint8_t(red ? 1 : 0), (d & 1) == 0, red && odd, int8_t(d), red ? 1 : 2});
-      }
-  }
-  // Edge ids in (smaller endpoint, larger endpoint) order, as the pair constructor numbers
-  // them: points are in (z, y, x) order, so i's larger neighbours are those in directions
-  // after (0, 0, 0) in that order, and they rank as their directions do. Every entry is
-  // checked here: an up entry (i, d, j) leads along d and j's entry back is i; the up entries
-  // are as many as the down ones, so (the entries back being distinct) every down entry is
-  // the entry back of an up one.
-  const auto slot = [&](size_t i, int d) { return size_t(first_[i] + std::popcount(unsigned(present[i]) & ((1u << d) - 1))); };
-  int64_t up = 0;
-  for (size_t i = 0; i < n; ++i)
-    for (const int d : kUpDirections) {
-      if (!(present[i] >> d & 1)) continue;
+    for (uint32_t m = present[i]; m != 0; m &= m - 1) {
+      const int d = std::countr_zero(m);
       const int32_t j = neighbour[i][size_t(d)];
-      if (size_t(j) >= n || points_[size_t(j)] - points_[i] != bcc::kDirections[size_t(d)] || neighbour[size_t(j)][size_t(bcc::opposite(d))] != int32_t(i))
-        throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
-      const int32_t eid = int32_t(edge_count_++);
-      adj_[slot(i, d)].id = eid;
-      adj_[slot(size_t(j), bcc::opposite(d))].id = eid;
-      ++up;
+      if (size_t(j) >= n) throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
+      int32_t eid;
+      if (kUpMask >> d & 1) {
+        if (points_[size_t(j)] - points_[i] != bcc::kDirections[size_t(d)] || neighbour[size_t(j)][size_t(bcc::opposite(d))] != int32_t(i))
+          throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
+        eid = first_up[i] + directions_in(present[i] & kUpBefore[size_t(d)]);
+      } else {
+        const int back = bcc::opposite(d);
+        eid = first_up[size_t(j)] + directions_in(present[size_t(j)] & kUpBefore[size_t(back)]);
+      }
+      const bool red = d >= 6;
+      adj_.push_back(Edge{j, eid, uint8_t(red ? 1 : 0), (d & 1) == 0, red && odd, int8_t(d), red ? 1 : 2});
     }
-  if (2 * up != first_[n]) throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
+  }
+  if (2 * edge_count_ != first_[n]) throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
 }
 
 SparseLattice::SparseLattice(const SparseLattice& base, std::vector<Vec3i> points)
