@@ -14,11 +14,13 @@ bool within(double v, double lo, double hi) {
 }
 
 // Regular (non-quadruple-zero) owners of a face, per region.
-std::array<int, 3> owners(const std::vector<SurfaceFace>& sorted, const std::array<int32_t, 3>& key) {
+// The regions of the faces with this key among faces[0, n_sorted) (sorted by key).
+std::array<int, 3> owners(const std::vector<SurfaceFace>& faces, size_t n_sorted, const std::array<int32_t, 3>& key) {
   std::array<int, 3> count{0, 0, 0};
   SurfaceFace probe{};
   probe.key = key;
-  for (auto it = std::lower_bound(sorted.begin(), sorted.end(), probe); it != sorted.end() && it->key == key; ++it) ++count[it->region];
+  const auto end = faces.begin() + ptrdiff_t(n_sorted);
+  for (auto it = std::lower_bound(faces.begin(), end, probe); it != end && it->key == key; ++it) ++count[it->region];
   return count;
 }
 
@@ -38,8 +40,10 @@ SurfaceFace make_surface_face(const std::array<int32_t, 4>& t, int face, int32_t
 void resolve_quadruple_zero(const CutFunction& f, const StuffingOptions& o, const std::vector<QuadrupleZeroCandidate>& qz,
                             std::vector<SurfaceFace>& faces, TetMesh& mesh, StuffingStats& st) {
   if (qz.empty()) return;
+  // The regular tetrahedra's faces, sorted, stay the front of `faces` (the kept ones are
+  // appended after them and merged in at the end), so no copy of them is made.
   std::sort(faces.begin(), faces.end());
-  const std::vector<SurfaceFace> regular(faces.begin(), faces.end());
+  const size_t n_regular = faces.size();
 
   std::optional<AngleBounds> bounds = o.heuristic_bounds;
   if (!bounds && o.alpha_row) bounds = published_bounds(*o.alpha_row);
@@ -81,7 +85,7 @@ void resolve_quadruple_zero(const CutFunction& f, const StuffingOptions& o, cons
     std::array<int, 4> inside{}, outside{};
     for (int fc = 0; fc < 4; ++fc) {
       const SurfaceFace sf = make_surface_face(c.v, fc, 0, 0);
-      const auto cnt = owners(regular, sf.key);
+      const auto cnt = owners(faces, n_regular, sf.key);
       inside[fc] = cnt[1];
       outside[fc] = cnt[2];
     }
@@ -109,6 +113,9 @@ void resolve_quadruple_zero(const CutFunction& f, const StuffingOptions& o, cons
         break;
     }
   }
+  // Sorted as a whole again (extract_boundary then needs no sort of its own).
+  std::sort(faces.begin() + ptrdiff_t(n_regular), faces.end());
+  std::inplace_merge(faces.begin(), faces.begin() + ptrdiff_t(n_regular), faces.end());
   if (o.quadruple_zero == QuadrupleZero::Heuristic && !bounds && !o.double_sided)
     st.notes.push_back("quadruple-zero heuristic: no angle bounds for custom alpha (pass --qz-bounds); all discarded");
   if (o.quadruple_zero == QuadrupleZero::Detect && st.quadruple_zero_good > 0)
@@ -117,7 +124,10 @@ void resolve_quadruple_zero(const CutFunction& f, const StuffingOptions& o, cons
 }
 
 void extract_boundary(std::vector<SurfaceFace>& faces, bool two_sides, TetMesh& mesh, StuffingStats& st) {
-  std::sort(faces.begin(), faces.end());
+  // Sorted by key (resolve_quadruple_zero leaves them so). What follows reads of a group
+  // of equal keys only its size and its one region-1 face, so the order within a group
+  // (which std::sort leaves open) does not matter.
+  if (!std::is_sorted(faces.begin(), faces.end())) std::sort(faces.begin(), faces.end());
   for (size_t i = 0; i < faces.size();) {
     size_t j = i;
     int in_region1 = 0;
