@@ -29,6 +29,7 @@ add_executable(certimesh-tests
   test_exact_orientation.cpp
   test_fnv1a.cpp
   test_graded_background.cpp
+  test_graded_lattice.cpp
   test_graded_octree.cpp
   test_graded_point_index.cpp
   test_graded_proof.cpp

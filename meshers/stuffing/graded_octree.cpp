@@ -784,7 +784,8 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
     asked = leaves.size();
     const CubeSet& round_leaves = local ? near : leaves;
     // The leaf lattice (graded_lattice.hpp), its cut points and violated points.
-    LeafLattice ll = leaf_lattice(round_leaves, o.origin, h);
+    std::vector<int32_t> probe_ids;  // per lattice point, its id in probes
+    LeafLattice ll = leaf_lattice(round_leaves, probes, o.origin, h, &probe_ids);
     PointState ps;
     ps.value.resize(size_t(ll.lattice.size()));
     ps.digit.resize(ps.value.size());
@@ -795,7 +796,7 @@ GradedOctree GradedOctree::from_function(const CutFunction& f, const StuffingOpt
         ps.digit[i] = kNotInP;
         continue;
       }
-      ps.value[i] = probes.known(p);
+      ps.value[i] = probes.value(probe_ids[i]);
       ps.digit[i] = digit_of(ps.value[i]);
     }
     ps.edge_cut.assign(size_t(ll.lattice.edge_count()), -1);
