@@ -423,6 +423,20 @@ void GradedOctree::grade(int layers, double memory_limit_bytes) {
 void GradedOctree::weak_balance() {
   const int top = top_level();
   const CubeSet& roots = levels_[size_t(top)];
+  // The octants this inserted lately (direct-mapped by a hash of level and key): siblings,
+  // and neighbouring families, ask for the same octants again and again, and an octant once
+  // inserted stays, so a repeat is skipped without the level's hash-table look-up (the
+  // tables and their order are the same).
+  struct Recent {
+    Vec3i c;
+    int j = -1;
+  };
+  constexpr size_t kRecent = 4096;
+  std::vector<Recent> recent(kRecent);
+  const auto slot_of = [](int j, const Vec3i& c) {
+    const uint64_t h = (uint64_t(c.x) * 0x9E3779B97F4A7C15ull) ^ (uint64_t(c.y) * 0xC2B2AE3D27D4EB4Full) ^ (uint64_t(c.z) * 0x165667B19E3779F9ull) ^ uint64_t(j);
+    return size_t((h ^ (h >> 29)) & (kRecent - 1));
+  };
   for (int l = 0; l + 2 <= top; ++l) {
     const CubeSet& keys = levels_[size_t(l)];
     for (size_t qi = 0; qi < keys.size(); ++qi) {
@@ -446,6 +460,9 @@ void GradedOctree::weak_balance() {
           if (!ok) continue;
           const Vec3i r{C.x >> (top - j), C.y >> (top - j), C.z >> (top - j)};
           if (!(r == root) && !roots.contains(r)) continue;
+          Recent& seen = recent[slot_of(j, C)];
+          if (seen.j == j && seen.c == C) continue;
+          seen = {C, j};
           if (levels_[size_t(j)].insert(C).second) ++stats_.balance_added;
         }
       }
