@@ -134,11 +134,37 @@ TEST(TriangleBvh, ClosestPointEqualsBruteForce) {
   }
 }
 
+namespace {
+
+// Asserts bvh.segment_hits(p0, p1) certain and equal to a brute force over every triangle
+// (signed volumes of both endpoints and the three edge tests); whether it found a hit.
+bool hits_equal_brute_force(const Soup& s, const TriangleBvh& bvh, const Vec3d& p0, const Vec3d& p1) {
+  std::vector<TriangleBvh::Hit> hits;
+  EXPECT_TRUE(bvh.segment_hits(p0, p1, hits));
+  std::vector<std::pair<double, int32_t>> ref;
+  for (int32_t i = 0; i < int32_t(s.t.size()); ++i) {
+    const Vec3d a = s.v[s.t[i][0]], b = s.v[s.t[i][1]], c = s.v[s.t[i][2]];
+    const Vec3d n = cross(b - a, c - a), d = p1 - p0;
+    const double va = dot(n, p0 - a), vb = dot(n, p1 - a);
+    if ((va > 0) == (vb > 0)) continue;
+    const double w0 = triple(d, a - p0, b - p0), w1 = triple(d, b - p0, c - p0), w2 = triple(d, c - p0, a - p0);
+    if ((w0 > 0 && w1 > 0 && w2 > 0) || (w0 < 0 && w1 < 0 && w2 < 0)) ref.push_back({va / (va - vb), i});
+  }
+  std::sort(ref.begin(), ref.end());
+  EXPECT_EQ(hits.size(), ref.size());
+  for (size_t h = 0; h < std::min(ref.size(), hits.size()); ++h) {
+    EXPECT_EQ(hits[h].triangle, ref[h].second);
+    EXPECT_NEAR(hits[h].t, ref[h].first, 1e-12 * std::max(1.0, std::fabs(ref[h].first)));
+  }
+  return !hits.empty();
+}
+
+}  // namespace
+
 TEST(TriangleBvh, SegmentHitsEqualBruteForce) {
   const Soup s = icosphere(2, 1, {0, 0, 0}, 0.2);
   const TriangleBvh bvh(s.v, s.t);
   const auto pts = random_points(1000, 1.5, 2);
-  std::vector<TriangleBvh::Hit> hits;
   int with_hits = 0, short_with_hits = 0;
   // Long random segments, and short ones along an axis (a lattice edge: a box thin in two
   // axes, which most triangles' boxes near it miss).
@@ -150,29 +176,43 @@ TEST(TriangleBvh, SegmentHitsEqualBruteForce) {
     segments.push_back({0.8 * pts[k + 1], 0.8 * pts[k + 1] - step});
   }
   for (size_t q = 0; q < segments.size(); ++q) {
-    const auto& [p0, p1] = segments[q];
-    ASSERT_TRUE(bvh.segment_hits(p0, p1, hits));
-    // Brute force: signed volumes of both endpoints and the three edge tests.
-    std::vector<std::pair<double, int32_t>> ref;
-    for (int32_t i = 0; i < int32_t(s.t.size()); ++i) {
-      const Vec3d a = s.v[s.t[i][0]], b = s.v[s.t[i][1]], c = s.v[s.t[i][2]];
-      const Vec3d n = cross(b - a, c - a), d = p1 - p0;
-      const double va = dot(n, p0 - a), vb = dot(n, p1 - a);
-      if ((va > 0) == (vb > 0)) continue;
-      const double w0 = triple(d, a - p0, b - p0), w1 = triple(d, b - p0, c - p0), w2 = triple(d, c - p0, a - p0);
-      if ((w0 > 0 && w1 > 0 && w2 > 0) || (w0 < 0 && w1 < 0 && w2 < 0)) ref.push_back({va / (va - vb), i});
-    }
-    std::sort(ref.begin(), ref.end());
-    ASSERT_EQ(hits.size(), ref.size());
-    for (size_t h = 0; h < ref.size(); ++h) {
-      EXPECT_EQ(hits[h].triangle, ref[h].second);
-      EXPECT_NEAR(hits[h].t, ref[h].first, 1e-12);
-    }
-    with_hits += !hits.empty();
-    short_with_hits += q % 3 != 0 && !hits.empty();
+    const bool hit = hits_equal_brute_force(s, bvh, segments[q].first, segments[q].second);
+    with_hits += hit;
+    short_with_hits += q % 3 != 0 && hit;
   }
   EXPECT_GT(with_hits, 100);
   EXPECT_GT(short_with_hits, 10);
+}
+
+// The walk's boxes are quantized to 16 bits of the root box per axis: a flat surface (one
+// axis of zero extent) and a small one far from the origin (quanta of a few ulps) still give
+// every crossing, short segments through the plane and along it.
+TEST(TriangleBvh, SegmentHitsEqualBruteForceOnFlatAndFarSurfaces) {
+  Soup flat;
+  constexpr int kCells = 40;
+  for (int j = 0; j <= kCells; ++j)
+    for (int i = 0; i <= kCells; ++i) flat.v.push_back({i / double(kCells), j / double(kCells), 0.25});
+  for (int j = 0; j < kCells; ++j)
+    for (int i = 0; i < kCells; ++i) {
+      const int32_t v = j * (kCells + 1) + i;
+      flat.t.push_back({v, v + 1, v + kCells + 2});
+      flat.t.push_back({v, v + kCells + 2, v + kCells + 1});
+    }
+  const Vec3d far_centre{3e7, -2e7, 1e7};
+  const Soup far = icosphere(3, 1e-3, far_centre, 0.1);
+  const auto pts = random_points(600, 0.5, 7);
+  for (const Soup* s : {static_cast<const Soup*>(&flat), &far}) {
+    const TriangleBvh bvh(s->v, s->t);
+    int with_hits = 0;
+    for (size_t k = 0; k + 1 < pts.size(); k += 2) {
+      // Points about the surface: the flat grid's square, the far sphere's box.
+      const auto place = [&](const Vec3d& p) { return s == &flat ? Vec3d{p.x + 0.5, p.y + 0.5, 0.25 + 0.02 * p.z} : far_centre + 2.4e-3 * p; };
+      const Vec3d a = place(pts[k]), b = place(pts[k + 1]);
+      with_hits += hits_equal_brute_force(*s, bvh, a, lerp(a, b, 0.05));
+      with_hits += hits_equal_brute_force(*s, bvh, a, b);
+    }
+    EXPECT_GT(with_hits, 50);
+  }
 }
 
 TEST(FastWindingNumber, MatchesTheExactSumAndDecidesTheSideCorrectly) {

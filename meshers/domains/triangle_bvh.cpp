@@ -164,6 +164,55 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
       for (int a = 0; a < 3; ++a) nd.lo[a] = std::min(l.lo[a], r.lo[a]), nd.hi[a] = std::max(l.hi[a], r.hi[a]);
     }
   }
+  // The wide nodes: each binary inner node whose parent is not collapsed into it, with its
+  // two children and, where those are inner, theirs (up to four, in tree order).
+  const Node& top = nodes_[0];
+  for (int a = 0; a < 3; ++a) {
+    const double scale = 65535.0 / (top.hi[a] - top.lo[a]);
+    quantum_origin_[a] = top.lo[a];
+    quantum_scale_[a] = std::isfinite(scale) ? scale : 0.0;  // a flat axis: every quantum 0
+  }
+  wide_leaves_.push_back({0, 0});
+  if (!top.leaf()) {
+    std::vector<int32_t> todo{0};  // binary nodes that head a wide node, by wide index
+    for (size_t w = 0; w < todo.size(); ++w) {
+      const Node& nd = nodes_[size_t(todo[w])];
+      // Passes over the children, each opening its inner ones in order while they fit.
+      std::vector<int32_t> kids{todo[w] + 1, nd.first}, opened;
+      for (bool more = true; more && kids.size() < 4;) {
+        more = false;
+        opened.clear();
+        for (size_t j = 0; j < kids.size(); ++j) {
+          const Node& kid = nodes_[size_t(kids[j])];
+          if (!kid.leaf() && opened.size() + (kids.size() - j) < 4) {
+            opened.push_back(kids[j] + 1), opened.push_back(kid.first);
+            more = true;
+          } else {
+            opened.push_back(kids[j]);
+          }
+        }
+        kids.swap(opened);
+      }
+      WideNode wn;
+      for (int c = 0; c < 4; ++c) {
+        if (size_t(c) >= kids.size()) {
+          for (int a = 0; a < 3; ++a) wn.lo[a][c] = 65535, wn.hi[a][c] = 0;
+          wn.child[c] = ~0;
+          continue;
+        }
+        const Node& kid = nodes_[size_t(kids[size_t(c)])];
+        for (int a = 0; a < 3; ++a) wn.lo[a][c] = uint16_t(quantum(kid.lo[a], a)), wn.hi[a][c] = uint16_t(quantum(kid.hi[a], a));
+        if (kid.leaf()) {
+          wn.child[c] = ~int32_t(wide_leaves_.size());
+          wide_leaves_.push_back({kid.first, kid.count});
+        } else {
+          wn.child[c] = int32_t(todo.size());
+          todo.push_back(kids[size_t(c)]);
+        }
+      }
+      wide_.push_back(wn);
+    }
+  }
   const Node& root = nodes_[0];
   extent_ = std::fabs(root.hi.x - root.lo.x) + std::fabs(root.hi.y - root.lo.y) + std::fabs(root.hi.z - root.lo.z);
 }
@@ -253,23 +302,38 @@ TriangleBvh::Closest TriangleBvh::closest(const Vec3d& p) const {
   return best;
 }
 
+int32_t TriangleBvh::quantum(double x, int a) const {
+  // Each step is nondecreasing in x (rounded subtraction and product, a positive scale), and
+  // a NaN (scale 0 times an overflowed difference) maps to 0 like the rest of a flat axis.
+  const double t = (x - quantum_origin_[a]) * quantum_scale_[a];
+  if (!(t > 0)) return 0;
+  return t >= 65535 ? 65535 : int32_t(t);
+}
+
 template <class F>
 bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const {
   if (nodes_.empty()) return true;
-  int32_t stack[128];
+  const auto leaf = [&](const WideLeaf& l) {
+    for (int32_t k = l.first; k < l.first + l.count; ++k)
+      if (!slot(k)) return false;
+    return true;
+  };
+  if (wide_.empty()) return leaf({0, nodes_[0].count});  // the root is a leaf
+  const int32_t qlo[3] = {quantum(lo.x, 0), quantum(lo.y, 1), quantum(lo.z, 2)};
+  const int32_t qhi[3] = {quantum(hi.x, 0), quantum(hi.y, 1), quantum(hi.z, 2)};
+  int32_t stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const int32_t i = stack[--top];
-    const Node& nd = nodes_[i];
-    if (!boxes_meet(nd.lo, nd.hi, lo, hi)) continue;
-    if (!nd.leaf()) {
-      stack[top++] = nd.first;
-      stack[top++] = i + 1;
-      continue;
+    const WideNode& w = wide_[size_t(stack[--top])];
+    for (int c = 0; c < 4; ++c) {
+      // All six comparisons, no early exit: the failing axis is unpredictable.
+      const bool meets = bool(int(w.lo[0][c] <= qhi[0]) & int(qlo[0] <= w.hi[0][c]) & int(w.lo[1][c] <= qhi[1]) & int(qlo[1] <= w.hi[1][c]) &
+                              int(w.lo[2][c] <= qhi[2]) & int(qlo[2] <= w.hi[2][c]));
+      if (!meets) continue;
+      if (w.child[c] >= 0) stack[top++] = w.child[c];
+      else if (!leaf(wide_leaves_[size_t(~w.child[c])])) return false;
     }
-    for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
-      if (!slot(k)) return false;
   }
   return true;
 }

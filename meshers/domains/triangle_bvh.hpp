@@ -82,11 +82,30 @@ class TriangleBvh {
   // Appends the subtree of items [begin, end) to out (its root first), splitting the work
   // over `threads` threads; the same nodes for any count.
   static void build(std::vector<Node>& out, int32_t begin, int32_t end, std::vector<BuildItem>& items, int threads);
-  // Calls slot(k) for the leaf slots of every leaf whose box meets [lo, hi] (exact
-  // comparisons) until it returns false; false when stopped.
+  // Calls slot(k) for the leaf slots of every leaf whose box meets [lo, hi] (and of some
+  // leaves near it: see walk_) until it returns false; false when stopped. Every caller
+  // tests the slots' own boxes, so the extra leaves change nothing but time.
   template <class F>
   bool every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const;
   std::vector<Node> nodes_;
+  // The tree again for every_slot_near, four children to a node in one cache line (two
+  // binary levels collapsed), their boxes quantized to 16 bits per axis by one monotone map
+  // for every coordinate, node's and query's alike (quantum()): where exact boxes meet, the
+  // quantized ones meet too, so a walk visits every leaf whose box meets the query box (and
+  // some more near it), reading about half the lines of the binary tree's walk. A child c is
+  // the wide node child[c] when child[c] ≥ 0, else the leaf wide_leaves_[~child[c]].
+  struct alignas(64) WideNode {
+    uint16_t lo[3][4], hi[3][4];  // [axis][child]
+    int32_t child[4];
+  };
+  struct WideLeaf {
+    int32_t first, count;  // leaf slots [first, first + count); count 0: an unused child
+  };
+  std::vector<WideNode> wide_;
+  std::vector<WideLeaf> wide_leaves_;
+  Vec3d quantum_origin_, quantum_scale_;
+  // floor((x − origin) · scale) on axis a, clamped to [0, 65535]: nondecreasing in x.
+  int32_t quantum(double x, int a) const;
   std::vector<int32_t> order_;
   std::vector<std::array<Vec3d, 3>> corners_;
   // Per leaf slot, what segment_hits computes of each triangle whatever the segment: the
