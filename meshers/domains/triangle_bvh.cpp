@@ -172,6 +172,10 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
     quantum_origin_[a] = top.lo[a];
     quantum_scale_[a] = std::isfinite(scale) ? scale : 0.0;  // a flat axis: every quantum 0
   }
+  slot_quanta_.resize(size_t(n));
+  for (int32_t k = 0; k < n; ++k)
+    for (int a = 0; a < 3; ++a)
+      slot_quanta_[size_t(k)][a] = uint16_t(quantum(boxes_[size_t(k)][0][a], a)), slot_quanta_[size_t(k)][3 + a] = uint16_t(quantum(boxes_[size_t(k)][1][a], a));
   wide_leaves_.push_back({0, 0});
   if (!top.leaf()) {
     std::vector<int32_t> todo{0};  // binary nodes that head a wide node, by wide index
@@ -196,12 +200,12 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
       WideNode wn;
       for (int c = 0; c < 4; ++c) {
         if (size_t(c) >= kids.size()) {
-          for (int a = 0; a < 3; ++a) wn.lo[a][c] = 65535, wn.hi[a][c] = 0;
+          for (int a = 0; a < 3; ++a) wn.lo[a][c] = 32767, wn.hi[a][c] = -32768;
           wn.child[c] = ~0;
           continue;
         }
         const Node& kid = nodes_[size_t(kids[size_t(c)])];
-        for (int a = 0; a < 3; ++a) wn.lo[a][c] = uint16_t(quantum(kid.lo[a], a)), wn.hi[a][c] = uint16_t(quantum(kid.hi[a], a));
+        for (int a = 0; a < 3; ++a) wn.lo[a][c] = int16_t(quantum(kid.lo[a], a) - 32768), wn.hi[a][c] = int16_t(quantum(kid.hi[a], a) - 32768);
         if (kid.leaf()) {
           wn.child[c] = ~int32_t(wide_leaves_.size());
           wide_leaves_.push_back({kid.first, kid.count});
@@ -313,24 +317,30 @@ int32_t TriangleBvh::quantum(double x, int a) const {
 template <class F>
 bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const {
   if (nodes_.empty()) return true;
+  const int32_t qlo[3] = {quantum(lo.x, 0), quantum(lo.y, 1), quantum(lo.z, 2)};
+  const int32_t qhi[3] = {quantum(hi.x, 0), quantum(hi.y, 1), quantum(hi.z, 2)};
   const auto leaf = [&](const WideLeaf& l) {
-    for (int32_t k = l.first; k < l.first + l.count; ++k)
-      if (!slot(k)) return false;
+    for (int32_t k = l.first; k < l.first + l.count; ++k) {
+      const auto& q = slot_quanta_[size_t(k)];
+      if (int(q[0] <= qhi[0]) & int(qlo[0] <= q[3]) & int(q[1] <= qhi[1]) & int(qlo[1] <= q[4]) & int(q[2] <= qhi[2]) & int(qlo[2] <= q[5]))
+        if (!slot(k)) return false;
+    }
     return true;
   };
   if (wide_.empty()) return leaf({0, nodes_[0].count});  // the root is a leaf
-  const int32_t qlo[3] = {quantum(lo.x, 0), quantum(lo.y, 1), quantum(lo.z, 2)};
-  const int32_t qhi[3] = {quantum(hi.x, 0), quantum(hi.y, 1), quantum(hi.z, 2)};
+  Quanta4 wqlo[3], wqhi[3];
+  for (int a = 0; a < 3; ++a) {
+    const int16_t l = int16_t(qlo[a] - 32768), h = int16_t(qhi[a] - 32768);
+    wqlo[a] = Quanta4{l, l, l, l}, wqhi[a] = Quanta4{h, h, h, h};
+  }
   int32_t stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const WideNode& w = wide_[size_t(stack[--top])];
+    const Quanta4 meets = (w.lo[0] <= wqhi[0]) & (wqlo[0] <= w.hi[0]) & (w.lo[1] <= wqhi[1]) & (wqlo[1] <= w.hi[1]) & (w.lo[2] <= wqhi[2]) & (wqlo[2] <= w.hi[2]);
     for (int c = 0; c < 4; ++c) {
-      // All six comparisons, no early exit: the failing axis is unpredictable.
-      const bool meets = bool(int(w.lo[0][c] <= qhi[0]) & int(qlo[0] <= w.hi[0][c]) & int(w.lo[1][c] <= qhi[1]) & int(qlo[1] <= w.hi[1][c]) &
-                              int(w.lo[2][c] <= qhi[2]) & int(qlo[2] <= w.hi[2][c]));
-      if (!meets) continue;
+      if (!meets[c]) continue;
       if (w.child[c] >= 0) stack[top++] = w.child[c];
       else if (!leaf(wide_leaves_[size_t(~w.child[c])])) return false;
     }

@@ -82,9 +82,9 @@ class TriangleBvh {
   // Appends the subtree of items [begin, end) to out (its root first), splitting the work
   // over `threads` threads; the same nodes for any count.
   static void build(std::vector<Node>& out, int32_t begin, int32_t end, std::vector<BuildItem>& items, int threads);
-  // Calls slot(k) for the leaf slots of every leaf whose box meets [lo, hi] (and of some
-  // leaves near it: see walk_) until it returns false; false when stopped. Every caller
-  // tests the slots' own boxes, so the extra leaves change nothing but time.
+  // Calls slot(k) for every leaf slot whose triangle box meets [lo, hi] (and some near it:
+  // see wide_) until it returns false; false when stopped. Every caller tests the slots'
+  // own boxes, so the extra slots change nothing but time.
   template <class F>
   bool every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const;
   std::vector<Node> nodes_;
@@ -94,8 +94,11 @@ class TriangleBvh {
   // quantized ones meet too, so a walk visits every leaf whose box meets the query box (and
   // some more near it), reading about half the lines of the binary tree's walk. A child c is
   // the wide node child[c] when child[c] ≥ 0, else the leaf wide_leaves_[~child[c]].
+  // Quanta are stored less 32768 (signed), four children to a vector: one signed 16-bit
+  // comparison tests an axis of all four.
+  using Quanta4 = int16_t __attribute__((vector_size(8)));
   struct alignas(64) WideNode {
-    uint16_t lo[3][4], hi[3][4];  // [axis][child]
+    Quanta4 lo[3], hi[3];  // [axis][child]
     int32_t child[4];
   };
   struct WideLeaf {
@@ -103,6 +106,9 @@ class TriangleBvh {
   };
   std::vector<WideNode> wide_;
   std::vector<WideLeaf> wide_leaves_;
+  // Per leaf slot, its triangle's box quantized the same way (lo xyz, hi xyz): the walk skips
+  // a slot whose quantized box misses the query's, which its exact box misses too.
+  std::vector<std::array<uint16_t, 6>> slot_quanta_;
   Vec3d quantum_origin_, quantum_scale_;
   // floor((x − origin) · scale) on axis a, clamped to [0, 65535]: nondecreasing in x.
   int32_t quantum(double x, int a) const;
