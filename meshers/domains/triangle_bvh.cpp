@@ -165,7 +165,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
     }
   }
   // The wide nodes: each binary inner node whose parent is not collapsed into it, with its
-  // two children and, where those are inner, theirs (up to four, in tree order).
+  // children and, where those are inner, theirs, and so on (up to kWide, in tree order).
   const Node& top = nodes_[0];
   for (int a = 0; a < 3; ++a) {
     const double scale = 65535.0 / (top.hi[a] - top.lo[a]);
@@ -183,12 +183,12 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
       const Node& nd = nodes_[size_t(todo[w])];
       // Passes over the children, each opening its inner ones in order while they fit.
       std::vector<int32_t> kids{todo[w] + 1, nd.first}, opened;
-      for (bool more = true; more && kids.size() < 4;) {
+      for (bool more = true; more && kids.size() < size_t(kWide);) {
         more = false;
         opened.clear();
         for (size_t j = 0; j < kids.size(); ++j) {
           const Node& kid = nodes_[size_t(kids[j])];
-          if (!kid.leaf() && opened.size() + (kids.size() - j) < 4) {
+          if (!kid.leaf() && opened.size() + (kids.size() - j) < size_t(kWide)) {
             opened.push_back(kids[j] + 1), opened.push_back(kid.first);
             more = true;
           } else {
@@ -198,7 +198,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
         kids.swap(opened);
       }
       WideNode wn;
-      for (int c = 0; c < 4; ++c) {
+      for (int c = 0; c < kWide; ++c) {
         if (size_t(c) >= kids.size()) {
           for (int a = 0; a < 3; ++a) wn.lo[a][c] = 32767, wn.hi[a][c] = -32768;
           wn.child[c] = ~0;
@@ -328,18 +328,19 @@ bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) co
     return true;
   };
   if (wide_.empty()) return leaf({0, nodes_[0].count});  // the root is a leaf
-  Quanta4 wqlo[3], wqhi[3];
+  Quanta wqlo[3], wqhi[3];
   for (int a = 0; a < 3; ++a) {
     const int16_t l = int16_t(qlo[a] - 32768), h = int16_t(qhi[a] - 32768);
-    wqlo[a] = Quanta4{l, l, l, l}, wqhi[a] = Quanta4{h, h, h, h};
+    wqlo[a] = Quanta{} + l, wqhi[a] = Quanta{} + h;
   }
+  // A pop pushes at most kWide − 1 more, and the median splits' depth is below 30 levels.
   int32_t stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const WideNode& w = wide_[size_t(stack[--top])];
-    const Quanta4 meets = (w.lo[0] <= wqhi[0]) & (wqlo[0] <= w.hi[0]) & (w.lo[1] <= wqhi[1]) & (wqlo[1] <= w.hi[1]) & (w.lo[2] <= wqhi[2]) & (wqlo[2] <= w.hi[2]);
-    for (int c = 0; c < 4; ++c) {
+    const Quanta meets = (w.lo[0] <= wqhi[0]) & (wqlo[0] <= w.hi[0]) & (w.lo[1] <= wqhi[1]) & (wqlo[1] <= w.hi[1]) & (w.lo[2] <= wqhi[2]) & (wqlo[2] <= w.hi[2]);
+    for (int c = 0; c < kWide; ++c) {
       if (!meets[c]) continue;
       if (w.child[c] >= 0) stack[top++] = w.child[c];
       else if (!leaf(wide_leaves_[size_t(~w.child[c])])) return false;
@@ -369,10 +370,24 @@ TriangleBvh::HitTest TriangleBvh::test_triangle(const Vec3d& a, const Vec3d& b, 
   // Which side of each edge line the segment's line passes.
   const Vec3d qa = c[0] - a, qb = c[1] - a, qc = c[2] - a;
   const double w0 = triple(d, qa, qb), w1 = triple(d, qb, qc), w2 = triple(d, qc, qa);
-  const double e0 = kRel * len * norm(qa) * norm(qb), e1 = kRel * len * norm(qb) * norm(qc), e2 = kRel * len * norm(qc) * norm(qa);
-  const bool all_pos = w0 > e0 && w1 > e1 && w2 > e2, all_neg = w0 < -e0 && w1 < -e1 && w2 < -e2;
-  const bool clearly_out = (w0 > e0 && w1 < -e1) || (w0 < -e0 && w1 > e1) || (w1 > e1 && w2 < -e2) || (w1 < -e1 && w2 > e2) ||
-                           (w0 > e0 && w2 < -e2) || (w0 < -e0 && w2 > e2);
+  // Each w_i's side decides: +1 above e_i = kRel·len·|q||q'|, −1 below −e_i, 0 between. A
+  // bound of e_i from 1-norms (times 1.0001, above any rounding of the 2-norms; the products
+  // round monotonically; below 1e150 no square overflows) gives the same side wherever |w_i|
+  // exceeds it: only the rest need e_i's square roots.
+  const double kl = kRel * len;
+  const auto side = [kl](double w, const Vec3d& q, const Vec3d& q2) {
+    const double l1 = std::fabs(q.x) + std::fabs(q.y) + std::fabs(q.z), l2 = std::fabs(q2.x) + std::fabs(q2.y) + std::fabs(q2.z);
+    if (l1 < 1e150 && l2 < 1e150) {
+      const double bound = kl * (1.0001 * l1) * (1.0001 * l2);
+      if (w > bound) return 1;
+      if (w < -bound) return -1;
+    }
+    const double e = kl * norm(q) * norm(q2);
+    return w > e ? 1 : (w < -e ? -1 : 0);
+  };
+  const int s0 = side(w0, qa, qb), s1 = side(w1, qb, qc), s2 = side(w2, qc, qa);
+  const bool all_pos = s0 > 0 && s1 > 0 && s2 > 0, all_neg = s0 < 0 && s1 < 0 && s2 < 0;
+  const bool clearly_out = s0 * s1 < 0 || s1 * s2 < 0 || s0 * s2 < 0;
   if (clearly_out) return HitTest::kMissed;
   if (!all_pos && !all_neg) return HitTest::kUnsure;  // grazes an edge or a vertex
   if (!a_off || !b_off) return HitTest::kUnsure;      // an endpoint on the triangle's plane

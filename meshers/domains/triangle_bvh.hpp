@@ -88,18 +88,19 @@ class TriangleBvh {
   template <class F>
   bool every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const;
   std::vector<Node> nodes_;
-  // The tree again for every_slot_near, four children to a node in one cache line (two
+  // The tree again for every_slot_near, eight children to a node in two cache lines (three
   // binary levels collapsed), their boxes quantized to 16 bits per axis by one monotone map
   // for every coordinate, node's and query's alike (quantum()): where exact boxes meet, the
   // quantized ones meet too, so a walk visits every leaf whose box meets the query box (and
-  // some more near it), reading about half the lines of the binary tree's walk. A child c is
-  // the wide node child[c] when child[c] ≥ 0, else the leaf wide_leaves_[~child[c]].
-  // Quanta are stored less 32768 (signed), four children to a vector: one signed 16-bit
-  // comparison tests an axis of all four.
-  using Quanta4 = int16_t __attribute__((vector_size(8)));
+  // some more near it), reading about a third of the nodes of the binary tree's walk. A
+  // child c is the wide node child[c] when child[c] ≥ 0, else the leaf wide_leaves_[~child[c]].
+  // Quanta are stored less 32768 (signed), the eight children's in a vector: one signed
+  // 16-bit comparison tests an axis of all of them.
+  static constexpr int kWide = 8;
+  using Quanta = int16_t __attribute__((vector_size(2 * kWide)));
   struct alignas(64) WideNode {
-    Quanta4 lo[3], hi[3];  // [axis][child]
-    int32_t child[4];
+    Quanta lo[3], hi[3];  // [axis][child]
+    int32_t child[kWide];
   };
   struct WideLeaf {
     int32_t first, count;  // leaf slots [first, first + count); count 0: an unused child
