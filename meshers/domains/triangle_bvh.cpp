@@ -172,12 +172,20 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
     quantum_origin_[a] = top.lo[a];
     quantum_scale_[a] = std::isfinite(scale) ? scale : 0.0;  // a flat axis: every quantum 0
   }
-  slot_quanta_.resize(size_t(n));
-  for (int32_t k = 0; k < n; ++k)
-    for (int a = 0; a < 3; ++a)
-      slot_quanta_[size_t(k)][a] = uint16_t(quantum(boxes_[size_t(k)][0][a], a)), slot_quanta_[size_t(k)][3 + a] = uint16_t(quantum(boxes_[size_t(k)][1][a], a));
-  wide_leaves_.push_back({0, 0});
-  if (!top.leaf()) {
+  const auto add_leaf = [&](int32_t first, int32_t count) {
+    WideLeaf l;
+    l.first = first, l.count = count;
+    for (int j = 0; j < kWide; ++j)
+      for (int a = 0; a < 3; ++a) {
+        l.lo[a][j] = j < count ? int16_t(quantum(boxes_[size_t(first + j)][0][a], a) - 32768) : int16_t(32767);
+        l.hi[a][j] = j < count ? int16_t(quantum(boxes_[size_t(first + j)][1][a], a) - 32768) : int16_t(-32768);
+      }
+    wide_leaves_.push_back(l);
+    return ~int32_t(wide_leaves_.size() - 1);
+  };
+  add_leaf(0, 0);
+  if (top.leaf()) add_leaf(0, top.count);  // wide_leaves_[1]: the whole tree
+  else {
     std::vector<int32_t> todo{0};  // binary nodes that head a wide node, by wide index
     for (size_t w = 0; w < todo.size(); ++w) {
       const Node& nd = nodes_[size_t(todo[w])];
@@ -207,8 +215,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
         const Node& kid = nodes_[size_t(kids[size_t(c)])];
         for (int a = 0; a < 3; ++a) wn.lo[a][c] = int16_t(quantum(kid.lo[a], a) - 32768), wn.hi[a][c] = int16_t(quantum(kid.hi[a], a) - 32768);
         if (kid.leaf()) {
-          wn.child[c] = ~int32_t(wide_leaves_.size());
-          wide_leaves_.push_back({kid.first, kid.count});
+          wn.child[c] = add_leaf(kid.first, kid.count);
         } else {
           wn.child[c] = int32_t(todo.size());
           todo.push_back(kids[size_t(c)]);
@@ -319,27 +326,28 @@ bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) co
   if (nodes_.empty()) return true;
   const int32_t qlo[3] = {quantum(lo.x, 0), quantum(lo.y, 1), quantum(lo.z, 2)};
   const int32_t qhi[3] = {quantum(hi.x, 0), quantum(hi.y, 1), quantum(hi.z, 2)};
-  const auto leaf = [&](const WideLeaf& l) {
-    for (int32_t k = l.first; k < l.first + l.count; ++k) {
-      const auto& q = slot_quanta_[size_t(k)];
-      if (int(q[0] <= qhi[0]) & int(qlo[0] <= q[3]) & int(q[1] <= qhi[1]) & int(qlo[1] <= q[4]) & int(q[2] <= qhi[2]) & int(qlo[2] <= q[5]))
-        if (!slot(k)) return false;
-    }
-    return true;
-  };
-  if (wide_.empty()) return leaf({0, nodes_[0].count});  // the root is a leaf
   Quanta wqlo[3], wqhi[3];
   for (int a = 0; a < 3; ++a) {
     const int16_t l = int16_t(qlo[a] - 32768), h = int16_t(qhi[a] - 32768);
     wqlo[a] = Quanta{} + l, wqhi[a] = Quanta{} + h;
   }
+  const auto meeting = [&](const Quanta* blo, const Quanta* bhi) {
+    return (blo[0] <= wqhi[0]) & (wqlo[0] <= bhi[0]) & (blo[1] <= wqhi[1]) & (wqlo[1] <= bhi[1]) & (blo[2] <= wqhi[2]) & (wqlo[2] <= bhi[2]);
+  };
+  const auto leaf = [&](const WideLeaf& l) {
+    const Quanta meets = meeting(l.lo, l.hi);
+    for (int j = 0; j < l.count; ++j)
+      if (meets[j] && !slot(l.first + j)) return false;
+    return true;
+  };
+  if (wide_.empty()) return leaf(wide_leaves_[1]);  // the root is a leaf
   // A pop pushes at most kWide − 1 more, and the median splits' depth is below 30 levels.
   int32_t stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const WideNode& w = wide_[size_t(stack[--top])];
-    const Quanta meets = (w.lo[0] <= wqhi[0]) & (wqlo[0] <= w.hi[0]) & (w.lo[1] <= wqhi[1]) & (wqlo[1] <= w.hi[1]) & (w.lo[2] <= wqhi[2]) & (wqlo[2] <= w.hi[2]);
+    const Quanta meets = meeting(w.lo, w.hi);
     for (int c = 0; c < kWide; ++c) {
       if (!meets[c]) continue;
       if (w.child[c] >= 0) stack[top++] = w.child[c];

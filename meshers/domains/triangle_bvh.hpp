@@ -102,14 +102,16 @@ class TriangleBvh {
     Quanta lo[3], hi[3];  // [axis][child]
     int32_t child[kWide];
   };
-  struct WideLeaf {
-    int32_t first, count;  // leaf slots [first, first + count); count 0: an unused child
+  // A leaf: its slots [first, first + count) (count 0: an unused child) and their triangle
+  // boxes quantized the same way, slot by slot in the lanes: the walk skips a slot whose
+  // quantized box misses the query's, which its exact box misses too.
+  static_assert(kLeafSize <= kWide);
+  struct alignas(64) WideLeaf {
+    Quanta lo[3], hi[3];
+    int32_t first, count;
   };
   std::vector<WideNode> wide_;
   std::vector<WideLeaf> wide_leaves_;
-  // Per leaf slot, its triangle's box quantized the same way (lo xyz, hi xyz): the walk skips
-  // a slot whose quantized box misses the query's, which its exact box misses too.
-  std::vector<std::array<uint16_t, 6>> slot_quanta_;
   Vec3d quantum_origin_, quantum_scale_;
   // floor((x − origin) · scale) on axis a, clamped to [0, 65535]: nondecreasing in x.
   int32_t quantum(double x, int a) const;
