@@ -267,3 +267,112 @@ TEST(GradedOctree, GradingLayersSplitOctantsNearTheLeavesAndGrowWithN) {
   tight.memory_limit_bytes = 1e4;
   EXPECT_THROW(GradedOctree(leaves, tight), InputError);
 }
+
+// ProbeValues::index_box changes only where ids are held: every point gets the id, and so
+// the value and the place in the order of evaluation, it gets without a box, whether it is
+// in the box or not, of one parity or mixed, and whether the box came before or after it.
+TEST(GradedOctree, ProbeValuesInABoxGiveTheSameIdsAndValues) {
+  const auto code = [](const Vec3i& p) { return double(p.x) + 1000.0 * double(p.y) + 1e6 * double(p.z); };
+  std::vector<Vec3i> points;
+  for (int64_t z = -7; z <= 9; ++z)
+    for (int64_t y = -3; y <= 12; y += 3)
+      for (int64_t x = -11; x <= 13; x += 2) points.push_back({x * ((z & 1) ? 1 : 3), y, z});  // some mixed parities, some far out
+  for (size_t k = 0; k < points.size(); k += 7) points.push_back(points[k]);  // duplicates
+  const std::vector<Vec3i> first(points.begin(), points.begin() + std::ptrdiff_t(points.size() / 3));
+  ProbeValues plain(code), boxed(code), late(code);
+  boxed.index_box({-8, -4, -6}, {9, 10, 8});
+  std::vector<int32_t> ids_plain, ids_boxed, ids_late;
+  plain.evaluate(first, &ids_plain);
+  boxed.evaluate(first, &ids_boxed);
+  late.evaluate(first, &ids_late);
+  EXPECT_EQ(ids_boxed, ids_plain);
+  late.index_box({-8, -4, -6}, {9, 10, 8});
+  EXPECT_EQ(late.at({1, 1, 1}), plain.at({1, 1, 1}));  // at() of a new point, then evaluate()
+  boxed.at({1, 1, 1});
+  plain.evaluate(points, &ids_plain);
+  boxed.evaluate(points, &ids_boxed);
+  late.evaluate(points, &ids_late);
+  EXPECT_EQ(ids_boxed, ids_plain);
+  EXPECT_EQ(ids_late, ids_plain);
+  ASSERT_EQ(boxed.size(), plain.size());
+  EXPECT_LT(plain.size(), points.size());
+  for (const Vec3i& p : points) {
+    EXPECT_EQ(boxed.id(p), plain.id(p));
+    EXPECT_EQ(late.id(p), plain.id(p));
+    EXPECT_EQ(boxed.value(boxed.id(p)), code(p));
+    EXPECT_EQ(boxed.known(p), code(p));
+  }
+  EXPECT_EQ(boxed.id({2, 2, 3}), -1);   // mixed parity, in the box, never evaluated
+  EXPECT_EQ(boxed.id({0, 0, 0}), plain.id({0, 0, 0}));
+  EXPECT_EQ(boxed.id({2, 4, 6}), -1);   // one parity, in the box, never evaluated
+  EXPECT_THROW(boxed.known({2, 4, 6}), std::logic_error);
+}
+
+// zyx_ranks: a point's place in ascending (z, y, x) order, as std::sort gives it, for keys
+// that share a word with their index (≤ 32 bits), keys of up to 63 bits, spans beyond the
+// radix sort's (2^21: a comparison sort), a constant coordinate (a pass skipped), one point.
+TEST(GradedOctree, ZyxRanksAreTheSortedPositions) {
+  const auto expected = [](const std::vector<Vec3i>& p) {
+    std::vector<int32_t> order(p.size()), rank(p.size());
+    for (size_t i = 0; i < p.size(); ++i) order[i] = int32_t(i);
+    std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return zyx_less(p[size_t(a)], p[size_t(b)]); });
+    for (size_t r = 0; r < order.size(); ++r) rank[size_t(order[r])] = int32_t(r);
+    return rank;
+  };
+  uint64_t state = 12345;
+  const auto next = [&state](int64_t span) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return int64_t((state >> 20) % uint64_t(span));
+  };
+  for (const int64_t span : {int64_t(1), int64_t(7), int64_t(600), int64_t(1) << 20, int64_t(1) << 23}) {
+    for (const bool flat : {false, true}) {
+      PointIndex distinct;
+      for (int k = 0; k < 3000; ++k) distinct.insert({next(span) - span / 3, next(span), flat ? 5 : next(span) - 2});
+      const std::vector<Vec3i>& p = distinct.keys();
+      EXPECT_EQ(zyx_ranks(p), expected(p)) << "span " << span << (flat ? ", z constant" : "");
+      const std::vector<int32_t> order = zyx_order(p);
+      for (size_t r = 1; r < order.size(); ++r) EXPECT_TRUE(zyx_less(p[size_t(order[r - 1])], p[size_t(order[r])]));
+    }
+  }
+  EXPECT_EQ(zyx_ranks({{4, -9, 2}}), std::vector<int32_t>{0});
+  EXPECT_TRUE(zyx_ranks({}).empty());
+}
+
+// enforce_continuation_condition with the first leaves' probe ids given (`known`) adds the
+// leaves, in the order, that it adds looking them up; given from a later leaf on (`from`),
+// the known ids are that leaf's and the next ones'.
+TEST(GradedOctree, ContinuationConditionWithKnownProbeIdsAddsTheSameLeaves) {
+  // A sphere of radius 4.3 leaf widths in doubled coordinates, its crossing cubes in scan order.
+  const auto f = [](const Vec3i& p) { return double(p.x * p.x + p.y * p.y + p.z * p.z) - 74.0; };
+  std::vector<Vec3i> crossing;
+  ProbeValues scan(f);
+  for (int64_t z = -6; z <= 5; ++z)
+    for (int64_t y = -6; y <= 5; ++y)
+      for (int64_t x = -6; x <= 5; ++x)
+        if (crossing_cube({x, y, z}, scan)) crossing.push_back({x, y, z});
+  ASSERT_GT(crossing.size(), 100u);
+  // Only every other crossing cube: the condition then adds leaves.
+  std::vector<Vec3i> seeds;
+  for (size_t i = 0; i < crossing.size(); i += 2) seeds.push_back(crossing[i]);
+  for (const size_t from : {size_t(0), size_t(7)}) {
+    ProbeValues looked_up(f), given(f);
+    CubeSet a(seeds.begin(), seeds.end()), b(seeds.begin(), seeds.end());
+    LeafPoints ids;
+    for (size_t i = from; i < seeds.size(); ++i) {
+      std::vector<Vec3i> probes;
+      for (int k = 0; k < kCubeProbes; ++k) probes.push_back(cube_probe(seeds[i], k));
+      std::vector<int32_t> got;
+      given.evaluate(probes, &got);
+      looked_up.evaluate(probes, &got);  // the same points evaluated first in both
+      ids.push_back({});
+      std::copy(got.begin(), got.end(), ids.back().begin());
+    }
+    ids.resize(ids.size() - 3);  // the last leaves' ids not given: those are looked up
+    const int64_t added_a = enforce_continuation_condition(a, looked_up, {}, false, from);
+    const int64_t added_b = enforce_continuation_condition(b, given, {}, false, from, &ids);
+    EXPECT_GT(added_a, 0);
+    EXPECT_EQ(added_b, added_a) << "from " << from;
+    EXPECT_EQ(b.keys(), a.keys()) << "from " << from;
+    EXPECT_EQ(given.size(), looked_up.size());
+  }
+}
