@@ -5,6 +5,7 @@
 #include "geometry/bcc_lattice.hpp"
 #include "geometry/tet_measures.hpp"
 #include "meshers/domains/evaluation_threads.hpp"
+#include "meshers/stuffing/sorted_key_cursors.hpp"
 
 namespace certimesh::stuffing {
 namespace {
@@ -60,11 +61,18 @@ struct Level {
   std::vector<int32_t> place;                 // per CubeSet id: its place
   std::vector<std::array<int32_t, 9>> ids;    // vertex ids (GradedOctree::vertex order)
   std::vector<uint8_t> children;              // bit k set iff child k exists
+  std::vector<std::array<int32_t, 8>> child_place;  // child k's place in the level below (if it exists)
 };
 
+// The same-size neighbours of one level's octants, met in (z, y, x) order: across face
+// (a, t) in slot 2a + t, diagonally across an edge in slot edge_slot (the place of
+// K + offset is its index in the level's sorted keys).
+using NeighbourSweep = SortedKeyCursors<18>;
+// The slot of the octant diagonally across an edge along axis a, on side sb (0: −, 1: +)
+// of axis (a + 1) % 3 and sc of axis (a + 2) % 3.
+int edge_slot(int a, int sb, int sc) { return 6 + 4 * a + 2 * sb + sc; }
+
 struct Emitter {
-  const GradedOctree& tree;
-  const PointIndex& vertices;        // every octant corner and centre
   const std::vector<Level>& levels;
 
   // bcc_role: the role code of a BCC tetrahedron (a, b its octant corners), else kNotBcc.
@@ -77,25 +85,9 @@ struct Emitter {
     out.bcc_roles.push_back(bcc_role);
   }
 
-  // Starts loading the table slots octant_tets(L, id) reads first (its same-size
-  // neighbours, at level ≥ 1 its face centres and edge midpoints): called a few octants
-  // ahead, so those cache misses overlap the work on the octants before.
-  void prefetch(int L, int64_t i) const {
-    const Vec3i& K = levels[size_t(L)].keys[size_t(i)];
-    for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) tree.level(L).prefetch(K + axis_vector(a, t ? 1 : -1));
-    if (L == 0) return;
-    const int64_t W = GradedOctree::width(L), half = W / 2;
-    const Vec3i P = GradedOctree::min_corner(L, K);
-    for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) vertices.prefetch(P + axis_vector(a, t * W) + axis_vector((a + 1) % 3, half) + axis_vector((a + 2) % 3, half));
-    for (int k = 0; k < 8; ++k)
-      for (int a = 0; a < 3; ++a)
-        if (!((k >> a) & 1)) vertices.prefetch(GradedOctree::vertex(L, K, k) + axis_vector(a, half));
-  }
-
-  // Fig. 3.23 for the level-L octant at place i.
-  void octant_tets(int L, int64_t i_octant, Slab& out) const {
+  // Fig. 3.23 for the level-L octant at place i; `near` finds its same-size neighbours
+  // (called with ascending i).
+  void octant_tets(int L, int64_t i_octant, NeighbourSweep& near, Slab& out) const {
     const Level& lv = levels[size_t(L)];
     const Vec3i& K = lv.keys[size_t(i_octant)];
     const auto& ids = lv.ids[size_t(i_octant)];
@@ -110,17 +102,12 @@ struct Emitter {
         if (q[a] != PP[a] && q[a] != PP[a] + 2 * W) return false;
       return true;
     };
-    // Every look-up up front, prefetched together so that their cache misses overlap: the
-    // same-size neighbour across each face, and at level ≥ 1 the vertex at each face's
-    // centre and each edge's midpoint (at level 0 neither is a lattice point).
-    const CubeSet& level = tree.level(L);
-    Vec3i face_centre[3][2], neighbour[3][2], edge_mid[12];
+    // Every look-up up front, prefetched together so that their cache misses overlap: at
+    // level ≥ 1 the vertex at each face's centre and each edge's midpoint (at level 0
+    // neither is a lattice point).
+    Vec3i face_centre[3][2], edge_mid[12];
     for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) {
-        neighbour[a][t] = K + axis_vector(a, t ? 1 : -1);
-        level.prefetch(neighbour[a][t]);
-        face_centre[a][t] = P + axis_vector(a, t * W) + axis_vector((a + 1) % 3, half) + axis_vector((a + 2) % 3, half);
-      }
+      for (int t = 0; t < 2; ++t) face_centre[a][t] = P + axis_vector(a, t * W) + axis_vector((a + 1) % 3, half) + axis_vector((a + 2) % 3, half);
     int n_mid = 0;
     int mid_of[8][8];  // the edge between corners k1 and k2: its index in edge_mid
     for (int k = 0; k < 8; ++k)
@@ -129,22 +116,60 @@ struct Emitter {
           mid_of[k][k | 1 << a] = mid_of[k | 1 << a][k] = n_mid;
           edge_mid[n_mid++] = GradedOctree::vertex(L, K, k) + axis_vector(a, half);
         }
-    int32_t centre_id[3][2], neighbour_id[3][2], mid_id[12];
+    int32_t neighbour_id[3][2];  // the place of the same-size neighbour across face (a, t), or −1
+    for (int a = 0; a < 3; ++a)
+      for (int t = 0; t < 2; ++t) neighbour_id[a][t] = near.find(2 * a + t, K + axis_vector(a, t ? 1 : -1));
+    int32_t centre_id[3][2], mid_id[12];
     if (L == 0) {
       for (auto& row : centre_id) row[0] = row[1] = -1;
       for (int32_t& x : mid_id) x = -1;
     } else {
-      for (const auto& row : face_centre) vertices.prefetch(row[0]), vertices.prefetch(row[1]);
-      for (const Vec3i& p : edge_mid) vertices.prefetch(p);
-      for (int a = 0; a < 3; ++a)
-        for (int t = 0; t < 2; ++t) centre_id[a][t] = vertices.find(face_centre[a][t]);
-      for (int i = 0; i < 12; ++i) mid_id[i] = vertices.find(edge_mid[i]);
-    }
-    for (int a = 0; a < 3; ++a)
-      for (int t = 0; t < 2; ++t) {
-        const int32_t id = level.find(neighbour[a][t]);
-        neighbour_id[a][t] = id < 0 ? -1 : lv.place[size_t(id)];
+      // A face centre or edge midpoint q of o has one coordinate that is a multiple of W and
+      // one whose lowest bit is W/2, so q is no octant's centre; it is a vertex iff it is a
+      // corner of an octant of level < L, and then (every octant's parent exists, checked
+      // in graded_background) of that octant's level-(L − 1) ancestor, one of the 8 cubes
+      // of the level below that meet at q. Its id is that child's corner id (the id a
+      // look-up of q among the vertices finds), read from the octree's own tables.
+      const Level& below = levels[size_t(L) - 1];
+      const auto child_corner = [&](int32_t place, int child, int corner) -> int32_t {
+        if (place < 0 || !(lv.children[size_t(place)] >> child & 1)) return -1;
+        return below.ids[size_t(lv.child_place[size_t(place)][size_t(child)])][size_t(corner)];
+      };
+      // The cubes at a face centre: the 4 children of o on the face, the 4 of the
+      // neighbour across it (none if that neighbour does not exist: it would be their
+      // parent). Child c on face (a, t) meets the face centre at its corner c ^ other.
+      for (int a = 0; a < 3; ++a) {
+        const int other = 7 ^ (1 << a);
+        for (int t = 0; t < 2; ++t) {
+          int32_t id = -1;
+          for (int i = 0; i < 4 && id < 0; ++i) id = child_corner(int32_t(i_octant), face_corner(a, t, i), face_corner(a, t, i) ^ other);
+          for (int i = 0; i < 4 && id < 0; ++i) id = child_corner(neighbour_id[a][t], face_corner(a, 1 - t, i), face_corner(a, 1 - t, i) ^ other);
+          centre_id[a][t] = id;
+        }
       }
+      // The cubes at an edge midpoint: 2 children each of o, of the neighbours across o's
+      // two faces at the edge, and of the octant diagonally across the edge (looked for
+      // only when the other 6 are missing). The children at corners k and k | 1 << a of an
+      // octant meet the midpoint of its edge from k along a at corners k | 1 << a and k.
+      for (int k = 0; k < 8; ++k)
+        for (int a = 0; a < 3; ++a) {
+          if ((k >> a) & 1) continue;
+          const auto at_edge = [&](int32_t place, int k0) {
+            const int32_t id = child_corner(place, k0, k0 | 1 << a);
+            return id >= 0 ? id : child_corner(place, k0 | 1 << a, k0);
+          };
+          const int e = mid_of[k][k | 1 << a];
+          int32_t id = at_edge(int32_t(i_octant), k);
+          for (int b = 0; b < 3 && id < 0; ++b)
+            if (b != a) id = at_edge(neighbour_id[b][(k >> b) & 1], k ^ 1 << b);
+          if (id < 0) {
+            const int b = (a + 1) % 3, c = (a + 2) % 3, sb = (k >> b) & 1, sc = (k >> c) & 1;
+            const int32_t diagonal = near.find(edge_slot(a, sb, sc), K + axis_vector(b, sb ? 1 : -1) + axis_vector(c, sc ? 1 : -1));
+            id = at_edge(diagonal, k ^ 1 << b ^ 1 << c);
+          }
+          mid_id[e] = id;
+        }
+    }
     for (int a = 0; a < 3; ++a) {
       for (int t = 0; t < 2; ++t) {
         V d{centre_id[a][t], face_centre[a][t]};
@@ -245,8 +270,11 @@ const BccRole& bcc_role(uint8_t code) {
 BackgroundGrid graded_background(const GradedOctree& tree) {
   // The vertices: every corner and centre of every octant (ids in insertion order, octants
   // in (z, y, x) order per level: near keys one after another in the table).
+  // Sized for 2.5 vertices per octant (2.28-2.30 on bunny00, the sphere and the torus): a
+  // table at most half full, for bunny00 at 200 cells half the slots a reserve of 3 gave
+  // (fewer cache and TLB misses per insert); more vertices only grow it.
   PointIndex vertices;
-  vertices.reserve(size_t(tree.octant_count()) * 3);
+  vertices.reserve(size_t(tree.octant_count()) * 5 / 2);
   std::vector<Level> levels(size_t(tree.top_level()) + 1);
   for (int L = 0; L <= tree.top_level(); ++L) {
     const CubeSet& set = tree.level(L);
@@ -262,18 +290,28 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       for (int k = 0; k < 9; ++k) lv.ids[i][size_t(k)] = vertices.insert(GradedOctree::vertex(L, lv.keys[i], k)).first;
     }
   }
-  // Which children each octant has, from the level below (one look-up per octant there, in
-  // place of one per quadrisected candidate in octant_tets).
+  // Which children each octant has and their places, from the level below (one look-up per
+  // octant there, in place of one per quadrisected candidate and per face centre and edge
+  // midpoint in octant_tets).
   levels[0].children.assign(levels[0].keys.size(), 0);
   for (int L = 1; L <= tree.top_level(); ++L) {
     Level& lv = levels[size_t(L)];
     lv.children.assign(lv.keys.size(), 0);
-    for (const Vec3i& k : levels[size_t(L) - 1].keys) {
-      const int32_t parent = tree.level(L).find({k.x >> 1, k.y >> 1, k.z >> 1});
-      if (parent >= 0) lv.children[size_t(lv.place[size_t(parent)])] |= uint8_t(1 << ((k.x & 1) | (k.y & 1) << 1 | (k.z & 1) << 2));
-    }
+    lv.child_place.resize(lv.keys.size());
+    // Child c of K has key 2K + c: per c, the children's keys grow with K.
+    SortedKeyCursors<8> below(levels[size_t(L) - 1].keys);
+    size_t found = 0;
+    for (size_t p = 0; p < lv.keys.size(); ++p)
+      for (int c = 0; c < 8; ++c) {
+        const int32_t j = below.find(c, 2 * lv.keys[p] + Vec3i{c & 1, (c >> 1) & 1, (c >> 2) & 1});
+        if (j < 0) continue;
+        lv.children[p] |= uint8_t(1 << c);
+        lv.child_place[p][size_t(c)] = j;
+        ++found;
+      }
+    if (found != levels[size_t(L) - 1].keys.size()) throw std::logic_error("graded background: an octant without its parent");
   }
-  const Emitter emitter{tree, vertices, levels};
+  const Emitter emitter{levels};
   BackgroundGrid out;
   out.tets.reserve(size_t(tree.octant_count()) * 16);  // the slabs' estimate (13-14 per octant on the bench's inputs)
   out.kinds.reserve(out.tets.capacity());
@@ -299,11 +337,8 @@ BackgroundGrid graded_background(const GradedOctree& tree) {
       s.tets.reserve(room);
       s.kinds.reserve(room);
       s.bcc_roles.reserve(room);
-      constexpr int64_t kAhead = 2;  // octants whose look-ups load while one is meshed
-      for (int64_t i = b; i < e; ++i) {
-        if (i + kAhead < e) emitter.prefetch(L, i + kAhead);
-        emitter.octant_tets(L, i, s);
-      }
+      NeighbourSweep near(levels[size_t(L)].keys);
+      for (int64_t i = b; i < e; ++i) emitter.octant_tets(L, i, near, s);
     });
     lend();  // back: out holds the first slab's tetrahedra after the levels before
     for (size_t k_slab = 0; k_slab < slabs.size(); ++k_slab) {
