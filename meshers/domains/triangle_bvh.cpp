@@ -164,6 +164,66 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<s
       for (int a = 0; a < 3; ++a) nd.lo[a] = std::min(l.lo[a], r.lo[a]), nd.hi[a] = std::max(l.hi[a], r.hi[a]);
     }
   }
+  // The wide nodes: each binary inner node whose parent is not collapsed into it, with its
+  // children and, where those are inner, theirs, and so on (up to kWide, in tree order).
+  const Node& top = nodes_[0];
+  for (int a = 0; a < 3; ++a) {
+    const double scale = 65535.0 / (top.hi[a] - top.lo[a]);
+    quantum_origin_[a] = top.lo[a];
+    quantum_scale_[a] = std::isfinite(scale) ? scale : 0.0;  // a flat axis: every quantum 0
+  }
+  const auto add_leaf = [&](int32_t first, int32_t count) {
+    WideLeaf l;
+    l.first = first, l.count = count;
+    for (int j = 0; j < kWide; ++j)
+      for (int a = 0; a < 3; ++a) {
+        l.lo[a][j] = j < count ? int16_t(quantum(boxes_[size_t(first + j)][0][a], a) - 32768) : int16_t(32767);
+        l.hi[a][j] = j < count ? int16_t(quantum(boxes_[size_t(first + j)][1][a], a) - 32768) : int16_t(-32768);
+      }
+    wide_leaves_.push_back(l);
+    return ~int32_t(wide_leaves_.size() - 1);
+  };
+  add_leaf(0, 0);
+  if (top.leaf()) add_leaf(0, top.count);  // wide_leaves_[1]: the whole tree
+  else {
+    std::vector<int32_t> todo{0};  // binary nodes that head a wide node, by wide index
+    for (size_t w = 0; w < todo.size(); ++w) {
+      const Node& nd = nodes_[size_t(todo[w])];
+      // Passes over the children, each opening its inner ones in order while they fit.
+      std::vector<int32_t> kids{todo[w] + 1, nd.first}, opened;
+      for (bool more = true; more && kids.size() < size_t(kWide);) {
+        more = false;
+        opened.clear();
+        for (size_t j = 0; j < kids.size(); ++j) {
+          const Node& kid = nodes_[size_t(kids[j])];
+          if (!kid.leaf() && opened.size() + (kids.size() - j) < size_t(kWide)) {
+            opened.push_back(kids[j] + 1), opened.push_back(kid.first);
+            more = true;
+          } else {
+            opened.push_back(kids[j]);
+          }
+        }
+        kids.swap(opened);
+      }
+      WideNode wn;
+      for (int c = 0; c < kWide; ++c) {
+        if (size_t(c) >= kids.size()) {
+          for (int a = 0; a < 3; ++a) wn.lo[a][c] = 32767, wn.hi[a][c] = -32768;
+          wn.child[c] = ~0;
+          continue;
+        }
+        const Node& kid = nodes_[size_t(kids[size_t(c)])];
+        for (int a = 0; a < 3; ++a) wn.lo[a][c] = int16_t(quantum(kid.lo[a], a) - 32768), wn.hi[a][c] = int16_t(quantum(kid.hi[a], a) - 32768);
+        if (kid.leaf()) {
+          wn.child[c] = add_leaf(kid.first, kid.count);
+        } else {
+          wn.child[c] = int32_t(todo.size());
+          todo.push_back(kids[size_t(c)]);
+        }
+      }
+      wide_.push_back(wn);
+    }
+  }
   const Node& root = nodes_[0];
   extent_ = std::fabs(root.hi.x - root.lo.x) + std::fabs(root.hi.y - root.lo.y) + std::fabs(root.hi.z - root.lo.z);
 }
@@ -253,23 +313,46 @@ TriangleBvh::Closest TriangleBvh::closest(const Vec3d& p) const {
   return best;
 }
 
+int32_t TriangleBvh::quantum(double x, int a) const {
+  // Each step is nondecreasing in x (rounded subtraction and product, a positive scale), and
+  // a NaN (scale 0 times an overflowed difference) maps to 0 like the rest of a flat axis.
+  const double t = (x - quantum_origin_[a]) * quantum_scale_[a];
+  if (!(t > 0)) return 0;
+  return t >= 65535 ? 65535 : int32_t(t);
+}
+
 template <class F>
 bool TriangleBvh::every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const {
   if (nodes_.empty()) return true;
-  int32_t stack[128];
+  const int32_t qlo[3] = {quantum(lo.x, 0), quantum(lo.y, 1), quantum(lo.z, 2)};
+  const int32_t qhi[3] = {quantum(hi.x, 0), quantum(hi.y, 1), quantum(hi.z, 2)};
+  Quanta wqlo[3], wqhi[3];
+  for (int a = 0; a < 3; ++a) {
+    const int16_t l = int16_t(qlo[a] - 32768), h = int16_t(qhi[a] - 32768);
+    wqlo[a] = Quanta{} + l, wqhi[a] = Quanta{} + h;
+  }
+  const auto meeting = [&](const Quanta* blo, const Quanta* bhi) {
+    return (blo[0] <= wqhi[0]) & (wqlo[0] <= bhi[0]) & (blo[1] <= wqhi[1]) & (wqlo[1] <= bhi[1]) & (blo[2] <= wqhi[2]) & (wqlo[2] <= bhi[2]);
+  };
+  const auto leaf = [&](const WideLeaf& l) {
+    const Quanta meets = meeting(l.lo, l.hi);
+    for (int j = 0; j < l.count; ++j)
+      if (meets[j] && !slot(l.first + j)) return false;
+    return true;
+  };
+  if (wide_.empty()) return leaf(wide_leaves_[1]);  // the root is a leaf
+  // A pop pushes at most kWide − 1 more, and the median splits' depth is below 30 levels.
+  int32_t stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const int32_t i = stack[--top];
-    const Node& nd = nodes_[i];
-    if (!boxes_meet(nd.lo, nd.hi, lo, hi)) continue;
-    if (!nd.leaf()) {
-      stack[top++] = nd.first;
-      stack[top++] = i + 1;
-      continue;
+    const WideNode& w = wide_[size_t(stack[--top])];
+    const Quanta meets = meeting(w.lo, w.hi);
+    for (int c = 0; c < kWide; ++c) {
+      if (!meets[c]) continue;
+      if (w.child[c] >= 0) stack[top++] = w.child[c];
+      else if (!leaf(wide_leaves_[size_t(~w.child[c])])) return false;
     }
-    for (int32_t k = nd.first; k < nd.first + nd.count; ++k)
-      if (!slot(k)) return false;
   }
   return true;
 }
@@ -295,10 +378,24 @@ TriangleBvh::HitTest TriangleBvh::test_triangle(const Vec3d& a, const Vec3d& b, 
   // Which side of each edge line the segment's line passes.
   const Vec3d qa = c[0] - a, qb = c[1] - a, qc = c[2] - a;
   const double w0 = triple(d, qa, qb), w1 = triple(d, qb, qc), w2 = triple(d, qc, qa);
-  const double e0 = kRel * len * norm(qa) * norm(qb), e1 = kRel * len * norm(qb) * norm(qc), e2 = kRel * len * norm(qc) * norm(qa);
-  const bool all_pos = w0 > e0 && w1 > e1 && w2 > e2, all_neg = w0 < -e0 && w1 < -e1 && w2 < -e2;
-  const bool clearly_out = (w0 > e0 && w1 < -e1) || (w0 < -e0 && w1 > e1) || (w1 > e1 && w2 < -e2) || (w1 < -e1 && w2 > e2) ||
-                           (w0 > e0 && w2 < -e2) || (w0 < -e0 && w2 > e2);
+  // Each w_i's side decides: +1 above e_i = kRel·len·|q||q'|, −1 below −e_i, 0 between. A
+  // bound of e_i from 1-norms (times 1.0001, above any rounding of the 2-norms; the products
+  // round monotonically; below 1e150 no square overflows) gives the same side wherever |w_i|
+  // exceeds it: only the rest need e_i's square roots.
+  const double kl = kRel * len;
+  const auto side = [kl](double w, const Vec3d& q, const Vec3d& q2) {
+    const double l1 = std::fabs(q.x) + std::fabs(q.y) + std::fabs(q.z), l2 = std::fabs(q2.x) + std::fabs(q2.y) + std::fabs(q2.z);
+    if (l1 < 1e150 && l2 < 1e150) {
+      const double bound = kl * (1.0001 * l1) * (1.0001 * l2);
+      if (w > bound) return 1;
+      if (w < -bound) return -1;
+    }
+    const double e = kl * norm(q) * norm(q2);
+    return w > e ? 1 : (w < -e ? -1 : 0);
+  };
+  const int s0 = side(w0, qa, qb), s1 = side(w1, qb, qc), s2 = side(w2, qc, qa);
+  const bool all_pos = s0 > 0 && s1 > 0 && s2 > 0, all_neg = s0 < 0 && s1 < 0 && s2 < 0;
+  const bool clearly_out = s0 * s1 < 0 || s1 * s2 < 0 || s0 * s2 < 0;
   if (clearly_out) return HitTest::kMissed;
   if (!all_pos && !all_neg) return HitTest::kUnsure;  // grazes an edge or a vertex
   if (!a_off || !b_off) return HitTest::kUnsure;      // an endpoint on the triangle's plane

@@ -82,11 +82,39 @@ class TriangleBvh {
   // Appends the subtree of items [begin, end) to out (its root first), splitting the work
   // over `threads` threads; the same nodes for any count.
   static void build(std::vector<Node>& out, int32_t begin, int32_t end, std::vector<BuildItem>& items, int threads);
-  // Calls slot(k) for the leaf slots of every leaf whose box meets [lo, hi] (exact
-  // comparisons) until it returns false; false when stopped.
+  // Calls slot(k) for every leaf slot whose triangle box meets [lo, hi] (and some near it:
+  // see wide_) until it returns false; false when stopped. Every caller tests the slots'
+  // own boxes, so the extra slots change nothing but time.
   template <class F>
   bool every_slot_near(const Vec3d& lo, const Vec3d& hi, F&& slot) const;
   std::vector<Node> nodes_;
+  // The tree again for every_slot_near, eight children to a node in two cache lines (three
+  // binary levels collapsed), their boxes quantized to 16 bits per axis by one monotone map
+  // for every coordinate, node's and query's alike (quantum()): where exact boxes meet, the
+  // quantized ones meet too, so a walk visits every leaf whose box meets the query box (and
+  // some more near it), reading about a third of the nodes of the binary tree's walk. A
+  // child c is the wide node child[c] when child[c] ≥ 0, else the leaf wide_leaves_[~child[c]].
+  // Quanta are stored less 32768 (signed), the eight children's in a vector: one signed
+  // 16-bit comparison tests an axis of all of them.
+  static constexpr int kWide = 8;
+  using Quanta = int16_t __attribute__((vector_size(2 * kWide)));
+  struct alignas(64) WideNode {
+    Quanta lo[3], hi[3];  // [axis][child]
+    int32_t child[kWide];
+  };
+  // A leaf: its slots [first, first + count) (count 0: an unused child) and their triangle
+  // boxes quantized the same way, slot by slot in the lanes: the walk skips a slot whose
+  // quantized box misses the query's, which its exact box misses too.
+  static_assert(kLeafSize <= kWide);
+  struct alignas(64) WideLeaf {
+    Quanta lo[3], hi[3];
+    int32_t first, count;
+  };
+  std::vector<WideNode> wide_;
+  std::vector<WideLeaf> wide_leaves_;
+  Vec3d quantum_origin_, quantum_scale_;
+  // floor((x − origin) · scale) on axis a, clamped to [0, 65535]: nondecreasing in x.
+  int32_t quantum(double x, int a) const;
   std::vector<int32_t> order_;
   std::vector<std::array<Vec3d, 3>> corners_;
   // Per leaf slot, what segment_hits computes of each triangle whatever the segment: the
