@@ -208,7 +208,8 @@ SparseLattice::Edge SparseLattice::make_edge(int32_t i, int32_t j, int32_t eid) 
     if (av != 0) ++nonzero, m = av;
     signs = 3 * signs + (v[a] > 0 ? 2 : (v[a] < 0 ? 0 : 1));
   }
-  Edge e{j, eid, 0, false, false, kDirectionOfSigns[size_t(signs)], int32_t(m)};
+  if (m > Edge::kMaxSpan) throw std::logic_error("SparseLattice: an edge longer than an Edge's span holds");
+  Edge e(j, eid, 0, false, false, kDirectionOfSigns[size_t(signs)], int32_t(m));
   if (nonzero == 1) {
     e.color = 0;
   } else if (nonzero == 3) {
@@ -270,7 +271,10 @@ SparseLattice::SparseLattice(std::vector<Vec3i> points, const std::vector<std::a
         eid = first_up[size_t(j)] + directions_in(present[size_t(j)] & kUpBefore[size_t(back)]);
       }
       const bool red = d >= 6;
-      adj_.push_back(Edge{j, eid, uint8_t(red ? 1 : 0), (d & 1) == 0, red && odd, int8_t(d), red ? 1 : 2});
+      // Made whole, then stored: constructed in place, its bit-fields were each a
+      // read-modify-write of the fresh array's memory.
+      const Edge e(j, eid, red ? 1u : 0u, (d & 1) == 0, red && odd, d, red ? 1 : 2);
+      adj_.push_back(e);
     }
   }
   if (2 * edge_count_ != first_[n]) throw std::logic_error("SparseLattice: a neighbour table that is not symmetric or not along its direction");
@@ -289,20 +293,16 @@ SparseLattice::SparseLattice(const SparseLattice& base, std::vector<Vec3i> point
   first_.assign(points_.size() + 1, 0);
   for (size_t i = 0; i < base.points_.size(); ++i) first_[size_t(to_new[i]) + 1] = base.first_[i + 1] - base.first_[i];
   for (size_t i = 0; i < points_.size(); ++i) first_[i + 1] += first_[i];
-  adj_.resize(base.adj_.size());
-  for (size_t i = 0; i < base.points_.size(); ++i) {
-    Edge* out = adj_.data() + first_[size_t(to_new[i])];
-    for (const Edge* e = base.edges_begin(int64_t(i)); e != base.edges_end(int64_t(i)); ++e, ++out) {
-      *out = *e;
-      out->to = to_new[size_t(e->to)];
-    }
-  }
+  // base's edge lists keep their order (the new points have none): a copy of base's with
+  // the ends renumbered.
+  adj_ = base.adj_;
+  for (Edge& e : adj_) e.to = to_new[size_t(e.to)];
 }
 
 void SparseLattice::sort_edges() {
   for (size_t i = 0; i < points_.size(); ++i)
     std::sort(adj_.begin() + first_[i], adj_.begin() + first_[i + 1], [](const Edge& a, const Edge& b) {
-      const int da = a.dir < 0 ? 14 : a.dir, db = b.dir < 0 ? 14 : b.dir;
+      const int da = a.dir < 0 ? 14 : int(a.dir), db = b.dir < 0 ? 14 : int(b.dir);
       return da != db ? da < db : a.span < b.span;  // the same colour: length grows with span
     });
 }

@@ -107,18 +107,27 @@ class LatticeGrid {
 // direction, as on the uniform grid, so both meshers measure a cut from the same end.
 class SparseLattice {
  public:
+  // 12 bytes: the adjacency is the lattice's largest array (most of its construction time is
+  // writing it), so the small fields share one word.
   struct Edge {
+    static constexpr int32_t kMaxSpan = (1 << 23) - 1;
+    Edge() = default;
+    // span ≤ kMaxSpan (make_edge checks), dir in [−1, 13].
+    Edge(int32_t to_, int32_t id_, unsigned color_, bool owner_, bool odd_end_, int dir_, int32_t span_)
+        : to(to_), id(id_), color(color_ & 3u), owner(owner_), odd_end(odd_end_), dir(dir_), span(uint32_t(span_) & uint32_t(kMaxSpan)) {}
     int32_t to;
     int32_t id;
-    uint8_t color;   // 0 black (axis), 1 red (body diagonal), 2 blue (face diagonal)
-    bool owner;
-    bool odd_end;    // red: this end is the centre of the octant (the Z³+(½,½,½) role)
-    int8_t dir;      // bcc::kDirections index of the unit direction, −1 for blue
-    int32_t span;    // the largest |coordinate difference| (doubled units): the length's scale
-  };  // 16 bytes: the adjacency is the lattice's largest array
+    uint32_t color : 2;   // 0 black (axis), 1 red (body diagonal), 2 blue (face diagonal)
+    bool owner : 1;
+    bool odd_end : 1;     // red: this end is the centre of the octant (the Z³+(½,½,½) role)
+    int32_t dir : 5;      // bcc::kDirections index of the unit direction, −1 for blue
+    uint32_t span : 23;   // the largest |coordinate difference| (doubled units): the length's scale
+  };
+  static_assert(sizeof(Edge) == 12);
   // An edge's world length (from its colour and span, always computed the same way).
   double length(const Edge& e) const {
-    return e.color == 0 ? h_ * double(e.span / 2) + (e.span % 2 ? h_ * 0.5 : 0.0) : (e.color == 1 ? red_len_ : blue_len_) * double(e.span);
+    const int32_t span = int32_t(e.span);
+    return e.color == 0 ? h_ * double(span / 2) + (span % 2 ? h_ * 0.5 : 0.0) : (e.color == 1 ? red_len_ : blue_len_) * double(span);
   }
   SparseLattice() = default;
   // `points`: unique, sorted by (z, y, x). `edges`: index pairs, duplicates allowed.
@@ -154,7 +163,7 @@ class SparseLattice {
     *owner = e.owner;
     return e.id;
   }
-  int color_at(int64_t i, int k) const { return edges_begin(i)[k].color; }
+  int color_at(int64_t i, int k) const { return int(edges_begin(i)[k].color); }
   double length_at(int64_t i, int k) const { return length(edges_begin(i)[k]); }
   bool odd_end_at(int64_t i, int k) const { return edges_begin(i)[k].odd_end; }
   template <class F>
