@@ -140,7 +140,9 @@ StuffingResult stuff_graded(const CutFunction& f, const StuffingOptions& o, cons
   }
   s.edge_cut.assign(size_t(lat.edge_count()), -1);
   s.warped_to.assign(N, -1);
+  // One-sided every vertex is in P (in_p), so every tetrahedron is meshed: no look-ups.
   const auto meshed = [&](const std::array<int32_t, 4>& T) {
+    if (!two_sides) return true;
     for (int32_t v : T)
       if (s.digit[size_t(v)] == kNotInP) return false;
     return true;
