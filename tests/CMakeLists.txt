@@ -30,6 +30,7 @@ add_executable(certimesh-tests
   test_fnv1a.cpp
   test_graded_background.cpp
   test_graded_lattice.cpp
+  test_sorted_key_cursors.cpp
   test_graded_octree.cpp
   test_graded_point_index.cpp
   test_graded_proof.cpp

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "meshers/stuffing/lattice_grid.hpp"
@@ -25,6 +26,9 @@ class SortedKeyCursors {
     const int64_t n = int64_t(keys_.size());
     int64_t& c = cursor_[size_t(slot)];
     if (c < 0) c = int64_t(std::lower_bound(keys_.begin(), keys_.end(), target, ZyxLess{}) - keys_.begin());
+    // The keys behind the cursor are below the slot's previous target; a target below one of
+    // them breaks the order this relies on (it might be among them): a bug, not a miss.
+    if (c > 0 && !zyx_less(keys_[size_t(c - 1)], target)) throw std::logic_error("SortedKeyCursors: a slot's targets are not in (z, y, x) order");
     while (c < n && zyx_less(keys_[size_t(c)], target)) ++c;
     return c < n && keys_[size_t(c)] == target ? int32_t(c) : -1;
   }
