@@ -20,6 +20,24 @@ CubeSet sphere_leaves(ProbeValues& probes) {
   return leaves;
 }
 
+// The reference: the leaves' probes numbered in a hash table of their own as they come,
+// ranked by (z, y, x) (what leaf_lattice built before it read ProbeValues' ids).
+LeafLattice hash_table_lattice(const CubeSet& leaves, const Vec3d& origin, double h) {
+  PointIndex points;
+  LeafLattice out;
+  out.leaf_points.resize(leaves.size());
+  for (size_t i = 0; i < leaves.size(); ++i)
+    for (int k = 0; k < kCubeProbes; ++k) out.leaf_points[i][size_t(k)] = points.insert(cube_probe(leaves[i], k)).first;
+  const std::vector<int32_t> rank = zyx_ranks(points.keys());
+  std::vector<Vec3i> sorted(points.size());
+  for (size_t id = 0; id < points.size(); ++id) sorted[size_t(rank[id])] = points[id];
+  for (auto& lp : out.leaf_points)
+    for (int32_t& id : lp) id = rank[size_t(id)];
+  const auto nb = leaf_neighbours(leaves, out.leaf_points, sorted.size());
+  out.lattice = SparseLattice(std::move(sorted), nb, origin, h);
+  return out;
+}
+
 double sphere(const Vec3i& p) { return double(p.x * p.x + p.y * p.y + p.z * p.z) - 74.0; }
 
 TEST(GradedLattice, LeafLatticeFromProbeIdsIsTheHashTablesLattice) {
@@ -28,7 +46,7 @@ TEST(GradedLattice, LeafLatticeFromProbeIdsIsTheHashTablesLattice) {
   const CubeSet leaves = sphere_leaves(probes);
   ASSERT_GT(leaves.size(), 100u);
   const Vec3d origin{0.25, -0.5, 1.0};
-  const LeafLattice a = leaf_lattice(leaves, origin, 0.1);
+  const LeafLattice a = hash_table_lattice(leaves, origin, 0.1);
   std::vector<int32_t> probe_ids;
   const LeafLattice b = leaf_lattice(leaves, probes, origin, 0.1, &probe_ids);
   ASSERT_EQ(b.lattice.size(), a.lattice.size());

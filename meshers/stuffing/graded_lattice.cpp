@@ -43,45 +43,6 @@ std::vector<std::array<int32_t, 14>> leaf_neighbours(const CubeSet& leaves, cons
   return nb;
 }
 
-namespace {
-
-// The leaf lattice of these points (distinct; any order) and the leaves' probes' ids among
-// them: the points in (z, y, x) order, the ids their ranks. The same lattice whatever order
-// the points came in.
-LeafLattice ranked_leaf_lattice(const CubeSet& leaves, const std::vector<Vec3i>& points, LeafPoints leaf_points, const Vec3d& origin, double h,
-                                std::vector<int32_t>* payload) {
-  LeafLattice out;
-  out.leaf_points = std::move(leaf_points);
-  const std::vector<int32_t> rank = zyx_ranks(points);
-  std::vector<Vec3i> sorted(points.size());
-  for (size_t id = 0; id < points.size(); ++id) sorted[size_t(rank[id])] = points[id];
-  if (payload) {  // per point, now by rank
-    std::vector<int32_t> by_rank(payload->size());
-    for (size_t id = 0; id < payload->size(); ++id) by_rank[size_t(rank[id])] = (*payload)[id];
-    *payload = std::move(by_rank);
-  }
-  for (auto& lp : out.leaf_points)
-    for (int32_t& id : lp) id = rank[size_t(id)];
-  const auto nb = leaf_neighbours(leaves, out.leaf_points, sorted.size());
-  out.lattice = SparseLattice(std::move(sorted), nb, origin, h);
-  return out;
-}
-
-}  // namespace
-
-LeafLattice leaf_lattice(const CubeSet& leaves, const Vec3d& origin, double h) {
-  PointIndex points;
-  points.reserve(3 * leaves.size());
-  LeafPoints leaf_points(leaves.size());
-  for (size_t i = 0; i < leaves.size(); ++i) {
-    // The table slots of a leaf two ahead start loading (its misses overlap these).
-    if (i + 2 < leaves.size())
-      for (int k = 0; k < kCubeProbes; ++k) points.prefetch(cube_probe(leaves[i + 2], k));
-    for (int k = 0; k < kCubeProbes; ++k) leaf_points[i][size_t(k)] = points.insert(cube_probe(leaves[i], k)).first;
-  }
-  return ranked_leaf_lattice(leaves, points.keys(), std::move(leaf_points), origin, h, nullptr);
-}
-
 LeafLattice leaf_lattice(const CubeSet& leaves, const ProbeValues& probes, const Vec3d& origin, double h, std::vector<int32_t>* probe_ids) {
   // A point's lattice id by its probe id (dense: every probe has one): no hash table, and
   // the look-ups are ProbeValues' brick reads, near one another for a leaf's probes.
@@ -105,8 +66,21 @@ LeafLattice leaf_lattice(const CubeSet& leaves, const ProbeValues& probes, const
       leaf_points[i][size_t(k)] = id;
     }
   of_probe = {};
-  LeafLattice out = ranked_leaf_lattice(leaves, points, std::move(leaf_points), origin, h, &ids);
-  if (probe_ids) *probe_ids = std::move(ids);
+  // The points in (z, y, x) order, their ids their ranks: the same lattice whatever order
+  // the leaves' probes came in.
+  LeafLattice out;
+  out.leaf_points = std::move(leaf_points);
+  const std::vector<int32_t> rank = zyx_ranks(points);
+  std::vector<Vec3i> sorted(points.size());
+  for (size_t id = 0; id < points.size(); ++id) sorted[size_t(rank[id])] = points[id];
+  if (probe_ids) {
+    probe_ids->assign(ids.size(), -1);
+    for (size_t id = 0; id < ids.size(); ++id) (*probe_ids)[size_t(rank[id])] = ids[id];
+  }
+  for (auto& lp : out.leaf_points)
+    for (int32_t& id : lp) id = rank[size_t(id)];
+  const auto nb = leaf_neighbours(leaves, out.leaf_points, sorted.size());
+  out.lattice = SparseLattice(std::move(sorted), nb, origin, h);
   return out;
 }
 

@@ -39,11 +39,10 @@ struct LeafLattice {
   // gives a lattice with the leaf edges the same cut points without evaluating f.
   CutCache cache;
 };
-// origin, h: the mesh lattice's (world positions and edge lengths).
-LeafLattice leaf_lattice(const CubeSet& leaves, const Vec3d& origin, double h);
-// The same lattice, the points found among `probes` (which evaluated every probe of every
-// leaf; std::logic_error otherwise) in place of a hash table of their own. probe_ids
-// (optional) receives each lattice point's id in probes (for ProbeValues::value).
+// The leaves' lattice, its points found among `probes` (which evaluated every probe of every
+// leaf; std::logic_error otherwise), not in a hash table of their own. origin, h: the mesh
+// lattice's (world positions and edge lengths). probe_ids (optional) receives each lattice
+// point's id in probes (for ProbeValues::value).
 LeafLattice leaf_lattice(const CubeSet& leaves, const ProbeValues& probes, const Vec3d& origin, double h, std::vector<int32_t>* probe_ids = nullptr);
 
 }  // namespace certimesh::stuffing
