@@ -13,8 +13,8 @@ bool within(double v, double lo, double hi) {
   return (std::isnan(lo) || v >= lo) && (std::isnan(hi) || v <= hi);
 }
 
-// Regular (non-quadruple-zero) owners of a face, per region.
-// The regions of the faces with this key among faces[0, n_sorted) (sorted by key).
+// Per region, the owners of the face `key` among faces[0, n_sorted) (sorted by key: the
+// regular, non-quadruple-zero tetrahedra's faces).
 std::array<int, 3> owners(const std::vector<SurfaceFace>& faces, size_t n_sorted, const std::array<int32_t, 3>& key) {
   std::array<int, 3> count{0, 0, 0};
   SurfaceFace probe{};
